@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.16)
+project(a3 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(A3_WERROR "Treat warnings as errors" OFF)
+option(A3_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(A3_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(A3_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+
+# --- a3_core: physics only (Eigen), no GL, no I/O beyond scene parsing ---
+# Every src/core/*.cpp: adding a concept is adding its file.
+file(GLOB A3_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+add_library(a3_core ${A3_CORE_SOURCES})
+target_include_directories(a3_core PUBLIC include)
+target_link_libraries(a3_core PUBLIC Eigen3::Eigen)
+
+# --- the command line both front ends share ---
+add_library(a3_app STATIC src/app/options.cpp src/app/csv_writer.cpp)
+target_include_directories(a3_app PUBLIC src/app)
+target_link_libraries(a3_app PUBLIC a3_core CLI11::CLI11)
+
+add_executable(a3-headless src/app/headless_main.cpp)
+target_link_libraries(a3-headless PRIVATE a3_app)
+
+# --- tests ---
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,101 @@
+#pragma once
+// A second-order system of particles: masses, a list of effects, pins, constraints.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "a3/effect.h"
+#include "a3/particle_system.h"
+#include "a3/swing.h"
+
+namespace a3 {
+
+class Springs;
+
+/// A particle held at its anchor (plus the swing's offset when it is on).
+struct Pin {
+  int particle = 0;
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+};
+
+/// The narrower interface that steppers needing more than evalF ask for (implicit Euler needs
+/// forces and their Jacobians, symplectic steppers the x/v split). State layout:
+/// X = [x_0 … x_{n-1} | v_0 … v_{n-1}].
+class MechanicalSystem : public ParticleSystem {
+ public:
+  explicit MechanicalSystem(std::string name);
+
+  std::string_view name() const override { return name_; }
+
+  // --- building (before finalize) ---
+  int addParticle(const Eigen::Vector3d& x, double mass,
+                  const Eigen::Vector3d& v = Eigen::Vector3d::Zero());
+  /// Holds particle i at its current position: inverse mass 0 and a prescribed trajectory.
+  void pin(int i);
+  /// Adds an effect; the system owns it.
+  template <class E>
+  E& addEffect(std::unique_ptr<E> effect) {
+    E& ref = *effect;
+    effects_.push_back(std::move(effect));
+    ++structureVersion_;
+    return ref;
+  }
+  const Eigen::Vector3d& initialPosition(int i) const { return x0_[i]; }
+  /// Removes (and destroys) an effect at run time, e.g. the mouse-drag spring; false if absent.
+  bool removeEffect(const Effect* effect);
+  /// Changes whenever the list of effects changes: steppers that cache a sparsity pattern
+  /// rebuild it when this differs from the value they saw.
+  unsigned structureVersion() const { return structureVersion_; }
+  void setSurface(std::vector<Eigen::Vector3i> triangles) { triangles_ = std::move(triangles); }
+  /// Makes the initial state from the particles added so far.
+  void finalize();
+
+  // --- the mechanical interface ---
+  int particleCount() const override { return static_cast<int>(mass_.size()); }
+  const Eigen::VectorXd& masses() const { return mass_; }
+  /// 1/m for free particles, 0 for pinned ones.
+  const Eigen::VectorXd& inverseMasses() const { return inverseMass_; }
+  const std::vector<Pin>& pins() const { return pins_; }
+  /// Prescribed position, velocity, acceleration of pin k at time t.
+  Eigen::Vector3d pinPosition(int k, double t) const;
+  PinOffset pinMotion(double t) const { return swing_.at(t); }
+
+  /// F(x, v, t): the sum of every effect's force.
+  void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
+
+  const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  /// The first effect of type E, or nullptr.
+  template <class E>
+  const E* find() const {
+    for (const auto& e : effects_)
+      if (auto* p = dynamic_cast<const E*>(e.get())) return p;
+    return nullptr;
+  }
+
+  Swing& swing() { return swing_; }
+  const Swing& swing() const { return swing_; }
+
+  // --- ParticleSystem ---
+  /// dx/dt = v, dv/dt = M⁻¹ F(x, v, t); pinned particles follow their prescribed trajectory.
+  void evalF(const State& X, double t, State& dXdt) const override;
+  /// Puts pinned particles exactly on their trajectory.
+  void project(State& X, double t) const override;
+  /// ½ Σ m v² + Σ effects' potential energies (pinned particles' kinetic energy excluded).
+  double energy(const State& X, double t) const override;
+  Eigen::Matrix3Xd particlePositions(const State& X) const override;
+  void geometry(const State& X, Geometry& out) const override;
+  void reset() override;
+
+ private:
+  std::string name_;
+  std::vector<Eigen::Vector3d> x0_, v0_;
+  Eigen::VectorXd mass_, inverseMass_;
+  std::vector<Pin> pins_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  std::vector<Eigen::Vector3i> triangles_;
+  Swing swing_;
+  unsigned structureVersion_ = 0;
+};
+
+}  // namespace a3

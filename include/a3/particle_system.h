@@ -1,0 +1,67 @@
+#pragma once
+// The seam between physics and time stepping: a system is "given X and t, write dX/dt".
+
+#include <string>
+#include <string_view>
+
+#include "a3/geometry.h"
+#include "a3/state.h"
+
+namespace a3 {
+
+class ParticleSystem {
+ public:
+  virtual ~ParticleSystem() = default;
+
+  /// Short name of the system (the scene registry's key).
+  virtual std::string_view name() const = 0;
+
+  /// f(X, t): the derivative at the *given* state. Pure: it must not read or write the stored
+  /// state (the trapezoidal rule and RK4 call it at states that are not the current one).
+  virtual void evalF(const State& X, double t, State& dXdt) const = 0;
+
+  /// Hard constraints that are not forces (pins, collisions): maps X at time t back onto the
+  /// constraint set. Called after each full step, never inside a stepper's stages.
+  virtual void project(State& /*X*/, double /*t*/) const {}
+
+  /// Total energy at X (kinetic + potential) or the system's own invariant; used by diagnostics.
+  virtual double energy(const State& X, double t) const = 0;
+
+  /// Number of particles shown (and written to CSV).
+  virtual int particleCount() const = 0;
+
+  /// Positions of the particles at X, one column each.
+  virtual Eigen::Matrix3Xd particlePositions(const State& X) const = 0;
+
+  /// What to draw for state X.
+  virtual void geometry(const State& X, Geometry& out) const = 0;
+
+  const State& state() const { return state_; }
+  double time() const { return time_; }
+  void setState(const State& X, double t) {
+    state_ = X;
+    time_ = t;
+  }
+
+  /// Applies project() to the stored state.
+  void projectState() { project(state_, time_); }
+
+  /// Back to the initial state (the `r` key).
+  virtual void reset() { setState(initialState_, initialTime_); }
+
+ protected:
+  /// Builders call this once the system is complete.
+  void setInitialState(const State& X0, double t0 = 0.0) {
+    initialState_ = X0;
+    initialTime_ = t0;
+    setState(X0, t0);
+  }
+
+ private:
+  State state_;
+  double time_ = 0.0;
+  State initialState_;
+  double initialTime_ = 0.0;
+};
+
+}  // namespace a3

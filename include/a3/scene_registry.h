@@ -1,0 +1,39 @@
+#pragma once
+// Scene name → builder. Drives --system, the `t` key's cycle and the snapshot tests.
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "a3/camera.h"
+#include "a3/particle_system.h"
+
+namespace a3 {
+
+/// Settings a user can give on the command line that builders honour.
+struct SceneOptions {
+  int clothSize = 15;  ///< grid size n of cloth scenes
+};
+
+/// What a scene builder makes: the system, where the camera starts, a solver that suits it.
+struct Scene {
+  std::unique_ptr<ParticleSystem> system;
+  CameraSpec camera;
+  char solver = 'r';
+  double stepSize = 0.01;
+};
+
+struct SceneInfo {
+  std::string_view name;
+  std::string_view description;
+  Scene (*make)(const SceneOptions&);
+};
+
+/// Every built-in scene, in the `t` key's order.
+const std::vector<SceneInfo>& scenes();
+const SceneInfo* findScene(std::string_view name);
+/// "simple, pendulum, chain, cloth": for error messages and help.
+std::string sceneNames();
+
+}  // namespace a3

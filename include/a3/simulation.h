@@ -1,0 +1,50 @@
+#pragma once
+// A system, a stepper and a step size: the loop both front ends and the tests run.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "a3/particle_system.h"
+#include "a3/time_stepper.h"
+
+namespace a3 {
+
+class Simulation {
+ public:
+  Simulation(std::unique_ptr<ParticleSystem> system, std::unique_ptr<TimeStepper> stepper,
+             double h);
+
+  /// One step: the stepper's step, then the system's projection, then the divergence check.
+  /// Returns false (and keeps the last sane state) if the step diverged; see divergence().
+  bool step();
+  /// Up to n steps; stops early on divergence. Returns the number of steps taken.
+  long advance(long n);
+
+  /// Back to the initial state, step 0, no divergence.
+  void reset();
+
+  ParticleSystem& system() { return *system_; }
+  const ParticleSystem& system() const { return *system_; }
+  TimeStepper& stepper() { return *stepper_; }
+  const TimeStepper& stepper() const { return *stepper_; }
+  void setStepper(std::unique_ptr<TimeStepper> stepper) { stepper_ = std::move(stepper); }
+  double stepSize() const { return h_; }
+  long steps() const { return steps_; }
+
+  /// The message of the last divergence: step, time, cause and what to try.
+  const std::optional<std::string>& divergence() const { return divergence_; }
+  /// Set when an inner solve did not converge on the last step (the step was still taken).
+  const std::optional<std::string>& warning() const { return warning_; }
+
+ private:
+  std::unique_ptr<ParticleSystem> system_;
+  std::unique_ptr<TimeStepper> stepper_;
+  double h_;
+  long steps_ = 0;
+  State saved_;
+  std::optional<std::string> divergence_;
+  std::optional<std::string> warning_;
+};
+
+}  // namespace a3

@@ -1,0 +1,40 @@
+#pragma once
+// A set of Hookean springs, stored structure-of-arrays.
+
+#include <vector>
+
+#include "a3/effect.h"
+#include "a3/spring_kind.h"
+
+namespace a3 {
+
+class Springs final : public Effect {
+ public:
+  std::string_view name() const override { return "springs"; }
+
+  /// Adds a spring between particles i and j; returns its index.
+  int add(int i, int j, double restLength, double stiffness, SpringKind kind);
+
+  /// F_i = -k (|d| - r) d/|d|, F_j = -F_i, with d = x_i - x_j. A spring of (near) zero length
+  /// pushes along no direction: its force is -k d (1 - r/|d|) with r/|d| taken as 0 when
+  /// |d| = 0, so it is finite and continuous for r = 0.
+  void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
+
+  /// U = Σ ½ k (|d| - r)²
+  double potentialEnergy(ConstPoints x, double t) const override;
+
+  int size() const { return static_cast<int>(i_.size()); }
+  int count(SpringKind kind) const;
+  int first(int s) const { return i_[s]; }
+  int second(int s) const { return j_[s]; }
+  double restLength(int s) const { return rest_[s]; }
+  double stiffness(int s) const { return k_[s]; }
+  SpringKind kind(int s) const { return kind_[s]; }
+
+ private:
+  std::vector<int> i_, j_;
+  std::vector<double> rest_, k_;
+  std::vector<SpringKind> kind_;
+};
+
+}  // namespace a3

@@ -1,0 +1,44 @@
+#pragma once
+// The `s` key's swing: a prescribed, smooth motion of every pinned particle.
+
+#include <Eigen/Core>
+
+namespace a3 {
+
+/// Offset, velocity and acceleration of the pins at one time.
+struct PinOffset {
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+};
+
+/// d(t) = A (1 - cos ω(t - t0)) / 2 · axis for t0 <= t < t1, zero otherwise. It starts and ends
+/// at rest (d = 0, d' = 0), so switching it on or off never jerks the cloth: a stop request
+/// takes effect at the end of the current period, t1 = t0 + ceil((t_req - t0) / T) T.
+/// The offset is a pure function of t, so evalF stays pure.
+class Swing {
+ public:
+  Swing(const Eigen::Vector3d& axis, double amplitude, double period);
+
+  void start(double t);           ///< begin swinging at t (no effect while already active)
+  void requestStop(double t);     ///< finish the current period, then rest
+  void toggle(double t);          ///< start, or request a stop when active
+  bool activeAt(double t) const;  ///< swinging (not yet back at rest) at t
+  void clear();                   ///< never swung (used by reset)
+
+  PinOffset at(double t) const;
+
+  double period() const { return period_; }
+  double amplitude() const { return amplitude_; }
+  const Eigen::Vector3d& axis() const { return axis_; }
+
+ private:
+  Eigen::Vector3d axis_;
+  double amplitude_;
+  double period_;
+  double t0_;
+  double t1_;  ///< end of motion; +inf while swinging without a stop request
+  bool started_ = false;
+};
+
+}  // namespace a3

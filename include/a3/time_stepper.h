@@ -1,0 +1,53 @@
+#pragma once
+// A time stepper advances any ParticleSystem by h using only evalF, unless it asks for more.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "a3/particle_system.h"
+
+namespace a3 {
+
+/// What the last step did, beyond moving the state (for the HUD, the CLI and benchmarks).
+struct StepStats {
+  int substeps = 1;          ///< accepted sub-steps inside this step (adaptive steppers)
+  int rejections = 0;        ///< rejected trial sub-steps (adaptive steppers)
+  int linearIterations = 0;  ///< iterations of the linear solver (implicit steppers)
+  bool converged = true;     ///< false when an inner solve or controller gave up
+  std::string message;       ///< why, when !converged
+};
+
+class TimeStepper {
+ public:
+  virtual ~TimeStepper() = default;
+
+  /// Advances system by h; the stored state changes only at the end, in one setState.
+  virtual void takeStep(ParticleSystem& system, double h) = 0;
+  /// Order of accuracy of the global error.
+  virtual int order() const = 0;
+  virtual std::string_view name() const = 0;
+
+  const StepStats& lastStep() const { return stats_; }
+  /// evalF calls made since construction (or the last resetCounters).
+  std::uint64_t evaluations() const { return evaluations_; }
+  void resetCounters() { evaluations_ = 0; }
+
+ protected:
+  /// Every evalF a stepper makes goes through here, so that calls are counted.
+  void eval(const ParticleSystem& system, const State& X, double t, State& dXdt) {
+    ++evaluations_;
+    system.evalF(X, t, dXdt);
+  }
+  /// Sizes a scratch vector to n entries; allocates only when n changes.
+  static void fit(State& v, Eigen::Index n) {
+    if (v.size() != n) v.resize(n);
+  }
+
+  StepStats stats_;
+
+ private:
+  std::uint64_t evaluations_ = 0;
+};
+
+}  // namespace a3

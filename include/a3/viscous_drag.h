@@ -1,0 +1,19 @@
+#pragma once
+
+#include "a3/effect.h"
+
+namespace a3 {
+
+/// Viscous drag on every particle: F_i = -k v_i.
+class ViscousDrag final : public Effect {
+ public:
+  explicit ViscousDrag(double k) : k_(k) {}
+  std::string_view name() const override { return "drag"; }
+  void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
+  double coefficient() const { return k_; }
+
+ private:
+  double k_;
+};
+
+}  // namespace a3

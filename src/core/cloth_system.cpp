@@ -1,0 +1,56 @@
+#include "a3/cloth_system.h"
+
+#include <stdexcept>
+
+#include "a3/gravity.h"
+#include "a3/springs.h"
+#include "a3/viscous_drag.h"
+
+namespace a3 {
+
+ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), params_(p) {
+  if (p.n < 2) throw std::invalid_argument("a cloth needs n >= 2");
+  const int n = p.n;
+  const double spacing = p.width / (n - 1);
+  // Row i runs along +z, column j along +x: the cloth starts flat at height origin.y.
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, i * spacing), p.mass);
+  pin(indexOf(0, 0));
+  pin(indexOf(0, n - 1));
+
+  addEffect(std::make_unique<Gravity>(masses(), Eigen::Vector3d(0, -p.gravity, 0)));
+  if (p.drag > 0) addEffect(std::make_unique<ViscousDrag>(p.drag));
+
+  auto springs = std::make_unique<Springs>();
+  auto link = [&](int i0, int j0, int i1, int j1, double k, SpringKind kind) {
+    if (i1 >= n || j1 < 0 || j1 >= n) return;
+    const int a = indexOf(i0, j0), b = indexOf(i1, j1);
+    springs->add(a, b, (initialPosition(a) - initialPosition(b)).norm(), k, kind);
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      link(i, j, i, j + 1, p.kStructural, SpringKind::kStructural);
+      link(i, j, i + 1, j, p.kStructural, SpringKind::kStructural);
+      link(i, j, i + 1, j + 1, p.kShear, SpringKind::kShear);
+      link(i, j, i + 1, j - 1, p.kShear, SpringKind::kShear);
+      link(i, j, i, j + 2, p.kFlex, SpringKind::kFlex);
+      link(i, j, i + 2, j, p.kFlex, SpringKind::kFlex);
+    }
+  }
+  addEffect(std::move(springs));
+
+  // Two triangles per cell, split along the (i, j)–(i+1, j+1) diagonal.
+  std::vector<Eigen::Vector3i> triangles;
+  triangles.reserve(2 * (n - 1) * (n - 1));
+  for (int i = 0; i + 1 < n; ++i) {
+    for (int j = 0; j + 1 < n; ++j) {
+      triangles.emplace_back(indexOf(i, j), indexOf(i + 1, j + 1), indexOf(i, j + 1));
+      triangles.emplace_back(indexOf(i, j), indexOf(i + 1, j), indexOf(i + 1, j + 1));
+    }
+  }
+  setSurface(std::move(triangles));
+  finalize();
+}
+
+}  // namespace a3

@@ -1,0 +1,132 @@
+#include "a3/mechanical_system.h"
+
+#include <stdexcept>
+
+#include "a3/springs.h"
+
+namespace a3 {
+
+MechanicalSystem::MechanicalSystem(std::string name)
+    : name_(std::move(name)), swing_(Eigen::Vector3d::UnitZ(), 0.6, 2.0) {}
+
+int MechanicalSystem::addParticle(const Eigen::Vector3d& x, double mass,
+                                  const Eigen::Vector3d& v) {
+  if (!(mass > 0.0)) throw std::invalid_argument("particle mass must be positive");
+  x0_.push_back(x);
+  v0_.push_back(v);
+  const Eigen::Index n = mass_.size();
+  mass_.conservativeResize(n + 1);
+  inverseMass_.conservativeResize(n + 1);
+  mass_[n] = mass;
+  inverseMass_[n] = 1.0 / mass;
+  return static_cast<int>(n);
+}
+
+void MechanicalSystem::pin(int i) {
+  if (i < 0 || i >= particleCount()) throw std::out_of_range("pin index outside the particles");
+  for (const Pin& p : pins_)
+    if (p.particle == i) return;
+  inverseMass_[i] = 0.0;
+  v0_[i].setZero();
+  pins_.push_back({i, x0_[i]});
+}
+
+bool MechanicalSystem::removeEffect(const Effect* effect) {
+  for (auto it = effects_.begin(); it != effects_.end(); ++it) {
+    if (it->get() != effect) continue;
+    effects_.erase(it);
+    ++structureVersion_;
+    return true;
+  }
+  return false;
+}
+
+void MechanicalSystem::finalize() {
+  const int n = particleCount();
+  State X(6 * n);
+  Points x = positions(X);
+  Points v = velocities(X);
+  for (int i = 0; i < n; ++i) {
+    x.col(i) = x0_[i];
+    v.col(i) = v0_[i];
+  }
+  setInitialState(X, 0.0);
+}
+
+Eigen::Vector3d MechanicalSystem::pinPosition(int k, double t) const {
+  return pins_[k].anchor + swing_.at(t).d;
+}
+
+void MechanicalSystem::forces(ConstPoints x, ConstPoints v, double t, Points f) const {
+  f.setZero();
+  for (const auto& effect : effects_) effect->addForces(x, v, t, f);
+}
+
+void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
+  const ConstPoints x = positions(X);
+  const ConstPoints v = velocities(X);
+  if (dXdt.size() != X.size()) dXdt.resize(X.size());
+  Points dx = positions(dXdt);
+  Points dv = velocities(dXdt);
+  // dx/dt = v
+  dx = v;
+  // dv/dt = M⁻¹ F(x, v, t); the forces are summed in place in the velocity block.
+  forces(x, v, t, dv);
+  dv.array().rowwise() *= inverseMass_.transpose().array();
+  // Pinned particles (inverse mass 0) follow x_p(t) = anchor + d(t).
+  if (pins_.empty()) return;
+  const PinOffset o = swing_.at(t);
+  for (const Pin& p : pins_) {
+    dx.col(p.particle) = o.v;
+    dv.col(p.particle) = o.a;
+  }
+}
+
+void MechanicalSystem::project(State& X, double t) const {
+  if (pins_.empty()) return;
+  Points x = positions(X);
+  Points v = velocities(X);
+  const PinOffset o = swing_.at(t);
+  for (const Pin& p : pins_) {
+    x.col(p.particle) = p.anchor + o.d;
+    v.col(p.particle) = o.v;
+  }
+}
+
+double MechanicalSystem::energy(const State& X, double t) const {
+  const ConstPoints x = positions(X);
+  const ConstPoints v = velocities(X);
+  double e = 0.0;
+  for (int i = 0; i < particleCount(); ++i)
+    if (inverseMass_[i] != 0.0) e += 0.5 * mass_[i] * v.col(i).squaredNorm();
+  for (const auto& effect : effects_) e += effect->potentialEnergy(x, t);
+  return e;
+}
+
+Eigen::Matrix3Xd MechanicalSystem::particlePositions(const State& X) const {
+  return positions(X);
+}
+
+void MechanicalSystem::geometry(const State& X, Geometry& out) const {
+  out.points = positions(X);
+  out.pinned.assign(particleCount(), false);
+  for (const Pin& p : pins_) out.pinned[p.particle] = true;
+  out.segments.clear();
+  for (const auto& effect : effects_) {
+    if (const auto* springs = dynamic_cast<const Springs*>(effect.get()))
+      for (int s = 0; s < springs->size(); ++s)
+        out.segments.push_back({springs->first(s), springs->second(s), springs->kind(s)});
+  }
+  out.triangles = triangles_;
+  if (triangles_.empty())
+    out.normals.resize(3, 0);
+  else
+    computeVertexNormals(out.points, out.triangles, out.normals);
+}
+
+void MechanicalSystem::reset() {
+  swing_.clear();
+  ParticleSystem::reset();
+}
+
+}  // namespace a3

@@ -1,0 +1,37 @@
+#include "a3/simple_system.h"
+
+#include <cmath>
+
+namespace a3 {
+
+SimpleSystem::SimpleSystem(const Eigen::Vector3d& start) : start_(start) {
+  setInitialState(start_, 0.0);
+}
+
+void SimpleSystem::evalF(const State& X, double, State& dXdt) const {
+  // f(X) = (-y, x, 0)
+  if (dXdt.size() != 3) dXdt.resize(3);
+  dXdt << -X[1], X[0], 0.0;
+}
+
+double SimpleSystem::energy(const State& X, double) const {
+  return 0.5 * (X[0] * X[0] + X[1] * X[1]);
+}
+
+Eigen::Matrix3Xd SimpleSystem::particlePositions(const State& X) const { return X.head<3>(); }
+
+void SimpleSystem::geometry(const State& X, Geometry& out) const {
+  out.points = X.head<3>();
+  out.pinned.assign(1, false);
+  out.segments.clear();
+  out.triangles.clear();
+  out.normals.resize(3, 0);
+}
+
+Eigen::Vector3d SimpleSystem::exact(double t) const {
+  // Rotation of the start point about z by the angle t.
+  const double c = std::cos(t), s = std::sin(t);
+  return {c * start_.x() - s * start_.y(), s * start_.x() + c * start_.y(), start_.z()};
+}
+
+}  // namespace a3

@@ -1,0 +1,43 @@
+#include "a3/stepper_registry.h"
+
+#include "a3/forward_euler.h"
+#include "a3/rk4.h"
+#include "a3/trapezoidal.h"
+
+namespace a3 {
+
+namespace {
+template <class S>
+std::unique_ptr<TimeStepper> make() {
+  return std::make_unique<S>();
+}
+}  // namespace
+
+const std::vector<StepperInfo>& steppers() {
+  static const std::vector<StepperInfo> table = {
+      {'e', "Euler", "forward (explicit) Euler, order 1", 1e-4, make<ForwardEuler>},
+      {'t', "Trapezoidal", "explicit trapezoidal rule (Heun), order 2", 0.002, make<Trapezoidal>},
+      {'r', "RK4", "classic Runge-Kutta, order 4", 0.01, make<RK4>},
+  };
+  return table;
+}
+
+const StepperInfo* findStepper(char letter) {
+  for (const StepperInfo& s : steppers())
+    if (s.letter == letter) return &s;
+  return nullptr;
+}
+
+std::string stepperLetters() {
+  std::string out;
+  for (const StepperInfo& s : steppers()) {
+    if (!out.empty()) out += ", ";
+    out += s.letter;
+    out += " (";
+    out += s.name;
+    out += ")";
+  }
+  return out;
+}
+
+}  // namespace a3

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Physics tests (every *_test.cpp in core/): link a3_core only.
+file(GLOB A3_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+add_executable(a3_core_tests ${A3_CORE_TESTS})
+target_link_libraries(a3_core_tests PRIVATE a3_core GTest::gtest_main)
+gtest_discover_tests(a3_core_tests DISCOVERY_TIMEOUT 30)
+
+# Replaces the global operator new to count allocations: a binary of its own.
+file(GLOB A3_ALLOC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/*_test.cpp)
+add_executable(a3_allocation_tests ${A3_ALLOC_TESTS})
+target_link_libraries(a3_allocation_tests PRIVATE a3_core GTest::gtest_main)
+gtest_discover_tests(a3_allocation_tests DISCOVERY_TIMEOUT 30)
+
+# Runs the executables as a user would.
+add_executable(a3_cli_tests cli/cli_test.cpp)
+target_link_libraries(a3_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(a3_cli_tests PRIVATE
+  A3_HEADLESS="$<TARGET_FILE:a3-headless>"
+  A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(a3_cli_tests a3-headless)
+gtest_discover_tests(a3_cli_tests DISCOVERY_TIMEOUT 30)

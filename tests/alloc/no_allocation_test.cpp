@@ -1,0 +1,67 @@
+// No heap allocation inside takeStep once the scratch buffers are sized.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "a3/cloth_system.h"
+#include "a3/simulation.h"
+#include "a3/stepper_registry.h"
+
+namespace {
+std::atomic<long> gAllocations{0};
+}
+
+// GCC pairs the replaced operator new with std::free and warns; they do match here.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+// Counting replacements of the global allocation functions (this binary only).
+void* operator new(std::size_t n) {
+  ++gAllocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace a3 {
+namespace {
+
+class NoAllocation : public ::testing::TestWithParam<char> {};
+
+TEST_P(NoAllocation, InTakeStepOnTheCloth) {
+  ClothSystem cloth;
+  auto stepper = findStepper(GetParam())->make();
+  const double h = 1e-3;
+  for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);  // sizes the scratch buffers
+  const long before = gAllocations.load();
+  for (int k = 0; k < 20; ++k) stepper->takeStep(cloth, h);
+  EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
+}
+
+TEST_P(NoAllocation, InASimulationStepWithTheSwingOn) {
+  auto cloth = std::make_unique<ClothSystem>();
+  cloth->swing().start(0.0);
+  Simulation sim(std::move(cloth), findStepper(GetParam())->make(), 1e-3);
+  sim.advance(3);
+  const long before = gAllocations.load();
+  sim.advance(20);
+  EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
+}
+
+std::vector<char> allLetters() {
+  std::vector<char> out;
+  for (const StepperInfo& s : steppers()) out.push_back(s.letter);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryStepper, NoAllocation, ::testing::ValuesIn(allLetters()),
+                         [](const auto& info) { return std::string(1, info.param); });
+
+}  // namespace
+}  // namespace a3

@@ -1,0 +1,148 @@
+// a3-headless as a user runs it: good runs, CSV output, and every bad input.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(A3_HEADLESS) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return r;
+}
+
+std::string tmp(const std::string& name) { return std::string(A3_TEST_TMP) + "/" + name; }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct BadCase {
+  const char* label;
+  const char* args;
+  const char* mustSay;  // a fragment the one-line message must contain
+  friend void PrintTo(const BadCase& c, std::ostream* os) { *os << "a3-headless " << c.args; }
+};
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, ExitsTwoWithAClearMessage) {
+  const BadCase c = GetParam();
+  const Result r = run(c.args);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(c.mustSay), std::string::npos) << r.out;
+  if (std::string(c.args).find("nan") == std::string::npos) {
+    EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadInput,
+    ::testing::Values(
+        BadCase{"UnknownSolver", "x 0.01 --steps 1", "unknown solver 'x'; expected one of e"},
+        BadCase{"LongSolver", "rk 0.01 --steps 1", "unknown solver 'rk'"},
+        BadCase{"MissingSolver", "--steps 1", "solver is required"},
+        BadCase{"StepNotANumber", "r abc --steps 1", "stepsize 'abc' is not a number"},
+        BadCase{"StepTrailingJunk", "r 0.01x --steps 1", "is not a number"},
+        BadCase{"StepZero", "r 0 --steps 1", "stepsize '0' is not positive"},
+        BadCase{"StepNegative", "r -0.01 --steps 1", "not positive"},
+        BadCase{"StepNaN", "r nan --steps 1", "stepsize 'nan' is not finite"},
+        BadCase{"StepInf", "r inf --steps 1", "stepsize 'inf' is not finite"},
+        BadCase{"UnknownSystem", "r --system blob --steps 1",
+                "unknown system 'blob'; expected one of simple"},
+        BadCase{"ClothTooSmall", "r --size 1 --steps 1", "cloth grid must be an integer from 2"},
+        BadCase{"SizeGarbage", "r --size big --steps 1", "neither a cloth grid size"},
+        BadCase{"NegativeSteps", "r --steps -5", "is negative"},
+        BadCase{"StepsNotANumber", "r --steps many", "--steps"},
+        BadCase{"StepsAndUntil", "r --steps 3 --until 1", "excludes"},
+        BadCase{"NegativeUntil", "r --until -1", "--until must be"},
+        BadCase{"EveryZero", "r --steps 3 --every 0", "--every 0 is not positive"},
+        BadCase{"UnwritableCsv", "r --steps 3 --csv /nonexistent-dir/out.csv",
+                "cannot write CSV file '/nonexistent-dir/out.csv'"},
+        BadCase{"UnknownOption", "r --frobnicate", "frobnicate"}),
+    [](const auto& info) { return std::string(info.param.label); });
+
+TEST(Cli, HelpListsEverySolverAndSystem) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* s : {"Euler", "Trapezoidal", "RK4", "cloth", "pendulum", "--csv", "--every"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+TEST(Cli, SummaryLineNamesTheRun) {
+  const Result r = run("r 0.01 --system chain --until 1");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("system=chain solver=r (RK4) h=0.01 steps=100 t=1 wall="),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(Cli, CsvHasHeaderOneRowPerParticlePerRecordedStepAndFullPrecision) {
+  const std::string path = tmp("cloth.csv");
+  const Result r = run("t 0.001 --system cloth --size 4 --steps 10 --every 5 --csv " + path);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream in(slurp(path));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "step,t,particle,x,y,z,vx,vy,vz");
+  int rows = 0;
+  std::set<long> steps;
+  while (std::getline(in, line)) {
+    ++rows;
+    long step = -1;
+    double t = 0;
+    int particle = -1;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%ld,%lf,%d", &step, &t, &particle), 3) << line;
+    steps.insert(step);
+    EXPECT_NEAR(t, step * 0.001, 1e-12);
+  }
+  EXPECT_EQ(steps, (std::set<long>{0, 5, 10}));
+  EXPECT_EQ(rows, 3 * 16);  // 16 particles, pinned ones included
+  // %.17g: 1e-3 * 5 prints with 17 significant digits where it needs them.
+  EXPECT_NE(slurp(path).find("0.0050000000000000001"), std::string::npos);
+}
+
+TEST(Cli, SimpleSystemCsvHasPositionsOnly) {
+  const std::string path = tmp("simple.csv");
+  ASSERT_EQ(run("e 0.1 --system simple --steps 2 --csv " + path).status, 0);
+  std::istringstream in(slurp(path));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "step,t,particle,x,y,z");
+}
+
+TEST(Cli, DivergenceExitsThreeWithStepTimeAndAdviceAndNoNaNs) {
+  const std::string path = tmp("diverged.csv");
+  const Result r = run("e 0.05 --system cloth --until 100 --csv " + path);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("diverged at step "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(t = "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("smaller step"), std::string::npos) << r.out;
+  const std::string csv = slurp(path);
+  EXPECT_GT(csv.size(), 100u);
+  for (const char* bad : {"nan", "inf", "NaN", "Inf"})
+    EXPECT_EQ(csv.find(bad), std::string::npos) << bad;
+}
+
+}  // namespace
