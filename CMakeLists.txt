@@ -24,13 +24,14 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # --- a3_core: physics only (Eigen), no GL, no I/O beyond scene parsing ---
 # Every src/core/*.cpp: adding a concept is adding its file.
 file(GLOB A3_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
 add_library(a3_core ${A3_CORE_SOURCES})
 target_include_directories(a3_core PUBLIC include)
-target_link_libraries(a3_core PUBLIC Eigen3::Eigen)
+target_link_libraries(a3_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
 # --- the command line both front ends share ---
 add_library(a3_app STATIC src/app/options.cpp src/app/csv_writer.cpp)

@@ -9,7 +9,7 @@ ifeq ($(CI),true)
 endif
 
 # Debian packages the build, the tests and the tools need.
-PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev
+PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev nlohmann-json3-dev
 
 .PHONY: all deps build test run sanitize clean
 

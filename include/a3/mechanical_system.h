@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "a3/constraint.h"
 #include "a3/effect.h"
 #include "a3/particle_system.h"
 #include "a3/swing.h"
@@ -42,12 +43,29 @@ class MechanicalSystem : public ParticleSystem {
     return ref;
   }
   const Eigen::Vector3d& initialPosition(int i) const { return x0_[i]; }
+  /// Adds a collider or other post-step projection; the system owns it.
+  template <class C>
+  C& addConstraint(std::unique_ptr<C> constraint) {
+    C& ref = *constraint;
+    constraints_.push_back(std::move(constraint));
+    return ref;
+  }
+  const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
+  /// The first constraint of type C, or nullptr (mutable: the arrow keys move the sphere).
+  template <class C>
+  C* findConstraint() {
+    for (const auto& c : constraints_)
+      if (auto* p = dynamic_cast<C*>(c.get())) return p;
+    return nullptr;
+  }
   /// Removes (and destroys) an effect at run time, e.g. the mouse-drag spring; false if absent.
   bool removeEffect(const Effect* effect);
   /// Changes whenever the list of effects changes: steppers that cache a sparsity pattern
   /// rebuild it when this differs from the value they saw.
   unsigned structureVersion() const { return structureVersion_; }
+  /// The triangles over the particles that form a surface (the cloth), for drawing and wind.
   void setSurface(std::vector<Eigen::Vector3i> triangles) { triangles_ = std::move(triangles); }
+  const std::vector<Eigen::Vector3i>& surface() const { return triangles_; }
   /// Makes the initial state from the particles added so far.
   void finalize();
 
@@ -79,7 +97,8 @@ class MechanicalSystem : public ParticleSystem {
   // --- ParticleSystem ---
   /// dx/dt = v, dv/dt = M⁻¹ F(x, v, t); pinned particles follow their prescribed trajectory.
   void evalF(const State& X, double t, State& dXdt) const override;
-  /// Puts pinned particles exactly on their trajectory.
+  /// Applies the constraints (colliders), then puts pinned particles exactly on their
+  /// trajectory.
   void project(State& X, double t) const override;
   /// ½ Σ m v² + Σ effects' potential energies (pinned particles' kinetic energy excluded).
   double energy(const State& X, double t) const override;
@@ -93,6 +112,7 @@ class MechanicalSystem : public ParticleSystem {
   Eigen::VectorXd mass_, inverseMass_;
   std::vector<Pin> pins_;
   std::vector<std::unique_ptr<Effect>> effects_;
+  std::vector<std::unique_ptr<Constraint>> constraints_;
   std::vector<Eigen::Vector3i> triangles_;
   Swing swing_;
   unsigned structureVersion_ = 0;

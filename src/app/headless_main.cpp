@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "a3/scene_json.h"
 #include "a3/stepper_registry.h"
 #include "csv_writer.h"
 #include "options.h"
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
   std::string solverArg, stepArg;
   app::addCommonOptions(cli, opts, solverArg, stepArg);
   if (auto status = app::parse(cli, argc, argv, opts, solverArg, stepArg)) return *status;
+  if (opts.printScene) {
+    std::fputs(sceneToJson(opts.spec).c_str(), stdout);
+    return 0;
+  }
 
   try {
     Simulation sim = app::makeSimulation(opts);
@@ -43,12 +48,12 @@ int main(int argc, char** argv) {
 
     if (sim.warning()) std::fprintf(stderr, "a3-headless: warning: %s\n", sim.warning()->c_str());
     if (!ok) {
-      std::fprintf(stderr, "a3-headless: %s (system %s, solver %c)\n",
-                   sim.divergence()->c_str(), opts.system.c_str(), opts.solver);
+      std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)\n",
+                   sim.divergence()->c_str(), opts.spec.name.c_str(), opts.solver);
       return 3;
     }
     std::printf("system=%s solver=%c (%s) h=%g steps=%ld t=%.6g wall=%.4fs\n",
-                opts.system.c_str(), opts.solver, std::string(sim.stepper().name()).c_str(),
+                opts.spec.name.c_str(), opts.solver, std::string(sim.stepper().name()).c_str(),
                 opts.h, sim.steps(), sim.system().time(), wall);
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "a3-headless: error: %s\n", e.what());

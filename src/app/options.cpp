@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "a3/scene_builder.h"
+#include "a3/scene_json.h"
 #include "a3/stepper_registry.h"
 
 namespace a3::app {
@@ -82,8 +84,14 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
   app.add_option("solver", solverArg, solverHelp)->required();
   app.add_option("stepsize", stepArg,
                  "positive step size in seconds (default: the solver's own, listed above)");
-  app.add_option("--system", opts.system, "scene to simulate: " + sceneNames())
-      ->capture_default_str();
+  auto* system = app.add_option("--system", opts.system, "scene to simulate: " + sceneNames())
+                     ->capture_default_str();
+  auto* scene = app.add_option("--scene", opts.sceneFile,
+                               "a JSON scene file (see scenes/); instead of --system");
+  scene->excludes(system);
+  app.add_flag("--print-scene", opts.printScene,
+               "print the complete scene (every default filled in) as JSON that --scene reads "
+               "back, and exit");
   app.add_option("--size", opts.sizes,
                  "N: cloth grid N x N (2.." + std::to_string(kMaxClothSize) +
                      ", default 15); WxH: image size in pixels (default 800x600); may be given "
@@ -110,10 +118,22 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
       throw BadArgument("unknown solver '" + solverArg + "'; expected one of " +
                         stepperLetters());
     opts.solver = stepper->letter;
-    opts.h = stepArg.empty() ? stepper->defaultStep : parseStepSize(stepArg);
-    if (!findScene(opts.system))
-      throw BadArgument("unknown system '" + opts.system + "'; expected one of " + sceneNames());
     for (const std::string& s : opts.sizes) applySize(s, opts);
+    if (!opts.sceneFile.empty()) {
+      opts.spec = loadSceneFile(opts.sceneFile);
+      if (auto* cloth = std::get_if<ClothParams>(&opts.spec.system); cloth && opts.scene.clothSize)
+        cloth->n = *opts.scene.clothSize;
+    } else {
+      const SceneInfo* scene = findScene(opts.system);
+      if (!scene)
+        throw BadArgument("unknown system '" + opts.system + "'; expected one of " +
+                          sceneNames());
+      opts.spec = scene->spec(opts.scene);
+    }
+    // Without a step size: the scene's own when it was made for this solver, else the solver's.
+    opts.h = !stepArg.empty()                   ? parseStepSize(stepArg)
+             : opts.spec.solver == opts.solver ? opts.spec.stepSize
+                                               : stepper->defaultStep;
     if (app.count("--steps") && opts.steps < 0)
       throw BadArgument("--steps " + std::to_string(opts.steps) +
                         " is negative; expected a whole number >= 0");
@@ -132,15 +152,19 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
   } catch (const BadArgument& e) {
     std::fprintf(stderr, "%s: error: %s\n", prog.c_str(), e.what());
     return 2;
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", prog.c_str(), e.what());
+    return 2;
   }
   return std::nullopt;
 }
 
+Scene makeScene(const Options& opts) { return buildScene(opts.spec); }
+
 Simulation makeSimulation(const Options& opts) {
-  const SceneInfo* scene = findScene(opts.system);
   const StepperInfo* stepper = findStepper(opts.solver);
-  if (!scene || !stepper) throw std::invalid_argument("unknown system or solver");
-  return Simulation(scene->make(opts.scene).system, stepper->make(), opts.h);
+  if (!stepper) throw std::invalid_argument("unknown solver");
+  return Simulation(makeScene(opts).system, stepper->make(), opts.h);
 }
 
 }  // namespace a3::app

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "a3/scene_registry.h"
+#include "a3/scene_spec.h"
 #include "a3/simulation.h"
 
 namespace a3::app {
@@ -16,6 +17,9 @@ struct Options {
   char solver = 'r';
   double h = 0.0;  ///< the solver's default when not given
   std::string system = "cloth";
+  std::string sceneFile;    ///< --scene FILE
+  bool printScene = false;  ///< --print-scene
+  SceneSpec spec;           ///< the scene to run: --scene's file or --system's built-in
   std::vector<std::string> sizes;  ///< raw --size values: N (cloth grid) or WxH (image)
   SceneOptions scene;
   int imageWidth = 800, imageHeight = 600;
@@ -38,7 +42,10 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
 std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                          const std::string& solverArg, const std::string& stepArg);
 
-/// A simulation of opts' system and solver; throws std::invalid_argument on a bad combination.
+/// The scene of opts (its system, camera, default solver); throws std::invalid_argument when
+/// the parameters cannot make a system.
+Scene makeScene(const Options& opts);
+/// A simulation of opts' scene and solver; throws std::invalid_argument on a bad combination.
 Simulation makeSimulation(const Options& opts);
 
 }  // namespace a3::app

@@ -8,25 +8,39 @@
 
 namespace a3 {
 
+std::vector<std::array<int, 2>> ClothParams::effectivePins() const {
+  if (pins) return *pins;
+  return {{0, 0}, {0, n - 1}};
+}
+
 ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), params_(p) {
   if (p.n < 2) throw std::invalid_argument("a cloth needs n >= 2");
   const int n = p.n;
   const double spacing = p.width / (n - 1);
-  // Row i runs along +z, column j along +x: the cloth starts flat at height origin.y.
+  // Column j runs along +x; row i along +z (horizontal: the cloth starts flat at height
+  // origin.y) or along -y (vertical: it starts hanging).
+  const Eigen::Vector3d rowStep = p.plane == ClothPlane::kHorizontal
+                                      ? Eigen::Vector3d(0, 0, spacing)
+                                      : Eigen::Vector3d(0, -spacing, 0);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, i * spacing), p.mass);
-  pin(indexOf(0, 0));
-  pin(indexOf(0, n - 1));
+      addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, 0) + i * rowStep, p.mass);
+  for (const auto& rc : p.effectivePins()) {
+    if (rc[0] < 0 || rc[0] >= n || rc[1] < 0 || rc[1] >= n)
+      throw std::invalid_argument("cloth pin outside the grid");
+    pin(indexOf(rc[0], rc[1]));
+  }
 
-  addEffect(std::make_unique<Gravity>(masses(), Eigen::Vector3d(0, -p.gravity, 0)));
+  if (p.gravity != 0)
+    addEffect(std::make_unique<Gravity>(masses(), Eigen::Vector3d(0, -p.gravity, 0)));
   if (p.drag > 0) addEffect(std::make_unique<ViscousDrag>(p.drag));
 
   auto springs = std::make_unique<Springs>();
   auto link = [&](int i0, int j0, int i1, int j1, double k, SpringKind kind) {
-    if (i1 >= n || j1 < 0 || j1 >= n) return;
+    if (i1 >= n || j1 < 0 || j1 >= n || k == 0) return;
     const int a = indexOf(i0, j0), b = indexOf(i1, j1);
-    springs->add(a, b, (initialPosition(a) - initialPosition(b)).norm(), k, kind);
+    const double rest = p.restLengthScale * (initialPosition(a) - initialPosition(b)).norm();
+    springs->add(a, b, rest, k, kind);
   };
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
@@ -38,7 +52,7 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
       link(i, j, i + 2, j, p.kFlex, SpringKind::kFlex);
     }
   }
-  addEffect(std::move(springs));
+  if (springs->size() > 0) addEffect(std::move(springs));
 
   // Two triangles per cell, split along the (i, j)–(i+1, j+1) diagonal.
   std::vector<Eigen::Vector3i> triangles;

@@ -23,7 +23,7 @@ int MechanicalSystem::addParticle(const Eigen::Vector3d& x, double mass,
 }
 
 void MechanicalSystem::pin(int i) {
-  if (i < 0 || i >= particleCount()) throw std::out_of_range("pin index outside the particles");
+  if (i < 0 || i >= particleCount()) throw std::invalid_argument("pin index outside the particles");
   for (const Pin& p : pins_)
     if (p.particle == i) return;
   inverseMass_[i] = 0.0;
@@ -83,9 +83,10 @@ void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
 }
 
 void MechanicalSystem::project(State& X, double t) const {
-  if (pins_.empty()) return;
   Points x = positions(X);
   Points v = velocities(X);
+  for (const auto& c : constraints_) c->project(x, v, t);
+  if (pins_.empty()) return;
   const PinOffset o = swing_.at(t);
   for (const Pin& p : pins_) {
     x.col(p.particle) = p.anchor + o.d;
@@ -117,6 +118,9 @@ void MechanicalSystem::geometry(const State& X, Geometry& out) const {
       for (int s = 0; s < springs->size(); ++s)
         out.segments.push_back({springs->first(s), springs->second(s), springs->kind(s)});
   }
+  out.spheres.clear();
+  out.floorHeight.reset();
+  for (const auto& c : constraints_) c->describe(out);
   out.triangles = triangles_;
   if (triangles_.empty())
     out.normals.resize(3, 0);

@@ -11,11 +11,12 @@ PendulumSystem::PendulumSystem(const PendulumParams& p)
   const int anchor = addParticle(p.anchor, p.mass);
   const int bob = addParticle(p.start, p.mass);
   pin(anchor);
-  addEffect(std::make_unique<Gravity>(masses(), Eigen::Vector3d(0, -p.gravity, 0)));
+  if (p.gravity != 0)
+    addEffect(std::make_unique<Gravity>(masses(), Eigen::Vector3d(0, -p.gravity, 0)));
   if (p.drag > 0) addEffect(std::make_unique<ViscousDrag>(p.drag));
   auto springs = std::make_unique<Springs>();
   springs->add(anchor, bob, p.restLength, p.stiffness, SpringKind::kStructural);
-  addEffect(std::move(springs));
+  if (p.stiffness != 0) addEffect(std::move(springs));
   finalize();
 }
 

@@ -1,55 +1,141 @@
 #include "a3/scene_registry.h"
 
-#include "a3/chain_system.h"
-#include "a3/cloth_system.h"
-#include "a3/pendulum_system.h"
-#include "a3/simple_system.h"
+#include "a3/scene_builder.h"
 
 namespace a3 {
 
 namespace {
-Scene makeSimple(const SceneOptions&) {
-  Scene s;
-  s.system = std::make_unique<SimpleSystem>();
-  s.camera.distance = 4.0;
-  s.camera.pitch = 0.0;
+
+int clothSize(const SceneOptions& o) { return o.clothSize.value_or(15); }
+
+CameraSpec camera(const Eigen::Vector3d& target, double distance, double yaw, double pitch) {
+  CameraSpec c;
+  c.target = target;
+  c.distance = distance;
+  c.yaw = yaw;
+  c.pitch = pitch;
+  return c;
+}
+
+SceneSpec simpleScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "simple";
+  s.description = "one particle circling the origin: f(X) = (-y, x, 0)";
+  s.system = SimpleParams{};
+  s.camera = camera({0, 0, 0}, 4.0, 0.0, 0.0);
   s.solver = 'r';
   s.stepSize = 0.05;
   return s;
 }
-Scene makePendulum(const SceneOptions&) {
-  Scene s;
-  s.system = std::make_unique<PendulumSystem>();
-  s.camera.target = Eigen::Vector3d(0, 0, 0);
-  s.camera.distance = 5.0;
+
+SceneSpec pendulumScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "pendulum";
+  s.description = "a particle on a spring under gravity and drag";
+  s.system = PendulumParams{};
+  s.camera = camera({0, 0, 0}, 5.0, 0.0, 0.0);
   return s;
 }
-Scene makeChain(const SceneOptions&) {
-  Scene s;
-  s.system = std::make_unique<ChainSystem>();
-  s.camera.target = Eigen::Vector3d(0, 0, 0);
-  s.camera.distance = 5.0;
+
+SceneSpec chainScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "chain";
+  s.description = "four particles joined by springs, one end fixed";
+  s.system = ChainParams{};
+  s.camera = camera({0, 0, 0}, 5.0, 0.0, 0.0);
   return s;
 }
-Scene makeCloth(const SceneOptions& o) {
+
+SceneSpec clothScene(const SceneOptions& o) {
+  SceneSpec s;
+  s.name = "cloth";
+  s.description = "a mass-spring cloth pinned at two corners";
   ClothParams p;
-  p.n = o.clothSize;
-  Scene s;
-  s.system = std::make_unique<ClothSystem>(p);
-  s.camera.target = Eigen::Vector3d(0, 0, 0);
-  s.camera.distance = 5.0;
-  s.camera.yaw = 30.0;
-  s.camera.pitch = 15.0;
+  p.n = clothSize(o);
+  s.system = p;
+  s.camera = camera({0, 0, 0}, 5.0, 30.0, 15.0);
   return s;
 }
+
+SceneSpec flagScene(const SceneOptions& o) {
+  SceneSpec s;
+  s.name = "flag";
+  s.description = "a cloth pinned along one side, in the wind";
+  ClothParams p;
+  p.n = clothSize(o);
+  p.plane = ClothPlane::kVertical;
+  p.origin = Eigen::Vector3d(-1, 1, 0);
+  std::vector<std::array<int, 2>> pole;
+  for (int i = 0; i < p.n; ++i) pole.push_back({i, 0});
+  p.pins = pole;
+  s.system = p;
+  WindParams w;
+  w.direction = Eigen::Vector3d(1, 0, 0.6);
+  w.speed = 3.0;
+  w.gust = 0.8;
+  s.wind = w;
+  s.camera = camera({0, 0, 0}, 5.0, 35.0, 10.0);
+  return s;
+}
+
+SceneSpec drapeScene(const SceneOptions& o) {
+  SceneSpec s;
+  s.name = "drape";
+  s.description = "a cloth falling onto a sphere and the floor";
+  ClothParams p;
+  p.n = clothSize(o);
+  p.origin = Eigen::Vector3d(-1, 1, -1);
+  p.pins = std::vector<std::array<int, 2>>{};
+  s.system = p;
+  s.sphere = SphereParams{Eigen::Vector3d(0, 0, 0), 0.5, 0.03};
+  s.floor = FloorParams{-0.5};
+  s.camera = camera({0, 0, 0}, 4.5, 30.0, 25.0);
+  return s;
+}
+
+SceneSpec jellyScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "jelly";
+  s.description = "a wobbly 3-D lattice of particles dropped on the floor";
+  s.system = JellyParams{};
+  s.floor = FloorParams{-0.5};
+  s.camera = camera({0, 0, 0}, 4.5, 30.0, 20.0);
+  s.solver = 'r';
+  s.stepSize = 0.005;
+  return s;
+}
+
+SceneSpec stiffClothScene(const SceneOptions& o) {
+  SceneSpec s = clothScene(o);
+  s.name = "stiff-cloth";
+  s.description = "the cloth with springs 100 times stiffer: a case for implicit Euler";
+  auto& p = std::get<ClothParams>(s.system);
+  p.kStructural *= 100;
+  p.kShear *= 100;
+  p.kFlex *= 100;
+  s.solver = 'i';
+  s.stepSize = 1.0 / 30.0;
+  return s;
+}
+
+template <SceneSpec (*Spec)(const SceneOptions&)>
+Scene make(const SceneOptions& o) {
+  return buildScene(Spec(o));
+}
+
 }  // namespace
 
 const std::vector<SceneInfo>& scenes() {
   static const std::vector<SceneInfo> table = {
-      {"simple", "one particle circling the origin: f(X) = (-y, x, 0)", makeSimple},
-      {"pendulum", "a particle on a spring under gravity and drag", makePendulum},
-      {"chain", "four particles joined by springs, one end fixed", makeChain},
-      {"cloth", "an n x n mass-spring cloth pinned at two corners", makeCloth},
+      {"simple", "one particle circling the origin", simpleScene, make<simpleScene>},
+      {"pendulum", "a particle on a spring", pendulumScene, make<pendulumScene>},
+      {"chain", "four particles on springs", chainScene, make<chainScene>},
+      {"cloth", "a cloth pinned at two corners", clothScene, make<clothScene>},
+      {"flag", "a cloth on a pole in the wind", flagScene, make<flagScene>},
+      {"drape", "a cloth falling on a sphere", drapeScene, make<drapeScene>},
+      {"jelly", "a wobbly 3-D lattice on the floor", jellyScene, make<jellyScene>},
+      {"stiff-cloth", "springs 100x stiffer (implicit Euler)", stiffClothScene,
+       make<stiffClothScene>},
   };
   return table;
 }

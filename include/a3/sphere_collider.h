@@ -1,0 +1,30 @@
+#pragma once
+
+#include "a3/constraint.h"
+
+namespace a3 {
+
+/// A frictionless solid sphere. After each step a particle inside the collision radius
+/// (radius + thickness) is moved radially to its surface, x ← c + (r + δ) (x - c)/|x - c|,
+/// and its inward normal velocity is removed, v ← v - min(v·n, 0) n.
+class SphereCollider final : public Constraint {
+ public:
+  SphereCollider(const Eigen::Vector3d& center, double radius, double thickness);
+  std::string_view name() const override { return "sphere"; }
+  void project(Points x, Points v, double t) const override;
+  double violation(ConstPoints x) const override;
+  void describe(Geometry& out) const override;
+
+  const Eigen::Vector3d& center() const { return center_; }
+  /// Moves the sphere (the arrow keys); particles are pushed out at the next projection.
+  void setCenter(const Eigen::Vector3d& c) { center_ = c; }
+  double radius() const { return radius_; }
+  double thickness() const { return thickness_; }
+
+ private:
+  Eigen::Vector3d center_;
+  double radius_;
+  double thickness_;
+};
+
+}  // namespace a3

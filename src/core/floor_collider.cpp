@@ -1,0 +1,19 @@
+#include "a3/floor_collider.h"
+
+#include <algorithm>
+
+namespace a3 {
+
+void FloorCollider::project(Points x, Points v, double) const {
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    if (x(1, i) >= height_) continue;
+    x(1, i) = height_;
+    v(1, i) = std::max(v(1, i), 0.0);
+  }
+}
+
+double FloorCollider::violation(ConstPoints x) const {
+  return x.cols() ? std::max(0.0, height_ - x.row(1).minCoeff()) : 0.0;
+}
+
+}  // namespace a3

@@ -1,0 +1,36 @@
+#include "a3/sphere_collider.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace a3 {
+
+SphereCollider::SphereCollider(const Eigen::Vector3d& center, double radius, double thickness)
+    : center_(center), radius_(radius), thickness_(thickness) {}
+
+void SphereCollider::project(Points x, Points v, double) const {
+  const double reach = radius_ + thickness_;
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    const Eigen::Vector3d d = x.col(i) - center_;
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= reach * reach) continue;
+    const double dist = std::sqrt(dist2);
+    // At the very centre any direction is outward: take +y.
+    const Eigen::Vector3d n = dist > 0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitY();
+    x.col(i) = center_ + reach * n;
+    const double vn = v.col(i).dot(n);
+    v.col(i) -= std::min(vn, 0.0) * n;
+  }
+}
+
+double SphereCollider::violation(ConstPoints x) const {
+  const double reach = radius_ + thickness_;
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < x.cols(); ++i)
+    worst = std::max(worst, reach - (x.col(i) - center_).norm());
+  return worst;
+}
+
+void SphereCollider::describe(Geometry& out) const { out.spheres.push_back({center_, radius_}); }
+
+}  // namespace a3
