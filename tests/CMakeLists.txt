@@ -5,6 +5,7 @@ include(GoogleTest)
 file(GLOB A3_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(a3_core_tests ${A3_CORE_TESTS})
 target_link_libraries(a3_core_tests PRIVATE a3_core GTest::gtest_main)
+target_compile_definitions(a3_core_tests PRIVATE A3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(a3_core_tests DISCOVERY_TIMEOUT 30)
 
 # Replaces the global operator new to count allocations: a binary of its own.
@@ -14,10 +15,12 @@ target_link_libraries(a3_allocation_tests PRIVATE a3_core GTest::gtest_main)
 gtest_discover_tests(a3_allocation_tests DISCOVERY_TIMEOUT 30)
 
 # Runs the executables as a user would.
-add_executable(a3_cli_tests cli/cli_test.cpp)
+file(GLOB A3_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(a3_cli_tests ${A3_CLI_TESTS})
 target_link_libraries(a3_cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(a3_cli_tests PRIVATE
   A3_HEADLESS="$<TARGET_FILE:a3-headless>"
-  A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+  A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
+  A3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(a3_cli_tests a3-headless)
 gtest_discover_tests(a3_cli_tests DISCOVERY_TIMEOUT 30)

@@ -11,9 +11,9 @@ namespace a3 {
 
 struct WindParams {
   Eigen::Vector3d direction = Eigen::Vector3d(0, 0, 1);  ///< mean direction (normalized)
-  double speed = 1.5;         ///< mean wind speed
+  double speed = 2.0;         ///< mean wind speed
   double gust = 0.8;          ///< amplitude of the gusts, in units of speed
-  double coefficient = 0.05;  ///< c in the force law: force per (area × speed)
+  double coefficient = 0.5;   ///< c in the force law: force per (area × speed)
   std::uint32_t seed = 1;     ///< picks the gusts' phases, frequencies and directions
 };
 

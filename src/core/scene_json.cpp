@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "a3/stepper_registry.h"
@@ -459,7 +460,18 @@ std::string sceneToJson(const SceneSpec& spec) {
                         {"fovy", spec.camera.fovy}};
   root["solver"] = std::string(1, spec.solver);
   root["step"] = spec.stepSize;
-  return root.dump(2) + "\n";
+  // Indented, but an array of numbers ([x, y, z], a pin) on one line, for people to read.
+  static const std::regex numbers(R"(\[\s*([-+.0-9eE]+(?:,\s*[-+.0-9eE]+)*)\s*\])");
+  std::string text = root.dump(2);
+  std::string out;
+  auto last = text.cbegin();
+  for (std::sregex_iterator it(text.begin(), text.end(), numbers), end; it != end; ++it) {
+    out.append(last, text.cbegin() + it->position());
+    out += "[" + std::regex_replace(it->str(1), std::regex(R"(,\s*)"), ", ") + "]";
+    last = text.cbegin() + it->position() + it->length();
+  }
+  out.append(last, text.cend());
+  return out + "\n";
 }
 
 }  // namespace a3

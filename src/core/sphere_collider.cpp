@@ -10,14 +10,17 @@ SphereCollider::SphereCollider(const Eigen::Vector3d& center, double radius, dou
 
 void SphereCollider::project(Points x, Points v, double) const {
   const double reach = radius_ + thickness_;
+  // A particle on the surface (up to round-off of the last projection) is in contact too:
+  // its inward velocity goes, so that one at rest stays at rest.
+  const double contact = reach * (1 + 1e-12);
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     const Eigen::Vector3d d = x.col(i) - center_;
     const double dist2 = d.squaredNorm();
-    if (dist2 >= reach * reach) continue;
+    if (dist2 > contact * contact) continue;
     const double dist = std::sqrt(dist2);
     // At the very centre any direction is outward: take +y.
     const Eigen::Vector3d n = dist > 0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitY();
-    x.col(i) = center_ + reach * n;
+    if (dist < reach) x.col(i) = center_ + reach * n;
     const double vn = v.col(i).dot(n);
     v.col(i) -= std::min(vn, 0.0) * n;
   }

@@ -1,0 +1,177 @@
+// Scene files: round trips, the shipped files, and a message naming the field for bad ones.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "a3/scene_builder.h"
+#include "a3/scene_json.h"
+#include "a3/scene_registry.h"
+#include "a3/springs.h"
+#include "a3/stepper_registry.h"
+
+namespace a3 {
+namespace {
+
+std::vector<std::string> sceneNameList() {
+  std::vector<std::string> out;
+  for (const SceneInfo& s : scenes()) out.emplace_back(s.name);
+  return out;
+}
+
+/// The state after n steps of RK4 at the scene's size: the whole trajectory's end point.
+State run(Scene scene, int n) {
+  auto rk4 = findStepper('r')->make();
+  for (int k = 0; k < n; ++k) {
+    rk4->takeStep(*scene.system, 1e-3);
+    scene.system->projectState();
+  }
+  return scene.system->state();
+}
+
+class EveryScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryScene, PrintThenParseGivesTheSameSceneAndABitIdenticalTrajectory) {
+  SceneOptions o;
+  o.clothSize = 6;
+  const SceneSpec spec = findScene(GetParam())->spec(o);
+  const std::string json = sceneToJson(spec);
+  const SceneSpec back = parseScene(json, "printed");
+  EXPECT_EQ(sceneToJson(back), json);
+  const State a = run(buildScene(spec), 50);
+  const State b = run(buildScene(back), 50);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a, b);  // exactly, not approximately
+}
+
+TEST_P(EveryScene, ShippedFileIsTheBuiltInScene) {
+  const std::string path = std::string(A3_SOURCE_DIR) + "/scenes/" + GetParam() + ".json";
+  const SceneSpec file = loadSceneFile(path);
+  EXPECT_EQ(sceneToJson(file), sceneToJson(findScene(GetParam())->spec({}))) << path;
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, EveryScene, ::testing::ValuesIn(sceneNameList()),
+                         [](const auto& info) {
+                           std::string s = info.param;
+                           for (char& c : s)
+                             if (c == '-') c = '_';
+                           return s;
+                         });
+
+TEST(SceneJson, DefaultsFillInWhatAFileLeavesOut) {
+  const SceneSpec s = parseScene(R"({"system": {"type": "cloth", "n": 4}})", "small.json");
+  const auto& p = std::get<ClothParams>(s.system);
+  EXPECT_EQ(p.n, 4);
+  EXPECT_EQ(p.kStructural, ClothParams{}.kStructural);  // no "effects": the cloth's defaults
+  EXPECT_EQ(p.effectivePins().size(), 2u);
+}
+
+TEST(SceneJson, AnEffectsListNamesEverythingThatExists) {
+  // Only springs: no gravity, no drag.
+  const SceneSpec s = parseScene(
+      R"({"system": {"type": "cloth", "n": 4},
+          "effects": [{"type": "springs", "structural": 5, "shear": 0, "flex": 0}]})",
+      "springs-only.json");
+  const Scene scene = buildScene(s);
+  const auto& m = dynamic_cast<const MechanicalSystem&>(*scene.system);
+  ASSERT_EQ(m.effects().size(), 1u);
+  EXPECT_EQ(m.effects()[0]->name(), "springs");
+  EXPECT_EQ(m.find<Springs>()->size(), 2 * 4 * 3);  // structural only
+}
+
+struct BadScene {
+  const char* label;
+  const char* json;
+  const char* mustSay;
+};
+
+class BadSceneFile : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(BadSceneFile, NamesTheFileTheFieldAndWhatIsExpected) {
+  const BadScene c = GetParam();
+  try {
+    parseScene(c.json, "bad.json");
+    FAIL() << "accepted " << c.json;
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("bad.json: ", 0), 0u) << what;
+    EXPECT_NE(what.find(c.mustSay), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadSceneFile,
+    ::testing::Values(
+        BadScene{"Syntax", "{\n  \"system\": {\"type\": \"cloth\",}\n}", "line 2, column"},
+        BadScene{"NotAnObject", "[1, 2]", "found [1,2], expected an object"},
+        BadScene{"NoSystem", "{}", "system: missing"},
+        BadScene{"UnknownTopField", R"({"system": {"type": "chain"}, "colour": 1})",
+                 "colour: unknown field; expected one of name, description, system"},
+        BadScene{"UnknownSystemField", R"({"system": {"type": "cloth", "size": 3}})",
+                 "system.size: unknown field; expected one of type, n, width"},
+        BadScene{"UnknownSystemType", R"({"system": {"type": "rope"}})",
+                 "system.type: found \"rope\", expected a system type"},
+        BadScene{"WrongType", R"({"system": {"type": "cloth", "n": "big"}})",
+                 "system.n: found \"big\", expected a whole number"},
+        BadScene{"FractionalCount", R"({"system": {"type": "cloth", "n": 2.5}})",
+                 "system.n: found 2.5, expected a whole number"},
+        BadScene{"ClothTooSmall", R"({"system": {"type": "cloth", "n": 1}})",
+                 "system.n: found 1, expected a whole number from 2 to 1024"},
+        BadScene{"NegativeMass", R"({"system": {"type": "cloth", "mass": -1}})",
+                 "system.mass: found -1, expected a finite number > 0"},
+        BadScene{"ZeroSpacing", R"({"system": {"type": "jelly", "spacing": 0}})",
+                 "system.spacing: found 0, expected a finite number > 0"},
+        BadScene{"NonPositiveWidth", R"({"system": {"type": "cloth", "width": -2}})",
+                 "system.width: found -2"},
+        BadScene{"PinOutsideGrid",
+                 R"({"system": {"type": "cloth", "n": 4, "pins": [[0, 0], [0, 4]]}})",
+                 "system.pins[1]: found [0,4], expected a grid position inside the 4 x 4"},
+        BadScene{"PinNotAPair", R"({"system": {"type": "cloth", "pins": [[0]]}})",
+                 "system.pins[0]: found [0], expected a [row, column] pair"},
+        BadScene{"VectorTooShort", R"({"system": {"type": "cloth", "origin": [0, 1]}})",
+                 "system.origin: found [0,1], expected an array of 3 numbers"},
+        BadScene{"UnknownEffect",
+                 R"({"system": {"type": "cloth"}, "effects": [{"type": "gravity"},
+                     {"type": "magnetism"}]})",
+                 "effects[1].type: found \"magnetism\", expected an effect type"},
+        BadScene{"EffectWithoutType", R"({"system": {"type": "cloth"}, "effects": [{}]})",
+                 "effects[0].type: found null, expected an effect type"},
+        BadScene{"NegativeRadius",
+                 R"({"system": {"type": "cloth"}, "effects": [{"type": "floor"},
+                     {"type": "sphere", "radius": -1}]})",
+                 "effects[1].radius: found -1, expected a finite number > 0"},
+        BadScene{"UnknownEffectField",
+                 R"({"system": {"type": "cloth"}, "effects": [{"type": "drag", "c": 1}]})",
+                 "effects[0].c: unknown field; expected one of type, k"},
+        BadScene{"NegativeStiffness",
+                 R"({"system": {"type": "chain"}, "effects": [{"type": "springs", "k": -3}]})",
+                 "effects[0].k: found -3, expected a finite number >= 0"},
+        BadScene{"DuplicateEffect",
+                 R"({"system": {"type": "cloth"}, "effects": [{"type": "drag"},
+                     {"type": "drag"}]})",
+                 "effects[1].type: found \"drag\", expected each effect at most once"},
+        BadScene{"EffectsNotAList", R"({"system": {"type": "cloth"}, "effects": {}})",
+                 "effects: found {}, expected an array"},
+        BadScene{"EffectOnSimple",
+                 R"({"system": {"type": "simple"}, "effects": [{"type": "gravity"}]})",
+                 "expected no effect: the simple system takes none"},
+        BadScene{"ZeroWindDirection",
+                 R"({"system": {"type": "cloth"}, "effects": [{"type": "wind",
+                     "direction": [0, 0, 0]}]})",
+                 "effects[0].direction: found [0,0,0], expected a non-zero direction"},
+        BadScene{"BadSolver", R"({"system": {"type": "cloth"}, "solver": "z"})",
+                 "solver: found \"z\", expected a solver letter: e (Euler)"},
+        BadScene{"ZeroStep", R"({"system": {"type": "cloth"}, "step": 0})",
+                 "step: found 0, expected a finite number > 0"},
+        BadScene{"BadCamera", R"({"system": {"type": "cloth"}, "camera": {"fovy": 200}})",
+                 "camera.fovy: found 200"}),
+    [](const auto& info) { return std::string(info.param.label); });
+
+TEST(SceneJson, MissingFileIsASceneError) {
+  EXPECT_THROW(loadSceneFile("no-such-scene.json"), SceneError);
+}
+
+}  // namespace
+}  // namespace a3
