@@ -9,9 +9,10 @@ ifeq ($(CI),true)
 endif
 
 # Debian packages the build, the tests and the tools need.
-PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev nlohmann-json3-dev \
+           clang libclang-rt-14-dev
 
-.PHONY: all deps build test run sanitize clean
+.PHONY: all deps build test run sanitize clean fuzz
 
 all: build
 
@@ -35,6 +36,9 @@ build: $(BUILD)/CMakeCache.txt
 test: deps
 	$(MAKE) --no-print-directory build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@if command -v clang++ >/dev/null 2>&1; then \
+	  $(MAKE) --no-print-directory fuzz; \
+	else echo "clang++ not found: scene parser fuzzing skipped"; fi
 
 run: deps
 	$(MAKE) --no-print-directory build
@@ -48,3 +52,21 @@ sanitize: deps
 
 clean:
 	rm -rf $(BUILD) $(ASAN) a3 a3-headless
+
+# --- fuzzing the scene parser (clang's libFuzzer) ---
+FUZZ_SECONDS ?= 60
+FUZZ_BIN = $(BUILD)/scene_fuzzer
+FUZZ_SOURCES = tests/fuzz/scene_fuzzer.cpp $(wildcard src/core/*.cpp)
+
+$(FUZZ_BIN): $(FUZZ_SOURCES) $(wildcard include/a3/*.h)
+	@mkdir -p $(BUILD)
+	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -Iinclude \
+	  -I/usr/include/eigen3 $(FUZZ_SOURCES) -o $@
+
+# Every kept regression input once, then a bounded run from the shipped scenes.
+fuzz: $(FUZZ_BIN)
+	@mkdir -p $(BUILD)/fuzz-corpus
+	@cp scenes/*.json $(BUILD)/fuzz-corpus/
+	$(FUZZ_BIN) -runs=0 tests/fuzz/regressions
+	$(FUZZ_BIN) -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	  -artifact_prefix=$(BUILD)/ $(BUILD)/fuzz-corpus

@@ -105,6 +105,8 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, BadSceneFile,
     ::testing::Values(
         BadScene{"Syntax", "{\n  \"system\": {\"type\": \"cloth\",}\n}", "line 2, column"},
+        BadScene{"NumberOverflow", R"({"system": {"type": "cloth", "width": 1e999}})",
+                 "number overflow"},
         BadScene{"NotAnObject", "[1, 2]", "found [1,2], expected an object"},
         BadScene{"NoSystem", "{}", "system: missing"},
         BadScene{"UnknownTopField", R"({"system": {"type": "chain"}, "colour": 1})",

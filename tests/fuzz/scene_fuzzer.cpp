@@ -1,0 +1,56 @@
+// libFuzzer target for the scene parser: any bytes give a scene or a SceneError, never a crash;
+// a parsed scene prints to JSON that parses back to the same scene, and small scenes run.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "a3/scene_builder.h"
+#include "a3/scene_json.h"
+#include "a3/stepper_registry.h"
+
+namespace {
+
+/// Particles the scene would make: building is skipped above a few thousand (time, not bugs).
+long particleCount(const a3::SystemParams& p) {
+  return std::visit(
+      [](const auto& s) -> long {
+        using P = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<P, a3::ClothParams>) return long(s.n) * s.n;
+        if constexpr (std::is_same_v<P, a3::JellyParams>) return long(s.a) * s.b * s.c;
+        if constexpr (std::is_same_v<P, a3::ChainParams>) return s.particles;
+        return 2;
+      },
+      p);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  a3::SceneSpec spec;
+  try {
+    spec = a3::parseScene(text, "fuzz.json");
+  } catch (const a3::SceneError&) {
+    return 0;  // rejected with a message: fine
+  }
+  const std::string printed = a3::sceneToJson(spec);
+  try {
+    if (a3::sceneToJson(a3::parseScene(printed, "printed.json")) != printed) std::abort();
+  } catch (const a3::SceneError&) {
+    std::abort();  // what we print must read back
+  }
+  if (particleCount(spec.system) > 4000) return 0;
+  try {
+    a3::Scene scene = a3::buildScene(spec);
+    auto rk4 = a3::findStepper('r')->make();
+    for (int k = 0; k < 3; ++k) {
+      rk4->takeStep(*scene.system, 1e-3);
+      scene.system->projectState();
+    }
+  } catch (const std::invalid_argument&) {
+    // parameters the parser accepts but a builder refuses (reported as exit 2 by the CLI)
+  }
+  return 0;
+}
