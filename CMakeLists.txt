@@ -41,6 +41,9 @@ target_link_libraries(a3_app PUBLIC a3_core CLI11::CLI11)
 add_executable(a3-headless src/app/headless_main.cpp)
 target_link_libraries(a3-headless PRIVATE a3_app)
 
+# --- benchmarks ---
+add_subdirectory(bench/effects)
+
 # --- tests ---
 include(CTest)
 if(BUILD_TESTING)

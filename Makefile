@@ -9,7 +9,7 @@ ifeq ($(CI),true)
 endif
 
 # Debian packages the build, the tests and the tools need.
-PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev nlohmann-json3-dev \
+PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev \
            clang libclang-rt-14-dev
 
 .PHONY: all deps build test run sanitize clean fuzz
