@@ -12,7 +12,7 @@ endif
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev \
            clang libclang-rt-14-dev
 
-.PHONY: all deps build test run sanitize clean fuzz
+.PHONY: all deps build test run sanitize clean fuzz scenes
 
 all: build
 
@@ -52,6 +52,10 @@ sanitize: deps
 
 clean:
 	rm -rf $(BUILD) $(ASAN) a3 a3-headless
+
+# Rewrites the shipped scene files from the built-in scenes.
+scenes: build
+	for f in scenes/*.json; do n=$$(basename $$f .json); ./a3-headless r --system $$n --print-scene > $$f; done
 
 # --- fuzzing the scene parser (clang's libFuzzer) ---
 FUZZ_SECONDS ?= 60
