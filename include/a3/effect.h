@@ -6,6 +6,10 @@
 #include "a3/state.h"
 
 namespace a3 {
+class ForceJacobian;
+}
+
+namespace a3 {
 
 class Effect {
  public:
@@ -17,6 +21,12 @@ class Effect {
 
   /// Potential energy whose negative gradient is the (conservative part of the) force.
   virtual double potentialEnergy(ConstPoints /*x*/, double /*t*/) const { return 0.0; }
+
+  /// Adds ∂F/∂x and ∂F/∂v of this effect's force at (x, v, t) to J (see ForceJacobian for its
+  /// recording and filling phases). The default adds nothing: implicit steppers then treat the
+  /// effect explicitly (its force still enters their right-hand side). Gravity needs none.
+  virtual void addJacobians(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/,
+                            ForceJacobian& /*J*/) const {}
 };
 
 }  // namespace a3

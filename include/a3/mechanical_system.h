@@ -12,6 +12,7 @@
 namespace a3 {
 
 class Springs;
+class ForceJacobian;
 
 /// A particle held at its anchor (plus the swing's offset when it is on).
 struct Pin {
@@ -63,6 +64,8 @@ class MechanicalSystem : public ParticleSystem {
 
   /// F(x, v, t): the sum of every effect's force.
   void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
+  /// Adds every effect's ∂F/∂x and ∂F/∂v at (x, v, t) to J (effects without one add nothing).
+  void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   /// The first effect of type E, or nullptr.

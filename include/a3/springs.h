@@ -23,6 +23,10 @@ class Springs final : public Effect {
   /// U = Σ ½ k (|d| - r)²
   double potentialEnergy(ConstPoints x, double t) const override;
 
+  /// ∂F_i/∂x_i = -k [u uᵀ + max(0, 1 - r/|d|) (I - u uᵀ)], u = d/|d| (and ∂F_i/∂x_j = -that);
+  /// the clamp keeps -∂F/∂x positive semidefinite (see springs.cpp). No ∂F/∂v.
+  void addJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const override;
+
   int size() const { return static_cast<int>(i_.size()); }
   int count(SpringKind kind) const;
   int first(int s) const { return i_[s]; }

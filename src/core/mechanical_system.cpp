@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "a3/force_jacobian.h"
 #include "a3/springs.h"
 
 namespace a3 {
@@ -60,6 +61,11 @@ Eigen::Vector3d MechanicalSystem::pinPosition(int k, double t) const {
 void MechanicalSystem::forces(ConstPoints x, ConstPoints v, double t, Points f) const {
   f.setZero();
   for (const auto& effect : effects_) effect->addForces(x, v, t, f);
+}
+
+void MechanicalSystem::addForceJacobians(ConstPoints x, ConstPoints v, double t,
+                                         ForceJacobian& J) const {
+  for (const auto& effect : effects_) effect->addJacobians(x, v, t, J);
 }
 
 void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {

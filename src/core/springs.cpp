@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "a3/force_jacobian.h"
+
 namespace a3 {
 
 namespace {
@@ -53,6 +55,39 @@ double Springs::potentialEnergy(ConstPoints x, double) const {
     u += 0.5 * k_[s] * stretch * stretch;
   }
   return u;
+}
+
+
+// ∂F_i/∂x_i for F_i = -k (1 - r/l) d, l = |d|, u = d/l:
+//   K = -k [u uᵀ + (1 - r/l) (I - u uᵀ)].
+// Along the spring the stiffness is k > 0; across it, (1 - r/l) is negative when the spring is
+// compressed (l < r), which makes K indefinite and the implicit system matrix M - h² ∂F/∂x
+// possibly indefinite, so conjugate gradients could fail. We clamp the transverse factor to
+// max(0, 1 - r/l) (rather than dropping the transverse term altogether): stretched springs keep
+// their exact Jacobian, compressed ones lose only the part that would make -K indefinite, and
+// -K stays positive semidefinite. A spring shorter than kTinyLength has no direction; there the
+// force is -k d, whose Jacobian -k I we use.
+void Springs::addJacobians(ConstPoints x, ConstPoints, double, ForceJacobian& J) const {
+  const int m = size();
+  if (J.recording()) {
+    for (int s = 0; s < m; ++s) J.addPairDx(first(s), second(s), Eigen::Matrix3d::Zero());
+    return;
+  }
+  for (int s = 0; s < m; ++s) {
+    const int a = first(s), b = second(s);
+    const Eigen::Vector3d d = x.col(a) - x.col(b);
+    const double len = d.norm();
+    Eigen::Matrix3d K;
+    if (len > kTinyLength) {
+      const Eigen::Vector3d u = d / len;
+      const double transverse = std::max(0.0, 1.0 - restLength(s) / len);
+      const Eigen::Matrix3d uu = u * u.transpose();
+      K = -stiffness(s) * (uu + transverse * (Eigen::Matrix3d::Identity() - uu));
+    } else {
+      K = -stiffness(s) * Eigen::Matrix3d::Identity();
+    }
+    J.addPairDx(a, b, K);
+  }
 }
 
 }  // namespace a3
