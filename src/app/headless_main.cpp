@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "a3/stepper_registry.h"
 #include "csv_writer.h"
@@ -30,18 +31,23 @@ int main(int argc, char** argv) {
     if (csv) csv->write(0, sim.system());
     const auto start = std::chrono::steady_clock::now();
     bool ok = true;
+    long warned = 0;            // steps whose inner solve did not converge
+    std::string firstWarning;
     for (long k = 1; k <= total; ++k) {
       if (!sim.step()) {
         ok = false;
         break;
       }
+      if (sim.warning() && warned++ == 0) firstWarning = *sim.warning();
       if (csv && (k % opts.every == 0 || k == total)) csv->write(k, sim.system());
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (csv) csv->close();
 
-    if (sim.warning()) std::fprintf(stderr, "a3-headless: warning: %s\n", sim.warning()->c_str());
+    if (warned > 0)
+      std::fprintf(stderr, "a3-headless: warning: %ld step(s) did not converge; the first: %s\n",
+                   warned, firstWarning.c_str());
     if (!ok) {
       std::fprintf(stderr, "a3-headless: %s (system %s, solver %c)\n",
                    sim.divergence()->c_str(), opts.system.c_str(), opts.solver);

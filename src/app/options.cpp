@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "a3/rk45.h"
 #include "a3/stepper_registry.h"
 
 namespace a3::app {
@@ -97,6 +98,9 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
                  "write the trajectory: step,t,particle,x,y,z[,vx,vy,vz], full precision");
   app.add_option("--every", opts.every, "record every K-th step in the CSV (K >= 1)")
       ->capture_default_str();
+  app.add_option("--tol", opts.tol,
+                 "relative and absolute error tolerance of the adaptive solver a (0 < tol < 1)")
+      ->capture_default_str();
 }
 
 std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
@@ -119,6 +123,8 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                         " is negative; expected a whole number >= 0");
     if (app.count("--until") && !(opts.until >= 0 && std::isfinite(opts.until)))
       throw BadArgument("--until must be a finite number of seconds >= 0");
+    if (app.count("--tol") && !(opts.tol > 0 && opts.tol < 1))
+      throw BadArgument("--tol must be a number between 0 and 1 (exclusive), such as 1e-6");
     if (opts.every < 1)
       throw BadArgument("--every " + std::to_string(opts.every) +
                         " is not positive; expected a whole number >= 1");
@@ -140,7 +146,9 @@ Simulation makeSimulation(const Options& opts) {
   const SceneInfo* scene = findScene(opts.system);
   const StepperInfo* stepper = findStepper(opts.solver);
   if (!scene || !stepper) throw std::invalid_argument("unknown system or solver");
-  return Simulation(scene->make(opts.scene).system, stepper->make(), opts.h);
+  std::unique_ptr<TimeStepper> solver = stepper->make();
+  if (auto* adaptive = dynamic_cast<RK45*>(solver.get())) adaptive->setTolerance(opts.tol);
+  return Simulation(scene->make(opts.scene).system, std::move(solver), opts.h);
 }
 
 }  // namespace a3::app

@@ -23,6 +23,7 @@ struct Options {
   double until = -1;   ///< --until, or -1
   std::string csv;
   long every = 1;
+  double tol = 1e-6;  ///< --tol: relative and absolute tolerance of adaptive solvers (a)
 
   /// Number of steps to run: --steps, or ceil(until / h), or the default duration.
   long stepCount(double defaultUntil) const;

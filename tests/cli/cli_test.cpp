@@ -145,4 +145,69 @@ TEST(Cli, DivergenceExitsThreeWithStepTimeAndAdviceAndNoNaNs) {
     EXPECT_EQ(csv.find(bad), std::string::npos) << bad;
 }
 
+// --- the stability solvers (i, a, v) ---
+
+TEST(CliStability, SolversNeedingAMechanicalSystemRefuseOthersWithExitTwo) {
+  for (const char* s : {"i", "v"}) {
+    const Result r = run(std::string(s) + " --system simple --steps 3");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find(std::string("solver ") + s + " ("), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("needs a mechanical system"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("system 'simple' is not one"), std::string::npos) << r.out;
+  }
+}
+
+TEST(CliStability, HelpListsTheNewSolversAndTol) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* s : {"ImplicitEuler", "RK45", "SymplecticEuler", "--tol"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+TEST(CliStability, TolMustBeBetweenZeroAndOne) {
+  for (const char* tol : {"0", "-1e-6", "1", "nan"}) {
+    const Result r = run(std::string("a --steps 1 --tol ") + tol);
+    EXPECT_EQ(r.status, 2) << tol << ": " << r.out;
+    EXPECT_NE(r.out.find("--tol"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(run("a 0.01 --system chain --until 1 --tol 1e-9").status, 0);
+}
+
+TEST(CliStability, EveryNewSolverRunsTheDefaultClothAtItsDefaultStep) {
+  for (const char* s : {"i", "a", "v"}) {
+    const Result r = run(std::string(s) + " --system cloth --until 2");
+    EXPECT_EQ(r.status, 0) << s << ": " << r.out;
+    EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+  }
+}
+
+// The stiff cloth (spring constants 100 times the default) is a scene of the scene registry;
+// until it is registered these tests are skipped.
+bool haveStiffCloth() {
+  const Result r = run("i --system stiff-cloth --steps 0");
+  return r.out.find("unknown system 'stiff-cloth'") == std::string::npos;
+}
+
+TEST(CliStability, StiffClothDivergesUnderEulerAndTrapezoidalWithExitThree) {
+  if (!haveStiffCloth()) GTEST_SKIP() << "no stiff-cloth scene registered yet";
+  for (const char* s : {"e", "t"}) {
+    const std::string path = tmp(std::string("stiff-") + s + ".csv");
+    const Result r = run(std::string(s) + " 0.0333333333333333 --system stiff-cloth --until 20 "
+                         "--csv " + path);
+    EXPECT_EQ(r.status, 3) << s << ": " << r.out;
+    EXPECT_NE(r.out.find("diverged at step "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("smaller step"), std::string::npos) << r.out;
+    const std::string csv = slurp(path);
+    for (const char* bad : {"nan", "inf", "NaN", "Inf"})
+      EXPECT_EQ(csv.find(bad), std::string::npos) << bad;
+  }
+}
+
+TEST(CliStability, StiffClothRunsUnderImplicitEulerAtAFrameStep) {
+  if (!haveStiffCloth()) GTEST_SKIP() << "no stiff-cloth scene registered yet";
+  const Result r = run("i 0.0333333333333333 --system stiff-cloth --until 20");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+}
+
 }  // namespace
