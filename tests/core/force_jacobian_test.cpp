@@ -1,0 +1,124 @@
+// Force Jacobians of the effects against central differences of their forces, and the
+// semidefiniteness that implicit Euler's conjugate gradients rely on.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "a3/force_jacobian.h"
+#include "a3/springs.h"
+#include "a3/viscous_drag.h"
+
+namespace a3 {
+namespace {
+
+// The dense 3n×3n matrix of the blocks (dx or dv).
+Eigen::MatrixXd dense(const ForceJacobian& J, bool positionPart) {
+  const int n = J.particles();
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+  for (int i = 0; i < n; ++i)
+    for (int k = J.rowBegin(i); k < J.rowEnd(i); ++k)
+      out.block<3, 3>(3 * i, 3 * J.column(k)) = positionPart ? J.dx(k) : J.dv(k);
+  return out;
+}
+
+// Central differences of F(x, v) with respect to x (or v).
+Eigen::MatrixXd numeric(const Effect& e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                        bool positionPart) {
+  const Eigen::Index n = x.cols();
+  Eigen::MatrixXd out(3 * n, 3 * n);
+  const double eps = 1e-6;
+  for (Eigen::Index c = 0; c < 3 * n; ++c) {
+    Eigen::Matrix3Xd xp = x, xm = x, vp = v, vm = v;
+    (positionPart ? xp : vp)(c % 3, c / 3) += eps;
+    (positionPart ? xm : vm)(c % 3, c / 3) -= eps;
+    Eigen::Matrix3Xd fp = Eigen::Matrix3Xd::Zero(3, n), fm = fp;
+    e.addForces(ConstPoints(xp.data(), 3, n), ConstPoints(vp.data(), 3, n), 0,
+                Points(fp.data(), 3, n));
+    e.addForces(ConstPoints(xm.data(), 3, n), ConstPoints(vm.data(), 3, n), 0,
+                Points(fm.data(), 3, n));
+    const Eigen::Matrix3Xd df = (fp - fm) / (2 * eps);
+    out.col(c) = Eigen::Map<const Eigen::VectorXd>(df.data(), 3 * n);
+  }
+  return out;
+}
+
+ForceJacobian jacobianOf(const Effect& e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v) {
+  ForceJacobian J;
+  const ConstPoints cx(x.data(), 3, x.cols()), cv(v.data(), 3, v.cols());
+  J.beginPattern(static_cast<int>(x.cols()));
+  e.addJacobians(cx, cv, 0, J);
+  J.endPattern();
+  J.setZero();
+  e.addJacobians(cx, cv, 0, J);
+  return J;
+}
+
+TEST(ForceJacobian, StretchedSpringsMatchCentralDifferences) {
+  Eigen::Matrix3Xd x(3, 4), v = Eigen::Matrix3Xd::Zero(3, 4);
+  x << 0, 1.3, 0.2, 1.1,  //
+      0, 0.1, 1.4, 1.2,   //
+      0, -0.2, 0.3, 0.1;
+  Springs s;
+  s.add(0, 1, 1.0, 40, SpringKind::kStructural);
+  s.add(0, 2, 1.0, 20, SpringKind::kShear);
+  s.add(1, 3, 0.5, 10, SpringKind::kFlex);
+  s.add(2, 3, 0.0, 5, SpringKind::kOther);  // zero rest length: linear
+  const ForceJacobian J = jacobianOf(s, x, v);
+  EXPECT_LT((dense(J, true) - numeric(s, x, v, true)).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_EQ(dense(J, false).cwiseAbs().maxCoeff(), 0.0);
+  // Newton's third law: every column of ∂F/∂x sums to zero over the particles.
+  const Eigen::MatrixXd D = dense(J, true);
+  for (int r = 0; r < 3; ++r) {
+    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(12);
+    for (int i = 0; i < 4; ++i) sum += D.row(3 * i + r);
+    EXPECT_LT(sum.cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
+TEST(ForceJacobian, CompressedSpringsKeepMinusDxPositiveSemidefinite) {
+  Eigen::Matrix3Xd x(3, 3), v = Eigen::Matrix3Xd::Zero(3, 3);
+  x << 0, 0.3, 0.1,  //
+      0, 0.1, 0.4,   //
+      0, 0.0, -0.1;
+  Springs s;  // all three at a fraction of their rest lengths
+  s.add(0, 1, 1.0, 40, SpringKind::kStructural);
+  s.add(1, 2, 1.0, 40, SpringKind::kStructural);
+  s.add(0, 2, 1.0, 40, SpringKind::kStructural);
+  const Eigen::MatrixXd K = -dense(jacobianOf(s, x, v), true);
+  EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K).eigenvalues();
+  EXPECT_GT(eig.minCoeff(), -1e-9);
+  // Along each spring the clamped Jacobian is still exact: u ᵀ (∂F_0/∂x_0) u = -k.
+  const Eigen::Vector3d u = (x.col(0) - x.col(1)).normalized();
+  Springs one;
+  one.add(0, 1, 1.0, 40, SpringKind::kStructural);
+  const Eigen::MatrixXd K1 = dense(jacobianOf(one, x.leftCols(2), v.leftCols(2)), true);
+  EXPECT_NEAR(u.dot(K1.block<3, 3>(0, 0) * u), -40.0, 1e-9);
+}
+
+TEST(ForceJacobian, ZeroLengthSpringIsFiniteAndDragIsMinusKIdentity) {
+  Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, 2), v = Eigen::Matrix3Xd::Ones(3, 2);
+  Springs s;
+  s.add(0, 1, 0.5, 40, SpringKind::kStructural);
+  const Eigen::MatrixXd K = dense(jacobianOf(s, x, v), true);
+  EXPECT_TRUE(K.allFinite());
+  ViscousDrag drag(0.3);
+  const ForceJacobian J = jacobianOf(drag, x, v);
+  EXPECT_LT((dense(J, false) + 0.3 * Eigen::MatrixXd::Identity(6, 6)).norm(), 1e-15);
+  EXPECT_LT((dense(J, false) - numeric(drag, x, v, false)).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(ForceJacobian, ABlockOutsideThePatternIsAnError) {
+  ForceJacobian J;
+  J.beginPattern(3);
+  J.addDx(0, 1, Eigen::Matrix3d::Zero());
+  J.endPattern();
+  EXPECT_EQ(J.find(1, 0), -1);
+  EXPECT_GE(J.find(0, 1), 0);
+  EXPECT_GE(J.find(2, 2), 0);  // diagonal blocks always exist
+  EXPECT_THROW(J.addDx(1, 0, Eigen::Matrix3d::Identity()), std::logic_error);
+}
+
+}  // namespace
+}  // namespace a3
