@@ -45,3 +45,6 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# --- tools ---
+add_subdirectory(bench/stability)

@@ -11,7 +11,7 @@ endif
 # Debian packages the build, the tests and the tools need.
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev
 
-.PHONY: all deps build test run sanitize clean
+.PHONY: all deps build test run sanitize stability clean
 
 all: build
 
@@ -45,6 +45,11 @@ sanitize: deps
 	cmake --build $(ASAN) -j $(JOBS)
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
+
+# The largest stable step of every solver on the default and the stiff cloth (a few minutes).
+stability: deps
+	$(MAKE) --no-print-directory build
+	$(BUILD)/bench/stability_limits
 
 clean:
 	rm -rf $(BUILD) $(ASAN) a3 a3-headless

@@ -23,8 +23,9 @@ add_dependencies(a3_cli_tests a3-headless)
 gtest_discover_tests(a3_cli_tests DISCOVERY_TIMEOUT 30)
 
 # The stability suite: hard cases for every stepper (stiff cloth, huge steps, degenerate
-# geometry, a long run, symmetry). Its own executable; the long run carries the label "long".
+# geometry, a long run, symmetry). Its own executable, label "stability"; the 100,000-step run
+# skips itself in unoptimized and sanitized builds.
 file(GLOB A3_STABILITY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*_test.cpp)
 add_executable(a3_stability_tests ${A3_STABILITY_TESTS})
 target_link_libraries(a3_stability_tests PRIVATE a3_core GTest::gtest_main)
-gtest_discover_tests(a3_stability_tests DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(a3_stability_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS stability)

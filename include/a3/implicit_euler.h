@@ -34,8 +34,8 @@ class ImplicitEuler final : public TimeStepper {
     relTol_ = relative;
     absTol_ = absolute;
   }
-  /// At most this many CG iterations per step (0: three times the number of particles,
-  /// the dimension of the system, where exact CG would have finished).
+  /// At most this many CG iterations per step (0: ten times the dimension 3n; exact CG would
+  /// finish within 3n, but round-off slows it on the ill-conditioned matrices of large steps).
   void setMaxIterations(int n) { maxIterations_ = n; }
 
  private:

@@ -55,7 +55,7 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
 }
 
 int ImplicitEuler::solve(double target) {
-  const int limit = maxIterations_ > 0 ? maxIterations_ : static_cast<int>(b_.size());
+  const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * static_cast<int>(b_.size());
   // r = b - A dv, s = P⁻¹ r (Jacobi), p = s
   r_.noalias() = A_ * dv_;
   r_ = b_ - r_;

@@ -13,6 +13,11 @@ namespace a3 {
 namespace {
 
 TEST(LongRun, HundredThousandImplicitStepsEndAtRestInEquilibrium) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  // About 20 s optimized; unoptimized and sanitized builds are ten to thirty times slower. The
+  // same stepper code runs under the sanitizers in the shorter tests of this suite.
+  GTEST_SKIP() << "the 100,000-step run is only part of optimized, unsanitized builds";
+#endif
   auto owned = std::make_unique<ClothSystem>();
   ClothSystem& cloth = *owned;
   const double h = findStepper('i')->defaultStep;

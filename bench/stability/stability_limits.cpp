@@ -1,0 +1,232 @@
+// stability_limits: for every registered solver, the largest step h at which it keeps the
+// default cloth and the stiff cloth (spring constants x100) stable for 20 simulated seconds,
+// found by bisection on log h. Prints Markdown tables.
+//
+// A run at h is *stable* when, for ceil(T / h) steps,
+//   1. the core's divergence check never fires (every state entry finite and below 1e6),
+//   2. the solver never reports an unconverged step (CG residual, RK45 tolerance), and
+//   3. no spring ever stretches beyond the strain limit (default 1: twice its rest length;
+//      an accurate run of the default cloth peaks near 0.55, the stiff cloth near 0.01),
+// so a run that is still finite but has torn the cloth apart counts as unstable. Bisection
+// assumes that stability is monotone in h (true for these linear-stability limits; runs near
+// the limit may flip once or twice, so treat the last digit with care).
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "a3/cloth_system.h"
+#include "a3/simulation.h"
+#include "a3/springs.h"
+#include "a3/stepper_registry.h"
+
+namespace {
+
+using namespace a3;
+
+struct Settings {
+  double duration = 20.0;
+  double strainLimit = 1.0;
+  long maxSteps = 2000000;  // per trial: smaller steps than duration / maxSteps are not tried
+  double maxStep = 2.0;     // larger steps are not tried
+  int bisections = 8;       // each halves the bracket in log h
+};
+
+ClothParams cloth(bool stiff) {
+  ClothParams p;
+  if (stiff) {
+    p.kStructural *= 100;
+    p.kShear *= 100;
+    p.kFlex *= 100;
+  }
+  return p;
+}
+
+double maxStrain(const MechanicalSystem& sys) {
+  const Springs* s = sys.find<Springs>();
+  const ConstPoints x = positions(sys.state());
+  double worst = 0.0;
+  for (int k = 0; k < s->size(); ++k) {
+    const double len = (x.col(s->first(k)) - x.col(s->second(k))).norm();
+    worst = std::max(worst, (len - s->restLength(k)) / s->restLength(k));
+  }
+  return worst;
+}
+
+struct Trial {
+  bool stable = true;
+  std::string why;
+  double strain = 0.0;
+  long steps = 0;
+  // per step: linear iterations (implicit) or sub-steps (adaptive)
+  int minInner = 1 << 30, maxInner = 0;
+  double sumInner = 0;
+  long rejections = 0;
+};
+
+Trial run(bool stiff, char letter, double h, const Settings& s) {
+  auto owned = std::make_unique<ClothSystem>(cloth(stiff));
+  ClothSystem& sys = *owned;
+  Simulation sim(std::move(owned), findStepper(letter)->make(), h);
+  const long steps = static_cast<long>(std::ceil(s.duration / h - 1e-9));
+  Trial t;
+  for (long k = 0; k < steps; ++k) {
+    if (!sim.step()) {
+      t.stable = false;
+      t.why = *sim.divergence();
+      break;
+    }
+    if (sim.warning()) {
+      t.stable = false;
+      t.why = *sim.warning();
+      break;
+    }
+    const StepStats& st = sim.stepper().lastStep();
+    const int inner = letter == 'i' ? st.linearIterations : st.substeps;
+    t.minInner = std::min(t.minInner, inner);
+    t.maxInner = std::max(t.maxInner, inner);
+    t.sumInner += inner;
+    t.rejections += st.rejections;
+    t.strain = std::max(t.strain, maxStrain(sys));
+    if (t.strain > s.strainLimit) {
+      t.stable = false;
+      t.why = "strain " + std::to_string(t.strain) + " above the limit";
+      break;
+    }
+    ++t.steps;
+  }
+  return t;
+}
+
+struct Limit {
+  double h = 0;            // largest stable step found
+  bool belowRange = false;  // not even the smallest step tried was stable
+  bool aboveRange = false;  // the largest step tried was stable
+};
+
+Limit search(bool stiff, char letter, const Settings& s) {
+  const double smallest = s.duration / static_cast<double>(s.maxSteps);
+  double lo = 0, hi = 0;
+  double h = std::clamp(findStepper(letter)->defaultStep, smallest, s.maxStep);
+  if (run(stiff, letter, h, s).stable) {
+    lo = h;
+    while (true) {
+      if (lo >= s.maxStep) return {lo, false, true};
+      h = std::min(2 * lo, s.maxStep);
+      if (!run(stiff, letter, h, s).stable) {
+        hi = h;
+        break;
+      }
+      lo = h;
+    }
+  } else {
+    hi = h;
+    while (true) {
+      if (hi <= smallest) return {smallest, true, false};
+      h = std::max(hi / 2, smallest);
+      if (run(stiff, letter, h, s).stable) {
+        lo = h;
+        break;
+      }
+      hi = h;
+    }
+  }
+  for (int k = 0; k < s.bisections; ++k) {
+    const double mid = std::sqrt(lo * hi);
+    (run(stiff, letter, mid, s).stable ? lo : hi) = mid;
+  }
+  return {lo, false, false};
+}
+
+std::string format(const Limit& l, const Settings& s) {
+  char buf[64];
+  if (l.belowRange)
+    std::snprintf(buf, sizeof buf, "< %.2g (not searched)", l.h);
+  else if (l.aboveRange)
+    std::snprintf(buf, sizeof buf, ">= %.3g (largest tried)", s.maxStep);
+  else
+    std::snprintf(buf, sizeof buf, "%.3g", l.h);
+  return buf;
+}
+
+const char* sampleSolution(char letter) {
+  switch (letter) {
+    case 'e': return "lost at 0.04 and at 0.005";
+    case 't': return "lost at 0.04";
+    default: return "-";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings s;
+  std::string solvers;
+  for (const StepperInfo& info : steppers()) solvers += info.letter;
+  CLI::App app("stability_limits: largest stable step of each solver on the default and the "
+               "stiff cloth");
+  app.add_option("--solvers", solvers, "solver letters to test")->capture_default_str();
+  app.add_option("--duration", s.duration, "simulated seconds per trial")->capture_default_str();
+  app.add_option("--strain", s.strainLimit, "largest allowed spring strain")
+      ->capture_default_str();
+  app.add_option("--max-steps", s.maxSteps, "most steps per trial (sets the smallest h tried)")
+      ->capture_default_str();
+  app.add_option("--max-step", s.maxStep, "largest h tried")->capture_default_str();
+  app.add_option("--bisections", s.bisections, "halvings of the bracket in log h")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  for (char c : solvers)
+    if (!findStepper(c)) {
+      std::fprintf(stderr, "stability_limits: unknown solver '%c'; expected one of %s\n", c,
+                   stepperLetters().c_str());
+      return 2;
+    }
+
+  const auto start = std::chrono::steady_clock::now();
+  std::printf("Largest stable step h (s) over %g simulated seconds, 15 x 15 cloth; stable = "
+              "finite, below the divergence bound, every solve converged, strain <= %g.\n\n",
+              s.duration, s.strainLimit);
+  std::printf("| solver | default cloth | stiff cloth (k x100) | sample solution, default cloth |\n");
+  std::printf("|---|---|---|---|\n");
+  for (char c : solvers) {
+    const StepperInfo* info = findStepper(c);
+    const Limit a = search(false, c, s);
+    const Limit b = search(true, c, s);
+    std::printf("| %c %s | %s | %s | %s |\n", c, std::string(info->name).c_str(),
+                format(a, s).c_str(), format(b, s).c_str(), sampleSolution(c));
+    std::fflush(stdout);
+  }
+
+  // Inner work at the registered default step (and at a frame step for the stiff cloth).
+  std::printf("\nInner work per step (min / mean / max):\n\n");
+  std::printf("| run | steps | inner per step | rejections | max strain |\n|---|---|---|---|---|\n");
+  struct Case {
+    bool stiff;
+    char letter;
+    double h;
+    const char* what;
+  };
+  const double frame = 1.0 / 30;
+  for (const Case& k : {Case{false, 'i', findStepper('i')->defaultStep, "CG iterations"},
+                        Case{true, 'i', frame, "CG iterations"},
+                        Case{false, 'a', findStepper('a')->defaultStep, "RK45 sub-steps"},
+                        Case{true, 'a', findStepper('a')->defaultStep, "RK45 sub-steps"},
+                        Case{true, 'a', frame, "RK45 sub-steps"}}) {
+    if (solvers.find(k.letter) == std::string::npos) continue;
+    const Trial t = run(k.stiff, k.letter, k.h, s);
+    std::printf("| %c, %s cloth, h = %.4g | %ld%s | %s %d / %.1f / %d | %ld | %.4f |\n",
+                k.letter, k.stiff ? "stiff" : "default", k.h, t.steps,
+                t.stable ? "" : " (unstable)", k.what, t.minInner,
+                t.steps ? t.sumInner / static_cast<double>(t.steps) : 0.0, t.maxInner,
+                t.rejections, t.strain);
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("\n(%.0f s of wall time)\n", wall);
+  return 0;
+}
