@@ -6,7 +6,8 @@
 //   1. the core's divergence check never fires (every state entry finite and below 1e6),
 //   2. the solver never reports an unconverged step (CG residual, RK45 tolerance), and
 //   3. no spring ever stretches beyond the strain limit (default 1: twice its rest length;
-//      an accurate run of the default cloth peaks near 0.55, the stiff cloth near 0.01),
+//      an accurate run (RK45, tol 1e-6) of the default cloth peaks at 0.38, the stiff cloth
+//      at 0.01),
 // so a run that is still finite but has torn the cloth apart counts as unstable. Bisection
 // assumes that stability is monotone in h (true for these linear-stability limits; runs near
 // the limit may flip once or twice, so treat the last digit with care).
@@ -104,7 +105,7 @@ Trial run(bool stiff, char letter, double h, const Settings& s) {
 }
 
 struct Limit {
-  double h = 0;            // largest stable step found
+  double h = 0;             // largest stable step found
   bool belowRange = false;  // not even the smallest step tried was stable
   bool aboveRange = false;  // the largest step tried was stable
 };
@@ -156,9 +157,12 @@ std::string format(const Limit& l, const Settings& s) {
 
 const char* sampleSolution(char letter) {
   switch (letter) {
-    case 'e': return "lost at 0.04 and at 0.005";
-    case 't': return "lost at 0.04";
-    default: return "-";
+    case 'e':
+      return "lost at 0.04 and at 0.005";
+    case 't':
+      return "lost at 0.04";
+    default:
+      return "-";
   }
 }
 
@@ -168,12 +172,12 @@ int main(int argc, char** argv) {
   Settings s;
   std::string solvers;
   for (const StepperInfo& info : steppers()) solvers += info.letter;
-  CLI::App app("stability_limits: largest stable step of each solver on the default and the "
-               "stiff cloth");
+  CLI::App app(
+      "stability_limits: largest stable step of each solver on the default and the "
+      "stiff cloth");
   app.add_option("--solvers", solvers, "solver letters to test")->capture_default_str();
   app.add_option("--duration", s.duration, "simulated seconds per trial")->capture_default_str();
-  app.add_option("--strain", s.strainLimit, "largest allowed spring strain")
-      ->capture_default_str();
+  app.add_option("--strain", s.strainLimit, "largest allowed spring strain")->capture_default_str();
   app.add_option("--max-steps", s.maxSteps, "most steps per trial (sets the smallest h tried)")
       ->capture_default_str();
   app.add_option("--max-step", s.maxStep, "largest h tried")->capture_default_str();
@@ -188,10 +192,12 @@ int main(int argc, char** argv) {
     }
 
   const auto start = std::chrono::steady_clock::now();
-  std::printf("Largest stable step h (s) over %g simulated seconds, 15 x 15 cloth; stable = "
-              "finite, below the divergence bound, every solve converged, strain <= %g.\n\n",
-              s.duration, s.strainLimit);
-  std::printf("| solver | default cloth | stiff cloth (k x100) | sample solution, default cloth |\n");
+  std::printf(
+      "Largest stable step h (s) over %g simulated seconds, 15 x 15 cloth; stable = "
+      "finite, below the divergence bound, every solve converged, strain <= %g.\n\n",
+      s.duration, s.strainLimit);
+  std::printf(
+      "| solver | default cloth | stiff cloth (k x100) | sample solution, default cloth |\n");
   std::printf("|---|---|---|---|\n");
   for (char c : solvers) {
     const StepperInfo* info = findStepper(c);
@@ -204,7 +210,8 @@ int main(int argc, char** argv) {
 
   // Inner work at the registered default step (and at a frame step for the stiff cloth).
   std::printf("\nInner work per step (min / mean / max):\n\n");
-  std::printf("| run | steps | inner per step | rejections | max strain |\n|---|---|---|---|---|\n");
+  std::printf(
+      "| run | steps | inner per step | rejections | max strain |\n|---|---|---|---|---|\n");
   struct Case {
     bool stiff;
     char letter;
@@ -219,10 +226,9 @@ int main(int argc, char** argv) {
                         Case{true, 'a', frame, "RK45 sub-steps"}}) {
     if (solvers.find(k.letter) == std::string::npos) continue;
     const Trial t = run(k.stiff, k.letter, k.h, s);
-    std::printf("| %c, %s cloth, h = %.4g | %ld%s | %s %d / %.1f / %d | %ld | %.4f |\n",
-                k.letter, k.stiff ? "stiff" : "default", k.h, t.steps,
-                t.stable ? "" : " (unstable)", k.what, t.minInner,
-                t.steps ? t.sumInner / static_cast<double>(t.steps) : 0.0, t.maxInner,
+    std::printf("| %c, %s cloth, h = %.4g | %ld%s | %s %d / %.1f / %d | %ld | %.4f |\n", k.letter,
+                k.stiff ? "stiff" : "default", k.h, t.steps, t.stable ? "" : " (unstable)", k.what,
+                t.minInner, t.steps ? t.sumInner / static_cast<double>(t.steps) : 0.0, t.maxInner,
                 t.rejections, t.strain);
   }
   const double wall =

@@ -34,8 +34,8 @@ class RK45 final : public TimeStepper {
 
  private:
   double rtol_ = 1e-6, atol_ = 1e-6;
-  double hNext_ = 0.0;            // sub-step size for the next sub-step (0: none yet)
-  bool fsalValid_ = false;        // k1_ = f(fsalState_, fsalTime_)
+  double hNext_ = 0.0;      // sub-step size for the next sub-step (0: none yet)
+  bool fsalValid_ = false;  // k1_ = f(fsalState_, fsalTime_)
   const ParticleSystem* fsalSystem_ = nullptr;
   double fsalTime_ = 0.0;
   State fsalState_;

@@ -45,8 +45,8 @@ int ForceJacobian::find(int i, int j) const {
 int ForceJacobian::slot(int i, int j) const {
   const int k = find(i, j);
   if (k < 0)
-    throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " +
-                           std::to_string(j) + ") is not in the recorded pattern");
+    throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " + std::to_string(j) +
+                           ") is not in the recorded pattern");
   return k;
 }
 

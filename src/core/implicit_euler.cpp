@@ -84,12 +84,12 @@ int ImplicitEuler::solve(double target) {
 void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   auto* msp = dynamic_cast<MechanicalSystem*>(&system);
   if (!msp)
-    throw std::invalid_argument("solver i (" + std::string(name()) + ") needs a mechanical "
+    throw std::invalid_argument("solver i (" + std::string(name()) +
+                                ") needs a mechanical "
                                 "system (particles with masses and forces); system '" +
                                 std::string(system.name()) + "' is not one");
   MechanicalSystem& ms = *msp;
-  if (seen_ != &ms || seenVersion_ != ms.structureVersion() ||
-      seenParticles_ != ms.particleCount())
+  if (seen_ != &ms || seenVersion_ != ms.structureVersion() || seenParticles_ != ms.particleCount())
     rebuildPattern(ms);
 
   const int n = ms.particleCount();

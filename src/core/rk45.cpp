@@ -15,12 +15,12 @@ constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
 constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
 constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
                  a54 = -212.0 / 729;
-constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                 a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
 constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
                  b6 = 11.0 / 84;
-constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
-                 e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                 e6 = 22.0 / 525, e7 = -1.0 / 40;
 
 constexpr double kSafety = 0.9;
 constexpr double kMaxGrowth = 5.0;
@@ -82,8 +82,8 @@ void RK45::takeStep(ParticleSystem& system, double h) {
     // err = RMS of h Σ e_i k_i scaled by atol + rtol max(|X|, |X'|)
     double sum = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
-      const double e = step * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] +
-                               e6 * k6_[i] + e7 * k7_[i]);
+      const double e = step * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] +
+                               e7 * k7_[i]);
       const double scale = atol_ + rtol_ * std::max(std::abs(y_[i]), std::abs(trial_[i]));
       sum += (e / scale) * (e / scale);
     }

@@ -9,7 +9,8 @@ namespace a3 {
 
 void SymplecticEuler::takeStep(ParticleSystem& system, double h) {
   if (!dynamic_cast<MechanicalSystem*>(&system))
-    throw std::invalid_argument("solver v (" + std::string(name()) + ") needs a mechanical "
+    throw std::invalid_argument("solver v (" + std::string(name()) +
+                                ") needs a mechanical "
                                 "system (positions and velocities); system '" +
                                 std::string(system.name()) + "' is not one");
   const State& X = system.state();

@@ -1,11 +1,12 @@
 // Force Jacobians of the effects against central differences of their forces, and the
 // semidefiniteness that implicit Euler's conjugate gradients rely on.
 
+#include "a3/force_jacobian.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 
-#include "a3/force_jacobian.h"
 #include "a3/springs.h"
 #include "a3/viscous_drag.h"
 

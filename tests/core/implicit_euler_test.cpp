@@ -1,12 +1,13 @@
 // Implicit Euler's contract beyond the oscillator: refusal of first-order systems, pattern
 // rebuilt when effects change, iterations reported.
 
+#include "a3/implicit_euler.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "a3/cloth_system.h"
-#include "a3/implicit_euler.h"
 #include "a3/simple_system.h"
 #include "a3/stepper_registry.h"
 #include "a3/viscous_drag.h"

@@ -1,13 +1,14 @@
 // The adaptive Dormand–Prince stepper: exact coverage of h, FSAL, error proportional to tol,
 // and cheaper than RK4 at equal accuracy.
 
+#include "a3/rk45.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "a3/rk4.h"
-#include "a3/rk45.h"
 #include "a3/simple_system.h"
 
 namespace a3 {

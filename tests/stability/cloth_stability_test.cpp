@@ -45,10 +45,11 @@ TEST(StiffCloth, ImplicitEulerStaysFiniteLosesEnergyAndBarelyStretches) {
   // Round-off of E: a sum of ~10³ terms of size up to |e0|.
   EXPECT_LE(highestEnergy, e0 + 1e-12 * std::abs(e0));
   EXPECT_LE(worstStrain, 0.10);
-  std::printf("stiff cloth, implicit Euler h = 1/30: CG iterations min %d mean %.1f max %d; "
-              "max strain %.4f; E %.6g -> %.6g\n",
-              minIt, double(sumIt) / steps, maxIt, worstStrain, e0,
-              cloth.energy(cloth.state(), cloth.time()));
+  std::printf(
+      "stiff cloth, implicit Euler h = 1/30: CG iterations min %d mean %.1f max %d; "
+      "max strain %.4f; E %.6g -> %.6g\n",
+      minIt, double(sumIt) / steps, maxIt, worstStrain, e0,
+      cloth.energy(cloth.state(), cloth.time()));
 }
 
 class StiffClothExplicit : public ::testing::TestWithParam<char> {};
