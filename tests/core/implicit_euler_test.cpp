@@ -2,6 +2,7 @@
 // rebuilt when effects change, iterations reported.
 
 #include "a3/implicit_euler.h"
+#include "a3/pendulum_system.h"
 
 #include <gtest/gtest.h>
 
@@ -64,6 +65,22 @@ TEST(ImplicitEuler, NonConvergenceIsReportedNotHidden) {
   EXPECT_NE(ie.lastStep().message.find("conjugate gradients stopped after 2 iterations"),
             std::string::npos)
       << ie.lastStep().message;
+}
+
+TEST(ImplicitEuler, PendulumComesToRestWhereStaticsSays) {
+  PendulumParams p;
+  p.drag = 2.0;
+  PendulumSystem sys(p);
+  ImplicitEuler ie;
+  for (int k = 0; k < 1200; ++k) {  // 60 s at h = 0.05
+    ie.takeStep(sys, 0.05);
+    sys.projectState();
+  }
+  // At rest the spring holds the weight: k (|d| - r) = m g, straight below the anchor.
+  const Eigen::Vector3d expected =
+      p.anchor - Eigen::Vector3d(0, p.restLength + p.mass * p.gravity / p.stiffness, 0);
+  EXPECT_LT((positions(sys.state()).col(1) - expected).norm(), 1e-9);
+  EXPECT_LT(velocities(sys.state()).col(1).norm(), 1e-9);
 }
 
 }  // namespace
