@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "a3/rk45.h"
 #include "a3/scene_builder.h"
 #include "a3/scene_json.h"
 #include "a3/stepper_registry.h"
@@ -105,6 +106,9 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
                  "write the trajectory: step,t,particle,x,y,z[,vx,vy,vz], full precision");
   app.add_option("--every", opts.every, "record every K-th step in the CSV (K >= 1)")
       ->capture_default_str();
+  app.add_option("--tol", opts.tol,
+                 "relative and absolute error tolerance of the adaptive solver a (0 < tol < 1)")
+      ->capture_default_str();
 }
 
 std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
@@ -139,6 +143,8 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                         " is negative; expected a whole number >= 0");
     if (app.count("--until") && !(opts.until >= 0 && std::isfinite(opts.until)))
       throw BadArgument("--until must be a finite number of seconds >= 0");
+    if (app.count("--tol") && !(opts.tol > 0 && opts.tol < 1))
+      throw BadArgument("--tol must be a number between 0 and 1 (exclusive), such as 1e-6");
     if (opts.every < 1)
       throw BadArgument("--every " + std::to_string(opts.every) +
                         " is not positive; expected a whole number >= 1");
@@ -164,7 +170,9 @@ Scene makeScene(const Options& opts) { return buildScene(opts.spec); }
 Simulation makeSimulation(const Options& opts) {
   const StepperInfo* stepper = findStepper(opts.solver);
   if (!stepper) throw std::invalid_argument("unknown solver");
-  return Simulation(makeScene(opts).system, stepper->make(), opts.h);
+  std::unique_ptr<TimeStepper> solver = stepper->make();
+  if (auto* adaptive = dynamic_cast<RK45*>(solver.get())) adaptive->setTolerance(opts.tol);
+  return Simulation(makeScene(opts).system, std::move(solver), opts.h);
 }
 
 }  // namespace a3::app

@@ -29,8 +29,8 @@ TEST_P(SceneRoundTrip, PrintSceneThenSceneGivesABitIdenticalTrajectory) {
   const std::string a = tempPath("roundtrip-" + name + "-system.csv");
   const std::string b = tempPath("roundtrip-" + name + "-scene.csv");
   const RunResult fromSystem =
-      runHeadless("r 0.002 --system " + name + " --size 5 --steps 40 --csv " + a);
-  const RunResult fromScene = runHeadless("r 0.002 --scene " + json + " --steps 40 --csv " + b);
+      runHeadless("r 0.0002 --system " + name + " --size 5 --steps 40 --csv " + a);
+  const RunResult fromScene = runHeadless("r 0.0002 --scene " + json + " --steps 40 --csv " + b);
   ASSERT_EQ(fromSystem.status, 0) << fromSystem.out;
   ASSERT_EQ(fromScene.status, 0) << fromScene.out;
   const std::string csv = readFile(a);
