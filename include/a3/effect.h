@@ -6,10 +6,8 @@
 #include "a3/state.h"
 
 namespace a3 {
-class ForceJacobian;
-}
 
-namespace a3 {
+class ForceJacobian;
 
 class Effect {
  public:
