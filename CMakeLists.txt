@@ -24,6 +24,11 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(OpenGL REQUIRED)
+find_package(GLUT REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # --- a3_core: physics only (Eigen), no GL, no I/O beyond scene parsing ---
 # Every src/core/*.cpp: adding a concept is adding its file.
@@ -37,8 +42,31 @@ add_library(a3_app STATIC src/app/options.cpp src/app/csv_writer.cpp)
 target_include_directories(a3_app PUBLIC src/app)
 target_link_libraries(a3_app PUBLIC a3_core CLI11::CLI11)
 
+# --- a3_render: draws a Geometry with legacy GL. A static library that links no GL library:
+# it needs only GL's headers, and each executable's final link resolves its gl* calls against
+# the one provider it chooses (libGL through GLUT, or OSMesa). Linking both into one binary
+# would bind the calls to whichever comes first.
+add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/render/hud.cpp
+                             src/render/image.cpp)
+target_include_directories(a3_render PUBLIC src/render)
+target_include_directories(a3_render SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})
+target_link_libraries(a3_render PUBLIC a3_core PkgConfig::STB)
+
+# Picture options and HUD text both front ends share.
+add_library(a3_view STATIC src/app/view_options.cpp src/app/hud_status.cpp)
+target_link_libraries(a3_view PUBLIC a3_app a3_render)
+
+# The offscreen (OSMesa) context: a3-headless and the snapshot tests.
+add_library(a3_offscreen STATIC src/app/offscreen_context.cpp)
+target_include_directories(a3_offscreen PUBLIC src/app)
+target_link_libraries(a3_offscreen PUBLIC a3_render PkgConfig::OSMESA)
+
 add_executable(a3-headless src/app/headless_main.cpp)
-target_link_libraries(a3-headless PRIVATE a3_app)
+target_link_libraries(a3-headless PRIVATE a3_view a3_offscreen)
+
+# The window (freeglut): libGL only.
+add_executable(a3 src/app/window_main.cpp)
+target_link_libraries(a3 PRIVATE a3_view GLUT::GLUT OpenGL::GL)
 
 # --- tests ---
 include(CTest)

@@ -136,11 +136,13 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
   return std::nullopt;
 }
 
-Simulation makeSimulation(const Options& opts) {
+Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
   const SceneInfo* scene = findScene(opts.system);
   const StepperInfo* stepper = findStepper(opts.solver);
   if (!scene || !stepper) throw std::invalid_argument("unknown system or solver");
-  return Simulation(scene->make(opts.scene).system, stepper->make(), opts.h);
+  Scene made = scene->make(opts.scene);
+  if (camera) *camera = made.camera;
+  return Simulation(std::move(made.system), stepper->make(), opts.h);
 }
 
 }  // namespace a3::app

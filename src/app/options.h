@@ -39,6 +39,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                          const std::string& solverArg, const std::string& stepArg);
 
 /// A simulation of opts' system and solver; throws std::invalid_argument on a bad combination.
-Simulation makeSimulation(const Options& opts);
+/// When camera is given, it receives the scene's starting camera.
+Simulation makeSimulation(const Options& opts, CameraSpec* camera = nullptr);
 
 }  // namespace a3::app

@@ -1,0 +1,45 @@
+#include "offscreen_context.h"
+
+#include <GL/osmesa.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace a3::app {
+
+struct OffscreenContext::Impl {
+  OSMesaContext context = nullptr;
+  std::vector<GLubyte> buffer;
+};
+
+OffscreenContext::OffscreenContext(int width, int height)
+    : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
+  if (width < 1 || height < 1) throw std::runtime_error("offscreen image must be at least 1x1");
+  // RGBA colour, 24-bit depth, no stencil or accumulation buffer, no shared context.
+  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (!impl_->context) throw std::runtime_error("cannot create an OSMesa context");
+  impl_->buffer.resize(std::size_t(width) * height * 4);
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width,
+                         height)) {
+    OSMesaDestroyContext(impl_->context);
+    throw std::runtime_error("cannot make the OSMesa context current at " +
+                             std::to_string(width) + "x" + std::to_string(height));
+  }
+  // Rows of the buffer from the top of the picture down, as PNG stores them.
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
+}
+
+OffscreenContext::~OffscreenContext() {
+  if (impl_->context) OSMesaDestroyContext(impl_->context);
+}
+
+render::Image OffscreenContext::image() const {
+  glFinish();
+  render::Image img;
+  img.width = width_;
+  img.height = height_;
+  img.rgba.assign(impl_->buffer.begin(), impl_->buffer.end());
+  return img;
+}
+
+}  // namespace a3::app

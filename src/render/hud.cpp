@@ -1,0 +1,107 @@
+#include "hud.h"
+
+#include <GL/gl.h>
+#include <stb/stb_easy_font.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace a3::render {
+
+namespace {
+
+constexpr int kLineHeight = 10;  // stb_easy_font's glyphs are 7 units tall at scale 1
+
+/// Pixels × 2 from the top-left corner to clip space: glOrtho(0, w, h, 0, -1, 1).
+void loadPixelProjection(int width, int height, double scale) {
+  GLdouble m[16] = {0};
+  m[0] = 2.0 * scale / width;
+  m[5] = -2.0 * scale / height;
+  m[10] = -1.0;
+  m[12] = -1.0;
+  m[13] = 1.0;
+  m[15] = 1.0;
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(m);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
+/// A translucent dark box behind text, in font units.
+void drawPanel(float x0, float y0, float x1, float y1) {
+  glColor4f(0.0f, 0.0f, 0.0f, 0.55f);
+  glBegin(GL_QUADS);
+  glVertex2f(x0, y0);
+  glVertex2f(x1, y0);
+  glVertex2f(x1, y1);
+  glVertex2f(x0, y1);
+  glEnd();
+}
+
+/// One line of text at (x, y) in font units, in the current colour.
+void drawLine(const std::string& line, float x, float y) {
+  // stb_easy_font: quads of 4 vertices, 16 bytes each (x, y, z floats and a colour).
+  static std::vector<char> buffer(1 << 16);
+  std::vector<char> text(line.begin(), line.end());
+  text.push_back('\0');
+  const int quads = stb_easy_font_print(x, y, text.data(), nullptr, buffer.data(),
+                                        static_cast<int>(buffer.size()));
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 16, buffer.data());
+  glDrawArrays(GL_QUADS, 0, quads * 4);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+int widthOf(const std::string& line) {
+  std::vector<char> text(line.begin(), line.end());
+  text.push_back('\0');
+  return stb_easy_font_width(text.data());
+}
+
+}  // namespace
+
+void drawHud(const HudText& hud, int width, int height) {
+  glPushAttrib(GL_ENABLE_BIT | GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Scale 2 on ordinary windows, 1 on thumbnails.
+  const double scale = height >= 400 ? 2.0 : 1.0;
+  loadPixelProjection(width, height, scale);
+  const float w = float(width / scale), h = float(height / scale);
+
+  std::vector<std::string> top = hud.status;
+  if (!top.empty()) {
+    int wide = 0;
+    for (const std::string& s : top) wide = std::max(wide, widthOf(s));
+    drawPanel(0, 0, float(wide + 8), float(4 + kLineHeight * int(top.size())));
+    glColor3f(0.95f, 0.95f, 0.95f);
+    for (std::size_t k = 0; k < top.size(); ++k) drawLine(top[k], 4, float(4 + kLineHeight * k));
+  }
+  if (!hud.alert.empty()) {
+    const float y = float(6 + kLineHeight * int(top.size()));
+    drawPanel(0, y - 2, float(widthOf(hud.alert) + 8), y + kLineHeight);
+    glColor3f(1.0f, 0.35f, 0.3f);
+    drawLine(hud.alert, 4, y);
+  }
+  if (!hud.hint.empty()) {
+    drawPanel(0, h - kLineHeight - 4, w, h);
+    glColor3f(0.8f, 0.8f, 0.8f);
+    drawLine(hud.hint, 4, h - kLineHeight - 1);
+  }
+  if (!hud.help.empty()) {
+    int wide = 0;
+    for (const std::string& s : hud.help) wide = std::max(wide, widthOf(s));
+    const float boxW = float(wide + 24), boxH = float(kLineHeight * int(hud.help.size()) + 20);
+    const float x0 = (w - boxW) / 2, y0 = std::max(0.0f, (h - boxH) / 2);
+    drawPanel(x0, y0, x0 + boxW, y0 + boxH);
+    glColor3f(1.0f, 1.0f, 0.75f);
+    for (std::size_t k = 0; k < hud.help.size(); ++k)
+      drawLine(hud.help[k], x0 + 12, y0 + 10 + float(kLineHeight * k));
+  }
+  glPopAttrib();
+}
+
+}  // namespace a3::render

@@ -1,0 +1,20 @@
+#pragma once
+// Text over the picture (stb_easy_font): status lines, an alert, a key hint, a help overlay.
+
+#include <string>
+#include <vector>
+
+namespace a3::render {
+
+/// What the HUD says; the front end writes it, the renderer only lays it out.
+struct HudText {
+  std::vector<std::string> status;  ///< top-left, one per line
+  std::string alert;                ///< red, under the status (divergence, warnings); may be empty
+  std::string hint;                 ///< bottom line (the keys)
+  std::vector<std::string> help;    ///< centred overlay when not empty
+};
+
+/// Draws text in pixel coordinates over whatever is in the framebuffer.
+void drawHud(const HudText& text, int width, int height);
+
+}  // namespace a3::render

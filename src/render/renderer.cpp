@@ -1,0 +1,237 @@
+#include "renderer.h"
+
+#include <GL/gl.h>
+
+#include <cmath>
+
+namespace a3::render {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void colourOf(SpringKind kind, float* rgb) {
+  switch (kind) {
+    case SpringKind::kStructural: rgb[0] = 0.92f, rgb[1] = 0.92f, rgb[2] = 0.92f; return;
+    case SpringKind::kShear: rgb[0] = 0.30f, rgb[1] = 0.85f, rgb[2] = 0.35f; return;
+    case SpringKind::kFlex: rgb[0] = 0.35f, rgb[1] = 0.55f, rgb[2] = 1.00f; return;
+    case SpringKind::kOther: rgb[0] = 1.00f, rgb[1] = 0.80f, rgb[2] = 0.30f; return;
+  }
+}
+
+void material(const float* diffuse, const float* specular, float shininess) {
+  const float ambient[4] = {diffuse[0] * 0.35f, diffuse[1] * 0.35f, diffuse[2] * 0.35f, 1};
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+}
+
+static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(int), "triangles must be packed index triples");
+
+}  // namespace
+
+double referenceFloorFor(const CameraSpec& camera) {
+  return camera.target.y() - 0.4 * camera.distance;
+}
+
+Renderer::Renderer() {
+  // Unit sphere, stacks × slices: each stack is one strip of (slices + 1) vertex pairs.
+  sphereStacks_ = 16;
+  sphereSlices_ = 32;
+  for (int i = 0; i < sphereStacks_; ++i) {
+    for (int j = 0; j <= sphereSlices_; ++j) {
+      const double phi = 2 * kPi * j / sphereSlices_;
+      for (int k = 0; k < 2; ++k) {
+        const double theta = kPi * (i + k) / sphereStacks_;
+        sphere_.push_back(float(std::sin(theta) * std::cos(phi)));
+        sphere_.push_back(float(std::cos(theta)));
+        sphere_.push_back(float(std::sin(theta) * std::sin(phi)));
+      }
+    }
+  }
+}
+
+void Renderer::setUpLights() {
+  // Lights are placed in eye space (identity modelview): a key light above-left behind the
+  // viewer, a dimmer fill from the right, so the cloth reads the same from every orbit angle.
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const float keyPos[4] = {-0.5f, 0.8f, 1.0f, 0.0f};
+  const float keyDiffuse[4] = {0.85f, 0.85f, 0.85f, 1};
+  const float keySpecular[4] = {0.4f, 0.4f, 0.4f, 1};
+  const float fillPos[4] = {1.0f, 0.2f, 0.6f, 0.0f};
+  const float fillDiffuse[4] = {0.3f, 0.3f, 0.32f, 1};
+  const float black[4] = {0, 0, 0, 1};
+  const float ambient[4] = {0.25f, 0.25f, 0.25f, 1};
+  glLightfv(GL_LIGHT0, GL_POSITION, keyPos);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, keyDiffuse);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, keySpecular);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, black);
+  glLightfv(GL_LIGHT1, GL_POSITION, fillPos);
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, fillDiffuse);
+  glLightfv(GL_LIGHT1, GL_SPECULAR, black);
+  glLightfv(GL_LIGHT1, GL_AMBIENT, black);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_LIGHT1);
+}
+
+void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& options) {
+  glViewport(0, 0, view.width, view.height);
+  glClearColor(0.08f, 0.09f, 0.12f, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_NORMALIZE);
+  setUpLights();
+
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(view.projection.data());  // Eigen is column-major, as GL expects
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(view.view.data());
+
+  const Eigen::Vector3d centre =
+      g.points.cols() > 0 ? Eigen::Vector3d(g.points.rowwise().mean()) : Eigen::Vector3d::Zero();
+  drawFloor(g.floorHeight ? *g.floorHeight : options.referenceFloor, centre);
+  for (const SphereShape& s : g.spheres) drawSphere(s);
+
+  const bool surface = !options.wireframe && !g.triangles.empty();
+  if (surface) drawSurface(g);
+  // The shaded cloth hides its springs, except those --show-springs asks for.
+  if (!surface || options.highlight >= 0) drawSegments(g, !surface, options.highlight);
+  drawPoints(g, surface, options.highlight);
+}
+
+void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
+  // A red checkerboard 12 × 12 units around the scene's centre, lit from above.
+  glEnable(GL_LIGHTING);
+  const float dark[4] = {0.55f, 0.08f, 0.07f, 1}, light[4] = {0.75f, 0.13f, 0.11f, 1};
+  const float specular[4] = {0, 0, 0, 1};
+  const int cells = 12;
+  const double size = 1.0, x0 = std::floor(around.x()) - cells / 2,
+               z0 = std::floor(around.z()) - cells / 2;
+  // Pulled back in depth a little so particles and springs lying on it stay visible.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);
+  glNormal3f(0, 1, 0);
+  for (int a = 0; a < cells; ++a) {
+    for (int b = 0; b < cells; ++b) {
+      material((a + b) % 2 ? dark : light, specular, 1);
+      const double x = x0 + a * size, z = z0 + b * size;
+      glBegin(GL_QUADS);
+      glVertex3d(x, y, z);
+      glVertex3d(x, y, z + size);
+      glVertex3d(x + size, y, z + size);
+      glVertex3d(x + size, y, z);
+      glEnd();
+    }
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::drawSphere(const SphereShape& s) {
+  glEnable(GL_LIGHTING);
+  const float yellow[4] = {0.9f, 0.8f, 0.1f, 1}, specular[4] = {0.5f, 0.5f, 0.4f, 1};
+  material(yellow, specular, 40);
+  glPushMatrix();
+  glTranslated(s.center.x(), s.center.y(), s.center.z());
+  glScaled(s.radius, s.radius, s.radius);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, sphere_.data());
+  glNormalPointer(GL_FLOAT, 0, sphere_.data());
+  const int strip = 2 * (sphereSlices_ + 1);
+  for (int i = 0; i < sphereStacks_; ++i) glDrawArrays(GL_TRIANGLE_STRIP, i * strip, strip);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glPopMatrix();
+}
+
+void Renderer::drawSurface(const Geometry& g) {
+  // White cloth, lit on both sides with the per-vertex normals (GL flips them for back faces).
+  glEnable(GL_LIGHTING);
+  const float white[4] = {0.92f, 0.92f, 0.92f, 1}, specular[4] = {0.25f, 0.25f, 0.25f, 1};
+  material(white, specular, 30);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_DOUBLE, 0, g.points.data());
+  glNormalPointer(GL_DOUBLE, 0, g.normals.data());
+  glDrawElements(GL_TRIANGLES, GLsizei(3 * g.triangles.size()), GL_UNSIGNED_INT,
+                 g.triangles.data());
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+void Renderer::drawSegments(const Geometry& g, bool all, int highlight) {
+  glDisable(GL_LIGHTING);
+  lineVertices_.clear();
+  lineColours_.clear();
+  auto add = [&](const Segment& s, const float* rgb) {
+    for (int end : {s.i, s.j}) {
+      for (int d = 0; d < 3; ++d) lineVertices_.push_back(float(g.points(d, end)));
+      lineColours_.insert(lineColours_.end(), rgb, rgb + 3);
+    }
+  };
+  if (all) {
+    for (const Segment& s : g.segments) {
+      float rgb[3];
+      colourOf(s.kind, rgb);
+      add(s, rgb);
+    }
+  }
+  const std::size_t plain = lineVertices_.size() / 3;
+  if (highlight >= 0) {
+    const float orange[3] = {1.0f, 0.45f, 0.0f};
+    for (const Segment& s : g.segments)
+      if (s.i == highlight || s.j == highlight) add(s, orange);
+  }
+  if (lineVertices_.empty()) return;
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, lineVertices_.data());
+  glColorPointer(3, GL_FLOAT, 0, lineColours_.data());
+  glLineWidth(1.0f);
+  glDrawArrays(GL_LINES, 0, GLsizei(plain));
+  const std::size_t total = lineVertices_.size() / 3;
+  if (total > plain) {
+    glLineWidth(3.0f);
+    glDrawArrays(GL_LINES, GLint(plain), GLsizei(total - plain));
+    glLineWidth(1.0f);
+  }
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {
+  glDisable(GL_LIGHTING);
+  // Free particles cyan, pinned ones magenta and larger, the highlighted one orange.
+  for (int pass = 0; pass < 3; ++pass) {
+    pointVertices_.clear();
+    for (Eigen::Index i = 0; i < g.points.cols(); ++i) {
+      const bool pinned = i < Eigen::Index(g.pinned.size()) && g.pinned[i];
+      const bool chosen = i == highlight;
+      const bool inPass = pass == 0 ? (!pinned && !chosen && !pinnedOnly)
+                                    : pass == 1 ? (pinned && !chosen) : chosen;
+      if (!inPass) continue;
+      for (int d = 0; d < 3; ++d) pointVertices_.push_back(float(g.points(d, i)));
+    }
+    if (pointVertices_.empty()) continue;
+    static const float colours[3][3] = {{0.3f, 0.9f, 1.0f}, {1.0f, 0.2f, 0.9f}, {1.0f, 0.45f, 0.0f}};
+    static const float sizes[3] = {5.0f, 9.0f, 10.0f};
+    glColor3fv(colours[pass]);
+    glPointSize(sizes[pass]);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, pointVertices_.data());
+    glDrawArrays(GL_POINTS, 0, GLsizei(pointVertices_.size() / 3));
+    glDisableClientState(GL_VERTEX_ARRAY);
+  }
+  glPointSize(1.0f);
+}
+
+}  // namespace a3::render

@@ -1,0 +1,77 @@
+#include "view.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace a3::render {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+double radians(double degrees) { return degrees * kPi / 180.0; }
+}  // namespace
+
+Eigen::Vector3d orbitEye(const CameraSpec& c) {
+  const double yaw = radians(c.yaw), pitch = radians(c.pitch);
+  return c.target + c.distance * Eigen::Vector3d(std::cos(pitch) * std::sin(yaw),
+                                                 std::sin(pitch),
+                                                 std::cos(pitch) * std::cos(yaw));
+}
+
+Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                       const Eigen::Vector3d& up) {
+  // Rows of the rotation are the camera's axes in world coordinates: s (right), u (up), -f.
+  const Eigen::Vector3d f = (target - eye).normalized();
+  const Eigen::Vector3d s = f.cross(up).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m.block<3, 1>(0, 3) = -m.block<3, 3>(0, 0) * eye;
+  return m;
+}
+
+Eigen::Matrix4d perspective(double fovyDegrees, double aspect, double zNear, double zFar) {
+  const double f = 1.0 / std::tan(radians(fovyDegrees) / 2.0);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m(0, 0) = f / aspect;
+  m(1, 1) = f;
+  m(2, 2) = (zNear + zFar) / (zNear - zFar);
+  m(2, 3) = 2.0 * zNear * zFar / (zNear - zFar);
+  m(3, 2) = -1.0;
+  return m;
+}
+
+View makeView(const CameraSpec& camera, int width, int height) {
+  View v;
+  v.width = std::max(width, 1);
+  v.height = std::max(height, 1);
+  v.eye = orbitEye(camera);
+  // Straight up or down, +y is no longer a usable up vector: fall back to the yaw's forward.
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  if (std::abs(std::cos(radians(camera.pitch))) < 1e-6)
+    up = Eigen::Vector3d(-std::sin(radians(camera.yaw)), 0, -std::cos(radians(camera.yaw)));
+  v.view = lookAt(v.eye, camera.target, up);
+  const double d = std::max(camera.distance, 1e-3);
+  v.projection = perspective(camera.fovy, double(v.width) / v.height, 0.02 * d, 50.0 * d);
+  return v;
+}
+
+std::optional<Eigen::Vector2d> projectToPixel(const View& v, const Eigen::Vector3d& p) {
+  const Eigen::Vector4d clip = v.projection * v.view * p.homogeneous();
+  if (!(clip.w() > 0.0)) return std::nullopt;
+  // Normalized device coordinates in [-1, 1], then the viewport (y flipped to go down).
+  const double xn = clip.x() / clip.w(), yn = clip.y() / clip.w();
+  return Eigen::Vector2d((xn + 1.0) * 0.5 * v.width, (1.0 - yn) * 0.5 * v.height);
+}
+
+Eigen::Vector3d rayThroughPixel(const View& v, double x, double y) {
+  const double xn = 2.0 * x / v.width - 1.0, yn = 1.0 - 2.0 * y / v.height;
+  // A point on the far side of the near plane in clip space, back to the world.
+  const Eigen::Matrix4d inv = (v.projection * v.view).inverse();
+  const Eigen::Vector4d w = inv * Eigen::Vector4d(xn, yn, 1.0, 1.0);
+  return (w.head<3>() / w.w() - v.eye).normalized();
+}
+
+}  // namespace a3::render

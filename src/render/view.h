@@ -1,0 +1,42 @@
+#pragma once
+// The camera's matrices, built with Eigen (no GLU): the renderer loads them with glLoadMatrixd,
+// and picking and tests project points with the very same matrices.
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "a3/camera.h"
+
+namespace a3::render {
+
+/// Where the camera is and what it sees, for an image of width × height pixels.
+struct View {
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();        ///< world → eye
+  Eigen::Matrix4d projection = Eigen::Matrix4d::Identity();  ///< eye → clip
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();             ///< camera position (world)
+  int width = 1;
+  int height = 1;
+};
+
+/// Position of the orbit camera: target + distance (cos p sin y, sin p, cos p cos y).
+Eigen::Vector3d orbitEye(const CameraSpec& camera);
+
+/// World → eye for a camera at eye looking at target with +y up (gluLookAt's matrix).
+Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                       const Eigen::Vector3d& up);
+
+/// Eye → clip for a vertical field of view fovy (degrees) (gluPerspective's matrix):
+/// f = cot(fovy/2); [f/a 0 0 0; 0 f 0 0; 0 0 (n+f)/(n-f) 2nf/(n-f); 0 0 -1 0].
+Eigen::Matrix4d perspective(double fovyDegrees, double aspect, double zNear, double zFar);
+
+/// The orbit camera's view of a width × height image; near and far planes scale with distance.
+View makeView(const CameraSpec& camera, int width, int height);
+
+/// Pixel coordinates (x right, y down from the top-left corner, pixel centres at +0.5) of a
+/// world point, or nothing when it lies behind the camera.
+std::optional<Eigen::Vector2d> projectToPixel(const View& view, const Eigen::Vector3d& p);
+
+/// The world-space unit direction of the ray from the eye through pixel (x, y).
+Eigen::Vector3d rayThroughPixel(const View& view, double x, double y);
+
+}  // namespace a3::render
