@@ -22,7 +22,7 @@ std::vector<std::string> hudStatus(const Simulation& sim, char solver, const Fra
   lines.push_back(format("t %.3f s   energy %.5g J", sys.time(), sys.energy(sys.state(), sys.time())) +
                   "   step " + std::to_string(sim.steps()));
   if (timing) {
-    lines.push_back(format("%d steps/frame   %.3f ms/step   %.0f fps", timing->stepsPerFrame,
+    lines.push_back(format("%.0f steps/frame   %.3f ms/step   %.0f fps", timing->stepsPerFrame,
                            timing->msPerStep, timing->fps) +
                     (timing->behind ? "   (cannot keep up: slow motion)" : ""));
   }

@@ -1,1 +1,449 @@
-int main(){}
+// a3: the interactive window (freeglut). The simulation runs in real time; keys and the mouse
+// drive the camera, the systems and the swing. Scripted runs (--keys, --quit-after,
+// --screenshot) let tests drive the window under Xvfb.
+
+#include <GL/freeglut.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "a3/mechanical_system.h"
+#include "a3/mouse_spring.h"
+#include "a3/scene_registry.h"
+#include "hud.h"
+#include "hud_status.h"
+#include "image.h"
+#include "options.h"
+#include "renderer.h"
+#include "view_options.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kMaxFrameTime = 0.1;    // simulated seconds one frame may cover at most
+constexpr double kStepBudget = 0.030;    // wall seconds of stepping per frame before giving up
+constexpr double kGrabRadius = 25.0;     // pixels: how close to a particle a grab must start
+constexpr double kGrabOmega = 50.0;      // rad/s: the mouse spring's k = ω² m of the particle
+
+/// The options only the window has: scripted runs.
+struct WindowOptions {
+  std::string keys;        ///< keys fed one per frame, e.g. "t t s w"
+  long quitAfter = -1;     ///< frames to run before quitting, or -1
+  std::string screenshot;  ///< PNG of the last frame, written when quitting
+};
+
+const char* const kHint =
+    "h help   space pause   t system   s swing   w wireframe   r reset   q quit";
+
+// A tab separates a key from what it does (the HUD aligns the second column).
+const std::vector<std::string> kHelp = {
+    "keys",
+    "  t\tnext system (every registered scene, in turn)",
+    "  s\tstart / stop swinging the pinned particles",
+    "  w\twireframe (springs by kind) / smooth-shaded cloth",
+    "  r\treset the current system (also after a divergence)",
+    "  space\tpause / run",
+    "  .\tone step while paused",
+    "  p\tsave a PNG screenshot in the current directory",
+    "  h\tthis help",
+    "  q, Esc\tquit",
+    "mouse",
+    "  left drag\torbit the camera",
+    "  wheel, right drag\tzoom",
+    "  shift + left drag\tpull a particle with a spring",
+    "springs: white structural, green shear, blue flex; orange: --show-springs",
+};
+
+/// A key from --keys: one character, or space / esc / dot by name.
+bool parseKeyToken(const std::string& token, unsigned char& key) {
+  if (token == "space") key = ' ';
+  else if (token == "esc") key = 27;
+  else if (token == "dot") key = '.';
+  else if (token.size() == 1) key = static_cast<unsigned char>(token[0]);
+  else return false;
+  return true;
+}
+
+class Window {
+ public:
+  Window(a3::app::Options opts, a3::app::ViewOptions view, WindowOptions script,
+         std::vector<unsigned char> keys)
+      : opts_(std::move(opts)), view_(view), script_(std::move(script)), keys_(std::move(keys)) {
+    width_ = opts_.imageWidth;
+    height_ = opts_.imageHeight;
+    wireframe_ = view_.wireframe;
+    const auto& all = a3::scenes();
+    for (std::size_t k = 0; k < all.size(); ++k)
+      if (all[k].name == opts_.system) sceneIndex_ = k;
+    load();
+  }
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int exitStatus() const { return exitStatus_; }
+
+  void display() {
+    if (nextKey_ < keys_.size()) key(keys_[nextKey_++]);
+    if (!paused_) advance();
+    else last_ = Clock::now();
+    draw();
+    ++frame_;
+    if (script_.quitAfter >= 0 && frame_ >= script_.quitAfter) quit_ = true;
+    if (screenshotRequested_) {
+      screenshotRequested_ = false;
+      saveScreenshot(nextScreenshotName());
+    }
+    if (quit_) {
+      if (!script_.screenshot.empty() && !saveScreenshot(script_.screenshot)) exitStatus_ = 2;
+      glutLeaveMainLoop();
+      return;
+    }
+    glutSwapBuffers();
+  }
+
+  void reshape(int w, int h) {
+    width_ = std::max(w, 1);
+    height_ = std::max(h, 1);
+  }
+
+  void key(unsigned char k) {
+    a3::MechanicalSystem* mech = mechanical();
+    switch (k) {
+      case 't':
+        endDrag();
+        sceneIndex_ = (sceneIndex_ + 1) % a3::scenes().size();
+        opts_.system = std::string(a3::scenes()[sceneIndex_].name);
+        load();
+        break;
+      case 's':
+        if (mech) mech->swing().toggle(mech->time());
+        break;
+      case 'w': wireframe_ = !wireframe_; break;
+      case 'r':
+        endDrag();
+        sim_->reset();
+        if (pausedByDivergence_) paused_ = pausedByDivergence_ = false;
+        debt_ = 0;
+        break;
+      case ' ':
+        paused_ = !paused_;
+        pausedByDivergence_ = false;
+        break;
+      case '.':
+        if (paused_ && !sim_->divergence()) {
+          sim_->step();
+          timing_.stepsPerFrame = 1;
+        }
+        break;
+      case 'h': help_ = !help_; break;
+      case 'p': screenshotRequested_ = true; break;
+      case 'q':
+      case 27: quit_ = true; break;
+      // --- scenes: `d` (wind on/off) goes here, with the arrow keys (move the sphere) in
+      // special() below. ---
+      default: break;
+    }
+    glutPostRedisplay();
+  }
+
+  void special(int /*key*/) {
+    // --- scenes: the arrow keys (GLUT_KEY_LEFT/RIGHT/UP/DOWN) move the sphere here. ---
+  }
+
+  void mouse(int button, int state, int x, int y) {
+    if (state == GLUT_UP) {
+      endDrag();
+      drag_ = Drag::kNone;
+      return;
+    }
+    lastX_ = x;
+    lastY_ = y;
+    if (button == 3 || button == 4) {  // freeglut reports the wheel as buttons 3 and 4
+      camera_.distance = std::clamp(camera_.distance * (button == 3 ? 0.9 : 1.0 / 0.9), 0.3, 200.0);
+      return;
+    }
+    if (button == GLUT_LEFT_BUTTON && (glutGetModifiers() & GLUT_ACTIVE_SHIFT)) {
+      drag_ = beginGrab(x, y) ? Drag::kGrab : Drag::kNone;
+      return;
+    }
+    drag_ = button == GLUT_LEFT_BUTTON ? Drag::kOrbit
+            : button == GLUT_RIGHT_BUTTON ? Drag::kZoom : Drag::kNone;
+  }
+
+  void motion(int x, int y) {
+    const int dx = x - lastX_, dy = y - lastY_;
+    lastX_ = x;
+    lastY_ = y;
+    switch (drag_) {
+      case Drag::kOrbit:
+        camera_.yaw -= 0.4 * dx;
+        camera_.pitch = std::clamp(camera_.pitch + 0.4 * dy, -89.0, 89.0);
+        break;
+      case Drag::kZoom:
+        camera_.distance = std::clamp(camera_.distance * std::exp(0.01 * dy), 0.3, 200.0);
+        break;
+      case Drag::kGrab: moveGrab(x, y); break;
+      case Drag::kNone: break;
+    }
+    glutPostRedisplay();
+  }
+
+ private:
+  enum class Drag { kNone, kOrbit, kZoom, kGrab };
+
+  a3::MechanicalSystem* mechanical() {
+    return dynamic_cast<a3::MechanicalSystem*>(&sim_->system());
+  }
+
+  void load() {
+    sim_ = std::make_unique<a3::Simulation>(a3::app::makeSimulation(opts_, &camera_));
+    highlight_ = view_.showSprings < sim_->system().particleCount() ? view_.showSprings : -1;
+    paused_ = pausedByDivergence_ = false;
+    debt_ = 0;
+    last_ = Clock::now();
+  }
+
+  /// Real time: the frame's wall time (at most kMaxFrameTime) in steps of h, for at most
+  /// kStepBudget of wall time; when the budget runs out the clock slows down instead.
+  void advance() {
+    const Clock::time_point now = Clock::now();
+    const double wall = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    fps_ = fps_ == 0 ? 1.0 / std::max(wall, 1e-6) : 0.9 * fps_ + 0.1 / std::max(wall, 1e-6);
+    debt_ += std::min(wall, kMaxFrameTime);
+    const double h = sim_->stepSize();
+    const long wanted = static_cast<long>(std::floor(debt_ / h));
+    long done = 0;
+    const Clock::time_point start = Clock::now();
+    double spent = 0;
+    while (done < wanted) {
+      if (!sim_->step()) {
+        paused_ = pausedByDivergence_ = true;
+        break;
+      }
+      ++done;
+      spent = std::chrono::duration<double>(Clock::now() - start).count();
+      if (spent > kStepBudget) break;
+    }
+    behind_ = done < wanted && !paused_;
+    debt_ = behind_ ? 0.0 : debt_ - done * h;
+    timing_.stepsPerFrame = static_cast<int>(done);
+    timing_.msPerStep = done > 0 ? 1000.0 * spent / done : 0.0;
+  }
+
+  void draw() {
+    sim_->system().geometry(sim_->system().state(), geometry_);
+    view3d_ = a3::render::makeView(camera_, width_, height_);
+    a3::render::DrawOptions d = view_.drawOptions(camera_);
+    d.wireframe = wireframe_;
+    d.highlight = highlight_;
+    renderer_.draw(geometry_, view3d_, d);
+    if (spring_) drawGrabLine();
+
+    timing_.fps = fps_;
+    timing_.behind = behind_;
+    a3::render::HudText text;
+    text.status = a3::app::hudStatus(*sim_, opts_.solver, &timing_, paused_);
+    text.alert = a3::app::hudAlert(*sim_);
+    text.hint = kHint;
+    if (help_) text.help = kHelp;
+    a3::render::drawHud(text, width_, height_);
+  }
+
+  /// The mouse spring, as a line from the particle to the target.
+  void drawGrabLine() {
+    glDisable(GL_LIGHTING);
+    glColor3f(1.0f, 1.0f, 0.2f);
+    glLineWidth(2.0f);
+    glBegin(GL_LINES);
+    const Eigen::Vector3d a = geometry_.points.col(spring_->particle()), b = spring_->target();
+    glVertex3d(a.x(), a.y(), a.z());
+    glVertex3d(b.x(), b.y(), b.z());
+    glEnd();
+    glLineWidth(1.0f);
+  }
+
+  bool beginGrab(int x, int y) {
+    a3::MechanicalSystem* mech = mechanical();
+    if (!mech) return false;
+    const a3::render::View v = a3::render::makeView(camera_, width_, height_);
+    const Eigen::Matrix3Xd x3 = mech->particlePositions(mech->state());
+    int best = -1;
+    double bestDistance = kGrabRadius;
+    for (int i = 0; i < mech->particleCount(); ++i) {
+      if (mech->inverseMasses()[i] == 0.0) continue;  // pinned
+      const auto p = a3::render::projectToPixel(v, x3.col(i));
+      if (!p) continue;
+      const double d = (*p - Eigen::Vector2d(x, y)).norm();
+      if (d < bestDistance) bestDistance = d, best = i;
+    }
+    if (best < 0) return false;
+    // The target moves in the plane through the particle that faces the camera.
+    grabPoint_ = x3.col(best);
+    grabNormal_ = (v.eye - camera_.target).normalized();
+    const double k = kGrabOmega * kGrabOmega * mech->masses()[best];
+    spring_ = &mech->addEffect(std::make_unique<a3::MouseSpring>(best, grabPoint_, k));
+    return true;
+  }
+
+  void moveGrab(int x, int y) {
+    if (!spring_) return;
+    const a3::render::View v = a3::render::makeView(camera_, width_, height_);
+    const Eigen::Vector3d ray = a3::render::rayThroughPixel(v, x + 0.5, y + 0.5);
+    const double facing = grabNormal_.dot(ray);
+    if (std::abs(facing) < 1e-6) return;
+    // eye + s ray lies on the plane n·(p - p0) = 0.
+    const double s = grabNormal_.dot(grabPoint_ - v.eye) / facing;
+    if (s > 0) spring_->setTarget(v.eye + s * ray);
+  }
+
+  void endDrag() {
+    if (!spring_) return;
+    if (a3::MechanicalSystem* mech = mechanical()) mech->removeEffect(spring_);
+    spring_ = nullptr;
+  }
+
+  std::string nextScreenshotName() {
+    for (;; ++screenshotCount_) {
+      char name[64];
+      std::snprintf(name, sizeof name, "a3-screenshot-%03d.png", screenshotCount_);
+      if (!std::filesystem::exists(name)) return name;
+    }
+  }
+
+  bool saveScreenshot(const std::string& path) {
+    const a3::render::Image img = a3::render::readFramebuffer(width_, height_);
+    if (!a3::render::writePng(path, img)) {
+      std::fprintf(stderr, "a3: error: cannot write the screenshot '%s'\n", path.c_str());
+      return false;
+    }
+    std::error_code ec;
+    const auto full = std::filesystem::absolute(path, ec);
+    std::printf("a3: saved screenshot %s\n", ec ? path.c_str() : full.string().c_str());
+    std::fflush(stdout);
+    return true;
+  }
+
+  a3::app::Options opts_;
+  a3::app::ViewOptions view_;
+  WindowOptions script_;
+  std::vector<unsigned char> keys_;
+  std::size_t nextKey_ = 0;
+  long frame_ = 0;
+  int exitStatus_ = 0;
+
+  std::unique_ptr<a3::Simulation> sim_;
+  std::size_t sceneIndex_ = 0;
+  a3::CameraSpec camera_;
+  a3::render::View view3d_;
+  a3::render::Renderer renderer_;
+  a3::Geometry geometry_;
+  int width_ = 800, height_ = 600;
+  int highlight_ = -1;
+  bool wireframe_ = false, help_ = false, paused_ = false, pausedByDivergence_ = false;
+  bool quit_ = false, screenshotRequested_ = false;
+  int screenshotCount_ = 0;
+
+  Clock::time_point last_;
+  double debt_ = 0, fps_ = 0;
+  bool behind_ = false;
+  a3::app::FrameTiming timing_;
+
+  Drag drag_ = Drag::kNone;
+  int lastX_ = 0, lastY_ = 0;
+  a3::MouseSpring* spring_ = nullptr;
+  Eigen::Vector3d grabPoint_ = Eigen::Vector3d::Zero(), grabNormal_ = Eigen::Vector3d::UnitZ();
+};
+
+Window* window = nullptr;  // GLUT's callbacks are plain functions
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace a3;
+  CLI::App cli("a3: particle systems and cloth in a window", "a3");
+  app::Options opts;
+  std::string solverArg, stepArg;
+  app::addCommonOptions(cli, opts, solverArg, stepArg);
+  app::ViewOptions view;
+  app::addViewOptions(cli, view);
+  WindowOptions script;
+  cli.add_option("--keys", script.keys,
+                 "keys to press, one per frame, separated by spaces (e.g. \"t t s w\"; "
+                 "space, esc and dot by name)");
+  cli.add_option("--quit-after", script.quitAfter, "quit after this many frames (>= 1)");
+  cli.add_option("--screenshot", script.screenshot, "save the last frame as a PNG when quitting");
+  if (auto status = app::parse(cli, argc, argv, opts, solverArg, stepArg)) return *status;
+
+  std::vector<unsigned char> keys;
+  {
+    std::istringstream in(script.keys);
+    std::string token;
+    while (in >> token) {
+      unsigned char k = 0;
+      if (!parseKeyToken(token, k)) {
+        std::fprintf(stderr, "a3: error: --keys: '%s' is not a key; expected single characters "
+                             "or space, esc, dot\n", token.c_str());
+        return 2;
+      }
+      keys.push_back(k);
+    }
+  }
+  if (cli.count("--quit-after") && script.quitAfter < 1) {
+    std::fprintf(stderr, "a3: error: --quit-after %ld: expected a number of frames >= 1\n",
+                 script.quitAfter);
+    return 2;
+  }
+
+  try {
+    CameraSpec camera;
+    const Simulation probe = app::makeSimulation(opts, &camera);
+    if (auto bad = app::checkViewOptions(view, probe.system().particleCount())) {
+      std::fprintf(stderr, "a3: error: %s\n", bad->c_str());
+      return 2;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "a3: error: %s\n", e.what());
+    return 2;
+  }
+
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    std::fprintf(stderr, "a3: no display; run under xvfb-run, or use a3-headless --png\n");
+    return 1;
+  }
+
+  // GLUT sees only the program's name: the options above are ours.
+  int glutArgc = 1;
+  char name[] = "a3";
+  char* glutArgv[] = {name, nullptr};
+  glutInit(&glutArgc, glutArgv);
+  glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
+  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
+  glutInitWindowSize(opts.imageWidth, opts.imageHeight);
+  glutCreateWindow("a3: particle systems and cloth");
+
+  auto win = std::make_unique<Window>(opts, view, script, std::move(keys));
+  window = win.get();
+  glutDisplayFunc([] { window->display(); });
+  glutIdleFunc([] { glutPostRedisplay(); });
+  glutReshapeFunc([](int w, int h) { window->reshape(w, h); });
+  glutKeyboardFunc([](unsigned char k, int, int) { window->key(k); });
+  glutSpecialFunc([](int k, int, int) { window->special(k); });
+  glutMouseFunc([](int b, int s, int x, int y) { window->mouse(b, s, x, y); });
+  glutMotionFunc([](int x, int y) { window->motion(x, y); });
+  glutMainLoop();
+  const int status = win->exitStatus();
+  window = nullptr;
+  return status;
+}

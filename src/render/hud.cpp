@@ -67,8 +67,8 @@ void drawHud(const HudText& hud, int width, int height) {
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  // Scale 2 on ordinary windows, 1 on thumbnails.
-  const double scale = height >= 400 ? 2.0 : 1.0;
+  // Glyphs are 7 units tall: larger on larger pictures, 1:1 on thumbnails.
+  const double scale = width >= 1000 && height >= 600 ? 2.0 : width >= 640 ? 1.5 : 1.0;
   loadPixelProjection(width, height, scale);
   const float w = float(width / scale), h = float(height / scale);
 
@@ -92,14 +92,30 @@ void drawHud(const HudText& hud, int width, int height) {
     drawLine(hud.hint, 4, h - kLineHeight - 1);
   }
   if (!hud.help.empty()) {
-    int wide = 0;
-    for (const std::string& s : hud.help) wide = std::max(wide, widthOf(s));
+    // "key\twhat it does": the second column starts after the widest key.
+    int keyWidth = 0, wide = 0;
+    for (const std::string& s : hud.help) {
+      const std::size_t tab = s.find('\t');
+      if (tab == std::string::npos) continue;
+      keyWidth = std::max(keyWidth, widthOf(s.substr(0, tab)));
+    }
+    const int column = keyWidth + 10;
+    for (const std::string& s : hud.help) {
+      const std::size_t tab = s.find('\t');
+      wide = std::max(wide, tab == std::string::npos ? widthOf(s)
+                                                     : column + widthOf(s.substr(tab + 1)));
+    }
     const float boxW = float(wide + 24), boxH = float(kLineHeight * int(hud.help.size()) + 20);
-    const float x0 = (w - boxW) / 2, y0 = std::max(0.0f, (h - boxH) / 2);
+    const float x0 = std::max(0.0f, (w - boxW) / 2), y0 = std::max(0.0f, (h - boxH) / 2);
     drawPanel(x0, y0, x0 + boxW, y0 + boxH);
     glColor3f(1.0f, 1.0f, 0.75f);
-    for (std::size_t k = 0; k < hud.help.size(); ++k)
-      drawLine(hud.help[k], x0 + 12, y0 + 10 + float(kLineHeight * k));
+    for (std::size_t k = 0; k < hud.help.size(); ++k) {
+      const std::string& s = hud.help[k];
+      const float y = y0 + 10 + float(kLineHeight * k);
+      const std::size_t tab = s.find('\t');
+      drawLine(s.substr(0, tab), x0 + 12, y);
+      if (tab != std::string::npos) drawLine(s.substr(tab + 1), x0 + 12 + float(column), y);
+    }
   }
   glPopAttrib();
 }
