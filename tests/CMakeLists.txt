@@ -21,3 +21,23 @@ target_compile_definitions(a3_cli_tests PRIVATE
   A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(a3_cli_tests a3-headless)
 gtest_discover_tests(a3_cli_tests DISCOVERY_TIMEOUT 30)
+
+# Pictures drawn offscreen (OSMesa) in the test process: snapshots and golden images.
+file(GLOB A3_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
+add_executable(a3_render_tests ${A3_RENDER_TESTS})
+target_link_libraries(a3_render_tests PRIVATE a3_offscreen GTest::gtest_main)
+target_compile_definitions(a3_render_tests PRIVATE
+  A3_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/golden")
+gtest_discover_tests(a3_render_tests DISCOVERY_TIMEOUT 30)
+
+# The picture options of a3-headless and the window under Xvfb, run as a user would.
+add_executable(a3_picture_cli_tests cli/headless_frames_test.cpp cli/window_test.cpp)
+target_link_libraries(a3_picture_cli_tests PRIVATE a3_render GTest::gtest_main)
+target_compile_definitions(a3_picture_cli_tests PRIVATE
+  A3_HEADLESS="$<TARGET_FILE:a3-headless>"
+  A3_WINDOW="$<TARGET_FILE:a3>"
+  A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(a3_picture_cli_tests a3-headless a3)
+# Each Xvfb server is a process of its own: run these one at a time, never hang.
+gtest_discover_tests(a3_picture_cli_tests DISCOVERY_TIMEOUT 30
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)

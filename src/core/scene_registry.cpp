@@ -12,7 +12,7 @@ Scene makeSimple(const SceneOptions&) {
   Scene s;
   s.system = std::make_unique<SimpleSystem>();
   s.camera.distance = 4.0;
-  s.camera.pitch = 0.0;
+  s.camera.pitch = 10.0;
   s.solver = 'r';
   s.stepSize = 0.05;
   return s;
@@ -20,15 +20,16 @@ Scene makeSimple(const SceneOptions&) {
 Scene makePendulum(const SceneOptions&) {
   Scene s;
   s.system = std::make_unique<PendulumSystem>();
-  s.camera.target = Eigen::Vector3d(0, 0, 0);
-  s.camera.distance = 5.0;
+  s.camera.target = Eigen::Vector3d(0, 0.3, 0);
+  s.camera.distance = 4.0;
   return s;
 }
 Scene makeChain(const SceneOptions&) {
   Scene s;
   s.system = std::make_unique<ChainSystem>();
-  s.camera.target = Eigen::Vector3d(0, 0, 0);
+  s.camera.target = Eigen::Vector3d(0.2, 0, 0);
   s.camera.distance = 5.0;
+  s.camera.pitch = 10.0;
   return s;
 }
 Scene makeCloth(const SceneOptions& o) {

@@ -16,6 +16,7 @@ struct Image {
 };
 
 /// Reads the current GL framebuffer (glReadPixels, whose rows go up) into a top-down image.
+/// (In framebuffer.cpp: the only GL call here, so PNG files can be used without GL.)
 Image readFramebuffer(int width, int height);
 
 /// Writes img as a PNG; false (and errno from the OS) when the file cannot be written.

@@ -2,6 +2,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace a3::render {
@@ -80,7 +81,7 @@ void Renderer::setUpLights() {
 
 void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& options) {
   glViewport(0, 0, view.width, view.height);
-  glClearColor(0.08f, 0.09f, 0.12f, 1.0f);
+  glClearColor(0.08f, 0.09f, 0.12f, 1.0f);  // the fog's colour below
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -96,6 +97,16 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(view.view.data());
 
+  // Linear fog in the background colour, starting well behind the scene.
+  const float background[4] = {0.08f, 0.09f, 0.12f, 1.0f};
+  const double toTarget = (view.eye - view.target).norm();
+  glEnable(GL_FOG);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glFogfv(GL_FOG_COLOR, background);
+  glFogf(GL_FOG_START, float(toTarget + 3.0));
+  glFogf(GL_FOG_END, float(3.0 * toTarget + 12.0));
+  pointScale_ = float(std::clamp(view.height / 600.0, 0.6, 2.0));
+
   const Eigen::Vector3d centre =
       g.points.cols() > 0 ? Eigen::Vector3d(g.points.rowwise().mean()) : Eigen::Vector3d::Zero();
   drawFloor(g.floorHeight ? *g.floorHeight : options.referenceFloor, centre);
@@ -106,14 +117,16 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
   // The shaded cloth hides its springs, except those --show-springs asks for.
   if (!surface || options.highlight >= 0) drawSegments(g, !surface, options.highlight);
   drawPoints(g, surface, options.highlight);
+  glDisable(GL_FOG);
 }
 
 void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
-  // A red checkerboard 12 × 12 units around the scene's centre, lit from above.
+  // A red checkerboard 40 × 40 units around the scene's centre, lit from above; fog (below)
+  // fades its far part into the background so it has no visible edge.
   glEnable(GL_LIGHTING);
   const float dark[4] = {0.55f, 0.08f, 0.07f, 1}, light[4] = {0.75f, 0.13f, 0.11f, 1};
   const float specular[4] = {0, 0, 0, 1};
-  const int cells = 12;
+  const int cells = 40;
   const double size = 1.0, x0 = std::floor(around.x()) - cells / 2,
                z0 = std::floor(around.z()) - cells / 2;
   // Pulled back in depth a little so particles and springs lying on it stay visible.
@@ -196,11 +209,13 @@ void Renderer::drawSegments(const Geometry& g, bool all, int highlight) {
   glEnableClientState(GL_COLOR_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, lineVertices_.data());
   glColorPointer(3, GL_FLOAT, 0, lineColours_.data());
-  glLineWidth(1.0f);
+  // Thin lines in a cloth's dense mesh, thicker ones for a few springs.
+  const float width = g.triangles.empty() ? 2.0f : 1.0f;
+  glLineWidth(width);
   glDrawArrays(GL_LINES, 0, GLsizei(plain));
   const std::size_t total = lineVertices_.size() / 3;
   if (total > plain) {
-    glLineWidth(3.0f);
+    glLineWidth(width + 2.0f);
     glDrawArrays(GL_LINES, GLint(plain), GLsizei(total - plain));
     glLineWidth(1.0f);
   }
@@ -210,6 +225,9 @@ void Renderer::drawSegments(const Geometry& g, bool all, int highlight) {
 
 void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {
   glDisable(GL_LIGHTING);
+  // A particle sits at the end of its springs: drawn a hair nearer than they are, it stays on
+  // top of them instead of fighting them in the depth buffer.
+  glDepthRange(0.0, 0.9995);
   // Free particles cyan, pinned ones magenta and larger, the highlighted one orange.
   for (int pass = 0; pass < 3; ++pass) {
     pointVertices_.clear();
@@ -223,15 +241,18 @@ void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {
     }
     if (pointVertices_.empty()) continue;
     static const float colours[3][3] = {{0.3f, 0.9f, 1.0f}, {1.0f, 0.2f, 0.9f}, {1.0f, 0.45f, 0.0f}};
-    static const float sizes[3] = {5.0f, 9.0f, 10.0f};
+    // Larger when they are all there is to see (no cloth surface).
+    const float sizes[3] = {g.triangles.empty() ? 10.0f : 5.0f, g.triangles.empty() ? 12.0f : 9.0f,
+                            10.0f};
     glColor3fv(colours[pass]);
-    glPointSize(sizes[pass]);
+    glPointSize(sizes[pass] * pointScale_);
     glEnableClientState(GL_VERTEX_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, pointVertices_.data());
     glDrawArrays(GL_POINTS, 0, GLsizei(pointVertices_.size() / 3));
     glDisableClientState(GL_VERTEX_ARRAY);
   }
   glPointSize(1.0f);
+  glDepthRange(0.0, 1.0);
 }
 
 }  // namespace a3::render

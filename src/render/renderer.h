@@ -43,6 +43,7 @@ class Renderer {
   // A unit sphere as triangle strips: positions double as normals.
   std::vector<float> sphere_;
   int sphereStacks_ = 0, sphereSlices_ = 0;
+  float pointScale_ = 1.0f;  ///< particle size relative to a 600-pixel-high picture
 };
 
 }  // namespace a3::render

@@ -48,6 +48,7 @@ View makeView(const CameraSpec& camera, int width, int height) {
   v.width = std::max(width, 1);
   v.height = std::max(height, 1);
   v.eye = orbitEye(camera);
+  v.target = camera.target;
   // Straight up or down, +y is no longer a usable up vector: fall back to the yaw's forward.
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();
   if (std::abs(std::cos(radians(camera.pitch))) < 1e-6)

@@ -14,6 +14,7 @@ struct View {
   Eigen::Matrix4d view = Eigen::Matrix4d::Identity();        ///< world → eye
   Eigen::Matrix4d projection = Eigen::Matrix4d::Identity();  ///< eye → clip
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();             ///< camera position (world)
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();          ///< the point it looks at
   int width = 1;
   int height = 1;
 };

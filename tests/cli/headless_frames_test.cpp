@@ -1,0 +1,114 @@
+// a3-headless's pictures as a user asks for them: --png, --size, --frames/--fps, bad input.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "image.h"
+#include "run_command.h"
+
+namespace a3 {
+namespace {
+
+using test::runCommand;
+using test::tmpPath;
+
+std::string headless(const std::string& args) { return std::string(A3_HEADLESS) + " " + args; }
+
+/// Distinct colours of an image: a blank picture has one.
+std::size_t colourCount(const render::Image& img) {
+  std::set<std::uint32_t> c;
+  for (std::size_t p = 0; p + 3 < img.rgba.size(); p += 4)
+    c.insert(img.rgba[p] << 16 | img.rgba[p + 1] << 8 | img.rgba[p + 2]);
+  return c.size();
+}
+
+TEST(HeadlessPng, WritesTheRequestedSize) {
+  const std::string png = tmpPath("headless-size.png");
+  std::remove(png.c_str());
+  const test::Result r = runCommand(headless("r --steps 200 --size 320x200 --png " + png));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const render::Image img = render::readPng(png);
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 200);
+  EXPECT_GT(colourCount(img), 50u);
+}
+
+TEST(HeadlessPng, DefaultSizeIs800x600) {
+  const std::string png = tmpPath("headless-default.png");
+  const test::Result r = runCommand(headless("r --steps 10 --png " + png));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const render::Image img = render::readPng(png);
+  EXPECT_EQ(img.width, 800);
+  EXPECT_EQ(img.height, 600);
+}
+
+TEST(HeadlessPng, TwoRunsGiveIdenticalBytes) {
+  for (const char* mode : {"--smooth", "--wireframe"}) {
+    const std::string a = tmpPath("headless-a.png"), b = tmpPath("headless-b.png");
+    const std::string args = std::string("r --steps 200 --size 200x150 ") + mode + " --png ";
+    ASSERT_EQ(runCommand(headless(args + a)).status, 0);
+    ASSERT_EQ(runCommand(headless(args + b)).status, 0);
+    const std::string bytesA = test::slurp(a), bytesB = test::slurp(b);
+    EXPECT_FALSE(bytesA.empty());
+    EXPECT_EQ(bytesA, bytesB) << mode;
+  }
+}
+
+TEST(HeadlessPng, SmoothAndWireframeDiffer) {
+  const std::string a = tmpPath("headless-smooth.png"), b = tmpPath("headless-wire.png");
+  ASSERT_EQ(runCommand(headless("r --steps 200 --size 200x150 --smooth --png " + a)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --steps 200 --size 200x150 --wireframe --png " + b)).status,
+            0);
+  EXPECT_NE(render::readPng(a).rgba, render::readPng(b).rgba);
+}
+
+TEST(HeadlessFrames, RateIsIndependentOfTheStepSize) {
+  // One simulated second at 10 frames per second: frames at t = 0, 0.1, …, 1.0, whatever h is.
+  // (RK4 is stable on the default cloth up to h ≈ 2.8 / ω_max ≈ 0.0146 s.)
+  for (const char* h : {"0.01", "0.0125", "0.007"}) {
+    const std::string dir = tmpPath(std::string("frames-") + h);
+    std::filesystem::remove_all(dir);
+    const test::Result r = runCommand(headless(std::string("r ") + h +
+                                               " --until 1 --fps 10 --size 64x48 --frames " + dir));
+    ASSERT_EQ(r.status, 0) << r.out;
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      (void)entry;
+      ++count;
+    }
+    EXPECT_EQ(count, 11) << "h = " << h;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/frame_00000.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir + "/frame_00010.png"));
+    EXPECT_EQ(render::readPng(dir + "/frame_00010.png").width, 64);
+  }
+}
+
+struct BadPicture {
+  const char* args;
+  const char* mustSay;
+  friend void PrintTo(const BadPicture& c, std::ostream* os) { *os << "a3-headless " << c.args; }
+};
+
+class HeadlessBadPicture : public ::testing::TestWithParam<BadPicture> {};
+
+TEST_P(HeadlessBadPicture, ExitsTwoWithAClearMessage) {
+  const test::Result r = runCommand(headless(GetParam().args));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(GetParam().mustSay), std::string::npos) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, HeadlessBadPicture,
+    ::testing::Values(BadPicture{"r --steps 1 --fps 0 --frames /tmp", "--fps"},
+                      BadPicture{"r --steps 1 --fps -3 --frames /tmp", "--fps"},
+                      BadPicture{"r --steps 1 --fps 30", "--fps"},
+                      BadPicture{"r --steps 1 --wireframe --smooth --png x.png", "--smooth"},
+                      BadPicture{"r --steps 1 --show-springs 225 --png x.png", "--show-springs"},
+                      BadPicture{"r --steps 1 --png /nonexistent-dir/x.png", "cannot write"}),
+    [](const auto& info) { return "case" + std::to_string(info.index); });
+
+}  // namespace
+}  // namespace a3

@@ -1,0 +1,93 @@
+// The window under Xvfb, driven by scripted keys: every system, wireframe, swing, screenshots.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <set>
+
+#include "image.h"
+#include "run_command.h"
+
+namespace a3 {
+namespace {
+
+using test::runCommand;
+using test::tmpPath;
+
+constexpr int kSystems = 4;  // simple, pendulum, chain, cloth (at least; t cycles through all)
+
+/// a3 under a virtual X server; `timeout` makes sure a stuck window cannot hang the suite.
+std::string underXvfb(const std::string& args) {
+  return "timeout -k 5 90 xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(A3_WINDOW) +
+         " " + args;
+}
+
+std::size_t colourCount(const render::Image& img) {
+  std::set<std::uint32_t> c;
+  for (std::size_t p = 0; p + 3 < img.rgba.size(); p += 4)
+    c.insert(img.rgba[p] << 16 | img.rgba[p + 1] << 8 | img.rgba[p + 2]);
+  return c.size();
+}
+
+TEST(Window, CyclesEverySystemInWireframeAndSwingsThenSavesAScreenshot) {
+  // Starting on the cloth: each `t` moves on; `w` and `s` are pressed on every system.
+  std::string keys;
+  for (int k = 0; k < kSystems; ++k) keys += "t w s w ";
+  const std::string png = tmpPath("window-cycle.png");
+  std::remove(png.c_str());
+  const test::Result r =
+      runCommand(underXvfb("r --size 640x480 --keys \"" + keys + "\" --quit-after 40 "
+                           "--screenshot " + png));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("saved screenshot"), std::string::npos) << r.out;
+  const render::Image img = render::readPng(png);
+  EXPECT_EQ(img.width, 640);
+  EXPECT_EQ(img.height, 480);
+  EXPECT_GT(colourCount(img), 50u);
+}
+
+TEST(Window, EverySystemDrawsSomething) {
+  // k presses of `t` from the cloth reach each system in turn; each picture has content.
+  std::set<std::string> pictures;
+  for (int k = 0; k < kSystems; ++k) {
+    std::string keys = "w ";
+    for (int i = 0; i < k; ++i) keys += "t ";
+    const std::string png = tmpPath("window-system-" + std::to_string(k) + ".png");
+    const test::Result r = runCommand(underXvfb("r --size 320x240 --keys \"" + keys +
+                                                "\" --quit-after 12 --screenshot " + png));
+    ASSERT_EQ(r.status, 0) << r.out;
+    const render::Image img = render::readPng(png);
+    ASSERT_EQ(img.width, 320) << r.out;
+    EXPECT_GT(colourCount(img), 20u) << "after " << k << " presses of t";
+    pictures.insert(std::string(img.rgba.begin(), img.rgba.end()));
+  }
+  EXPECT_EQ(pictures.size(), std::size_t(kSystems));  // four different systems on screen
+}
+
+TEST(Window, HelpPauseAndSingleStepRun) {
+  const std::string png = tmpPath("window-help.png");
+  const test::Result r = runCommand("cd " + std::string(A3_TEST_TMP) + " && " + underXvfb(
+      "e --keys \"h space dot dot r p\" --quit-after 10 --screenshot " + png));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_GT(colourCount(render::readPng(png)), 20u);
+  // `p` saved a numbered screenshot in the current directory and said where.
+  EXPECT_NE(r.out.find("a3-screenshot-"), std::string::npos) << r.out;
+}
+
+TEST(Window, WithoutADisplayItSaysWhatToDo) {
+  const test::Result r = runCommand("env -u DISPLAY " + std::string(A3_WINDOW) + " r");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("no display; run under xvfb-run, or use a3-headless --png"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(Window, BadScriptedKeysExitTwo) {
+  const test::Result r = runCommand("env -u DISPLAY " + std::string(A3_WINDOW) +
+                                    " r --keys \"t bogus\"");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("bogus"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace a3
