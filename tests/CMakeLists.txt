@@ -22,13 +22,21 @@ target_compile_definitions(a3_cli_tests PRIVATE
 add_dependencies(a3_cli_tests a3-headless)
 gtest_discover_tests(a3_cli_tests DISCOVERY_TIMEOUT 30)
 
+# Under the sanitizers, the GL libraries' own never-freed allocations are suppressed.
+set(A3_PICTURE_TEST_PROPERTIES TIMEOUT 120)
+if(A3_SANITIZE)
+  list(APPEND A3_PICTURE_TEST_PROPERTIES ENVIRONMENT
+       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
+endif()
+
 # Pictures drawn offscreen (OSMesa) in the test process: snapshots and golden images.
 file(GLOB A3_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
 add_executable(a3_render_tests ${A3_RENDER_TESTS})
 target_link_libraries(a3_render_tests PRIVATE a3_offscreen GTest::gtest_main)
 target_compile_definitions(a3_render_tests PRIVATE
   A3_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/golden")
-gtest_discover_tests(a3_render_tests DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(a3_render_tests DISCOVERY_TIMEOUT 30
+  PROPERTIES ${A3_PICTURE_TEST_PROPERTIES})
 
 # The picture options of a3-headless and the window under Xvfb, run as a user would.
 add_executable(a3_picture_cli_tests cli/headless_frames_test.cpp cli/window_test.cpp)
@@ -40,4 +48,4 @@ target_compile_definitions(a3_picture_cli_tests PRIVATE
 add_dependencies(a3_picture_cli_tests a3-headless a3)
 # Each Xvfb server is a process of its own: run these one at a time, never hang.
 gtest_discover_tests(a3_picture_cli_tests DISCOVERY_TIMEOUT 30
-  PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+  PROPERTIES RUN_SERIAL TRUE ${A3_PICTURE_TEST_PROPERTIES})

@@ -30,6 +30,7 @@ OffscreenContext::OffscreenContext(int width, int height)
 }
 
 OffscreenContext::~OffscreenContext() {
+  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
   if (impl_->context) OSMesaDestroyContext(impl_->context);
 }
 

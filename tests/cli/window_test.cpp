@@ -17,9 +17,12 @@ using test::tmpPath;
 constexpr int kSystems = 4;  // simple, pendulum, chain, cloth (at least; t cycles through all)
 
 /// a3 under a virtual X server; `timeout` makes sure a stuck window cannot hang the suite.
+/// In a sanitizer build, leak checking is off for the window alone: the X server's GL driver
+/// is unloaded before the leak check runs, so its never-freed allocations cannot be told from
+/// ours (address and undefined-behaviour checks stay on).
 std::string underXvfb(const std::string& args) {
-  return "timeout -k 5 90 xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(A3_WINDOW) +
-         " " + args;
+  return "ASAN_OPTIONS=detect_leaks=0 timeout -k 5 90 xvfb-run -a -s '-screen 0 1024x768x24' " +
+         std::string(A3_WINDOW) + " " + args;
 }
 
 std::size_t colourCount(const render::Image& img) {

@@ -30,6 +30,7 @@ struct GoldenCase {
   long steps;
   bool wireframe;
   const char* file;
+  friend void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.file; }
 };
 
 const GoldenCase kCases[] = {
