@@ -69,12 +69,15 @@ TEST(Window, EverySystemDrawsSomething) {
 
 TEST(Window, HelpPauseAndSingleStepRun) {
   const std::string png = tmpPath("window-help.png");
+  const std::string saved = tmpPath("a3-screenshot-000.png");
+  std::remove(saved.c_str());
   const test::Result r = runCommand("cd " + std::string(A3_TEST_TMP) + " && " + underXvfb(
       "e --keys \"h space dot dot r p\" --quit-after 10 --screenshot " + png));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_GT(colourCount(render::readPng(png)), 20u);
   // `p` saved a numbered screenshot in the current directory and said where.
-  EXPECT_NE(r.out.find("a3-screenshot-"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(saved), std::string::npos) << r.out;
+  EXPECT_GT(colourCount(render::readPng(saved)), 20u);
 }
 
 TEST(Window, WithoutADisplayItSaysWhatToDo) {
