@@ -277,19 +277,13 @@ class Window {
     a3::MechanicalSystem* mech = mechanical();
     if (!mech) return false;
     const a3::render::View v = a3::render::makeView(camera_, width_, height_);
-    const Eigen::Matrix3Xd x3 = mech->particlePositions(mech->state());
-    int best = -1;
-    double bestDistance = kGrabRadius;
-    for (int i = 0; i < mech->particleCount(); ++i) {
-      if (mech->inverseMasses()[i] == 0.0) continue;  // pinned
-      const auto p = a3::render::projectToPixel(v, x3.col(i));
-      if (!p) continue;
-      const double d = (*p - Eigen::Vector2d(x, y)).norm();
-      if (d < bestDistance) bestDistance = d, best = i;
-    }
+    sim_->system().geometry(sim_->system().state(), geometry_);
+    // Pixel centres are at +0.5; pinned particles cannot be pulled.
+    const int best = a3::render::pickPoint(v, geometry_.points, geometry_.pinned, x + 0.5, y + 0.5,
+                                           kGrabRadius);
     if (best < 0) return false;
     // The target moves in the plane through the particle that faces the camera.
-    grabPoint_ = x3.col(best);
+    grabPoint_ = geometry_.points.col(best);
     grabNormal_ = (v.eye - camera_.target).normalized();
     const double k = kGrabOmega * kGrabOmega * mech->masses()[best];
     spring_ = &mech->addEffect(std::make_unique<a3::MouseSpring>(best, grabPoint_, k));
@@ -299,12 +293,8 @@ class Window {
   void moveGrab(int x, int y) {
     if (!spring_) return;
     const a3::render::View v = a3::render::makeView(camera_, width_, height_);
-    const Eigen::Vector3d ray = a3::render::rayThroughPixel(v, x + 0.5, y + 0.5);
-    const double facing = grabNormal_.dot(ray);
-    if (std::abs(facing) < 1e-6) return;
-    // eye + s ray lies on the plane n·(p - p0) = 0.
-    const double s = grabNormal_.dot(grabPoint_ - v.eye) / facing;
-    if (s > 0) spring_->setTarget(v.eye + s * ray);
+    if (auto target = a3::render::pointOnPlane(v, x + 0.5, y + 0.5, grabPoint_, grabNormal_))
+      spring_->setTarget(*target);
   }
 
   void endDrag() {

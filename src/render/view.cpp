@@ -75,4 +75,29 @@ Eigen::Vector3d rayThroughPixel(const View& v, double x, double y) {
   return (w.head<3>() / w.w() - v.eye).normalized();
 }
 
+int pickPoint(const View& view, const Eigen::Matrix3Xd& points, const std::vector<bool>& skip,
+              double x, double y, double radius) {
+  int best = -1;
+  double bestDistance = radius;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    if (i < Eigen::Index(skip.size()) && skip[i]) continue;
+    const auto p = projectToPixel(view, points.col(i));
+    if (!p) continue;
+    const double d = (*p - Eigen::Vector2d(x, y)).norm();
+    if (d <= bestDistance) bestDistance = d, best = int(i);
+  }
+  return best;
+}
+
+std::optional<Eigen::Vector3d> pointOnPlane(const View& view, double x, double y,
+                                            const Eigen::Vector3d& p0, const Eigen::Vector3d& n) {
+  const Eigen::Vector3d ray = rayThroughPixel(view, x, y);
+  const double facing = n.dot(ray);
+  if (std::abs(facing) < 1e-9) return std::nullopt;
+  // eye + s ray lies on the plane n·(p - p0) = 0.
+  const double s = n.dot(p0 - view.eye) / facing;
+  if (!(s > 0)) return std::nullopt;
+  return view.eye + s * ray;
+}
+
 }  // namespace a3::render

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include "a3/camera.h"
 
@@ -39,5 +40,15 @@ std::optional<Eigen::Vector2d> projectToPixel(const View& view, const Eigen::Vec
 
 /// The world-space unit direction of the ray from the eye through pixel (x, y).
 Eigen::Vector3d rayThroughPixel(const View& view, double x, double y);
+
+/// Mouse picking: the column of points whose projection is nearest to pixel (x, y), at most
+/// radius pixels away, skipping those with skip[i] set (pinned particles); -1 when none is.
+int pickPoint(const View& view, const Eigen::Matrix3Xd& points, const std::vector<bool>& skip,
+              double x, double y, double radius);
+
+/// Where the ray through pixel (x, y) meets the plane through p0 with normal n (the mouse
+/// spring's target); nothing when the plane is edge-on or behind the camera.
+std::optional<Eigen::Vector3d> pointOnPlane(const View& view, double x, double y,
+                                            const Eigen::Vector3d& p0, const Eigen::Vector3d& n);
 
 }  // namespace a3::render

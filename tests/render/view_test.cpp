@@ -88,5 +88,48 @@ TEST(View, RayThroughAProjectedPixelPassesThroughThePoint) {
   }
 }
 
+TEST(View, PickingFindsTheParticleUnderTheMouseAndSkipsPinnedOnes) {
+  CameraSpec c;
+  c.yaw = 30;
+  const render::View v = render::makeView(c, 640, 480);
+  Eigen::Matrix3Xd x(3, 3);
+  x.col(0) = Eigen::Vector3d(-1, 1, 0);
+  x.col(1) = Eigen::Vector3d(0.2, -0.3, 0.1);
+  x.col(2) = Eigen::Vector3d(1, 1, 0);
+  const std::vector<bool> pinned = {true, false, true};
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector2d p = *render::projectToPixel(v, x.col(i));
+    // 3 pixels off: still this particle, unless it is pinned.
+    const int got = render::pickPoint(v, x, pinned, p.x() + 3, p.y(), 25);
+    EXPECT_EQ(got, pinned[i] ? -1 : i) << i;
+    EXPECT_EQ(render::pickPoint(v, x, {}, p.x() + 3, p.y(), 25), i);
+  }
+  const Eigen::Vector2d far = *render::projectToPixel(v, x.col(1)) + Eigen::Vector2d(40, 0);
+  EXPECT_EQ(render::pickPoint(v, x, pinned, far.x(), far.y(), 25), -1);
+}
+
+TEST(View, TheDragTargetFollowsTheMouseInThePlaneFacingTheCamera) {
+  CameraSpec c;
+  c.yaw = -20;
+  c.pitch = 30;
+  const render::View v = render::makeView(c, 800, 600);
+  const Eigen::Vector3d p0(0.3, -0.5, 0.2), n = (v.eye - c.target).normalized();
+  // The mouse on the particle's own pixel gives the particle back.
+  const Eigen::Vector2d at = *render::projectToPixel(v, p0);
+  EXPECT_LT((*render::pointOnPlane(v, at.x(), at.y(), p0, n) - p0).norm(), 1e-9);
+  // Anywhere else: a point of that plane, which projects back under the mouse.
+  const auto q = render::pointOnPlane(v, at.x() + 50, at.y() - 30, p0, n);
+  ASSERT_TRUE(q);
+  EXPECT_NEAR(n.dot(*q - p0), 0.0, 1e-9);
+  const Eigen::Vector2d back = *render::projectToPixel(v, *q);
+  EXPECT_LT((back - Eigen::Vector2d(at.x() + 50, at.y() - 30)).norm(), 1e-6);
+  // A plane that contains the mouse's ray (seen edge-on) gives no point.
+  const Eigen::Vector3d ray = render::rayThroughPixel(v, at.x(), at.y());
+  const Eigen::Vector3d edgeOn = ray.cross(Eigen::Vector3d::UnitY()).normalized();
+  EXPECT_FALSE(render::pointOnPlane(v, at.x(), at.y(), p0, edgeOn));
+  // A plane behind the camera gives none either.
+  EXPECT_FALSE(render::pointOnPlane(v, at.x(), at.y(), v.eye + 2 * n, n));
+}
+
 }  // namespace
 }  // namespace a3
