@@ -15,8 +15,7 @@ target_link_libraries(a3_allocation_tests PRIVATE a3_core GTest::gtest_main)
 gtest_discover_tests(a3_allocation_tests DISCOVERY_TIMEOUT 30)
 
 # Runs the executables as a user would.
-file(GLOB A3_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
-add_executable(a3_cli_tests ${A3_CLI_TESTS})
+add_executable(a3_cli_tests cli/cli_test.cpp cli/scene_cli_test.cpp)
 target_link_libraries(a3_cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(a3_cli_tests PRIVATE
   A3_HEADLESS="$<TARGET_FILE:a3-headless>"
@@ -32,3 +31,31 @@ file(GLOB A3_STABILITY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stabi
 add_executable(a3_stability_tests ${A3_STABILITY_TESTS})
 target_link_libraries(a3_stability_tests PRIVATE a3_core GTest::gtest_main)
 gtest_discover_tests(a3_stability_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS stability)
+
+# Under the sanitizers, the GL libraries' own never-freed allocations are suppressed.
+set(A3_PICTURE_TEST_PROPERTIES TIMEOUT 120)
+if(A3_SANITIZE)
+  list(APPEND A3_PICTURE_TEST_PROPERTIES ENVIRONMENT
+       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
+endif()
+
+# Pictures drawn offscreen (OSMesa) in the test process: snapshots and golden images.
+file(GLOB A3_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
+add_executable(a3_render_tests ${A3_RENDER_TESTS})
+target_link_libraries(a3_render_tests PRIVATE a3_offscreen GTest::gtest_main)
+target_compile_definitions(a3_render_tests PRIVATE
+  A3_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/golden")
+gtest_discover_tests(a3_render_tests DISCOVERY_TIMEOUT 30
+  PROPERTIES ${A3_PICTURE_TEST_PROPERTIES})
+
+# The picture options of a3-headless and the window under Xvfb, run as a user would.
+add_executable(a3_picture_cli_tests cli/headless_frames_test.cpp cli/window_test.cpp)
+target_link_libraries(a3_picture_cli_tests PRIVATE a3_render GTest::gtest_main)
+target_compile_definitions(a3_picture_cli_tests PRIVATE
+  A3_HEADLESS="$<TARGET_FILE:a3-headless>"
+  A3_WINDOW="$<TARGET_FILE:a3>"
+  A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(a3_picture_cli_tests a3-headless a3)
+# Each Xvfb server is a process of its own: run these one at a time, never hang.
+gtest_discover_tests(a3_picture_cli_tests DISCOVERY_TIMEOUT 30
+  PROPERTIES RUN_SERIAL TRUE ${A3_PICTURE_TEST_PROPERTIES})

@@ -13,7 +13,8 @@ struct WindParams {
   Eigen::Vector3d direction = Eigen::Vector3d(0, 0, 1);  ///< mean direction (normalized)
   double speed = 2.0;         ///< mean wind speed
   double gust = 0.8;          ///< amplitude of the gusts, in units of speed
-  double coefficient = 0.5;   ///< c in the force law: force per (area × speed)
+  double coefficient = 0.5;   ///< c_n: pressure, force per (area × normal speed)
+  double friction = 0.05;     ///< c_t: skin friction, force per (area × tangential speed)
   std::uint32_t seed = 1;     ///< picks the gusts' phases, frequencies and directions
 };
 
@@ -21,9 +22,11 @@ struct WindParams {
 /// sinusoids whose ω_k, φ_k, e_k come from the seed, so runs are reproducible).
 ///
 /// On a surface (the cloth's triangles) each triangle of area A, unit normal n and mean
-/// vertex velocity v̄ feels F = c ((w - v̄)·n) n A, shared equally by its three vertices: only
-/// the air's normal component pushes, and a triangle edge-on to the wind feels nothing.
-/// Without a surface each particle feels F_i = c (w - v_i) (a drag towards the air's motion).
+/// vertex velocity v̄ feels, with u = w - v̄ the air's velocity relative to it,
+///   F = A (c_n (u·n) n + c_t (u - (u·n) n)),
+/// shared equally by its three vertices: pressure on the normal component and a weaker skin
+/// friction along the surface (which is what makes a flag stream out instead of hanging
+/// edge-on). Without a surface each particle feels F_i = c_n (w - v_i).
 class Wind final : public Effect {
  public:
   Wind(const WindParams& params, std::vector<Eigen::Vector3i> triangles);

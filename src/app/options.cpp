@@ -64,7 +64,19 @@ void applySize(const std::string& text, Options& opts) {
                     "image size WxH (e.g. 800x600)");
 }
 
+/// Without a step size: the scene's own when it was made for this solver, else the solver's.
+double defaultStep(const SceneSpec& spec, const StepperInfo& stepper) {
+  return spec.solver == stepper.letter ? spec.stepSize : stepper.defaultStep;
+}
+
 }  // namespace
+
+void selectScene(Options& opts, const SceneInfo& scene) {
+  opts.system = std::string(scene.name);
+  opts.sceneFile.clear();
+  opts.spec = scene.spec(opts.scene);
+  if (!opts.stepGiven) opts.h = defaultStep(opts.spec, *findStepper(opts.solver));
+}
 
 long Options::stepCount(double defaultUntil) const {
   if (steps >= 0) return steps;
@@ -134,10 +146,8 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                           sceneNames());
       opts.spec = scene->spec(opts.scene);
     }
-    // Without a step size: the scene's own when it was made for this solver, else the solver's.
-    opts.h = !stepArg.empty()                   ? parseStepSize(stepArg)
-             : opts.spec.solver == opts.solver ? opts.spec.stepSize
-                                               : stepper->defaultStep;
+    opts.stepGiven = !stepArg.empty();
+    opts.h = opts.stepGiven ? parseStepSize(stepArg) : defaultStep(opts.spec, *stepper);
     if (app.count("--steps") && opts.steps < 0)
       throw BadArgument("--steps " + std::to_string(opts.steps) +
                         " is negative; expected a whole number >= 0");
@@ -167,12 +177,14 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
 
 Scene makeScene(const Options& opts) { return buildScene(opts.spec); }
 
-Simulation makeSimulation(const Options& opts) {
+Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
   const StepperInfo* stepper = findStepper(opts.solver);
   if (!stepper) throw std::invalid_argument("unknown solver");
   std::unique_ptr<TimeStepper> solver = stepper->make();
   if (auto* adaptive = dynamic_cast<RK45*>(solver.get())) adaptive->setTolerance(opts.tol);
-  return Simulation(makeScene(opts).system, std::move(solver), opts.h);
+  Scene made = makeScene(opts);
+  if (camera) *camera = made.camera;
+  return Simulation(std::move(made.system), std::move(solver), opts.h);
 }
 
 }  // namespace a3::app

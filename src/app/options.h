@@ -16,6 +16,7 @@ namespace a3::app {
 struct Options {
   char solver = 'r';
   double h = 0.0;  ///< the solver's default when not given
+  bool stepGiven = false;  ///< the user gave a step size (it then holds for every scene)
   std::string system = "cloth";
   std::string sceneFile;    ///< --scene FILE
   bool printScene = false;  ///< --print-scene
@@ -43,10 +44,15 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
 std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                          const std::string& solverArg, const std::string& stepArg);
 
+/// Switches opts to a built-in scene (the `t` key): its spec, and its step size for this
+/// solver unless the user gave one.
+void selectScene(Options& opts, const SceneInfo& scene);
+
 /// The scene of opts (its system, camera, default solver); throws std::invalid_argument when
 /// the parameters cannot make a system.
 Scene makeScene(const Options& opts);
 /// A simulation of opts' scene and solver; throws std::invalid_argument on a bad combination.
-Simulation makeSimulation(const Options& opts);
+/// When camera is given, it receives the scene's starting camera.
+Simulation makeSimulation(const Options& opts, CameraSpec* camera = nullptr);
 
 }  // namespace a3::app

@@ -299,6 +299,7 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
       r.nonNegative("speed", w.speed);
       r.nonNegative("gust", w.gust);
       r.nonNegative("coefficient", w.coefficient);
+      r.nonNegative("friction", w.friction);
       if (r.has("seed")) {
         const Json& s = r.json().at("seed");
         if (!s.is_number_integer() || s.get<long long>() < 0 ||
@@ -306,7 +307,7 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
           r.fail(r.at("seed"), s, "a whole number from 0 to 4294967295");
         w.seed = static_cast<std::uint32_t>(s.get<long long>());
       }
-      r.allowOnly({"type", "direction", "speed", "gust", "coefficient", "seed"});
+      r.allowOnly({"type", "direction", "speed", "gust", "coefficient", "friction", "seed"});
       spec.wind = w;
     } else if (name == "sphere") {
       SphereParams s;
@@ -347,6 +348,7 @@ Json writeEffects(const SceneSpec& spec) {
                     {"speed", spec.wind->speed},
                     {"gust", spec.wind->gust},
                     {"coefficient", spec.wind->coefficient},
+                    {"friction", spec.wind->friction},
                     {"seed", spec.wind->seed}});
   if (spec.sphere)
     list.push_back({{"type", "sphere"},

@@ -22,7 +22,7 @@ SceneSpec simpleScene(const SceneOptions&) {
   s.name = "simple";
   s.description = "one particle circling the origin: f(X) = (-y, x, 0)";
   s.system = SimpleParams{};
-  s.camera = camera({0, 0, 0}, 4.0, 0.0, 0.0);
+  s.camera = camera({0, 0, 0}, 4.0, 0.0, 10.0);
   s.solver = 'r';
   s.stepSize = 0.05;
   return s;
@@ -33,7 +33,7 @@ SceneSpec pendulumScene(const SceneOptions&) {
   s.name = "pendulum";
   s.description = "a particle on a spring under gravity and drag";
   s.system = PendulumParams{};
-  s.camera = camera({0, 0, 0}, 5.0, 0.0, 0.0);
+  s.camera = camera({0, 0.3, 0}, 4.0, 0.0, 15.0);
   return s;
 }
 
@@ -42,7 +42,7 @@ SceneSpec chainScene(const SceneOptions&) {
   s.name = "chain";
   s.description = "four particles joined by springs, one end fixed";
   s.system = ChainParams{};
-  s.camera = camera({0, 0, 0}, 5.0, 0.0, 0.0);
+  s.camera = camera({0.2, 0, 0}, 5.0, 0.0, 10.0);
   return s;
 }
 
@@ -70,9 +70,10 @@ SceneSpec flagScene(const SceneOptions& o) {
   p.pins = pole;
   s.system = p;
   WindParams w;
-  w.direction = Eigen::Vector3d(1, 0, 0.6);
-  w.speed = 3.0;
-  w.gust = 0.8;
+  w.direction = Eigen::Vector3d(1, 0, 0.3);
+  w.speed = 8.0;
+  w.gust = 0.6;
+  w.friction = 0.2;
   s.wind = w;
   s.camera = camera({0, 0, 0}, 5.0, 35.0, 10.0);
   return s;

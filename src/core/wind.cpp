@@ -53,8 +53,12 @@ void Wind::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
     const double N2 = N.squaredNorm();
     if (N2 == 0.0) continue;  // a collapsed triangle has no normal and no area
     const Eigen::Vector3d vbar = (v.col(tri[0]) + v.col(tri[1]) + v.col(tri[2])) / 3.0;
-    // F = c ((w - v̄)·n) n A = c ((w - v̄)·N) N / (2 |N|); each vertex takes a third.
-    const Eigen::Vector3d F = c * (w - vbar).dot(N) / (2.0 * std::sqrt(N2)) * N;
+    // u = w - v̄; with A n = N / 2 and A = |N| / 2:
+    // F = A (c_n (u·n) n + c_t (u - (u·n) n)) = (c_n - c_t) (u·N) N / (2 |N|) + c_t u |N| / 2
+    const Eigen::Vector3d u = w - vbar;
+    const double len = std::sqrt(N2);
+    const double ct = params_.friction;
+    const Eigen::Vector3d F = ((c - ct) * u.dot(N) / (2.0 * len)) * N + (ct * 0.5 * len) * u;
     for (int k = 0; k < 3; ++k) f.col(tri[k]) += F / 3.0;
   }
 }

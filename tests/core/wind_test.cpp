@@ -24,6 +24,7 @@ TEST(Wind, TriangleForceIsNormalComponentTimesArea) {
   p.speed = 2.0;
   p.gust = 0.0;  // steady: w = (0, 0, 2)
   p.coefficient = 0.5;
+  p.friction = 0.1;
   // A right triangle of legs 1 and 2 in the x–y plane: area 1, normal ±z.
   Eigen::Matrix3Xd x(3, 3);
   x << 0, 1, 0,  //
@@ -39,11 +40,16 @@ TEST(Wind, TriangleForceIsNormalComponentTimesArea) {
     EXPECT_EQ(f(0, k), 0.0);
     EXPECT_EQ(f(1, k), 0.0);
   }
-  // Edge-on to the wind (w in the triangle's plane): no force.
-  p.direction = Eigen::Vector3d(1, 1, 0);
+  // Edge-on to the wind (w = (2, 0, 0) in the triangle's plane): no pressure, only skin
+  // friction along the wind, c_t |w| A = 0.1 · 2 · 1.
+  p.direction = Eigen::Vector3d(1, 0, 0);
   const Eigen::Matrix3Xd g = windForces(Wind(p, {Eigen::Vector3i(0, 1, 2)}), x,
                                         Eigen::Matrix3Xd::Zero(3, 3), 0.0);
-  EXPECT_LT(g.norm(), 1e-15);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(g(0, k), 0.1 * 2.0 / 3, 1e-15);
+    EXPECT_NEAR(g(1, k), 0.0, 1e-15);
+    EXPECT_NEAR(g(2, k), 0.0, 1e-15);
+  }
 }
 
 TEST(Wind, ParticleForceWithoutASurface) {
