@@ -31,6 +31,15 @@ file(GLOB A3_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core
 add_library(a3_core ${A3_CORE_SOURCES})
 target_include_directories(a3_core PUBLIC include)
 target_link_libraries(a3_core PUBLIC Eigen3::Eigen)
+# No fused multiply-add contraction: the kernels built for several instruction sets (and
+# compilers) then give bit-identical results. sqrt sets no errno and no code reads the
+# floating-point exception flags, so loops with sqrt and selects vectorize.
+target_compile_options(a3_core PRIVATE -ffp-contract=off -fno-math-errno -fno-trapping-math)
+# The force kernels split large systems over threads (a3/parallel.h); serial without OpenMP.
+find_package(OpenMP)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(a3_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 # --- the command line both front ends share ---
 add_library(a3_app STATIC src/app/options.cpp src/app/csv_writer.cpp)

@@ -8,6 +8,17 @@
 
 namespace a3 {
 
+/// Springs whose ends are (a + q, a + q + offset) for q = 0 … length-1 (Springs' plan).
+struct SpringRun {
+  int spring;  ///< first spring of the run in plan order
+  int length;
+  int first;   ///< particle a of the run's first spring
+  int offset;  ///< b - a, the same for every spring of the run
+};
+
+/// addForces keeps scratch buffers in the object (no allocation per call once sized), so one
+/// Springs must not be evaluated from two threads at once; it splits its own work over
+/// threadCount() threads (parallel.h) when the set is large enough to pay for them.
 class Springs final : public Effect {
  public:
   std::string_view name() const override { return "springs"; }
@@ -35,6 +46,19 @@ class Springs final : public Effect {
   std::vector<int> i_, j_;
   std::vector<double> rest_, k_;
   std::vector<SpringKind> kind_;
+
+  // --- the evaluation plan of addForces (built lazily, rebuilt after add) ---
+  // Springs whose ends are (a + q, a + q + offset) for q = 0 … length-1 form a run: the cloth
+  // grid makes about 4n runs of n springs, so the kernel reads positions with unit stride
+  // instead of gathering them. Plan order is by (offset, first particle).
+  using Run = SpringRun;
+  void plan() const;
+  mutable bool planned_ = false;
+  mutable int planParticles_ = 0;            ///< particles the plan's scratch is sized for
+  mutable std::vector<Run> runs_;
+  mutable std::vector<double> planRest_, planK_;  ///< rest length and stiffness, plan order
+  // Scratch (structure-of-arrays): positions, per-spring forces g, summed forces.
+  mutable std::vector<double> sx_, sy_, sz_, gx_, gy_, gz_, fx_, fy_, fz_;
 };
 
 }  // namespace a3

@@ -2,12 +2,146 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+
+#include "a3/parallel.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace a3 {
 
 namespace {
 // Below this length (relative to nothing: scenes are unit-sized) a spring has no direction.
 constexpr double kTinyLength = 1e-12;
+// Springs one thread should get at least before a second thread pays for its wake-up.
+constexpr long kMinSpringsPerThread = 12000;
+
+// The kernels below are compiled for AVX-512, AVX2 and the baseline, and the loader picks the
+// best one the machine has. They do only element-wise arithmetic (no fused multiply-add: ISO
+// mode turns contraction off), so every version gives bit-identical results.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define A3_KERNEL \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define A3_KERNEL
+#endif
+
+// Springs per chunk: the forces of one chunk (3 × 512 doubles) stay in the L1 cache between
+// being computed and being summed onto the particles.
+constexpr int kChunk = 512;
+
+// g_q = F_a = -k_q (|d| - r_q) d/|d| = -k_q (1 - r_q/|d|) d with d = x_a - x_b, for the `count`
+// springs of one run (a = a0 + q, b = b0 + q); r/|d| is taken as 0 when |d| <= kTinyLength
+// (computed for every lane, then selected, so that the loop vectorizes).
+A3_KERNEL void springSegment(const double* __restrict ax, const double* __restrict ay,
+                             const double* __restrict az, const double* __restrict bx,
+                             const double* __restrict by, const double* __restrict bz,
+                             const double* __restrict rest, const double* __restrict k,
+                             double* __restrict gx, double* __restrict gy, double* __restrict gz,
+                             int count) {
+  for (int q = 0; q < count; ++q) {
+    const double dx = ax[q] - bx[q];
+    const double dy = ay[q] - by[q];
+    const double dz = az[q] - bz[q];
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double ratio = rest[q] / std::max(len, kTinyLength);
+    const double restOverLen = len > kTinyLength ? ratio : 0.0;
+    const double c = -k[q] * (1.0 - restOverLen);
+    gx[q] = c * dx;
+    gy[q] = c * dy;
+    gz[q] = c * dz;
+  }
+}
+
+// f_q += sign g_q for q in [0, count): sign = +1 on the a-ends of a run, -1 on the b-ends.
+template <bool kAdd>
+A3_KERNEL void sumSegment(double* __restrict fx, double* __restrict fy, double* __restrict fz,
+                          const double* __restrict gx, const double* __restrict gy,
+                          const double* __restrict gz, int count) {
+  for (int q = 0; q < count; ++q) {
+    fx[q] = kAdd ? fx[q] + gx[q] : fx[q] - gx[q];
+    fy[q] = kAdd ? fy[q] + gy[q] : fy[q] - gy[q];
+    fz[q] = kAdd ? fz[q] + gz[q] : fz[q] - gz[q];
+  }
+}
+
+// Raw views of the plan and the scratch, shared by the stages of one evaluation.
+struct Work {
+  const SpringRun* runs;
+  int runCount;
+  const double* rest;
+  const double* k;
+  double *sx, *sy, *sz, *gx, *gy, *gz, *fx, *fy, *fz;
+
+  // g of plan springs [s, s + count) of run `run`, into (gx, gy, gz)[0, count).
+  void forces(const SpringRun& run, int s, int count, double* ox, double* oy, double* oz) const {
+    const int a = run.first + (s - run.spring), b = a + run.offset;
+    springSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, rest + s, k + s, ox, oy, oz,
+                  count);
+  }
+  // Sums the chunk [s, s + count) of run `run` (forces at ox, oy, oz) onto the particles in
+  // [p0, p1): +g on a-ends, -g on b-ends.
+  void sum(const SpringRun& run, int s, int count, const double* ox, const double* oy,
+           const double* oz, int p0, int p1) const {
+    const int a = run.first + (s - run.spring);
+    const int aLo = std::max(p0, a), aHi = std::min(p1, a + count);
+    if (aLo < aHi)
+      sumSegment<true>(fx + aLo, fy + aLo, fz + aLo, ox + (aLo - a), oy + (aLo - a),
+                       oz + (aLo - a), aHi - aLo);
+    const int b = a + run.offset;
+    const int bLo = std::max(p0, b), bHi = std::min(p1, b + count);
+    if (bLo < bHi)
+      sumSegment<false>(fx + bLo, fy + bLo, fz + bLo, ox + (bLo - b), oy + (bLo - b),
+                        oz + (bLo - b), bHi - bLo);
+  }
+};
+
+// Every stage below visits runs in plan order and each run in chunks of kChunk springs, and
+// sums a chunk's a-ends before its b-ends: the sum on every particle is then the same, bit for
+// bit, whether one thread does it all or threads split the springs and the particles.
+
+// One thread: per chunk, compute g into a buffer that stays in the cache, then sum it.
+void serialForces(const Work& w, int n) {
+  alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
+  for (int r = 0; r < w.runCount; ++r) {
+    const SpringRun& run = w.runs[r];
+    for (int s = run.spring; s < run.spring + run.length; s += kChunk) {
+      const int count = std::min(kChunk, run.spring + run.length - s);
+      w.forces(run, s, count, bx, by, bz);
+      w.sum(run, s, count, bx, by, bz, 0, n);
+    }
+  }
+}
+
+// Threads, stage 1: g of the plan springs [s0, s1) into the full arrays (gx, gy, gz).
+void springForces(const Work& w, int s0, int s1) {
+  for (int r = 0; r < w.runCount; ++r) {
+    const SpringRun& run = w.runs[r];
+    const int lo = std::max(s0, run.spring), hi = std::min(s1, run.spring + run.length);
+    if (lo < hi) w.forces(run, lo, hi - lo, w.gx + lo, w.gy + lo, w.gz + lo);
+  }
+}
+
+// Threads, stage 2: the sums on the particles [p0, p1), chunk by chunk as serialForces does.
+void gatherForces(const Work& w, int p0, int p1) {
+  for (int r = 0; r < w.runCount; ++r) {
+    const SpringRun& run = w.runs[r];
+    const int end = run.spring + run.length;
+    // Skip runs touching none of the particles (both ends' ranges miss [p0, p1)).
+    const int aLast = run.first + run.length, bFirst = run.first + run.offset;
+    if ((aLast <= p0 || run.first >= p1) && (bFirst + run.length <= p0 || bFirst >= p1))
+      continue;
+    for (int s = run.spring; s < end; s += kChunk)
+      w.sum(run, s, std::min(kChunk, end - s), w.gx + s, w.gy + s, w.gz + s, p0, p1);
+  }
+}
+
+// [begin, end) of part `part` of `parts` equal shares of `count` items.
+inline int shareBegin(int count, int part, int parts) {
+  return static_cast<int>(static_cast<long>(count) * part / parts);
+}
 }  // namespace
 
 int Springs::add(int i, int j, double restLength, double stiffness, SpringKind kind) {
@@ -16,6 +150,7 @@ int Springs::add(int i, int j, double restLength, double stiffness, SpringKind k
   rest_.push_back(restLength);
   k_.push_back(stiffness);
   kind_.push_back(kind);
+  planned_ = false;
   return size() - 1;
 }
 
@@ -23,26 +158,92 @@ int Springs::count(SpringKind kind) const {
   return static_cast<int>(std::count(kind_.begin(), kind_.end(), kind));
 }
 
-void Springs::addForces(ConstPoints x, ConstPoints, double, Points f) const {
+void Springs::plan() const {
   const int m = size();
+  // Sort by (offset, first particle, spring index): a total order, so the plan is unique.
+  std::vector<int> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [this](int s, int t) {
+    const int os = j_[s] - i_[s], ot = j_[t] - i_[t];
+    if (os != ot) return os < ot;
+    if (i_[s] != i_[t]) return i_[s] < i_[t];
+    return s < t;
+  });
+  runs_.clear();
+  planRest_.resize(m);
+  planK_.resize(m);
+  for (int q = 0; q < m; ++q) {
+    const int s = order[q];
+    const int offset = j_[s] - i_[s];
+    if (!runs_.empty() && runs_.back().offset == offset &&
+        runs_.back().first + runs_.back().length == i_[s])
+      ++runs_.back().length;
+    else
+      runs_.push_back({q, 1, i_[s], offset});
+    planRest_[q] = rest_[s];
+    planK_[q] = k_[s];
+  }
+  for (auto* g : {&gx_, &gy_, &gz_}) g->resize(m);
+  planned_ = true;
+}
+
+void Springs::addForces(ConstPoints x, ConstPoints, double, Points f) const {
+  if (!planned_) plan();
+  const int n = static_cast<int>(x.cols());
+  if (planParticles_ != n) {
+    for (auto* a : {&sx_, &sy_, &sz_, &fx_, &fy_, &fz_}) a->resize(n);
+    planParticles_ = n;
+  }
+  const int m = size();
+  const Work w{runs_.data(), static_cast<int>(runs_.size()), planRest_.data(), planK_.data(),
+               sx_.data(), sy_.data(), sz_.data(), gx_.data(), gy_.data(), gz_.data(),
+               fx_.data(), fy_.data(), fz_.data()};
   const double* px = x.data();
   double* pf = f.data();
-  for (int s = 0; s < m; ++s) {
-    const int a = 3 * i_[s];
-    const int b = 3 * j_[s];
-    const double dx = px[a] - px[b];
-    const double dy = px[a + 1] - px[b + 1];
-    const double dz = px[a + 2] - px[b + 2];
-    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double restOverLen = len > kTinyLength ? rest_[s] / len : 0.0;
-    // F_i = -k (|d| - r) d/|d| = -k (1 - r/|d|) d
-    const double c = -k_[s] * (1.0 - restOverLen);
-    pf[a] += c * dx;
-    pf[a + 1] += c * dy;
-    pf[a + 2] += c * dz;
-    pf[b] -= c * dx;
-    pf[b + 1] -= c * dy;
-    pf[b + 2] -= c * dz;
+
+  // x to structure-of-arrays, F = 0 (particles [p0, p1)).
+  auto load = [&](int p0, int p1) {
+    for (int p = p0; p < p1; ++p) {
+      w.sx[p] = px[3 * p];
+      w.sy[p] = px[3 * p + 1];
+      w.sz[p] = px[3 * p + 2];
+    }
+    std::fill(w.fx + p0, w.fx + p1, 0.0);
+    std::fill(w.fy + p0, w.fy + p1, 0.0);
+    std::fill(w.fz + p0, w.fz + p1, 0.0);
+  };
+  // f += F (particles [p0, p1)).
+  auto store = [&](int p0, int p1) {
+    for (int p = p0; p < p1; ++p) {
+      pf[3 * p] += w.fx[p];
+      pf[3 * p + 1] += w.fy[p];
+      pf[3 * p + 2] += w.fz[p];
+    }
+  };
+
+  const int threads = threadsFor(m, kMinSpringsPerThread);
+  if (threads <= 1) {
+    load(0, n);
+    serialForces(w, n);
+    store(0, n);
+    return;
+  }
+  // Each thread: its share of particles to structure-of-arrays, its share of springs' forces,
+  // then the sums on its particles.
+#pragma omp parallel num_threads(threads)
+  {
+#ifdef _OPENMP
+    const int part = omp_get_thread_num(), parts = omp_get_num_threads();
+#else
+    const int part = 0, parts = 1;
+#endif
+    const int p0 = shareBegin(n, part, parts), p1 = shareBegin(n, part + 1, parts);
+    load(p0, p1);
+#pragma omp barrier
+    springForces(w, shareBegin(m, part, parts), shareBegin(m, part + 1, parts));
+#pragma omp barrier
+    gatherForces(w, p0, p1);
+    store(p0, p1);
   }
 }
 

@@ -1,0 +1,16 @@
+#pragma once
+// How many threads the force kernels may use (OpenMP; 1 when built without it).
+
+namespace a3 {
+
+/// Threads a kernel may use at most. Default: the A3_THREADS environment variable if set,
+/// else OpenMP's default (OMP_NUM_THREADS, or the number of cores).
+int threadCount();
+/// Sets the limit (clamped to at least 1); 1 makes every kernel serial.
+void setThreadCount(int n);
+
+/// Threads worth using for `work` items when one thread should get at least `minPerThread`
+/// of them (threads cost a few microseconds to wake): 1 for small systems.
+int threadsFor(long work, long minPerThread);
+
+}  // namespace a3

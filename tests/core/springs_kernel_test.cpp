@@ -1,0 +1,112 @@
+// The vectorized, threaded spring kernel: the same forces as the textbook loop, and the same
+// bits whatever the number of threads and from one evaluation to the next.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "a3/cloth_system.h"
+#include "a3/parallel.h"
+#include "a3/springs.h"
+
+namespace a3 {
+namespace {
+
+Eigen::Matrix3Xd crumpled(const ClothSystem& cloth, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  Eigen::Matrix3Xd x = positions(cloth.state());
+  for (Eigen::Index k = 0; k < x.size(); ++k) x.data()[k] += u(rng);
+  return x;
+}
+
+Eigen::Matrix3Xd kernelForces(const Springs& springs, const Eigen::Matrix3Xd& x) {
+  Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
+  const ConstPoints cx(x.data(), 3, x.cols());
+  springs.addForces(cx, cx, 0.0, Points(f.data(), 3, f.cols()));
+  return f;
+}
+
+// F_i = -k (1 - r/|d|) d, F_j = -F_i, spring by spring in index order.
+Eigen::Matrix3Xd textbookForces(const Springs& springs, const Eigen::Matrix3Xd& x) {
+  Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
+  for (int s = 0; s < springs.size(); ++s) {
+    const Eigen::Vector3d d = x.col(springs.first(s)) - x.col(springs.second(s));
+    const Eigen::Vector3d fi = -springs.stiffness(s) * (1.0 - springs.restLength(s) / d.norm()) * d;
+    f.col(springs.first(s)) += fi;
+    f.col(springs.second(s)) -= fi;
+  }
+  return f;
+}
+
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int n) : before_(threadCount()) { setThreadCount(n); }
+  ~ThreadLimit() { setThreadCount(before_); }
+
+ private:
+  int before_;
+};
+
+TEST(SpringKernel, MatchesTheTextbookLoop) {
+  for (int n : {2, 3, 7, 40}) {
+    ClothParams p;
+    p.n = n;
+    const ClothSystem cloth(p);
+    const Springs& springs = *cloth.find<Springs>();
+    const Eigen::Matrix3Xd x = crumpled(cloth, 5 + n);
+    const Eigen::Matrix3Xd f = kernelForces(springs, x);
+    const Eigen::Matrix3Xd g = textbookForces(springs, x);
+    // Only the order of the sums differs: a few ulps of the largest spring force per particle.
+    EXPECT_LT((f - g).cwiseAbs().maxCoeff(), 1e-13 * g.cwiseAbs().maxCoeff() * 12) << "n=" << n;
+  }
+}
+
+TEST(SpringKernel, SpringsAddedInAnyOrderGiveTheSameForces) {
+  // The plan groups springs into runs whatever order they were added in.
+  Springs forward, backward;
+  const int n = 30;
+  for (int i = 0; i + 1 < n; ++i) forward.add(i, i + 1, 0.1, 5.0 + i, SpringKind::kOther);
+  for (int i = n - 2; i >= 0; --i) backward.add(i, i + 1, 0.1, 5.0 + i, SpringKind::kOther);
+  Eigen::Matrix3Xd x(3, n);
+  for (int i = 0; i < n; ++i) x.col(i) = Eigen::Vector3d(0.13 * i, std::sin(i), 0.01 * i * i);
+  EXPECT_LT((kernelForces(forward, x) - kernelForces(backward, x)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((kernelForces(forward, x) - textbookForces(forward, x)).cwiseAbs().maxCoeff(),
+            1e-12);
+}
+
+TEST(SpringKernel, SameBitsForOneAndTwoThreadsAndEveryRun) {
+  // 128 × 128 has enough springs for two threads to be used.
+  ClothParams p;
+  p.n = 128;
+  const ClothSystem cloth(p);
+  const Springs& springs = *cloth.find<Springs>();
+  const Eigen::Matrix3Xd x = crumpled(cloth, 3);
+  Eigen::Matrix3Xd one, two, again;
+  {
+    ThreadLimit limit(1);
+    one = kernelForces(springs, x);
+    again = kernelForces(springs, x);
+  }
+  {
+    ThreadLimit limit(2);
+    two = kernelForces(springs, x);
+  }
+  EXPECT_TRUE(one == again) << "two evaluations differ";
+  EXPECT_TRUE(one == two) << "one and two threads differ";
+}
+
+TEST(SpringKernel, AddingASpringAfterAnEvaluationIsSeen) {
+  Springs s;
+  s.add(0, 1, 1.0, 10.0, SpringKind::kOther);
+  Eigen::Matrix3Xd x(3, 3);
+  x << 0, 2, 4, 0, 0, 0, 0, 0, 0;
+  EXPECT_DOUBLE_EQ(kernelForces(s, x)(0, 2), 0.0);
+  s.add(1, 2, 1.0, 10.0, SpringKind::kOther);
+  // The new spring is stretched by 1: it pulls particle 2 back with k · 1 = 10.
+  EXPECT_DOUBLE_EQ(kernelForces(s, x)(0, 2), -10.0);
+}
+
+}  // namespace
+}  // namespace a3
