@@ -54,3 +54,6 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# --- benchmarks: the work-precision tool and microbenchmarks ---
+add_subdirectory(bench)

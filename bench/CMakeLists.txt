@@ -1,0 +1,21 @@
+# Benchmarks: the work-precision tool and the Google Benchmark microbenchmarks.
+# Quote figures from a Release build (the default build type).
+find_package(benchmark REQUIRED)
+find_package(Boost REQUIRED)  # Boost.Odeint: the reference solutions and the peer steppers
+
+add_executable(a3-work-precision work_precision.cpp)
+target_link_libraries(a3-work-precision PRIVATE a3_core Boost::headers CLI11::CLI11)
+
+# One executable per micro_*.cpp: a3-micro-<name>.
+file(GLOB A3_MICRO_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro_*.cpp)
+foreach(source ${A3_MICRO_BENCHMARKS})
+  get_filename_component(stem ${source} NAME_WE)
+  string(REPLACE "micro_" "a3-micro-" target ${stem})
+  string(REPLACE "_" "-" target ${target})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE a3_core benchmark::benchmark Boost::headers)
+endforeach()
+
+# The performance targets in one run, as ratios (docs/work-precision/targets.md).
+add_executable(a3-targets targets.cpp)
+target_link_libraries(a3-targets PRIVATE a3_core Boost::headers CLI11::CLI11)

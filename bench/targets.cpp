@@ -1,0 +1,267 @@
+// The performance targets, measured in one run and reported as ratios: spring kernel speed,
+// threads, our RK4 against Boost.Odeint's, how the step cost grows with the particle count,
+// the 15 × 15 cloth's steps per second, the implicit step at 60 Hz on 81 × 81.
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/external/eigen/eigen.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "a3/cloth_system.h"
+#include "a3/parallel.h"
+#include "a3/springs.h"
+#include "a3/stepper_registry.h"
+#include "a3/tolerance_control.h"
+#include "scalar_springs.h"
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+std::unique_ptr<a3::ClothSystem> cloth(int n) {
+  a3::ClothParams p;
+  p.n = n;
+  p.mass = 1.0 / (n * n);  // every cloth weighs 1
+  return std::make_unique<a3::ClothSystem>(p);
+}
+
+double threadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+double wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// Seconds per call of work(), the minimum over `blocks` blocks of calls lasting about
+// `blockSeconds` each, on the thread's CPU clock (or the wall clock, for threaded work).
+double perCall(const std::function<void()>& work, bool wall = false, int blocks = 7,
+               double blockSeconds = 0.05) {
+  auto now = wall ? wallSeconds : threadSeconds;
+  work();  // warm up: scratch sized, caches filled
+  long calls = 1;
+  for (;;) {  // calibrate the number of calls per block
+    const double t0 = now();
+    for (long k = 0; k < calls; ++k) work();
+    if (now() - t0 > 0.2 * blockSeconds) break;
+    calls *= 2;
+  }
+  calls = std::max<long>(1, static_cast<long>(calls * 5));
+  double best = 1e300;
+  for (int b = 0; b < blocks; ++b) {
+    const double t0 = now();
+    for (long k = 0; k < calls; ++k) work();
+    best = std::min(best, (now() - t0) / calls);
+  }
+  return best;
+}
+
+// A cloth state a few steps into the fall, slightly crumpled (a generic state).
+a3::State crumpled(const a3::ClothSystem& c) {
+  a3::State X = c.state();
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  for (Eigen::Index k = 0; k < X.size() / 2; ++k) X[k] += u(rng);
+  return X;
+}
+
+// Explicit steppers on a stiff cloth drift from a sane state: step with a small h and go back
+// to the start every 200 steps (the cost of an explicit step does not depend on h).
+struct Stepping {
+  std::unique_ptr<a3::ClothSystem> sys;
+  std::unique_ptr<a3::TimeStepper> stepper;
+  double h;
+  long steps = 0;
+  void operator()() {
+    stepper->takeStep(*sys, h);
+    sys->projectState();
+    if (++steps % 200 == 0) sys->reset();
+  }
+};
+
+std::string fmt(double v, const char* f = "%.3g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+struct Report {
+  std::ostringstream md;
+  void target(const std::string& what, const std::string& measured, const std::string& goal,
+              bool met) {
+    md << "| " << what << " | " << measured << " | " << goal << " | " << (met ? "met" : "**not met**")
+       << " |\n";
+    std::cout << what << ": " << measured << " (target " << goal << ") " << (met ? "met" : "NOT MET")
+              << "\n"
+              << std::flush;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Measures the performance targets in one run; prints and writes a Markdown table"};
+  std::string out;
+  app.add_option("--out", out, "Markdown file to write");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  const int threads = a3::threadCount();
+  Report r;
+  r.md << "| target | measured (one run) | goal | |\n|---|---|---|---|\n";
+
+  // --- 1. the spring kernel: evalF of the 128 × 128 cloth on one thread -----------------------
+  a3::setThreadCount(1);
+  {
+    auto c = cloth(128);
+    const a3::State X = crumpled(*c);
+    a3::State f(X.size());
+    const a3::Springs& springs = *c->find<a3::Springs>();
+    const double evalF = perCall([&] { c->evalF(X, 0.0, f); });
+    const a3::bench::ScalarSprings scalar(springs);
+    const double plain = perCall([&] { scalar.forces(X.data(), f.data(), c->particleCount()); });
+    const double rate = springs.size() / evalF;
+    r.target("evalF of 128 x 128 cloth, 1 thread",
+             fmt(rate / 1e6, "%.0f") + " M springs/s (" + fmt(rate / 300e6, "%.2f") +
+                 " x the goal; " + fmt(plain / evalF, "%.2f") +
+                 " x the plain scalar spring loop, " + fmt(springs.size() / plain / 1e6, "%.0f") +
+                 " M/s, measured alongside)",
+             ">= 300 M springs/s", rate >= 300e6);
+  }
+
+  // --- 2. threads: evalF wall time on 1 and 2 threads ----------------------------------------
+  for (int n : {128, 256}) {
+    auto c = cloth(n);
+    const a3::State X = crumpled(*c);
+    a3::State f(X.size());
+    a3::setThreadCount(1);
+    const double one = perCall([&] { c->evalF(X, 0.0, f); }, true);
+    a3::setThreadCount(2);
+    const double two = perCall([&] { c->evalF(X, 0.0, f); }, true);
+    a3::setThreadCount(1);
+    r.target("evalF " + std::to_string(n) + " x " + std::to_string(n) + ", 2 threads vs 1 (wall)",
+             fmt(one / two, "%.2f") + " x", ">= 1.7 x", one / two >= 1.7);
+  }
+
+  // --- 3. our RK4 step against Boost.Odeint's runge_kutta4 on the same system ----------------
+  for (int n : {15, 64, 128}) {
+    Stepping ours{cloth(n), a3::findStepper('r')->make(), 1e-5};
+    auto sys = cloth(n);
+    using RK4 = odeint::runge_kutta4<a3::State, double, a3::State, double,
+                                     odeint::vector_space_algebra>;
+    RK4 rk4;
+    a3::State x = sys->state();
+    double t = 0;
+    long steps = 0;
+    auto rhs = [&](const a3::State& X, a3::State& dXdt, double time) { sys->evalF(X, time, dXdt); };
+    auto peer = [&] {
+      rk4.do_step(rhs, x, t, 1e-5);
+      t += 1e-5;
+      if (++steps % 200 == 0) x = sys->state();
+    };
+    // Interleaved, so that both see the same machine.
+    double a = 1e300, b = 1e300;
+    for (int k = 0; k < 3; ++k) {
+      a = std::min(a, perCall(std::ref(ours), false, 3));
+      b = std::min(b, perCall(peer, false, 3));
+    }
+    r.target("RK4 step / odeint runge_kutta4 step, " + std::to_string(n) + " x " +
+                 std::to_string(n),
+             fmt(a / b, "%.3f") + " (" + fmt(a * 1e6, "%.1f") + " vs " + fmt(b * 1e6, "%.1f") +
+                 " us)",
+             "<= 1.05", a / b <= 1.05);
+  }
+
+  // --- 4. cost per step against the number of particles, explicit steppers -------------------
+  for (const a3::StepperInfo& info : a3::steppers()) {
+    auto probe = info.make();
+    if (dynamic_cast<a3::ToleranceControl*>(probe.get())) continue;  // adaptive: cost varies
+    std::vector<double> logN, logT;
+    bool implicit = false;
+    for (int n : {32, 64, 128, 256}) {
+      Stepping s{cloth(n), info.make(), 1e-5};
+      try {
+        s();
+      } catch (const std::exception&) {
+        break;
+      }
+      if (s.stepper->lastStep().linearIterations > 0) {
+        implicit = true;  // an implicit step's cost depends on its solver's iterations
+        break;
+      }
+      logN.push_back(std::log(static_cast<double>(n) * n));
+      logT.push_back(std::log(perCall(std::ref(s), false, 5, 0.03)));
+    }
+    if (implicit || logN.size() < 2) continue;
+    // Least-squares slope of log(time per step) against log(particles).
+    const double mx = std::accumulate(logN.begin(), logN.end(), 0.0) / logN.size();
+    const double my = std::accumulate(logT.begin(), logT.end(), 0.0) / logT.size();
+    double sxy = 0, sxx = 0;
+    for (size_t k = 0; k < logN.size(); ++k) {
+      sxy += (logN[k] - mx) * (logT[k] - my);
+      sxx += (logN[k] - mx) * (logN[k] - mx);
+    }
+    const double slope = sxy / sxx;
+    r.target(std::string("step cost exponent, ") + std::string(info.name) +
+                 ", n = 32 ... 256 (1 thread)",
+             fmt(slope, "%.3f"), "1.00 +- 0.05", std::abs(slope - 1.0) <= 0.05);
+  }
+
+  // --- 5. the 15 × 15 cloth with RK4 -------------------------------------------------------
+  {
+    Stepping s{cloth(15), a3::findStepper('r')->make(), 1e-3};
+    const double step = perCall(std::ref(s));
+    r.target("15 x 15 cloth, RK4 steps per second (1 thread)",
+             fmt(1 / step, "%.0f") + " (" + fmt(1 / step / 50000, "%.2f") + " x the goal)",
+             ">= 50,000", 1 / step >= 50000);
+  }
+
+  // --- 6. implicit Euler, 81 × 81 at h = 1/60 ---------------------------------------------------
+  if (const a3::StepperInfo* info = a3::findStepper('i')) {
+    auto sys = cloth(81);
+    auto stepper = info->make();
+    long linear = 0, steps = 0;
+    const double step = perCall(
+        [&] {
+          stepper->takeStep(*sys, 1.0 / 60);
+          sys->projectState();
+          linear += stepper->lastStep().linearIterations;
+          ++steps;
+        },
+        false, 5, 0.2);
+    r.target("implicit Euler step, 81 x 81 cloth, h = 1/60 (1 thread)",
+             fmt(step * 1e3, "%.2f") + " ms (" + fmt(step * 1e3 / 10, "%.2f") + " x the limit; " +
+                 fmt(static_cast<double>(linear) / steps, "%.1f") + " linear iterations/step)",
+             "<= 10 ms", step <= 10e-3);
+  } else {
+    r.md << "| implicit Euler step, 81 x 81, h = 1/60 | no stepper `i` registered | <= 10 ms | |\n";
+  }
+  a3::setThreadCount(threads);
+
+  if (!out.empty()) {
+    std::ofstream f(out);
+    f << "# Performance targets\n\nMeasured by `a3-targets` in one run (Release build). Times "
+         "are the minimum over blocks of calls on the thread's CPU clock (wall clock for the "
+         "thread comparison). Cloths weigh 1 whatever n.\n\n"
+      << r.md.str();
+    std::cout << "wrote " << out << "\n";
+  }
+  return 0;
+}
