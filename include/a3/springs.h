@@ -14,6 +14,7 @@ struct SpringRun {
   int length;
   int first;   ///< particle a of the run's first spring
   int offset;  ///< b - a, the same for every spring of the run
+  bool uniform;  ///< every spring of the run has the rest length and stiffness of its first
 };
 
 /// addForces keeps scratch buffers in the object (no allocation per call once sized), so one

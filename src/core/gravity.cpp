@@ -6,8 +6,15 @@ Gravity::Gravity(Eigen::VectorXd masses, const Eigen::Vector3d& g)
     : masses_(std::move(masses)), g_(g) {}
 
 void Gravity::addForces(ConstPoints, ConstPoints, double, Points f) const {
-  // F_i = m_i g
-  f.noalias() += g_ * masses_.transpose();
+  // F_i = m_i g, in one pass over the particles.
+  double* pf = f.data();
+  const double* m = masses_.data();
+  const double gx = g_.x(), gy = g_.y(), gz = g_.z();
+  for (Eigen::Index i = 0; i < f.cols(); ++i) {
+    pf[3 * i] += m[i] * gx;
+    pf[3 * i + 1] += m[i] * gy;
+    pf[3 * i + 2] += m[i] * gz;
+  }
 }
 
 double Gravity::potentialEnergy(ConstPoints x, double) const {

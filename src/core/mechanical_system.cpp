@@ -72,7 +72,14 @@ void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
   dx = v;
   // dv/dt = M⁻¹ F(x, v, t); the forces are summed in place in the velocity block.
   forces(x, v, t, dv);
-  dv.array().rowwise() *= inverseMass_.transpose().array();
+  // One pass over the particles (a row-wise broadcast would walk the 3×n block three times).
+  double* a = dv.data();
+  const double* w = inverseMass_.data();
+  for (Eigen::Index i = 0; i < dv.cols(); ++i) {
+    a[3 * i] *= w[i];
+    a[3 * i + 1] *= w[i];
+    a[3 * i + 2] *= w[i];
+  }
   // Pinned particles (inverse mass 0) follow x_p(t) = anchor + d(t).
   if (pins_.empty()) return;
   const PinOffset o = swing_.at(t);

@@ -55,6 +55,27 @@ A3_KERNEL void springSegment(const double* __restrict ax, const double* __restri
   }
 }
 
+// The same for a run whose springs share one rest length r and stiffness k (the cloth's runs
+// all do): two loads fewer per spring, the same arithmetic, the same bits.
+A3_KERNEL void uniformSpringSegment(const double* __restrict ax, const double* __restrict ay,
+                                    const double* __restrict az, const double* __restrict bx,
+                                    const double* __restrict by, const double* __restrict bz,
+                                    double rest, double k, double* __restrict gx,
+                                    double* __restrict gy, double* __restrict gz, int count) {
+  for (int q = 0; q < count; ++q) {
+    const double dx = ax[q] - bx[q];
+    const double dy = ay[q] - by[q];
+    const double dz = az[q] - bz[q];
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double ratio = rest / std::max(len, kTinyLength);
+    const double restOverLen = len > kTinyLength ? ratio : 0.0;
+    const double c = -k * (1.0 - restOverLen);
+    gx[q] = c * dx;
+    gy[q] = c * dy;
+    gz[q] = c * dz;
+  }
+}
+
 // f_q += sign g_q for q in [0, count): sign = +1 on the a-ends of a run, -1 on the b-ends.
 template <bool kAdd>
 A3_KERNEL void sumSegment(double* __restrict fx, double* __restrict fy, double* __restrict fz,
@@ -78,6 +99,11 @@ struct Work {
   // g of plan springs [s, s + count) of run `run`, into (gx, gy, gz)[0, count).
   void forces(const SpringRun& run, int s, int count, double* ox, double* oy, double* oz) const {
     const int a = run.first + (s - run.spring), b = a + run.offset;
+    if (run.uniform) {
+      uniformSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, rest[run.spring],
+                           k[run.spring], ox, oy, oz, count);
+      return;
+    }
     springSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, rest + s, k + s, ox, oy, oz,
                   count);
   }
@@ -179,10 +205,13 @@ void Springs::plan() const {
         runs_.back().first + runs_.back().length == i_[s])
       ++runs_.back().length;
     else
-      runs_.push_back({q, 1, i_[s], offset});
+      runs_.push_back({q, 1, i_[s], offset, true});
     planRest_[q] = rest_[s];
     planK_[q] = k_[s];
   }
+  for (SpringRun& run : runs_)
+    for (int q = run.spring + 1; q < run.spring + run.length && run.uniform; ++q)
+      run.uniform = planRest_[q] == planRest_[run.spring] && planK_[q] == planK_[run.spring];
   for (auto* g : {&gx_, &gy_, &gz_}) g->resize(m);
   planned_ = true;
 }
