@@ -58,8 +58,8 @@ class Springs final : public Effect {
   mutable int planParticles_ = 0;            ///< particles the plan's scratch is sized for
   mutable std::vector<Run> runs_;
   mutable std::vector<double> planRest_, planK_;  ///< rest length and stiffness, plan order
-  // Scratch (structure-of-arrays): positions, per-spring forces g, summed forces.
-  mutable std::vector<double> sx_, sy_, sz_, gx_, gy_, gz_, fx_, fy_, fz_;
+  // Scratch (structure-of-arrays): positions and summed forces.
+  mutable std::vector<double> sx_, sy_, sz_, fx_, fy_, fz_;
 };
 
 }  // namespace a3

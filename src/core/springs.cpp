@@ -94,7 +94,7 @@ struct Work {
   int runCount;
   const double* rest;
   const double* k;
-  double *sx, *sy, *sz, *gx, *gy, *gz, *fx, *fy, *fz;
+  double *sx, *sy, *sz, *fx, *fy, *fz;
 
   // g of plan springs [s, s + count) of run `run`, into (gx, gy, gz)[0, count).
   void forces(const SpringRun& run, int s, int count, double* ox, double* oy, double* oz) const {
@@ -124,43 +124,23 @@ struct Work {
   }
 };
 
-// Every stage below visits runs in plan order and each run in chunks of kChunk springs, and
-// sums a chunk's a-ends before its b-ends: the sum on every particle is then the same, bit for
-// bit, whether one thread does it all or threads split the springs and the particles.
-
-// One thread: per chunk, compute g into a buffer that stays in the cache, then sum it.
-void serialForces(const Work& w, int n) {
+// Runs are visited in plan order, each in chunks of kChunk springs, and a chunk's a-ends are
+// summed before its b-ends. A thread owning the particles [p0, p1) computes every chunk with an
+// end among them (a chunk straddling two threads' ranges is computed by both, with the same
+// bits) and sums only onto its own particles, in that same order: the forces are the same,
+// bit for bit, whether one thread does it all or several split the particles.
+void rangeForces(const Work& w, int p0, int p1) {
   alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
   for (int r = 0; r < w.runCount; ++r) {
     const SpringRun& run = w.runs[r];
-    for (int s = run.spring; s < run.spring + run.length; s += kChunk) {
-      const int count = std::min(kChunk, run.spring + run.length - s);
-      w.forces(run, s, count, bx, by, bz);
-      w.sum(run, s, count, bx, by, bz, 0, n);
-    }
-  }
-}
-
-// Threads, stage 1: g of the plan springs [s0, s1) into the full arrays (gx, gy, gz).
-void springForces(const Work& w, int s0, int s1) {
-  for (int r = 0; r < w.runCount; ++r) {
-    const SpringRun& run = w.runs[r];
-    const int lo = std::max(s0, run.spring), hi = std::min(s1, run.spring + run.length);
-    if (lo < hi) w.forces(run, lo, hi - lo, w.gx + lo, w.gy + lo, w.gz + lo);
-  }
-}
-
-// Threads, stage 2: the sums on the particles [p0, p1), chunk by chunk as serialForces does.
-void gatherForces(const Work& w, int p0, int p1) {
-  for (int r = 0; r < w.runCount; ++r) {
-    const SpringRun& run = w.runs[r];
     const int end = run.spring + run.length;
-    // Skip runs touching none of the particles (both ends' ranges miss [p0, p1)).
-    const int aLast = run.first + run.length, bFirst = run.first + run.offset;
-    if ((aLast <= p0 || run.first >= p1) && (bFirst + run.length <= p0 || bFirst >= p1))
-      continue;
-    for (int s = run.spring; s < end; s += kChunk)
-      w.sum(run, s, std::min(kChunk, end - s), w.gx + s, w.gy + s, w.gz + s, p0, p1);
+    for (int s = run.spring; s < end; s += kChunk) {
+      const int count = std::min(kChunk, end - s);
+      const int a = run.first + (s - run.spring), b = a + run.offset;
+      if ((a >= p1 || a + count <= p0) && (b >= p1 || b + count <= p0)) continue;
+      w.forces(run, s, count, bx, by, bz);
+      w.sum(run, s, count, bx, by, bz, p0, p1);
+    }
   }
 }
 
@@ -212,7 +192,6 @@ void Springs::plan() const {
   for (SpringRun& run : runs_)
     for (int q = run.spring + 1; q < run.spring + run.length && run.uniform; ++q)
       run.uniform = planRest_[q] == planRest_[run.spring] && planK_[q] == planK_[run.spring];
-  for (auto* g : {&gx_, &gy_, &gz_}) g->resize(m);
   planned_ = true;
 }
 
@@ -225,8 +204,7 @@ void Springs::addForces(ConstPoints x, ConstPoints, double, Points f) const {
   }
   const int m = size();
   const Work w{runs_.data(), static_cast<int>(runs_.size()), planRest_.data(), planK_.data(),
-               sx_.data(), sy_.data(), sz_.data(), gx_.data(), gy_.data(), gz_.data(),
-               fx_.data(), fy_.data(), fz_.data()};
+               sx_.data(), sy_.data(), sz_.data(), fx_.data(),  fy_.data(), fz_.data()};
   const double* px = x.data();
   double* pf = f.data();
 
@@ -253,12 +231,12 @@ void Springs::addForces(ConstPoints x, ConstPoints, double, Points f) const {
   const int threads = threadsFor(m, kMinSpringsPerThread);
   if (threads <= 1) {
     load(0, n);
-    serialForces(w, n);
+    rangeForces(w, 0, n);
     store(0, n);
     return;
   }
-  // Each thread: its share of particles to structure-of-arrays, its share of springs' forces,
-  // then the sums on its particles.
+  // Each thread: its share of the particles to structure-of-arrays; once all are there (its
+  // springs read the other ends too), the forces on its particles.
 #pragma omp parallel num_threads(threads)
   {
 #ifdef _OPENMP
@@ -269,9 +247,7 @@ void Springs::addForces(ConstPoints x, ConstPoints, double, Points f) const {
     const int p0 = shareBegin(n, part, parts), p1 = shareBegin(n, part + 1, parts);
     load(p0, p1);
 #pragma omp barrier
-    springForces(w, shareBegin(m, part, parts), shareBegin(m, part + 1, parts));
-#pragma omp barrier
-    gatherForces(w, p0, p1);
+    rangeForces(w, p0, p1);
     store(p0, p1);
   }
 }
