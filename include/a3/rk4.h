@@ -14,7 +14,7 @@ class RK4 final : public TimeStepper {
   std::string_view name() const override { return "RK4"; }
 
  private:
-  State k1_, k2_, k3_, k4_, stage_;
+  State k_, sum_, stage_;  // the current slope, the running sum of slopes, the stage
 };
 
 }  // namespace a3

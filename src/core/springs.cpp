@@ -31,6 +31,8 @@ constexpr long kMinSpringsPerThread = 12000;
 // Springs per chunk: the forces of one chunk (3 × 512 doubles) stay in the L1 cache between
 // being computed and being summed onto the particles.
 constexpr int kChunk = 512;
+// Particles per band of the one-thread path.
+constexpr int kBand = 8192;
 
 // g_q = F_a = -k_q (|d| - r_q) d/|d| = -k_q (1 - r_q/|d|) d with d = x_a - x_b, for the `count`
 // springs of one run (a = a0 + q, b = b0 + q); r/|d| is taken as 0 when |d| <= kTinyLength
@@ -231,7 +233,9 @@ void Springs::addForces(ConstPoints x, ConstPoints, double, Points f) const {
   const int threads = threadsFor(m, kMinSpringsPerThread);
   if (threads <= 1) {
     load(0, n);
-    rangeForces(w, 0, n);
+    // Bands of particles, so that a band's positions and forces stay in the cache while its
+    // springs are summed (same bits as one range: see rangeForces).
+    for (int p0 = 0; p0 < n; p0 += kBand) rangeForces(w, p0, std::min(n, p0 + kBand));
     store(0, n);
     return;
   }
