@@ -9,9 +9,10 @@ ifeq ($(CI),true)
 endif
 
 # Debian packages the build, the tests and the tools need.
-PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev
+PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
+           libbenchmark-dev libboost-dev gnuplot-nox
 
-.PHONY: all deps build test run sanitize clean
+.PHONY: all deps build test run sanitize clean bench bench-quick
 
 all: build
 
@@ -35,6 +36,19 @@ build: $(BUILD)/CMakeCache.txt
 test: deps
 	$(MAKE) --no-print-directory build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	$(MAKE) --no-print-directory bench-quick
+
+# Work-precision study: CSV, Markdown, one figure per system, the performance targets
+# (docs/work-precision/; under 10 minutes on 2 cores).
+bench: deps
+	$(MAKE) --no-print-directory build
+	$(BUILD)/bench/a3-work-precision --out docs/work-precision --plot-dir $(BUILD)/work-precision --png
+	$(BUILD)/bench/a3-targets --out docs/work-precision/targets.md
+
+# A coarse sweep (about a minute) that checks the tool works; no timing is asserted.
+bench-quick: deps
+	$(MAKE) --no-print-directory build
+	$(BUILD)/bench/a3-work-precision --quick --check --csv $(BUILD)/work-precision-quick.csv
 
 run: deps
 	$(MAKE) --no-print-directory build

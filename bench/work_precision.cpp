@@ -116,6 +116,7 @@ struct Outcome {
 struct Row {
   std::string system, solver, param;  // param: "h" or "tol"
   double value = 0;
+  double T = 0;  // simulated interval
   long steps = 0;
   unsigned long evaluations = 0;
   Errors error;
@@ -296,6 +297,7 @@ Row measure(const Case& c, const Method& m, double setting, const Trajectory& re
   row.solver = m.name;
   row.param = m.byTolerance ? "tol" : "h";
   row.value = setting;
+  row.T = c.T;
   double best = kInf, spent = 0.0;
   // At least `repeats` runs, more while they are short (timer and cache noise), the minimum
   // kept.
@@ -608,10 +610,16 @@ int checkOrders(const std::vector<Method>& methods, const std::vector<Row>& rows
   for (const Method& m : methods) {
     if (m.byTolerance || m.order == 0) continue;
     std::vector<const Row*> usable;
-    for (const Row& r : rows)
-      if (r.system == "simple" && r.solver == m.name && !r.skipped && !r.diverged &&
-          r.error.atT > 1e-10 && r.error.atT < 1e-1)
-        usable.push_back(&r);
+    bool adaptive = false;  // sub-steps of its own inside takeStep: no order in h to check
+    for (const Row& r : rows) {
+      if (r.system != "simple" || r.solver != m.name || r.skipped || r.diverged) continue;
+      if (r.steps != std::lround(r.T / r.value)) adaptive = true;
+      if (r.error.atT > 1e-10 && r.error.atT < 1e-1) usable.push_back(&r);
+    }
+    if (adaptive) {
+      std::cout << "check: " << m.name << " on simple: takes sub-steps of its own, not checked\n";
+      continue;
+    }
     if (usable.size() < 2) {
       const bool skipped = std::any_of(rows.begin(), rows.end(), [&](const Row& r) {
         return r.system == "simple" && r.solver == m.name && r.skipped;
