@@ -24,13 +24,14 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # --- a3_core: physics only (Eigen), no GL, no I/O beyond scene parsing ---
 # Every src/core/*.cpp: adding a concept is adding its file.
 file(GLOB A3_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
 add_library(a3_core ${A3_CORE_SOURCES})
 target_include_directories(a3_core PUBLIC include)
-target_link_libraries(a3_core PUBLIC Eigen3::Eigen)
+target_link_libraries(a3_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 # No fused multiply-add contraction: the kernels built for several instruction sets (and
 # compilers) then give bit-identical results. sqrt sets no errno and no code reads the
 # floating-point exception flags, so loops with sqrt and selects vectorize.
@@ -49,6 +50,9 @@ target_link_libraries(a3_app PUBLIC a3_core CLI11::CLI11)
 add_executable(a3-headless src/app/headless_main.cpp)
 target_link_libraries(a3-headless PRIVATE a3_app)
 
+# --- benchmarks ---
+add_subdirectory(bench/effects)
+
 # --- tests ---
 include(CTest)
 if(BUILD_TESTING)
@@ -57,3 +61,6 @@ endif()
 
 # --- benchmarks: the work-precision tool and microbenchmarks ---
 add_subdirectory(bench)
+
+# --- tools ---
+add_subdirectory(bench/stability)

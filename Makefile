@@ -9,10 +9,10 @@ ifeq ($(CI),true)
 endif
 
 # Debian packages the build, the tests and the tools need.
-PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
-           libbenchmark-dev libboost-dev gnuplot-nox
+PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev \
+           clang libclang-rt-14-dev libboost-dev gnuplot-nox
 
-.PHONY: all deps build test run sanitize clean bench bench-quick
+.PHONY: all deps build test run sanitize stability clean fuzz scenes bench bench-quick
 
 all: build
 
@@ -36,6 +36,9 @@ build: $(BUILD)/CMakeCache.txt
 test: deps
 	$(MAKE) --no-print-directory build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@if command -v clang++ >/dev/null 2>&1; then \
+	  $(MAKE) --no-print-directory fuzz; \
+	else echo "clang++ not found: scene parser fuzzing skipped"; fi
 	$(MAKE) --no-print-directory bench-quick
 
 # Work-precision study: CSV, Markdown, one figure per system, the performance targets
@@ -60,5 +63,32 @@ sanitize: deps
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
+# The largest stable step of every solver on the default and the stiff cloth (a few minutes).
+stability: deps
+	$(MAKE) --no-print-directory build
+	$(BUILD)/bench/stability_limits
+
 clean:
 	rm -rf $(BUILD) $(ASAN) a3 a3-headless
+
+# Rewrites the shipped scene files from the built-in scenes.
+scenes: build
+	for f in scenes/*.json; do n=$$(basename $$f .json); ./a3-headless r --system $$n --print-scene > $$f; done
+
+# --- fuzzing the scene parser (clang's libFuzzer) ---
+FUZZ_SECONDS ?= 60
+FUZZ_BIN = $(BUILD)/scene_fuzzer
+FUZZ_SOURCES = tests/fuzz/scene_fuzzer.cpp $(wildcard src/core/*.cpp)
+
+$(FUZZ_BIN): $(FUZZ_SOURCES) $(wildcard include/a3/*.h)
+	@mkdir -p $(BUILD)
+	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -Iinclude \
+	  -I/usr/include/eigen3 $(FUZZ_SOURCES) -o $@
+
+# Every kept regression input once, then a bounded run from the shipped scenes.
+fuzz: $(FUZZ_BIN)
+	@mkdir -p $(BUILD)/fuzz-corpus
+	@cp scenes/*.json $(BUILD)/fuzz-corpus/
+	$(FUZZ_BIN) -runs=0 tests/fuzz/regressions
+	$(FUZZ_BIN) -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	  -artifact_prefix=$(BUILD)/ $(BUILD)/fuzz-corpus

@@ -7,6 +7,8 @@
 
 namespace a3 {
 
+class ForceJacobian;
+
 class Effect {
  public:
   virtual ~Effect() = default;
@@ -17,6 +19,12 @@ class Effect {
 
   /// Potential energy whose negative gradient is the (conservative part of the) force.
   virtual double potentialEnergy(ConstPoints /*x*/, double /*t*/) const { return 0.0; }
+
+  /// Adds ∂F/∂x and ∂F/∂v of this effect's force at (x, v, t) to J (see ForceJacobian for its
+  /// recording and filling phases). The default adds nothing: implicit steppers then treat the
+  /// effect explicitly (its force still enters their right-hand side). Gravity needs none.
+  virtual void addJacobians(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/,
+                            ForceJacobian& /*J*/) const {}
 };
 
 }  // namespace a3
