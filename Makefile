@@ -12,9 +12,9 @@ endif
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
            nlohmann-json3-dev libbenchmark-dev clang libclang-rt-14-dev \
            freeglut3-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev libstb-dev \
-           xvfb xauth
+           xvfb xauth libboost-dev gnuplot-nox
 
-.PHONY: all deps build test run sanitize stability clean fuzz scenes
+.PHONY: all deps build test run sanitize stability clean fuzz scenes bench bench-quick
 
 all: build
 
@@ -42,6 +42,19 @@ test: deps
 	@if command -v clang++ >/dev/null 2>&1; then \
 	  $(MAKE) --no-print-directory fuzz; \
 	else echo "clang++ not found: scene parser fuzzing skipped"; fi
+	$(MAKE) --no-print-directory bench-quick
+
+# Work-precision study: CSV, Markdown, one figure per system, the performance targets
+# (docs/work-precision/; under 10 minutes on 2 cores).
+bench: deps
+	$(MAKE) --no-print-directory build
+	$(BUILD)/bench/a3-work-precision --out docs/work-precision --plot-dir $(BUILD)/work-precision --png
+	$(BUILD)/bench/a3-targets --out docs/work-precision/targets.md
+
+# A coarse sweep (about a minute) that checks the tool works; no timing is asserted.
+bench-quick: deps
+	$(MAKE) --no-print-directory build
+	$(BUILD)/bench/a3-work-precision --quick --check --csv $(BUILD)/work-precision-quick.csv
 
 # With a display: the window. Without one: a few headless frames of the cloth.
 FRAMES ?= frames

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "a3/time_stepper.h"
+#include "a3/tolerance_control.h"
 
 namespace a3 {
 
@@ -12,7 +13,7 @@ namespace a3 {
 /// and the next sub-step is h' = h min(5, max(0.2, 0.9 err^(-1/5))) (no growth right after a
 /// rejection). The last stage is the first of the next sub-step (FSAL), also across takeStep
 /// calls while the stored state is untouched. The sub-step size is remembered between calls.
-class RK45 final : public TimeStepper {
+class RK45 final : public TimeStepper, public ToleranceControl {
  public:
   void takeStep(ParticleSystem& system, double h) override;
   int order() const override { return 5; }
@@ -23,7 +24,7 @@ class RK45 final : public TimeStepper {
     rtol_ = rtol;
     atol_ = atol;
   }
-  void setTolerance(double tol) { setTolerance(tol, tol); }
+  void setTolerance(double tol) override { setTolerance(tol, tol); }
   double relativeTolerance() const { return rtol_; }
   double absoluteTolerance() const { return atol_; }
   /// Forgets the remembered sub-step size and the FSAL stage.
