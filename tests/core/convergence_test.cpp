@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "a3/simple_system.h"
 #include "a3/stepper_registry.h"
@@ -33,6 +34,8 @@ TEST_P(ConvergenceOrder, MatchesTheoryUnderStepHalving) {
   const double coarse = globalError(c.letter, c.h, T);
   const double fine = globalError(c.letter, c.h / 2, T);
   const double order = std::log2(coarse / fine);
+  std::printf("measured order of %c: %.3f (errors %.3g at h = %g, %.3g at h = %g)\n", c.letter,
+              order, coarse, c.h, fine, c.h / 2);
   EXPECT_NEAR(order, c.expected, 0.1) << "errors " << coarse << " and " << fine;
   EXPECT_EQ(findStepper(c.letter)->make()->order(), c.expected);
 }
