@@ -181,15 +181,8 @@ TEST(CliStability, EveryNewSolverRunsTheDefaultClothAtItsDefaultStep) {
   }
 }
 
-// The stiff cloth (spring constants 100 times the default) is a scene of the scene registry;
-// until it is registered these tests are skipped.
-bool haveStiffCloth() {
-  const Result r = run("i --system stiff-cloth --steps 0");
-  return r.out.find("unknown system 'stiff-cloth'") == std::string::npos;
-}
-
+// The stiff cloth: the default cloth with spring constants 100 times the default.
 TEST(CliStability, StiffClothDivergesUnderEulerAndTrapezoidalWithExitThree) {
-  if (!haveStiffCloth()) GTEST_SKIP() << "no stiff-cloth scene registered yet";
   for (const char* s : {"e", "t"}) {
     const std::string path = tmp(std::string("stiff-") + s + ".csv");
     const Result r = run(std::string(s) + " 0.0333333333333333 --system stiff-cloth --until 20 "
@@ -204,7 +197,6 @@ TEST(CliStability, StiffClothDivergesUnderEulerAndTrapezoidalWithExitThree) {
 }
 
 TEST(CliStability, StiffClothRunsUnderImplicitEulerAtAFrameStep) {
-  if (!haveStiffCloth()) GTEST_SKIP() << "no stiff-cloth scene registered yet";
   const Result r = run("i 0.0333333333333333 --system stiff-cloth --until 20");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
