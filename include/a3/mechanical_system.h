@@ -29,6 +29,8 @@ class MechanicalSystem : public ParticleSystem {
   explicit MechanicalSystem(std::string name);
 
   std::string_view name() const override { return name_; }
+  /// Names the system after the scene that built it ("drape" rather than "cloth").
+  void rename(std::string name) { name_ = std::move(name); }
 
   // --- building (before finalize) ---
   int addParticle(const Eigen::Vector3d& x, double mass,

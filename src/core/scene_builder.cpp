@@ -39,6 +39,7 @@ Scene buildScene(const SceneSpec& spec) {
       throw std::invalid_argument("the " + systemType(spec.system) + " system takes no effects");
     return scene;
   }
+  if (!spec.name.empty()) mech->rename(spec.name);
   if (spec.wind) mech->addEffect(std::make_unique<Wind>(*spec.wind, mech->surface()));
   if (spec.sphere)
     mech->addConstraint(std::make_unique<SphereCollider>(spec.sphere->center,
