@@ -1,42 +1,25 @@
 // a3-headless as a user runs it: good runs, CSV output, and every bad input.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
 
+#include "run_command.h"
+
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
+using a3::test::Result;
+using a3::test::slurp;
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(A3_HEADLESS) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int raw = pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  return r;
+  return a3::test::runCommand(std::string(A3_HEADLESS) + " " + args);
 }
 
-std::string tmp(const std::string& name) { return std::string(A3_TEST_TMP) + "/" + name; }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string tmp(const std::string& name) { return a3::test::tmpPath(name); }
 
 struct BadCase {
   const char* label;
