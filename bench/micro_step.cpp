@@ -12,17 +12,13 @@
 #include "a3/cloth_system.h"
 #include "a3/parallel.h"
 #include "a3/stepper_registry.h"
+#include "unit_cloth.h"
 
 namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-std::unique_ptr<a3::ClothSystem> cloth(int n) {
-  a3::ClothParams p;
-  p.n = n;
-  p.mass = 1.0 / (n * n);  // every cloth weighs 1
-  return std::make_unique<a3::ClothSystem>(p);
-}
+using a3::bench::unitCloth;
 
 // Explicit steppers drift away from a sane state on a stiff cloth; back to the start every
 // kResetEvery steps (outside the timing). The cost of an explicit step does not depend on h.
@@ -33,7 +29,7 @@ constexpr double kSmallStep = 1e-5;
 void BM_Step(benchmark::State& state) {
   a3::setThreadCount(1);
   const a3::StepperInfo& info = a3::steppers()[state.range(1)];
-  auto sys = cloth(static_cast<int>(state.range(0)));
+  auto sys = unitCloth(static_cast<int>(state.range(0)));
   auto stepper = info.make();
   state.SetLabel(std::string(info.name));
   long linear = 0, steps = 0;
@@ -63,7 +59,7 @@ void everyStepperAndSize(benchmark::internal::Benchmark* b) {
 // The same RK4 step by Boost.Odeint, through the same evalF.
 void BM_OdeintRK4Step(benchmark::State& state) {
   a3::setThreadCount(1);
-  auto sys = cloth(static_cast<int>(state.range(0)));
+  auto sys = unitCloth(static_cast<int>(state.range(0)));
   using RK4 = odeint::runge_kutta4<a3::State, double, a3::State, double,
                                    odeint::vector_space_algebra>;
   RK4 rk4;
@@ -85,7 +81,7 @@ void BM_OdeintRK4Step(benchmark::State& state) {
 
 void BM_OurRK4Step(benchmark::State& state) {
   a3::setThreadCount(1);
-  auto sys = cloth(static_cast<int>(state.range(0)));
+  auto sys = unitCloth(static_cast<int>(state.range(0)));
   auto rk4 = a3::findStepper('r')->make();
   long steps = 0;
   for (auto _ : state) {
@@ -108,7 +104,7 @@ void BM_ImplicitStepAt60Hz(benchmark::State& state) {
     state.SkipWithError("no implicit stepper (letter i) registered");
     return;
   }
-  auto sys = cloth(static_cast<int>(state.range(0)));
+  auto sys = unitCloth(static_cast<int>(state.range(0)));
   auto stepper = info->make();
   long linear = 0, steps = 0;
   for (auto _ : state) {

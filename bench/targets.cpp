@@ -24,6 +24,7 @@
 #include "a3/parallel.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"
+#include "unit_cloth.h"
 #include "a3/tolerance_control.h"
 #include "scalar_springs.h"
 
@@ -31,12 +32,7 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-std::unique_ptr<a3::ClothSystem> cloth(int n) {
-  a3::ClothParams p;
-  p.n = n;
-  p.mass = 1.0 / (n * n);  // every cloth weighs 1
-  return std::make_unique<a3::ClothSystem>(p);
-}
+using a3::bench::unitCloth;
 
 double threadSeconds() {
   timespec ts{};
@@ -143,7 +139,7 @@ int main(int argc, char** argv) {
   // --- 1. the spring kernel: evalF of the 128 × 128 cloth on one thread -----------------------
   a3::setThreadCount(1);
   {
-    auto c = cloth(128);
+    auto c = unitCloth(128);
     const a3::State X = crumpled(*c);
     a3::State f(X.size());
     const a3::Springs& springs = *c->find<a3::Springs>();
@@ -161,7 +157,7 @@ int main(int argc, char** argv) {
 
   // --- 2. threads: evalF wall time on 1 and 2 threads ----------------------------------------
   for (int n : {128, 256}) {
-    auto c = cloth(n);
+    auto c = unitCloth(n);
     const a3::State X = crumpled(*c);
     a3::State f(X.size());
     auto work = [&] { c->evalF(X, 0.0, f); };
@@ -180,8 +176,8 @@ int main(int argc, char** argv) {
 
   // --- 3. our RK4 step against Boost.Odeint's runge_kutta4 on the same system ----------------
   for (int n : {15, 64, 128}) {
-    Stepping ours{cloth(n), a3::findStepper('r')->make(), 1e-5};
-    auto sys = cloth(n);
+    Stepping ours{unitCloth(n), a3::findStepper('r')->make(), 1e-5};
+    auto sys = unitCloth(n);
     using RK4 = odeint::runge_kutta4<a3::State, double, a3::State, double,
                                      odeint::vector_space_algebra>;
     RK4 rk4;
@@ -214,7 +210,7 @@ int main(int argc, char** argv) {
     std::vector<double> logN, logT;
     bool implicit = false;
     for (int n : {32, 64, 128, 256}) {
-      Stepping s{cloth(n), info.make(), 1e-5};
+      Stepping s{unitCloth(n), info.make(), 1e-5};
       try {
         s();
       } catch (const std::exception&) {
@@ -244,7 +240,7 @@ int main(int argc, char** argv) {
 
   // --- 5. the 15 × 15 cloth with RK4 -------------------------------------------------------
   {
-    Stepping s{cloth(15), a3::findStepper('r')->make(), 1e-3};
+    Stepping s{unitCloth(15), a3::findStepper('r')->make(), 1e-3};
     const double step = perCall(std::ref(s));
     r.target("15 x 15 cloth, RK4 steps per second (1 thread)",
              fmt(1 / step, "%.0f") + " (" + fmt(1 / step / 50000, "%.2f") + " x the goal)",
@@ -253,7 +249,7 @@ int main(int argc, char** argv) {
 
   // --- 6. implicit Euler, 81 × 81 at h = 1/60 ---------------------------------------------------
   if (const a3::StepperInfo* info = a3::findStepper('i')) {
-    auto sys = cloth(81);
+    auto sys = unitCloth(81);
     auto stepper = info->make();
     long linear = 0, steps = 0;
     const double step = perCall(

@@ -29,6 +29,7 @@
 #include "a3/simple_system.h"
 #include "a3/stepper_registry.h"
 #include "a3/tolerance_control.h"
+#include "unit_cloth.h"
 
 namespace odeint = boost::numeric::odeint;
 
@@ -49,12 +50,7 @@ struct Case {
 
 std::vector<Case> allCases() {
   auto cloth = [](int n) {
-    return [n]() -> std::unique_ptr<a3::ParticleSystem> {
-      a3::ClothParams p;
-      p.n = n;
-      p.mass = 1.0 / (n * n);  // every cloth weighs 1
-      return std::make_unique<a3::ClothSystem>(p);
-    };
+    return [n]() -> std::unique_ptr<a3::ParticleSystem> { return a3::bench::unitCloth(n); };
   };
   return {
       {"simple", "one particle, f(X) = (-y, x, 0); error against the exact rotation",

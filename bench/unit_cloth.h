@@ -1,0 +1,18 @@
+#pragma once
+// The cloth the speed benchmarks use: the default cloth at any n, always weighing 1.
+
+#include <memory>
+
+#include "a3/cloth_system.h"
+
+namespace a3::bench {
+
+/// An n×n default cloth whose particles share a total mass of 1 (m = 1 / n²).
+inline std::unique_ptr<ClothSystem> unitCloth(int n) {
+  ClothParams p;
+  p.n = n;
+  p.mass = 1.0 / (n * n);
+  return std::make_unique<ClothSystem>(p);
+}
+
+}  // namespace a3::bench
