@@ -126,17 +126,20 @@ void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
   glEnable(GL_LIGHTING);
   const float dark[4] = {0.55f, 0.08f, 0.07f, 1}, light[4] = {0.75f, 0.13f, 0.11f, 1};
   const float specular[4] = {0, 0, 0, 1};
+  // Cells are fixed in the world (cell (ix, iz) covers [ix, ix + 1] × [iz, iz + 1], dark when
+  // ix + iz is odd): only which of them are drawn follows the scene, so a centre that moves by
+  // round-off across a cell boundary does not swap the colours.
   const int cells = 40;
-  const double size = 1.0, x0 = std::floor(around.x()) - cells / 2,
-               z0 = std::floor(around.z()) - cells / 2;
+  const long ix0 = std::lround(std::floor(around.x())) - cells / 2,
+             iz0 = std::lround(std::floor(around.z())) - cells / 2;
   // Pulled back in depth a little so particles and springs lying on it stay visible.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
   glNormal3f(0, 1, 0);
-  for (int a = 0; a < cells; ++a) {
-    for (int b = 0; b < cells; ++b) {
-      material((a + b) % 2 ? dark : light, specular, 1);
-      const double x = x0 + a * size, z = z0 + b * size;
+  for (long ix = ix0; ix < ix0 + cells; ++ix) {
+    for (long iz = iz0; iz < iz0 + cells; ++iz) {
+      material((ix + iz) % 2 != 0 ? dark : light, specular, 1);
+      const double size = 1.0, x = double(ix), z = double(iz);
       glBegin(GL_QUADS);
       glVertex3d(x, y, z);
       glVertex3d(x, y, z + size);

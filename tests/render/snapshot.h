@@ -20,17 +20,13 @@ struct Snapshot {
 };
 
 /// The scene after `steps` steps of its own solver and step size, drawn at width × height.
-inline Snapshot renderScene(const std::string& name, long steps, int width, int height,
-                            bool wireframe, double yawOffset = 0.0) {
-  Scene scene = findScene(name)->make(SceneOptions{});
-  CameraSpec camera = scene.camera;
-  camera.yaw += yawOffset;
-  Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
-  sim.advance(steps);
+/// Draws `geometry` as the scene views do (camera, floor) into a new picture.
+inline Snapshot renderGeometry(const Geometry& geometry, const CameraSpec& camera, int width,
+                               int height, bool wireframe) {
   Snapshot s;
   app::OffscreenContext context(width, height);
   s.view = render::makeView(camera, width, height);
-  sim.system().geometry(sim.system().state(), s.geometry);
+  s.geometry = geometry;
   render::DrawOptions options;
   options.wireframe = wireframe;
   options.referenceFloor = render::referenceFloorFor(camera);
@@ -38,6 +34,18 @@ inline Snapshot renderScene(const std::string& name, long steps, int width, int 
   renderer.draw(s.geometry, s.view, options);
   s.image = context.image();
   return s;
+}
+
+inline Snapshot renderScene(const std::string& name, long steps, int width, int height,
+                            bool wireframe, double yawOffset = 0.0) {
+  Scene scene = findScene(name)->make(SceneOptions{});
+  CameraSpec camera = scene.camera;
+  camera.yaw += yawOffset;
+  Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
+  sim.advance(steps);
+  Geometry geometry;
+  sim.system().geometry(sim.system().state(), geometry);
+  return renderGeometry(geometry, camera, width, height, wireframe);
 }
 
 /// Pixels whose largest channel difference exceeds `levels`.

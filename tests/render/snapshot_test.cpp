@@ -137,5 +137,21 @@ TEST_F(ClothSnapshot, TwoRunsAreIdentical) {
   EXPECT_EQ(again.image.rgba, smooth_->image.rgba);
 }
 
+// The floor's checkerboard is fixed in the world: a cloth whose centre moves by round-off from
+// just left of x = 0 to just right of it (a symmetric scene's centre is 0 up to round-off)
+// must not swap the floor's colours.
+TEST(FloorSnapshot, StaysPutWhenTheSceneCentreCrossesACellLine) {
+  const Scene scene = findScene("cloth")->make(SceneOptions{});
+  Geometry g;
+  scene.system->geometry(scene.system->state(), g);
+  auto shifted = [&](double centreX) {
+    Geometry h = g;
+    h.points.row(0).array() += centreX - g.points.row(0).mean();
+    return test::renderGeometry(h, scene.camera, kW, kH, false);
+  };
+  const test::Snapshot left = shifted(-1e-9), right = shifted(1e-9);
+  EXPECT_LE(test::pixelsDiffering(left.image, right.image, 24), long(kW) * kH / 400);
+}
+
 }  // namespace
 }  // namespace a3
