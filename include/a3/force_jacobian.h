@@ -13,6 +13,8 @@ namespace a3 {
 ///    exist; the values passed are ignored. Diagonal blocks always exist.
 ///  - filling (after endPattern): add*() accumulate into those blocks; setZero() clears them.
 /// Filling never allocates; adding to a block that was not recorded throws std::logic_error.
+/// ∂F/∂v is stored only for the blocks some effect recorded with addDv (drag: the diagonal),
+/// so the many spring blocks cost no velocity part.
 class ForceJacobian {
  public:
   /// Starts recording the pattern of a system of n particles (forgets the old one).
@@ -39,7 +41,9 @@ class ForceJacobian {
   int column(int k) const { return col_[k]; }
   int blockCount() const { return static_cast<int>(col_.size()); }
   const Eigen::Matrix3d& dx(int k) const { return dx_[k]; }
-  const Eigen::Matrix3d& dv(int k) const { return dv_[k]; }
+  /// ∂F_i/∂v_j of block k (zero for a block no effect recorded with addDv).
+  const Eigen::Matrix3d& dv(int k) const;
+  bool hasDv(int k) const { return dvSlot_[k] >= 0; }
   /// Index of block (i, j), or -1 when it is not in the pattern.
   int find(int i, int j) const;
 
@@ -48,9 +52,17 @@ class ForceJacobian {
 
   int n_ = 0;
   bool recording_ = false;
-  std::vector<std::pair<int, int>> recorded_;
+  struct Record {
+    int i, j;
+    bool dv;  // recorded by addDv
+    bool operator<(const Record& o) const { return i != o.i ? i < o.i : j < o.j; }
+  };
+  std::vector<Record> recorded_;
   std::vector<int> rowStart_{0};
   std::vector<int> col_;
+  std::vector<int> diagonal_;  // block (i, i) of each row
+  std::vector<int> mirror_;    // per block (i, j): the block (j, i), or -1
+  std::vector<int> dvSlot_;    // per block: its index in dv_, or -1
   std::vector<Eigen::Matrix3d> dx_, dv_;
 };
 

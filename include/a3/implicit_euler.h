@@ -2,10 +2,11 @@
 // Linearized backward Euler for mechanical systems (Baraff & Witkin 1998, "Large Steps in
 // Cloth Simulation").
 
-#include <Eigen/SparseCore>
+#include <Eigen/Core>
 #include <vector>
 
 #include "a3/force_jacobian.h"
+#include "a3/symmetric_block_matrix.h"
 #include "a3/time_stepper.h"
 
 namespace a3 {
@@ -15,10 +16,11 @@ class MechanicalSystem;
 /// One Newton step of backward Euler, v' = v + Δv, x' = x + h v', with
 ///   (M - h ∂F/∂v - h² ∂F/∂x) Δv = h (F + h ∂F/∂x v),
 /// everything evaluated at the start of the step. The matrix (symmetric positive definite
-/// because the effects keep -∂F/∂x and -∂F/∂v semidefinite) is an Eigen sparse matrix whose
-/// pattern is built once per structure of the system (MechanicalSystem::structureVersion) and
-/// refilled each step; Δv is found by a Jacobi-preconditioned conjugate gradient warm-started
-/// from the previous step's Δv. Pinned particles are eliminated exactly: their Δv is the one
+/// because the effects keep -∂F/∂x and -∂F/∂v semidefinite) is a SymmetricBlockMatrix (upper
+/// triangle of 3×3 blocks) whose pattern is built once per structure of the system
+/// (MechanicalSystem::structureVersion) and refilled each step; Δv is found by conjugate
+/// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
+/// warm-started from the previous step's Δv. Pinned particles are eliminated exactly: their Δv is the one
 /// their prescribed trajectory gives, their rows and columns become identity and move to the
 /// right-hand side. Works only on a MechanicalSystem; takeStep throws std::invalid_argument on
 /// any other system.
@@ -29,7 +31,8 @@ class ImplicitEuler final : public TimeStepper {
   std::string_view name() const override { return "ImplicitEuler"; }
 
   /// CG stops when ||r|| <= max(relative ||b||, absolute Σm): absolute is a momentum per unit
-  /// mass (m/s), so the default 1e-12 leaves errors in Δv far below anything visible.
+  /// mass (m/s). The defaults are set by accuracy: at relative 1e-5 the solve's error moves the
+  /// cloth by a few millionths of implicit Euler's own error (tests/core/implicit_euler_test).
   void setTolerance(double relative, double absolute = 1e-12) {
     relTol_ = relative;
     absTol_ = absolute;
@@ -44,18 +47,19 @@ class ImplicitEuler final : public TimeStepper {
   int solve(double target);
 
   ForceJacobian J_;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> A_;
-  std::vector<int> blockOffset_;  // per block k and row a: index of A(3i+a, 3j) in A's values
-  std::vector<char> pinned_;      // per particle
+  SymmetricBlockMatrix A_;
+  std::vector<char> pinned_;  // per particle
   const MechanicalSystem* seen_ = nullptr;
   unsigned seenVersion_ = 0;
   int seenParticles_ = -1;
 
-  Eigen::Matrix3Xd F_, JxV_, z_;  // forces, ∂F/∂x v, prescribed Δv of pins (3×n)
-  Eigen::VectorXd b_, dv_, r_, p_, q_, s_, invDiag_;
+  Eigen::Matrix3Xd F_, z_, moved_;  // forces, pins' prescribed Δv, pins' share of b (3×n)
+  // The linear system's vectors, component-major (see SymmetricBlockMatrix).
+  Eigen::VectorXd b_, dv_, r_, p_, q_, s_;
+  Eigen::VectorXd blockInverse_;  // the preconditioner: A_ii⁻¹, entry (a, c) at (3a + c) n + i
   State next_;
 
-  double relTol_ = 1e-9;
+  double relTol_ = 1e-5;
   double absTol_ = 1e-12;
   int maxIterations_ = 0;
 };

@@ -10,21 +10,33 @@ void ForceJacobian::beginPattern(int particles) {
   n_ = particles;
   recording_ = true;
   recorded_.clear();
-  for (int i = 0; i < n_; ++i) recorded_.emplace_back(i, i);
+  for (int i = 0; i < n_; ++i) recorded_.push_back({i, i, false});
 }
 
 void ForceJacobian::endPattern() {
   std::sort(recorded_.begin(), recorded_.end());
-  recorded_.erase(std::unique(recorded_.begin(), recorded_.end()), recorded_.end());
   rowStart_.assign(n_ + 1, 0);
-  col_.resize(recorded_.size());
-  for (std::size_t k = 0; k < recorded_.size(); ++k) {
-    ++rowStart_[recorded_[k].first + 1];
-    col_[k] = recorded_[k].second;
+  col_.clear();
+  dvSlot_.clear();
+  int dvBlocks = 0;
+  for (std::size_t r = 0; r < recorded_.size(); ++r) {
+    const Record& rec = recorded_[r];
+    const bool first = r == 0 || recorded_[r - 1].i != rec.i || recorded_[r - 1].j != rec.j;
+    if (first) {
+      ++rowStart_[rec.i + 1];
+      col_.push_back(rec.j);
+      dvSlot_.push_back(-1);
+    }
+    if (rec.dv && dvSlot_.back() < 0) dvSlot_.back() = dvBlocks++;
   }
   for (int i = 0; i < n_; ++i) rowStart_[i + 1] += rowStart_[i];
+  diagonal_.resize(n_);
+  for (int i = 0; i < n_; ++i) diagonal_[i] = find(i, i);
+  mirror_.resize(col_.size());
+  for (int i = 0; i < n_; ++i)
+    for (int k = rowStart_[i]; k < rowStart_[i + 1]; ++k) mirror_[k] = find(col_[k], i);
   dx_.assign(col_.size(), Eigen::Matrix3d::Zero());
-  dv_.assign(col_.size(), Eigen::Matrix3d::Zero());
+  dv_.assign(dvBlocks, Eigen::Matrix3d::Zero());
   recorded_.clear();
   recorded_.shrink_to_fit();
   recording_ = false;
@@ -35,6 +47,11 @@ void ForceJacobian::setZero() {
   for (auto& b : dv_) b.setZero();
 }
 
+const Eigen::Matrix3d& ForceJacobian::dv(int k) const {
+  static const Eigen::Matrix3d zero = Eigen::Matrix3d::Zero();
+  return dvSlot_[k] >= 0 ? dv_[dvSlot_[k]] : zero;
+}
+
 int ForceJacobian::find(int i, int j) const {
   if (i < 0 || i >= n_) return -1;
   const auto first = col_.begin() + rowStart_[i], last = col_.begin() + rowStart_[i + 1];
@@ -43,7 +60,7 @@ int ForceJacobian::find(int i, int j) const {
 }
 
 int ForceJacobian::slot(int i, int j) const {
-  const int k = find(i, j);
+  const int k = i == j && i >= 0 && i < n_ ? diagonal_[i] : find(i, j);
   if (k < 0)
     throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " + std::to_string(j) +
                            ") is not in the recorded pattern");
@@ -52,7 +69,7 @@ int ForceJacobian::slot(int i, int j) const {
 
 void ForceJacobian::addDx(int i, int j, const Eigen::Matrix3d& K) {
   if (recording_) {
-    recorded_.emplace_back(i, j);
+    recorded_.push_back({i, j, false});
     return;
   }
   dx_[slot(i, j)] += K;
@@ -60,22 +77,27 @@ void ForceJacobian::addDx(int i, int j, const Eigen::Matrix3d& K) {
 
 void ForceJacobian::addDv(int i, int j, const Eigen::Matrix3d& D) {
   if (recording_) {
-    recorded_.emplace_back(i, j);
+    recorded_.push_back({i, j, true});
     return;
   }
-  dv_[slot(i, j)] += D;
+  const int k = slot(i, j);
+  if (dvSlot_[k] < 0)
+    throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " + std::to_string(j) +
+                           ") has no recorded velocity part");
+  dv_[dvSlot_[k]] += D;
 }
 
 void ForceJacobian::addPairDx(int i, int j, const Eigen::Matrix3d& K) {
   if (recording_) {
-    recorded_.emplace_back(i, j);
-    recorded_.emplace_back(j, i);
+    recorded_.push_back({i, j, false});
+    recorded_.push_back({j, i, false});
     return;
   }
+  const int ij = slot(i, j);  // recorded with its mirror (j, i)
   dx_[slot(i, i)] += K;
   dx_[slot(j, j)] += K;
-  dx_[slot(i, j)] -= K;
-  dx_[slot(j, i)] -= K;
+  dx_[ij] -= K;
+  dx_[mirror_[ij] >= 0 ? mirror_[ij] : slot(j, i)] -= K;
 }
 
 }  // namespace a3

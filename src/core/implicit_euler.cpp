@@ -1,5 +1,6 @@
 #include "a3/implicit_euler.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,69 +11,75 @@
 
 namespace a3 {
 
+namespace {
+// A diagonal block's inverse for the block-Jacobi preconditioner; the inverse of its diagonal
+// (or 1 where that is not positive) if the block is singular, which A's positive definiteness
+// rules out but round-off on huge steps might not.
+Eigen::Matrix3d preconditionerBlock(const Eigen::Matrix3d& D) {
+  Eigen::Matrix3d inverse;
+  bool invertible = false;
+  D.computeInverseWithCheck(inverse, invertible, 1e-300);
+  if (invertible && inverse.allFinite()) return inverse;
+  inverse.setZero();
+  for (int a = 0; a < 3; ++a) inverse(a, a) = D(a, a) > 0.0 ? 1.0 / D(a, a) : 1.0;
+  return inverse;
+}
+}  // namespace
+
 void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   const int n = ms.particleCount();
   const State& X = ms.state();
   J_.beginPattern(n);
   ms.addForceJacobians(positions(X), velocities(X), ms.time(), J_);
   J_.endPattern();
-
-  // The scalar pattern: each 3×3 block (i, j) fills rows 3i..3i+2, columns 3j..3j+2.
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(9 * static_cast<std::size_t>(J_.blockCount()));
-  for (int i = 0; i < n; ++i)
-    for (int k = J_.rowBegin(i); k < J_.rowEnd(i); ++k)
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) entries.emplace_back(3 * i + a, 3 * J_.column(k) + c, 1.0);
-  A_.resize(3 * n, 3 * n);
-  A_.setFromTriplets(entries.begin(), entries.end());
-  A_.makeCompressed();
-
-  // Row-major and sorted: row 3i+a holds the blocks of row i in order, three values each.
-  blockOffset_.assign(3 * static_cast<std::size_t>(J_.blockCount()), 0);
-  const int* outer = A_.outerIndexPtr();
-  const int* inner = A_.innerIndexPtr();
-  for (int i = 0; i < n; ++i)
-    for (int k = J_.rowBegin(i); k < J_.rowEnd(i); ++k)
-      for (int a = 0; a < 3; ++a) {
-        const int off = outer[3 * i + a] + 3 * (k - J_.rowBegin(i));
-        if (inner[off] != 3 * J_.column(k))
-          throw std::logic_error("implicit Euler: unexpected sparse layout");
-        blockOffset_[3 * k + a] = off;
-      }
+  A_.setPattern(J_);
 
   pinned_.assign(n, 0);
   for (const Pin& p : ms.pins()) pinned_[p.particle] = 1;
 
   F_.resize(3, n);
-  JxV_.resize(3, n);
   z_.resize(3, n);
-  for (Eigen::VectorXd* v : {&b_, &r_, &p_, &q_, &s_, &invDiag_}) v->resize(3 * n);
+  moved_.resize(3, n);
+  for (Eigen::VectorXd* v : {&b_, &r_, &p_, &q_, &s_}) v->resize(3 * n);
+  blockInverse_.setZero(9 * n);
   dv_.setZero(3 * n);  // the warm start of the first step
   seen_ = &ms;
   seenVersion_ = ms.structureVersion();
   seenParticles_ = n;
 }
 
+// s = P⁻¹ r with P⁻¹ the inverses of A's diagonal blocks, entry (a, c) of particle i's at
+// P[(3a + c) n + i]; vectors component-major.
+static void precondition(const double* __restrict P, const double* __restrict r,
+                         double* __restrict s, int n) {
+  const double *rx = r, *ry = r + n, *rz = r + 2 * n;
+  for (int i = 0; i < n; ++i) {
+    s[i] = P[i] * rx[i] + P[n + i] * ry[i] + P[2 * n + i] * rz[i];
+    s[n + i] = P[3 * n + i] * rx[i] + P[4 * n + i] * ry[i] + P[5 * n + i] * rz[i];
+    s[2 * n + i] = P[6 * n + i] * rx[i] + P[7 * n + i] * ry[i] + P[8 * n + i] * rz[i];
+  }
+}
+
 int ImplicitEuler::solve(double target) {
-  const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * static_cast<int>(b_.size());
-  // r = b - A dv, s = P⁻¹ r (Jacobi), p = s
-  r_.noalias() = A_ * dv_;
+  const int n = A_.blockRows();
+  const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * 3 * n;
+  // r = b - A dv, s = P⁻¹ r, p = s
+  A_.multiply(dv_.data(), r_.data());
   r_ = b_ - r_;
-  s_ = invDiag_.cwiseProduct(r_);
+  precondition(blockInverse_.data(), r_.data(), s_.data(), n);
   p_ = s_;
   double rs = r_.dot(s_);
   int it = 0;
   while (it < limit && r_.norm() > target) {
     // q = A p, α = (r·s)/(p·q), dv += α p, r -= α q
-    q_.noalias() = A_ * p_;
+    A_.multiply(p_.data(), q_.data());
     const double pq = p_.dot(q_);
     if (!(pq > 0.0)) break;  // not positive definite along p (or NaN): give up
     const double alpha = rs / pq;
     dv_ += alpha * p_;
     r_ -= alpha * q_;
     // s = P⁻¹ r, β = (r·s)_new / (r·s)_old, p = s + β p
-    s_ = invDiag_.cwiseProduct(r_);
+    precondition(blockInverse_.data(), r_.data(), s_.data(), n);
     const double rsNew = r_.dot(s_);
     p_ = s_ + (rsNew / rs) * p_;
     rs = rsNew;
@@ -109,38 +116,42 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   for (const Pin& pin : ms.pins()) z_.col(pin.particle) = next.v - v.col(pin.particle);
 
   // A = M - h ∂F/∂v - h² ∂F/∂x and b = h (F + h ∂F/∂x v), with the pinned particles' rows and
-  // columns eliminated: b_i -= A_ip z_p, then A_ip = A_pi = 0, A_pp = I, b_p = z_p.
-  double* val = A_.valuePtr();
-  Points b(b_.data(), 3, n);
+  // columns eliminated: b_i -= A_ip z_p, then A_ip = A_pi = 0, A_pp = I, b_p = z_p. Only A's
+  // upper triangle is stored: its block (i, j), j > i, moves A_ij z_j to row i and A_ijᵀ z_i to
+  // row j; rows j > i are finished later, so row i's share is complete once row i is.
+  moved_.setZero();
   for (int i = 0; i < n; ++i) {
     Eigen::Vector3d jxv = Eigen::Vector3d::Zero();
-    Eigen::Vector3d moved = Eigen::Vector3d::Zero();
     for (int k = J_.rowBegin(i); k < J_.rowEnd(i); ++k) {
       const int j = J_.column(k);
-      jxv += J_.dx(k) * v.col(j);
-      Eigen::Matrix3d Ak = -h * J_.dv(k) - (h * h) * J_.dx(k);
-      if (i == j) Ak.diagonal().array() += m[i];
-      if (pinned_[i] || pinned_[j]) {
-        if (!pinned_[i]) moved += Ak * z_.col(j);
-        if (i == j)
-          Ak.setIdentity();
-        else
-          Ak.setZero();
+      jxv.noalias() += J_.dx(k) * v.col(j);
+      if (j < i) continue;  // below the diagonal: the transpose of block (j, i)
+      Eigen::Matrix3d Ak = -(h * h) * J_.dx(k);
+      if (J_.hasDv(k)) Ak -= h * J_.dv(k);
+      if (i == j) {
+        Ak.diagonal().array() += m[i];
+        if (pinned_[i]) Ak.setIdentity();
+        A_.setDiagonal(i, Ak);
+        const Eigen::Matrix3d P = preconditionerBlock(Ak);
+        for (int e = 0; e < 9; ++e) blockInverse_[e * n + i] = P(e / 3, e % 3);
+        continue;
       }
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) val[blockOffset_[3 * k + a] + c] = Ak(a, c);
-      if (i == j)
-        for (int a = 0; a < 3; ++a) invDiag_[3 * i + a] = Ak(a, a) > 0.0 ? 1.0 / Ak(a, a) : 1.0;
+      if (pinned_[i] || pinned_[j]) {
+        if (!pinned_[i]) moved_.col(i).noalias() += Ak * z_.col(j);
+        if (!pinned_[j]) moved_.col(j).noalias() += Ak.transpose() * z_.col(i);
+        Ak.setZero();
+      }
+      A_.setUpper(A_.upperSlot(k), Ak);
     }
-    if (pinned_[i])
-      b.col(i) = z_.col(i);
-    else
-      b.col(i) = h * (F_.col(i) + h * jxv) - moved;
+    const Eigen::Vector3d bi =
+        pinned_[i] ? Eigen::Vector3d(z_.col(i)) : Eigen::Vector3d(h * (F_.col(i) + h * jxv) - moved_.col(i));
+    for (int a = 0; a < 3; ++a) b_[a * n + i] = bi[a];
   }
 
-  // Warm start: last step's Δv, with the pins' prescribed values.
+  // Warm start: last step's Δv, with the pins' prescribed values (vectors component-major).
   for (int i = 0; i < n; ++i)
-    if (pinned_[i]) dv_.segment<3>(3 * i) = z_.col(i);
+    if (pinned_[i])
+      for (int a = 0; a < 3; ++a) dv_[a * n + i] = z_(a, i);
   if (!dv_.allFinite()) dv_.setZero();
   const double target = std::max(relTol_ * b_.norm(), absTol_ * m.sum());
   const int iterations = solve(target);
@@ -161,7 +172,8 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   // v' = v + Δv, x' = x + h v'
   fit(next_, X.size());
   Points xn = positions(next_), vn = velocities(next_);
-  vn = v + Eigen::Map<const Eigen::Matrix3Xd>(dv_.data(), 3, n);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) vn(a, i) = v(a, i) + dv_[a * n + i];
   xn = x + h * vn;
   ms.setState(next_, t + h);
 }

@@ -121,5 +121,31 @@ TEST(ForceJacobian, ABlockOutsideThePatternIsAnError) {
   EXPECT_THROW(J.addDx(1, 0, Eigen::Matrix3d::Identity()), std::logic_error);
 }
 
+// ∂F/∂v is kept only where an effect recorded one (drag: the diagonal); elsewhere it is zero,
+// and adding a velocity part that was not recorded is an error like any block outside the
+// pattern.
+TEST(ForceJacobian, VelocityPartOnlyWhereRecorded) {
+  ForceJacobian J;
+  J.beginPattern(2);
+  J.addPairDx(0, 1, Eigen::Matrix3d::Zero());
+  J.addDv(1, 1, Eigen::Matrix3d::Zero());
+  J.endPattern();
+  const int k11 = J.find(1, 1), k01 = J.find(0, 1), k00 = J.find(0, 0);
+  EXPECT_TRUE(J.hasDv(k11));
+  EXPECT_FALSE(J.hasDv(k01));
+  EXPECT_FALSE(J.hasDv(k00));
+  J.addDv(1, 1, 2.0 * Eigen::Matrix3d::Identity());
+  J.addPairDx(0, 1, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(J.dv(k11), 2.0 * Eigen::Matrix3d::Identity());
+  EXPECT_EQ(J.dv(k01), Eigen::Matrix3d::Zero());
+  EXPECT_EQ(J.dx(k00), Eigen::Matrix3d::Identity());
+  EXPECT_EQ(J.dx(k01), -Eigen::Matrix3d::Identity());
+  EXPECT_EQ(J.dx(J.find(1, 0)), -Eigen::Matrix3d::Identity());
+  EXPECT_THROW(J.addDv(0, 1, Eigen::Matrix3d::Identity()), std::logic_error);
+  J.setZero();
+  EXPECT_EQ(J.dv(k11), Eigen::Matrix3d::Zero());
+  EXPECT_EQ(J.dx(k01), Eigen::Matrix3d::Zero());
+}
+
 }  // namespace
 }  // namespace a3

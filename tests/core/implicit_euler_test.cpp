@@ -6,12 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <random>
 #include <string>
 
 #include "a3/cloth_system.h"
+#include "a3/force_jacobian.h"
 #include "a3/simple_system.h"
 #include "a3/stepper_registry.h"
 #include "a3/viscous_drag.h"
+#include "a3/scene_registry.h"
 
 namespace a3 {
 namespace {
@@ -82,6 +86,121 @@ TEST(ImplicitEuler, PendulumComesToRestWhereStaticsSays) {
   EXPECT_LT((positions(sys.state()).col(1) - expected).norm(), 1e-9);
   EXPECT_LT(velocities(sys.state()).col(1).norm(), 1e-9);
 }
+
+// One step solves the linearized backward Euler system, built here independently and densely:
+// (M - h ∂F/∂v - h² ∂F/∂x) Δv = h (F + h ∂F/∂x v), with the pinned particles' Δv prescribed
+// by their (swinging) trajectory; x' = x + h (v + Δv).
+TEST(ImplicitEuler, StepSolvesTheLinearizedBackwardEulerSystem) {
+  ClothParams p;
+  p.n = 5;
+  ClothSystem cloth(p);
+  cloth.swing().start(0.0);
+  // A generic state: bent, stretched in places, moving.
+  State X = cloth.state();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (Eigen::Index k = 0; k < X.size(); ++k) X[k] += u(rng) * (k < X.size() / 2 ? 1.0 : 10.0);
+  const double t = 0.3, h = 0.05;
+  cloth.setState(X, t);
+  cloth.projectState();
+  X = cloth.state();
+
+  const int n = cloth.particleCount();
+  const ConstPoints x = positions(std::as_const(X)), v = velocities(std::as_const(X));
+  Eigen::Matrix3Xd F(3, n);
+  cloth.forces(x, v, t, Points(F.data(), 3, n));
+  ForceJacobian J;
+  J.beginPattern(n);
+  cloth.addForceJacobians(x, v, t, J);
+  J.endPattern();
+  cloth.addForceJacobians(x, v, t, J);
+  Eigen::MatrixXd Jx = Eigen::MatrixXd::Zero(3 * n, 3 * n), Jv = Jx;
+  for (int i = 0; i < n; ++i)
+    for (int k = J.rowBegin(i); k < J.rowEnd(i); ++k) {
+      Jx.block<3, 3>(3 * i, 3 * J.column(k)) = J.dx(k);
+      Jv.block<3, 3>(3 * i, 3 * J.column(k)) = J.dv(k);
+    }
+  Eigen::VectorXd mass(3 * n);
+  for (int i = 0; i < n; ++i) mass.segment<3>(3 * i).setConstant(cloth.masses()[i]);
+  const Eigen::Map<const Eigen::VectorXd> vFlat(v.data(), 3 * n), fFlat(F.data(), 3 * n);
+  const Eigen::MatrixXd A = Eigen::MatrixXd(mass.asDiagonal()) - h * Jv - h * h * Jx;
+  const Eigen::VectorXd b = h * (fFlat + h * Jx * vFlat);
+
+  // Pinned Δv from the trajectory; the free particles solve A_ff Δv_f = b_f - A_fp Δv_p.
+  std::vector<int> freeDof, pinDof;
+  Eigen::VectorXd dv = Eigen::VectorXd::Zero(3 * n);
+  std::vector<bool> pinned(n, false);
+  for (const Pin& pin : cloth.pins()) {
+    pinned[pin.particle] = true;
+    dv.segment<3>(3 * pin.particle) = cloth.pinMotion(t + h).v - v.col(pin.particle);
+  }
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) (pinned[i] ? pinDof : freeDof).push_back(3 * i + a);
+  const Eigen::MatrixXd Aff = A(freeDof, freeDof), Afp = A(freeDof, pinDof);
+  const Eigen::VectorXd dvFree = Aff.ldlt().solve(b(freeDof) - Afp * dv(pinDof));
+  dv(freeDof) = dvFree;
+
+  ImplicitEuler ie;
+  ie.setTolerance(1e-13, 0.0);
+  ie.takeStep(cloth, h);
+  ASSERT_TRUE(ie.lastStep().converged) << ie.lastStep().message;
+  const State& next = cloth.state();
+  const Eigen::Map<const Eigen::VectorXd> vNext(velocities(next).data(), 3 * n);
+  const Eigen::Map<const Eigen::VectorXd> xNext(positions(next).data(), 3 * n);
+  const Eigen::Map<const Eigen::VectorXd> xFlat(x.data(), 3 * n);
+  EXPECT_LT((vNext - (vFlat + dv)).cwiseAbs().maxCoeff(), 1e-10 * dv.cwiseAbs().maxCoeff());
+  EXPECT_LT((xNext - (xFlat + h * (vFlat + dv))).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(cloth.time(), t + h, 1e-15);
+}
+
+// The default CG tolerance is set by accuracy: solving each step's linear system only to it
+// (relative residual 1e-5) moves the cloth by less than 1e-4 of implicit Euler's own error,
+// measured against RK4 at a step far below RK4's stability limit. (Measured: 7e-6 of it on the
+// cloth at h = 1/60 and 2e-6 on the stiff cloth at 1/30; a tolerance of 1e-3 gives 5e-4 and
+// 2e-3 and fails.)
+struct AccuracyCase {
+  const char* scene;
+  double h, until, referenceStep;
+};
+
+class ImplicitEulerTolerance : public ::testing::TestWithParam<AccuracyCase> {};
+
+TEST_P(ImplicitEulerTolerance, CgErrorIsNegligibleBesideTheMethodsError) {
+  const AccuracyCase c = GetParam();
+  auto positionsAfter = [&](TimeStepper& stepper, double h) {
+    Scene scene = findScene(c.scene)->make(SceneOptions{});
+    ParticleSystem& sys = *scene.system;
+    const long steps = std::lround(c.until / h);
+    for (long k = 0; k < steps; ++k) {
+      stepper.takeStep(sys, c.until / steps);
+      sys.projectState();
+      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message;
+    }
+    return Eigen::Matrix3Xd(positions(sys.state()));
+  };
+  auto worst = [](const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
+    return (a - b).colwise().norm().maxCoeff();
+  };
+  ImplicitEuler byDefault, exact;
+  exact.setTolerance(1e-13, 0.0);
+  auto rk4 = findStepper('r')->make();
+  const Eigen::Matrix3Xd reference = positionsAfter(*rk4, c.referenceStep);
+  const Eigen::Matrix3Xd solved = positionsAfter(exact, c.h);
+  const Eigen::Matrix3Xd loose = positionsAfter(byDefault, c.h);
+  const double methodError = worst(solved, reference), cgError = worst(loose, solved);
+  EXPECT_GT(methodError, 1e-3);  // the method's error is real, so the ratio means something
+  EXPECT_LT(cgError, 1e-4 * methodError) << "method error " << methodError;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ImplicitEulerTolerance,
+                         ::testing::Values(AccuracyCase{"cloth", 1.0 / 60, 2.0, 2e-4},
+                                           AccuracyCase{"stiff-cloth", 1.0 / 30, 1.0, 5e-5}),
+                         [](const auto& info) {
+                           std::string name = info.param.scene;
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace a3

@@ -1,0 +1,171 @@
+#include "a3/symmetric_block_matrix.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include "a3/force_jacobian.h"
+
+namespace a3 {
+
+namespace {
+// The products below are compiled for AVX-512, AVX2 and the baseline, and the loader picks
+// the best one the machine has (element-wise arithmetic only, so every version gives the same
+// bits).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define A3_KERNEL \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define A3_KERNEL
+#endif
+
+// Blocks per chunk of a run: the chunk's nine value arrays (9 × 256 doubles) stay in the L1
+// cache between the two passes over it.
+constexpr int kChunk = 256;
+
+// Nine entries of `count` blocks: e[3a + c][t] is entry (a, c) of block t.
+struct Entries {
+  const double* e[9];
+};
+
+// q_i = D_i p_i for i in [0, count).
+A3_KERNEL void diagonalProduct(Entries d, const double* __restrict px,
+                               const double* __restrict py, const double* __restrict pz,
+                               double* __restrict qx, double* __restrict qy,
+                               double* __restrict qz, int count) {
+  for (int i = 0; i < count; ++i) {
+    qx[i] = d.e[0][i] * px[i] + d.e[1][i] * py[i] + d.e[2][i] * pz[i];
+    qy[i] = d.e[3][i] * px[i] + d.e[4][i] * py[i] + d.e[5][i] * pz[i];
+    qz[i] = d.e[6][i] * px[i] + d.e[7][i] * py[i] + d.e[8][i] * pz[i];
+  }
+}
+
+// q_t += B_t p_t for t in [0, count): with p at the blocks' columns and q at their rows this
+// is the upper triangle's share, q_i += A_ij p_j.
+A3_KERNEL void blockProduct(Entries b, const double* __restrict px, const double* __restrict py,
+                            const double* __restrict pz, double* __restrict qx,
+                            double* __restrict qy, double* __restrict qz, int count) {
+  for (int t = 0; t < count; ++t) {
+    qx[t] += b.e[0][t] * px[t] + b.e[1][t] * py[t] + b.e[2][t] * pz[t];
+    qy[t] += b.e[3][t] * px[t] + b.e[4][t] * py[t] + b.e[5][t] * pz[t];
+    qz[t] += b.e[6][t] * px[t] + b.e[7][t] * py[t] + b.e[8][t] * pz[t];
+  }
+}
+
+// q_t += B_tᵀ p_t: with p at the blocks' rows and q at their columns, the lower triangle's
+// share, q_j += A_ijᵀ p_i.
+A3_KERNEL void transposedBlockProduct(Entries b, const double* __restrict px,
+                                      const double* __restrict py, const double* __restrict pz,
+                                      double* __restrict qx, double* __restrict qy,
+                                      double* __restrict qz, int count) {
+  for (int t = 0; t < count; ++t) {
+    qx[t] += b.e[0][t] * px[t] + b.e[3][t] * py[t] + b.e[6][t] * pz[t];
+    qy[t] += b.e[1][t] * px[t] + b.e[4][t] * py[t] + b.e[7][t] * pz[t];
+    qz[t] += b.e[2][t] * px[t] + b.e[5][t] * py[t] + b.e[8][t] * pz[t];
+  }
+}
+}  // namespace
+
+void SymmetricBlockMatrix::setPattern(const ForceJacobian& J) {
+  n_ = J.particles();
+  // The upper blocks, ordered by (offset, row): runs of consecutive rows become contiguous.
+  struct Upper {
+    int offset, row, block;
+  };
+  std::vector<Upper> upper;
+  for (int i = 0; i < n_; ++i) {
+    if (J.find(i, i) < 0) throw std::logic_error("symmetric block matrix: a missing diagonal block");
+    for (int k = J.rowBegin(i); k < J.rowEnd(i); ++k) {
+      const int j = J.column(k);
+      if (J.find(j, i) < 0)
+        throw std::logic_error("symmetric block matrix: the Jacobian's pattern is not symmetric");
+      if (j > i) upper.push_back({j - i, i, k});
+    }
+  }
+  std::sort(upper.begin(), upper.end(), [](const Upper& a, const Upper& b) {
+    return a.offset != b.offset ? a.offset < b.offset : a.row < b.row;
+  });
+  const int m = static_cast<int>(upper.size());
+  upperSlot_.assign(J.blockCount(), -1);
+  upperRow_.resize(m);
+  runOf_.resize(m);
+  runs_.clear();
+  for (int s = 0; s < m; ++s) {
+    const Upper& u = upper[s];
+    upperSlot_[u.block] = s;
+    upperRow_[s] = u.row;
+    if (!runs_.empty() && runs_.back().offset == u.offset &&
+        runs_.back().row + runs_.back().length == u.row)
+      ++runs_.back().length;
+    else
+      runs_.push_back({s, 1, u.row, u.offset});
+    runOf_[s] = static_cast<int>(runs_.size()) - 1;
+  }
+  diag_.assign(9 * static_cast<std::size_t>(n_), 0.0);
+  upper_.assign(9 * static_cast<std::size_t>(m), 0.0);
+}
+
+int SymmetricBlockMatrix::upperColumn(int slot) const {
+  return upperRow_[slot] + runs_[runOf_[slot]].offset;
+}
+
+void SymmetricBlockMatrix::setDiagonal(int i, const Eigen::Matrix3d& D) {
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) diag_[(3 * a + c) * static_cast<std::size_t>(n_) + i] = D(a, c);
+}
+
+void SymmetricBlockMatrix::setUpper(int slot, const Eigen::Matrix3d& B) {
+  const std::size_t m = upperRow_.size();
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) upper_[(3 * a + c) * m + slot] = B(a, c);
+}
+
+Eigen::Matrix3d SymmetricBlockMatrix::diagonal(int i) const {
+  Eigen::Matrix3d D;
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) D(a, c) = diag_[(3 * a + c) * static_cast<std::size_t>(n_) + i];
+  return D;
+}
+
+Eigen::Matrix3d SymmetricBlockMatrix::upper(int slot) const {
+  const std::size_t m = upperRow_.size();
+  Eigen::Matrix3d B;
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) B(a, c) = upper_[(3 * a + c) * m + slot];
+  return B;
+}
+
+// q = A p: q_i = D_i p_i + Σ_{j>i} A_ij p_j + Σ_{j<i} A_jiᵀ p_j. Each run (rows i0 … i0+L-1,
+// columns i0+o …) gives its two shares in chunks: the upper one onto rows, then the lower one
+// onto columns (the two never write the same element within one pass).
+void SymmetricBlockMatrix::multiply(const double* p, double* q) const {
+  const std::size_t n = n_, m = upperRow_.size();
+  const double *px = p, *py = p + n, *pz = p + 2 * n;
+  double *qx = q, *qy = q + n, *qz = q + 2 * n;
+  Entries d;
+  for (int e = 0; e < 9; ++e) d.e[e] = diag_.data() + e * n;
+  diagonalProduct(d, px, py, pz, qx, qy, qz, n_);
+  for (const Run& run : runs_) {
+    for (int t0 = 0; t0 < run.length; t0 += kChunk) {
+      const int count = std::min(kChunk, run.length - t0);
+      const int s = run.slot + t0, i = run.row + t0, j = i + run.offset;
+      Entries b;
+      for (int e = 0; e < 9; ++e) b.e[e] = upper_.data() + e * m + s;
+      blockProduct(b, px + j, py + j, pz + j, qx + i, qy + i, qz + i, count);
+      transposedBlockProduct(b, px + i, py + i, pz + i, qx + j, qy + j, qz + j, count);
+    }
+  }
+}
+
+Eigen::MatrixXd SymmetricBlockMatrix::toDense() const {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(3 * n_, 3 * n_);
+  for (int i = 0; i < n_; ++i) out.block<3, 3>(3 * i, 3 * i) = diagonal(i);
+  for (int s = 0; s < upperBlocks(); ++s) {
+    const int i = upperRow(s), j = upperColumn(s);
+    out.block<3, 3>(3 * i, 3 * j) = upper(s);
+    out.block<3, 3>(3 * j, 3 * i) = upper(s).transpose();
+  }
+  return out;
+}
+
+}  // namespace a3
