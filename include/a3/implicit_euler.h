@@ -20,9 +20,9 @@ class MechanicalSystem;
 /// triangle of 3×3 blocks) whose pattern is built once per structure of the system
 /// (MechanicalSystem::structureVersion) and refilled each step; Δv is found by conjugate
 /// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
-/// warm-started from the previous step's Δv. Pinned particles are eliminated exactly: their Δv is the one
-/// their prescribed trajectory gives, their rows and columns become identity and move to the
-/// right-hand side. Works only on a MechanicalSystem; takeStep throws std::invalid_argument on
+/// warm-started from the previous step's Δv. Pinned particles are eliminated exactly: their Δv is
+/// the one their prescribed trajectory gives, their rows and columns become identity and move to
+/// the right-hand side. Works only on a MechanicalSystem; takeStep throws std::invalid_argument on
 /// any other system.
 class ImplicitEuler final : public TimeStepper {
  public:

@@ -24,6 +24,18 @@ Eigen::Matrix3d preconditionerBlock(const Eigen::Matrix3d& D) {
   for (int a = 0; a < 3; ++a) inverse(a, a) = D(a, a) > 0.0 ? 1.0 / D(a, a) : 1.0;
   return inverse;
 }
+
+// s = P⁻¹ r with P⁻¹ the inverses of A's diagonal blocks, entry (a, c) of particle i's at
+// P[(3a + c) n + i]; vectors component-major.
+void precondition(const double* __restrict P, const double* __restrict r, double* __restrict s,
+                  int n) {
+  const double *rx = r, *ry = r + n, *rz = r + 2 * n;
+  for (int i = 0; i < n; ++i) {
+    s[i] = P[i] * rx[i] + P[n + i] * ry[i] + P[2 * n + i] * rz[i];
+    s[n + i] = P[3 * n + i] * rx[i] + P[4 * n + i] * ry[i] + P[5 * n + i] * rz[i];
+    s[2 * n + i] = P[6 * n + i] * rx[i] + P[7 * n + i] * ry[i] + P[8 * n + i] * rz[i];
+  }
+}
 }  // namespace
 
 void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
@@ -46,18 +58,6 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   seen_ = &ms;
   seenVersion_ = ms.structureVersion();
   seenParticles_ = n;
-}
-
-// s = P⁻¹ r with P⁻¹ the inverses of A's diagonal blocks, entry (a, c) of particle i's at
-// P[(3a + c) n + i]; vectors component-major.
-static void precondition(const double* __restrict P, const double* __restrict r,
-                         double* __restrict s, int n) {
-  const double *rx = r, *ry = r + n, *rz = r + 2 * n;
-  for (int i = 0; i < n; ++i) {
-    s[i] = P[i] * rx[i] + P[n + i] * ry[i] + P[2 * n + i] * rz[i];
-    s[n + i] = P[3 * n + i] * rx[i] + P[4 * n + i] * ry[i] + P[5 * n + i] * rz[i];
-    s[2 * n + i] = P[6 * n + i] * rx[i] + P[7 * n + i] * ry[i] + P[8 * n + i] * rz[i];
-  }
 }
 
 int ImplicitEuler::solve(double target) {
@@ -143,8 +143,9 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
       }
       A_.setUpper(A_.upperSlot(k), Ak);
     }
-    const Eigen::Vector3d bi =
-        pinned_[i] ? Eigen::Vector3d(z_.col(i)) : Eigen::Vector3d(h * (F_.col(i) + h * jxv) - moved_.col(i));
+    const Eigen::Vector3d bi = pinned_[i]
+                                   ? Eigen::Vector3d(z_.col(i))
+                                   : Eigen::Vector3d(h * (F_.col(i) + h * jxv) - moved_.col(i));
     for (int a = 0; a < 3; ++a) b_[a * n + i] = bi[a];
   }
 

@@ -13,8 +13,7 @@ namespace {
 // the best one the machine has (element-wise arithmetic only, so every version gives the same
 // bits).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define A3_KERNEL \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define A3_KERNEL __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define A3_KERNEL
 #endif
@@ -29,10 +28,9 @@ struct Entries {
 };
 
 // q_i = D_i p_i for i in [0, count).
-A3_KERNEL void diagonalProduct(Entries d, const double* __restrict px,
-                               const double* __restrict py, const double* __restrict pz,
-                               double* __restrict qx, double* __restrict qy,
-                               double* __restrict qz, int count) {
+A3_KERNEL void diagonalProduct(Entries d, const double* __restrict px, const double* __restrict py,
+                               const double* __restrict pz, double* __restrict qx,
+                               double* __restrict qy, double* __restrict qz, int count) {
   for (int i = 0; i < count; ++i) {
     qx[i] = d.e[0][i] * px[i] + d.e[1][i] * py[i] + d.e[2][i] * pz[i];
     qy[i] = d.e[3][i] * px[i] + d.e[4][i] * py[i] + d.e[5][i] * pz[i];
@@ -74,7 +72,8 @@ void SymmetricBlockMatrix::setPattern(const ForceJacobian& J) {
   };
   std::vector<Upper> upper;
   for (int i = 0; i < n_; ++i) {
-    if (J.find(i, i) < 0) throw std::logic_error("symmetric block matrix: a missing diagonal block");
+    if (J.find(i, i) < 0)
+      throw std::logic_error("symmetric block matrix: a missing diagonal block");
     for (int k = J.rowBegin(i); k < J.rowEnd(i); ++k) {
       const int j = J.column(k);
       if (J.find(j, i) < 0)

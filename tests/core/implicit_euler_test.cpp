@@ -2,7 +2,6 @@
 // rebuilt when effects change, iterations reported.
 
 #include "a3/implicit_euler.h"
-#include "a3/pendulum_system.h"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +11,11 @@
 
 #include "a3/cloth_system.h"
 #include "a3/force_jacobian.h"
+#include "a3/pendulum_system.h"
+#include "a3/scene_registry.h"
 #include "a3/simple_system.h"
 #include "a3/stepper_registry.h"
 #include "a3/viscous_drag.h"
-#include "a3/scene_registry.h"
 
 namespace a3 {
 namespace {

@@ -53,7 +53,8 @@ inline long pixelsDiffering(const render::Image& a, const render::Image& b, int 
   long count = 0;
   for (std::size_t p = 0; p + 3 < a.rgba.size(); p += 4) {
     int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a.rgba[p + c]) - b.rgba[p + c]));
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, std::abs(int(a.rgba[p + c]) - b.rgba[p + c]));
     if (worst > levels) ++count;
   }
   return count;

@@ -1,11 +1,12 @@
 // Headless pictures of the cloth: size, content, where the camera puts it, determinism.
 
+#include "snapshot.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "a3/cloth_system.h"
-#include "snapshot.h"
 
 namespace a3 {
 namespace {
