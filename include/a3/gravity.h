@@ -12,6 +12,9 @@ class Gravity final : public Effect {
   Gravity(Eigen::VectorXd masses, const Eigen::Vector3d& g);
   std::string_view name() const override { return "gravity"; }
   void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
+  bool splitsByParticle() const override { return true; }
+  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin,
+                      int end) const override;
   /// U = -Σ m_i g·x_i
   double potentialEnergy(ConstPoints x, double t) const override;
   const Eigen::Vector3d& acceleration() const { return g_; }

@@ -4,9 +4,14 @@
 
 namespace a3 {
 
-void ViscousDrag::addForces(ConstPoints, ConstPoints v, double, Points f) const {
+void ViscousDrag::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
+  addRangeForces(x, v, t, f, 0, static_cast<int>(f.cols()));
+}
+
+void ViscousDrag::addRangeForces(ConstPoints, ConstPoints v, double, Points f, int begin,
+                                 int end) const {
   // F_i = -k v_i
-  f -= k_ * v;
+  f.middleCols(begin, end - begin) -= k_ * v.middleCols(begin, end - begin);
 }
 
 void ViscousDrag::addJacobians(ConstPoints, ConstPoints v, double, ForceJacobian& J) const {
