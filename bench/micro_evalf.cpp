@@ -54,7 +54,8 @@ void BM_ClothEvalF(benchmark::State& state) {
   state.counters["threads"] = static_cast<double>(state.range(1));
 }
 
-// The springs alone (Springs::addForces), the kernel of the targets.
+// The springs alone (Springs::addForces, serial: MechanicalSystem splits evalF over threads),
+// the kernel of the targets.
 void BM_SpringForces(benchmark::State& state) {
   Fixture fx(static_cast<int>(state.range(0)));
   const int before = a3::threadCount();
@@ -102,7 +103,6 @@ void sizesTwoThreads(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_ClothEvalF)->Apply(sizes);
 BENCHMARK(BM_ClothEvalF)->Apply(sizesTwoThreads);
 BENCHMARK(BM_SpringForces)->Apply(sizes);
-BENCHMARK(BM_SpringForces)->Apply(sizesTwoThreads);
 BENCHMARK(BM_ScalarSpringLoop)->Apply(sizes);
 
 BENCHMARK_MAIN();

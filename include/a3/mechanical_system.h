@@ -82,7 +82,9 @@ class MechanicalSystem : public ParticleSystem {
   Eigen::Vector3d pinPosition(int k, double t) const;
   PinOffset pinMotion(double t) const { return swing_.at(t); }
 
-  /// F(x, v, t): the sum of every effect's force.
+  /// F(x, v, t): the sum of every effect's force. Effects that evaluate by particle range
+  /// (effect.h) come first, the particles split over threads when there are enough of them;
+  /// the result is the same, bit for bit, for any thread count.
   void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
   /// Adds every effect's ∂F/∂x and ∂F/∂v at (x, v, t) to J (effects without one add nothing).
   void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;
@@ -112,6 +114,10 @@ class MechanicalSystem : public ParticleSystem {
   void reset() override;
 
  private:
+  /// f = F(x, v, t) (forces); with dxdt, evalF but the pins in the same passes over the
+  /// particles: dxdt = v and f = M⁻¹F.
+  void evaluate(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt) const;
+
   std::string name_;
   std::vector<Eigen::Vector3d> x0_, v0_;
   Eigen::VectorXd mass_, inverseMass_;

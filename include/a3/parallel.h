@@ -13,4 +13,10 @@ void setThreadCount(int n);
 /// of them (threads cost a few microseconds to wake): 1 for small systems.
 int threadsFor(long work, long minPerThread);
 
+/// Where part `part` of `parts` begins when `count` items are cut into equal shares (part
+/// `parts` begins at `count`).
+inline int shareBegin(int count, int part, int parts) {
+  return static_cast<int>(static_cast<long>(count) * part / parts);
+}
+
 }  // namespace a3

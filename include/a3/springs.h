@@ -17,9 +17,10 @@ struct SpringRun {
   bool uniform;  ///< every spring of the run has the rest length and stiffness of its first
 };
 
-/// addForces keeps scratch buffers in the object (no allocation per call once sized), so one
-/// Springs must not be evaluated from two threads at once; it splits its own work over
-/// threadCount() threads (parallel.h) when the set is large enough to pay for them.
+/// The evaluation keeps scratch buffers in the object (no allocation per call once sized), so
+/// one Springs must not be in two evaluations at once. It evaluates by particle range
+/// (effect.h): MechanicalSystem splits the particles over threads; addForces is serial. The
+/// forces are the same, bit for bit, however the particles are cut into ranges.
 class Springs final : public Effect {
  public:
   std::string_view name() const override { return "springs"; }
@@ -31,6 +32,13 @@ class Springs final : public Effect {
   /// pushes along no direction: its force is -k d (1 - r/|d|) with r/|d| taken as 0 when
   /// |d| = 0, so it is finite and continuous for r = 0.
   void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
+
+  bool splitsByParticle() const override { return true; }
+  void prepareRanges(int particles) const override;
+  /// Positions of [begin, end) to the structure-of-arrays scratch.
+  void gatherRange(ConstPoints x, ConstPoints v, double t, int begin, int end) const override;
+  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin,
+                      int end) const override;
 
   /// U = Σ ½ k (|d| - r)²
   double potentialEnergy(ConstPoints x, double t) const override;
@@ -52,7 +60,7 @@ class Springs final : public Effect {
   std::vector<double> rest_, k_;
   std::vector<SpringKind> kind_;
 
-  // --- the evaluation plan of addForces (built lazily, rebuilt after add) ---
+  // --- the evaluation plan (built lazily, rebuilt after add) ---
   // Springs whose ends are (a + q, a + q + offset) for q = 0 … length-1 form a run: the cloth
   // grid makes about 4n runs of n springs, so the kernel reads positions with unit stride
   // instead of gathering them. Plan order is by (offset, first particle).

@@ -1,11 +1,33 @@
 #include "a3/mechanical_system.h"
 
+#include <algorithm>
 #include <stdexcept>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "a3/force_jacobian.h"
+#include "a3/parallel.h"
 #include "a3/springs.h"
 
 namespace a3 {
+
+namespace {
+// Particles one thread should get at least before a second thread pays for its wake-up (on
+// the cloth, two threads break even at about 2,000 particles).
+constexpr long kMinParticlesPerThread = 1200;
+
+// a_i = w_i F_i with w_i = 1/m_i (0 for pinned particles), for i in [begin, end), in place:
+// one pass over the particles (a row-wise broadcast would walk the 3×n block three times).
+void scaleByInverseMass(double* a, const double* w, int begin, int end) {
+  for (int i = begin; i < end; ++i) {
+    a[3 * i] *= w[i];
+    a[3 * i + 1] *= w[i];
+    a[3 * i + 2] *= w[i];
+  }
+}
+}  // namespace
 
 MechanicalSystem::MechanicalSystem(std::string name)
     : name_(std::move(name)), swing_(Eigen::Vector3d::UnitZ(), 0.6, 2.0) {}
@@ -59,8 +81,52 @@ Eigen::Vector3d MechanicalSystem::pinPosition(int k, double t) const {
 }
 
 void MechanicalSystem::forces(ConstPoints x, ConstPoints v, double t, Points f) const {
-  f.setZero();
-  for (const auto& effect : effects_) effect->addForces(x, v, t, f);
+  evaluate(x, v, t, f, nullptr);
+}
+
+void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f,
+                                double* dxdt) const {
+  const int n = static_cast<int>(x.cols());
+  bool allSplit = true;
+  for (const auto& effect : effects_) {
+    if (effect->splitsByParticle())
+      effect->prepareRanges(n);
+    else
+      allSplit = false;
+  }
+  const double* w = inverseMass_.data();
+  // One thread's particles [begin, end), each phase on the same ones (they stay in its cache):
+  // dx/dt = v; F = the effects that split, in list order; a = M⁻¹F if every effect splits.
+  auto range = [&](int begin, int end) {
+    if (dxdt) std::copy(v.data() + 3 * begin, v.data() + 3 * end, dxdt + 3 * begin);
+    std::fill(f.data() + 3 * begin, f.data() + 3 * end, 0.0);
+    for (const auto& effect : effects_)
+      if (effect->splitsByParticle()) effect->gatherRange(x, v, t, begin, end);
+    // Every range gathered before any range's forces (a spring reads both of its ends).
+#pragma omp barrier
+    for (const auto& effect : effects_)
+      if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end);
+    if (dxdt && allSplit) scaleByInverseMass(f.data(), w, begin, end);
+  };
+  const int threads = threadsFor(n, kMinParticlesPerThread);
+  if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+    {
+#ifdef _OPENMP
+      const int part = omp_get_thread_num(), parts = omp_get_num_threads();
+#else
+      const int part = 0, parts = 1;
+#endif
+      range(shareBegin(n, part, parts), shareBegin(n, part + 1, parts));
+    }
+  } else {
+    range(0, n);  // the barrier outside a parallel region waits for no one
+  }
+  // The effects that do not split, on every particle.
+  if (allSplit) return;
+  for (const auto& effect : effects_)
+    if (!effect->splitsByParticle()) effect->addForces(x, v, t, f);
+  if (dxdt) scaleByInverseMass(f.data(), w, 0, n);
 }
 
 void MechanicalSystem::addForceJacobians(ConstPoints x, ConstPoints v, double t,
@@ -74,18 +140,8 @@ void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
   if (dXdt.size() != X.size()) dXdt.resize(X.size());
   Points dx = positions(dXdt);
   Points dv = velocities(dXdt);
-  // dx/dt = v
-  dx = v;
-  // dv/dt = M⁻¹ F(x, v, t); the forces are summed in place in the velocity block.
-  forces(x, v, t, dv);
-  // One pass over the particles (a row-wise broadcast would walk the 3×n block three times).
-  double* a = dv.data();
-  const double* w = inverseMass_.data();
-  for (Eigen::Index i = 0; i < dv.cols(); ++i) {
-    a[3 * i] *= w[i];
-    a[3 * i + 1] *= w[i];
-    a[3 * i + 2] *= w[i];
-  }
+  // dx/dt = v, dv/dt = M⁻¹ F(x, v, t); the forces are summed in place in the velocity block.
+  evaluate(x, v, t, dv, dx.data());
   // Pinned particles (inverse mass 0) follow x_p(t) = anchor + d(t).
   if (pins_.empty()) return;
   const PinOffset o = swing_.at(t);

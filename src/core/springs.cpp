@@ -4,12 +4,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "a3/parallel.h"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "a3/force_jacobian.h"
 
 namespace a3 {
@@ -17,8 +11,6 @@ namespace a3 {
 namespace {
 // Below this length (relative to nothing: scenes are unit-sized) a spring has no direction.
 constexpr double kTinyLength = 1e-12;
-// Springs one thread should get at least before a second thread pays for its wake-up.
-constexpr long kMinSpringsPerThread = 12000;
 
 // The kernels below are compiled for AVX-512, AVX2 and the baseline, and the loader picks the
 // best one the machine has. They do only element-wise arithmetic (no fused multiply-add: ISO
@@ -33,7 +25,8 @@ constexpr long kMinSpringsPerThread = 12000;
 // Springs per chunk: the forces of one chunk (3 × 512 doubles) stay in the L1 cache between
 // being computed and being summed onto the particles.
 constexpr int kChunk = 512;
-// Particles per band of the one-thread path.
+// Particles per band: a band's positions and forces stay in the cache while its springs are
+// summed.
 constexpr int kBand = 8192;
 
 // g_q = F_a = -k_q (|d| - r_q) d/|d| = -k_q (1 - r_q/|d|) d with d = x_a - x_b, for the `count`
@@ -129,10 +122,10 @@ struct Work {
 };
 
 // Runs are visited in plan order, each in chunks of kChunk springs, and a chunk's a-ends are
-// summed before its b-ends. A thread owning the particles [p0, p1) computes every chunk with an
-// end among them (a chunk straddling two threads' ranges is computed by both, with the same
-// bits) and sums only onto its own particles, in that same order: the forces are the same,
-// bit for bit, whether one thread does it all or several split the particles.
+// summed before its b-ends. The forces on the particles [p0, p1) come from every chunk with an
+// end among them (a chunk straddling two ranges is computed for both, with the same bits),
+// summed onto those particles only, in that same order: the forces are the same, bit for bit,
+// however the particles are cut into ranges (bands, threads).
 void rangeForces(const Work& w, int p0, int p1) {
   alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
   for (int r = 0; r < w.runCount; ++r) {
@@ -146,11 +139,6 @@ void rangeForces(const Work& w, int p0, int p1) {
       w.sum(run, s, count, bx, by, bz, p0, p1);
     }
   }
-}
-
-// [begin, end) of part `part` of `parts` equal shares of `count` items.
-inline int shareBegin(int count, int part, int parts) {
-  return static_cast<int>(static_cast<long>(count) * part / parts);
 }
 }  // namespace
 
@@ -199,62 +187,48 @@ void Springs::plan() const {
   planned_ = true;
 }
 
-void Springs::addForces(ConstPoints x, ConstPoints, double, Points f) const {
-  if (!planned_) plan();
+void Springs::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
   const int n = static_cast<int>(x.cols());
-  if (planParticles_ != n) {
-    for (auto* a : {&sx_, &sy_, &sz_, &fx_, &fy_, &fz_}) a->resize(n);
-    planParticles_ = n;
+  prepareRanges(n);
+  gatherRange(x, v, t, 0, n);
+  addRangeForces(x, v, t, f, 0, n);
+}
+
+void Springs::prepareRanges(int particles) const {
+  if (!planned_) plan();
+  if (planParticles_ != particles) {
+    for (auto* a : {&sx_, &sy_, &sz_, &fx_, &fy_, &fz_}) a->resize(particles);
+    planParticles_ = particles;
   }
-  const int m = size();
+}
+
+void Springs::gatherRange(ConstPoints x, ConstPoints, double, int begin, int end) const {
+  // x to structure-of-arrays.
+  const double* px = x.data();
+  double *sx = sx_.data(), *sy = sy_.data(), *sz = sz_.data();
+  for (int p = begin; p < end; ++p) {
+    sx[p] = px[3 * p];
+    sy[p] = px[3 * p + 1];
+    sz[p] = px[3 * p + 2];
+  }
+}
+
+void Springs::addRangeForces(ConstPoints, ConstPoints, double, Points f, int begin,
+                             int end) const {
   const Work w{runs_.data(), static_cast<int>(runs_.size()), planRest_.data(), planK_.data(),
                sx_.data(), sy_.data(), sz_.data(), fx_.data(),  fy_.data(), fz_.data()};
-  const double* px = x.data();
+  // F = the springs' forces on [begin, end), band by band (the same bits as one range: see
+  // rangeForces).
+  std::fill(w.fx + begin, w.fx + end, 0.0);
+  std::fill(w.fy + begin, w.fy + end, 0.0);
+  std::fill(w.fz + begin, w.fz + end, 0.0);
+  for (int p0 = begin; p0 < end; p0 += kBand) rangeForces(w, p0, std::min(end, p0 + kBand));
+  // f += F
   double* pf = f.data();
-
-  // x to structure-of-arrays, F = 0 (particles [p0, p1)).
-  auto load = [&](int p0, int p1) {
-    for (int p = p0; p < p1; ++p) {
-      w.sx[p] = px[3 * p];
-      w.sy[p] = px[3 * p + 1];
-      w.sz[p] = px[3 * p + 2];
-    }
-    std::fill(w.fx + p0, w.fx + p1, 0.0);
-    std::fill(w.fy + p0, w.fy + p1, 0.0);
-    std::fill(w.fz + p0, w.fz + p1, 0.0);
-  };
-  // f += F (particles [p0, p1)).
-  auto store = [&](int p0, int p1) {
-    for (int p = p0; p < p1; ++p) {
-      pf[3 * p] += w.fx[p];
-      pf[3 * p + 1] += w.fy[p];
-      pf[3 * p + 2] += w.fz[p];
-    }
-  };
-
-  const int threads = threadsFor(m, kMinSpringsPerThread);
-  if (threads <= 1) {
-    load(0, n);
-    // Bands of particles, so that a band's positions and forces stay in the cache while its
-    // springs are summed (same bits as one range: see rangeForces).
-    for (int p0 = 0; p0 < n; p0 += kBand) rangeForces(w, p0, std::min(n, p0 + kBand));
-    store(0, n);
-    return;
-  }
-  // Each thread: its share of the particles to structure-of-arrays; once all are there (its
-  // springs read the other ends too), the forces on its particles.
-#pragma omp parallel num_threads(threads)
-  {
-#ifdef _OPENMP
-    const int part = omp_get_thread_num(), parts = omp_get_num_threads();
-#else
-    const int part = 0, parts = 1;
-#endif
-    const int p0 = shareBegin(n, part, parts), p1 = shareBegin(n, part + 1, parts);
-    load(p0, p1);
-#pragma omp barrier
-    rangeForces(w, p0, p1);
-    store(p0, p1);
+  for (int p = begin; p < end; ++p) {
+    pf[3 * p] += w.fx[p];
+    pf[3 * p + 1] += w.fy[p];
+    pf[3 * p + 2] += w.fz[p];
   }
 }
 

@@ -1,14 +1,17 @@
-// The vectorized, threaded spring kernel: the same forces as the textbook loop, and the same
-// bits whatever the number of threads and from one evaluation to the next.
+// The vectorized spring kernel: the same forces as the textbook loop, and the same bits
+// whatever the number of threads, however the particles are cut into ranges and from one
+// evaluation to the next.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "a3/cloth_system.h"
 #include "a3/parallel.h"
 #include "a3/springs.h"
+#include "thread_limit.h"
 
 namespace a3 {
 namespace {
@@ -39,15 +42,6 @@ Eigen::Matrix3Xd textbookForces(const Springs& springs, const Eigen::Matrix3Xd& 
   }
   return f;
 }
-
-class ThreadLimit {
- public:
-  explicit ThreadLimit(int n) : before_(threadCount()) { setThreadCount(n); }
-  ~ThreadLimit() { setThreadCount(before_); }
-
- private:
-  int before_;
-};
 
 TEST(SpringKernel, MatchesTheTextbookLoop) {
   for (int n : {2, 3, 7, 40}) {
@@ -95,6 +89,42 @@ TEST(SpringKernel, SameBitsForOneAndTwoThreadsAndEveryRun) {
   }
   EXPECT_TRUE(one == again) << "two evaluations differ";
   EXPECT_TRUE(one == two) << "one and two threads differ";
+}
+
+// The forces by ranges: every range gathered, then each range's forces, ranges cut at `cuts`.
+Eigen::Matrix3Xd rangeForces(const Springs& springs, const Eigen::Matrix3Xd& x,
+                             const std::vector<int>& cuts) {
+  Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
+  const ConstPoints cx(x.data(), 3, x.cols());
+  const Points pf(f.data(), 3, f.cols());
+  const int n = static_cast<int>(x.cols());
+  springs.prepareRanges(n);
+  std::vector<int> ends = cuts;
+  ends.insert(ends.begin(), 0);
+  ends.push_back(n);
+  for (size_t r = 0; r + 1 < ends.size(); ++r)
+    springs.gatherRange(cx, cx, 0.0, ends[r], ends[r + 1]);
+  // Backwards, so that no range relies on another's forces being there first.
+  for (size_t r = ends.size() - 1; r > 0; --r)
+    springs.addRangeForces(cx, cx, 0.0, pf, ends[r - 1], ends[r]);
+  return f;
+}
+
+TEST(SpringKernel, SameBitsHoweverTheParticlesAreCutIntoRanges) {
+  // 100 × 100: 10,000 particles, more than one cache band; cuts inside rows, on row ends,
+  // next to a band's end, and empty ranges.
+  ClothParams p;
+  p.n = 100;
+  const ClothSystem cloth(p);
+  const Springs& springs = *cloth.find<Springs>();
+  const Eigen::Matrix3Xd x = crumpled(cloth, 7);
+  const Eigen::Matrix3Xd whole = kernelForces(springs, x);
+  const std::vector<std::vector<int>> cutsList = {
+      {1}, {50}, {100}, {5000}, {8191}, {8193}, {9999}, {3333, 6667}, {17, 17, 4000, 9000}};
+  for (const std::vector<int>& cuts : cutsList) {
+    const Eigen::Matrix3Xd f = rangeForces(springs, x, cuts);
+    EXPECT_TRUE(f == whole) << "cut at " << cuts.front() << " (" << cuts.size() << " cuts)";
+  }
 }
 
 TEST(SpringKernel, AddingASpringAfterAnEvaluationIsSeen) {
