@@ -127,6 +127,10 @@ class MechanicalSystem : public ParticleSystem {
   std::vector<Eigen::Vector3i> triangles_;
   Swing swing_;
   unsigned structureVersion_ = 0;
+  /// Particles per second of work of each thread of the split evaluation, smoothed: cores are
+  /// not always equally fast (another process, a shared core), so the particles are cut in
+  /// proportion (the forces are the same bits however they are cut).
+  mutable std::vector<double> threadRate_;
 };
 
 }  // namespace a3
