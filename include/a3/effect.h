@@ -21,7 +21,8 @@ class Effect {
   // threads). An evaluation of n particles calls prepareRanges(n) once, then gatherRange on
   // ranges covering [0, n), then, once every gatherRange has returned, addRangeForces on the
   // same ranges; calls on different ranges may run at the same time on different threads.
-  // The forces on a particle must not depend on how [0, n) is cut into ranges.
+  // The forces on a particle must not depend on how [0, n) is cut into ranges, and must be
+  // those addForces adds (bit for bit).
 
   /// True if the effect implements the range form below.
   virtual bool splitsByParticle() const { return false; }

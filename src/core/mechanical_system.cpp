@@ -89,78 +89,85 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
                                 double* dxdt) const {
   const int n = static_cast<int>(x.cols());
   bool allSplit = true;
-  for (const auto& effect : effects_) {
-    if (effect->splitsByParticle())
-      effect->prepareRanges(n);
-    else
-      allSplit = false;
+  for (const auto& effect : effects_) allSplit = allSplit && effect->splitsByParticle();
+  const int threads = threadsFor(n, kMinParticlesPerThread);
+  bool scaled = false;
+  if (threads > 1) {
+    scaled = dxdt && allSplit;
+    splitOverThreads(x, v, t, f, dxdt, threads, scaled);
+  } else {
+    // One thread: each effect over every particle (Springs gathers the positions right before
+    // its kernel, while they are in the cache); the same bits as any cut into ranges.
+    if (dxdt) std::copy(v.data(), v.data() + 3 * n, dxdt);
+    std::fill(f.data(), f.data() + 3 * n, 0.0);
+    for (const auto& effect : effects_)
+      if (effect->splitsByParticle()) effect->addForces(x, v, t, f);
   }
+  // The effects that do not split, on every particle.
+  for (const auto& effect : effects_)
+    if (!effect->splitsByParticle()) effect->addForces(x, v, t, f);
+  if (dxdt && !scaled) scaleByInverseMass(f.data(), inverseMass_.data(), 0, n);
+}
+
+void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f,
+                                        double* dxdt, int threads, bool scale) const {
+  const int n = static_cast<int>(x.cols());
+  for (const auto& effect : effects_)
+    if (effect->splitsByParticle()) effect->prepareRanges(n);
   const double* w = inverseMass_.data();
-  // One thread's particles [begin, end), each phase on the same ones (they stay in its cache):
-  // dx/dt = v; F = the effects that split, in list order; a = M⁻¹F if every effect splits.
-  // With `seconds`, also the time it worked (not the time it waited at the barrier).
   using Clock = std::chrono::steady_clock;
-  auto range = [&](int begin, int end, double* seconds) {
-    Clock::time_point t0, t1, t2;
-    if (seconds) t0 = Clock::now();
+  // One thread's particles [begin, end), each phase on the same ones (they stay in its cache):
+  // dx/dt = v; F = the effects that split, in list order; a = M⁻¹F if `scale`. Returns the
+  // seconds it worked (not those it waited at the barrier).
+  auto range = [&](int begin, int end) {
+    const Clock::time_point t0 = Clock::now();
     if (dxdt) std::copy(v.data() + 3 * begin, v.data() + 3 * end, dxdt + 3 * begin);
     std::fill(f.data() + 3 * begin, f.data() + 3 * end, 0.0);
     for (const auto& effect : effects_)
       if (effect->splitsByParticle()) effect->gatherRange(x, v, t, begin, end);
-    if (seconds) t1 = Clock::now();
+    const Clock::time_point t1 = Clock::now();
     // Every range gathered before any range's forces (a spring reads both of its ends).
 #pragma omp barrier
-    if (seconds) t2 = Clock::now();
+    const Clock::time_point t2 = Clock::now();
     for (const auto& effect : effects_)
       if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end);
-    if (dxdt && allSplit) scaleByInverseMass(f.data(), w, begin, end);
-    if (seconds) *seconds = std::chrono::duration<double>((t1 - t0) + (Clock::now() - t2)).count();
+    if (scale) scaleByInverseMass(f.data(), w, begin, end);
+    return std::chrono::duration<double>((t1 - t0) + (Clock::now() - t2)).count();
   };
-  const int threads = threadsFor(n, kMinParticlesPerThread);
-  if (threads > 1) {
-    if (static_cast<int>(threadRate_.size()) != threads) threadRate_.assign(threads, 0.0);
-    double* rate = threadRate_.data();
+  if (static_cast<int>(threadRate_.size()) != threads) threadRate_.assign(threads, 0.0);
+  double* rate = threadRate_.data();
 #pragma omp parallel num_threads(threads)
-    {
+  {
 #ifdef _OPENMP
-      const int part = omp_get_thread_num(), parts = omp_get_num_threads();
+    const int part = omp_get_thread_num(), parts = omp_get_num_threads();
 #else
-      const int part = 0, parts = 1;
+    const int part = 0, parts = 1;
 #endif
-      // Thread k gets particles in proportion to its rate r_k: [n R_k / R, n R_{k+1} / R)
-      // with R_k = Σ_{j<k} r_j, R = R_parts (equal shares until every rate is measured).
-      // Every thread computes the same cuts from the same rates, read before the barrier in
-      // range and written only after it.
-      double before = 0.0, total = 0.0;
-      bool measured = parts == threads;
-      for (int k = 0; k < parts; ++k) {
-        if (k == part) before = total;
-        total += rate[k];
-        measured = measured && rate[k] > 0.0;
-      }
-      auto cut = [&](int k, double sum) {
-        if (k == 0) return 0;
-        if (k == parts) return n;
-        return measured ? std::min(n, static_cast<int>(n * (sum / total)))
-                        : shareBegin(n, k, parts);
-      };
-      const int begin = cut(part, before), end = cut(part + 1, before + rate[part]);
-      double seconds = 0.0;
-      range(begin, end, &seconds);
-      // r_k ← particles per second of this evaluation, smoothed over about 8 of them.
-      if (parts == threads && seconds > 0.0) {
-        const double r = (end - begin) / seconds;
-        rate[part] = rate[part] > 0.0 ? rate[part] + (r - rate[part]) / 8 : r;
-      }
+    // Thread k gets particles in proportion to its rate r_k: [n R_k / R, n R_{k+1} / R) with
+    // R_k = Σ_{j<k} r_j, R = R_parts (equal shares until every rate is measured). Every
+    // thread computes the same cuts from the same rates, read before the barrier in range and
+    // written only after it.
+    double before = 0.0, total = 0.0;
+    bool measured = parts == threads;
+    for (int k = 0; k < parts; ++k) {
+      if (k == part) before = total;
+      total += rate[k];
+      measured = measured && rate[k] > 0.0;
     }
-  } else {
-    range(0, n, nullptr);  // the barrier outside a parallel region waits for no one
+    auto cut = [&](int k, double sum) {
+      if (k == 0) return 0;
+      if (k == parts) return n;
+      return measured ? std::min(n, static_cast<int>(n * (sum / total)))
+                      : shareBegin(n, k, parts);
+    };
+    const int begin = cut(part, before), end = cut(part + 1, before + rate[part]);
+    const double seconds = range(begin, end);
+    // r_k ← particles per second of this evaluation, smoothed over about 8 of them.
+    if (parts == threads && seconds > 0.0) {
+      const double r = (end - begin) / seconds;
+      rate[part] = rate[part] > 0.0 ? rate[part] + (r - rate[part]) / 8 : r;
+    }
   }
-  // The effects that do not split, on every particle.
-  if (allSplit) return;
-  for (const auto& effect : effects_)
-    if (!effect->splitsByParticle()) effect->addForces(x, v, t, f);
-  if (dxdt) scaleByInverseMass(f.data(), w, 0, n);
 }
 
 void MechanicalSystem::addForceJacobians(ConstPoints x, ConstPoints v, double t,
