@@ -1,11 +1,34 @@
 #include "a3/mechanical_system.h"
 
+#include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "a3/force_jacobian.h"
+#include "a3/parallel.h"
 #include "a3/springs.h"
 
 namespace a3 {
+
+namespace {
+// Particles one thread should get at least before a second thread pays for its wake-up (on
+// the cloth, two threads break even at about 2,000 particles).
+constexpr long kMinParticlesPerThread = 1200;
+
+// a_i = w_i F_i with w_i = 1/m_i (0 for pinned particles), for i in [begin, end), in place:
+// one pass over the particles (a row-wise broadcast would walk the 3×n block three times).
+void scaleByInverseMass(double* a, const double* w, int begin, int end) {
+  for (int i = begin; i < end; ++i) {
+    a[3 * i] *= w[i];
+    a[3 * i + 1] *= w[i];
+    a[3 * i + 2] *= w[i];
+  }
+}
+}  // namespace
 
 MechanicalSystem::MechanicalSystem(std::string name)
     : name_(std::move(name)), swing_(Eigen::Vector3d::UnitZ(), 0.6, 2.0) {}
@@ -59,8 +82,92 @@ Eigen::Vector3d MechanicalSystem::pinPosition(int k, double t) const {
 }
 
 void MechanicalSystem::forces(ConstPoints x, ConstPoints v, double t, Points f) const {
-  f.setZero();
-  for (const auto& effect : effects_) effect->addForces(x, v, t, f);
+  evaluate(x, v, t, f, nullptr);
+}
+
+void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f,
+                                double* dxdt) const {
+  const int n = static_cast<int>(x.cols());
+  bool allSplit = true;
+  for (const auto& effect : effects_) allSplit = allSplit && effect->splitsByParticle();
+  const int threads = threadsFor(n, kMinParticlesPerThread);
+  bool scaled = false;
+  if (threads > 1) {
+    scaled = dxdt && allSplit;
+    splitOverThreads(x, v, t, f, dxdt, threads, scaled);
+  } else {
+    // One thread: each effect over every particle (Springs gathers the positions right before
+    // its kernel, while they are in the cache); the same bits as any cut into ranges.
+    if (dxdt) std::copy(v.data(), v.data() + 3 * n, dxdt);
+    std::fill(f.data(), f.data() + 3 * n, 0.0);
+    for (const auto& effect : effects_)
+      if (effect->splitsByParticle()) effect->addForces(x, v, t, f);
+  }
+  // The effects that do not split, on every particle.
+  for (const auto& effect : effects_)
+    if (!effect->splitsByParticle()) effect->addForces(x, v, t, f);
+  if (dxdt && !scaled) scaleByInverseMass(f.data(), inverseMass_.data(), 0, n);
+}
+
+void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f,
+                                        double* dxdt, int threads, bool scale) const {
+  const int n = static_cast<int>(x.cols());
+  for (const auto& effect : effects_)
+    if (effect->splitsByParticle()) effect->prepareRanges(n);
+  const double* w = inverseMass_.data();
+  using Clock = std::chrono::steady_clock;
+  // One thread's particles [begin, end), each phase on the same ones (they stay in its cache):
+  // dx/dt = v; F = the effects that split, in list order; a = M⁻¹F if `scale`. Returns the
+  // seconds it worked (not those it waited at the barrier).
+  auto range = [&](int begin, int end) {
+    const Clock::time_point t0 = Clock::now();
+    if (dxdt) std::copy(v.data() + 3 * begin, v.data() + 3 * end, dxdt + 3 * begin);
+    std::fill(f.data() + 3 * begin, f.data() + 3 * end, 0.0);
+    for (const auto& effect : effects_)
+      if (effect->splitsByParticle()) effect->gatherRange(x, v, t, begin, end);
+    const Clock::time_point t1 = Clock::now();
+    // Every range gathered before any range's forces (a spring reads both of its ends).
+#pragma omp barrier
+    const Clock::time_point t2 = Clock::now();
+    for (const auto& effect : effects_)
+      if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end);
+    if (scale) scaleByInverseMass(f.data(), w, begin, end);
+    return std::chrono::duration<double>((t1 - t0) + (Clock::now() - t2)).count();
+  };
+  if (static_cast<int>(threadRate_.size()) != threads) threadRate_.assign(threads, 0.0);
+  double* rate = threadRate_.data();
+#pragma omp parallel num_threads(threads)
+  {
+#ifdef _OPENMP
+    const int part = omp_get_thread_num(), parts = omp_get_num_threads();
+#else
+    const int part = 0, parts = 1;
+#endif
+    // Thread k gets particles in proportion to its rate r_k: [n R_k / R, n R_{k+1} / R) with
+    // R_k = Σ_{j<k} r_j, R = R_parts (equal shares until every rate is measured). Every
+    // thread computes the same cuts from the same rates, read before the barrier in range and
+    // written only after it.
+    double before = 0.0, total = 0.0;
+    bool measured = parts == threads;
+    for (int k = 0; k < parts; ++k) {
+      if (k == part) before = total;
+      total += rate[k];
+      measured = measured && rate[k] > 0.0;
+    }
+    auto cut = [&](int k, double sum) {
+      if (k == 0) return 0;
+      if (k == parts) return n;
+      return measured ? std::min(n, static_cast<int>(n * (sum / total)))
+                      : shareBegin(n, k, parts);
+    };
+    const int begin = cut(part, before), end = cut(part + 1, before + rate[part]);
+    const double seconds = range(begin, end);
+    // r_k ← particles per second of this evaluation, smoothed over about 8 of them.
+    if (parts == threads && seconds > 0.0) {
+      const double r = (end - begin) / seconds;
+      rate[part] = rate[part] > 0.0 ? rate[part] + (r - rate[part]) / 8 : r;
+    }
+  }
 }
 
 void MechanicalSystem::addForceJacobians(ConstPoints x, ConstPoints v, double t,
@@ -74,18 +181,8 @@ void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
   if (dXdt.size() != X.size()) dXdt.resize(X.size());
   Points dx = positions(dXdt);
   Points dv = velocities(dXdt);
-  // dx/dt = v
-  dx = v;
-  // dv/dt = M⁻¹ F(x, v, t); the forces are summed in place in the velocity block.
-  forces(x, v, t, dv);
-  // One pass over the particles (a row-wise broadcast would walk the 3×n block three times).
-  double* a = dv.data();
-  const double* w = inverseMass_.data();
-  for (Eigen::Index i = 0; i < dv.cols(); ++i) {
-    a[3 * i] *= w[i];
-    a[3 * i + 1] *= w[i];
-    a[3 * i + 2] *= w[i];
-  }
+  // dx/dt = v, dv/dt = M⁻¹ F(x, v, t); the forces are summed in place in the velocity block.
+  evaluate(x, v, t, dv, dx.data());
   // Pinned particles (inverse mass 0) follow x_p(t) = anchor + d(t).
   if (pins_.empty()) return;
   const PinOffset o = swing_.at(t);
