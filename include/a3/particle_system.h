@@ -42,6 +42,13 @@ class ParticleSystem {
     state_ = X;
     time_ = t;
   }
+  /// Makes X the state at t without copying it (O(1), no allocation) and leaves the previous
+  /// state in X: a stepper hands over its result buffer and gets the old state back as
+  /// scratch. On large systems the copy would be a pass over memory as long as a step's others.
+  void exchangeState(State& X, double t) {
+    state_.swap(X);
+    time_ = t;
+  }
 
   /// Applies project() to the stored state.
   void projectState() { project(state_, time_); }

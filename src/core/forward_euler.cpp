@@ -10,7 +10,7 @@ void ForwardEuler::takeStep(ParticleSystem& system, double h) {
   eval(system, X, t, f_);
   // X_{n+1} = X_n + h f(X_n, t_n)
   next_ = X + h * f_;
-  system.setState(next_, t + h);
+  system.exchangeState(next_, t + h);
 }
 
 }  // namespace a3

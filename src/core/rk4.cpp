@@ -35,7 +35,7 @@ void RK4::takeStep(ParticleSystem& system, double h) {
   // k4 = f(X + h k3, t + h);  X_{n+1} = X + h/6 (k1 + 2 k2 + 2 k3 + k4)
   eval(system, stage_, t + h, k_);
   for (Eigen::Index i = 0; i < n; ++i) stage[i] = x[i] + (h / 6.0) * (sum[i] + k[i]);
-  system.setState(stage_, t + h);
+  system.exchangeState(stage_, t + h);
 }
 
 }  // namespace a3

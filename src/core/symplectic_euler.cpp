@@ -23,7 +23,7 @@ void SymplecticEuler::takeStep(ParticleSystem& system, double h) {
   velocities(next_) = velocities(X) + h * velocities(f_);
   positions(next_) = positions(X) + h * velocities(next_);
   stats_ = StepStats{};
-  system.setState(next_, t + h);
+  system.exchangeState(next_, t + h);
 }
 
 }  // namespace a3

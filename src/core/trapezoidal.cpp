@@ -15,7 +15,7 @@ void Trapezoidal::takeStep(ParticleSystem& system, double h) {
   eval(system, predictor_, t + h, f1_);
   // X_{n+1} = X + h/2 (f0 + f1); the predictor's storage holds the result.
   predictor_ = X + (0.5 * h) * (f0_ + f1_);
-  system.setState(predictor_, t + h);
+  system.exchangeState(predictor_, t + h);
 }
 
 }  // namespace a3
