@@ -265,6 +265,7 @@ struct Settings {
   int ladderStride = 1;        // take every k-th value of the 1-2-5 ladder
   double referenceTol = 1e-13;
   double checkTol = 1e-12;     // a second reference: the difference is the first's accuracy
+  int retimeRounds = 2;        // interleaved re-timings of every run of a system (retime)
 };
 
 // Step sizes 5, 2, 1 × 10^k below hMax, coarse to fine.
@@ -377,6 +378,28 @@ Reference reference(const Case& c, const Settings& s) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Interleaved re-timing.
+
+// Every run of system c (rows[first…]) once more per round, all methods in turn, the minimum
+// kept. A sweep times one method's settings together, so a slow drift of the machine's speed
+// (other work on it) between two methods' sweeps would show as a difference between the
+// methods; interleaved rounds expose every method to the same drift.
+void retime(const Case& c, const std::vector<Method>& methods, std::vector<Row>& rows,
+            size_t first, const Settings& s) {
+  for (int round = 0; round < s.retimeRounds; ++round)
+    for (size_t k = first; k < rows.size(); ++k) {
+      Row& row = rows[k];
+      if (row.skipped || row.diverged) continue;
+      const auto m = std::find_if(methods.begin(), methods.end(),
+                                  [&](const Method& x) { return x.name == row.solver; });
+      auto sys = c.make();
+      const double t0 = threadSeconds();
+      m->run(*sys, c.T, row.value);
+      row.secondsPerSimSecond = std::min(row.secondsPerSimSecond, (threadSeconds() - t0) / c.T);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // The sweep of one method on one system.
 
 void sweep(const Case& c, const Method& m, const Reference& ref, const Settings& s,
@@ -473,8 +496,10 @@ void writeMarkdown(const std::string& path, const std::vector<Case>& cases,
       << "Error: the largest particle-position error at T (and the RMS over " << kSamples
       << " samples of the trajectory, at T k/" << kSamples << ") against the reference. Cost: "
       << "CPU seconds of one thread per simulated second, the minimum of up to " << s.repeats
-      << " repeats (Release build, one run for all methods). Diverged runs are kept and "
-         "marked. Methods:";
+      << " repeats and then " << s.retimeRounds
+      << " more rounds that time every run of a system in turn, all methods interleaved, so "
+         "that a drift of the machine's speed reaches every method alike (Release build, one "
+         "run for all methods). Diverged runs are kept and marked. Methods:";
   for (const Method& m : methods) out << " `" << m.name << "` " << m.label << ";";
   out << " the last two are the peers, stepping the same systems through the same evalF.\n\n";
 
@@ -670,6 +695,7 @@ int main(int argc, char** argv) {
     s.ladderStride = 2;
     s.referenceTol = 1e-11;
     s.checkTol = 1e-10;
+    s.retimeRounds = 0;
   }
   // Costs are per thread: one thread, so that every method is measured the same way.
   a3::setThreadCount(1);
@@ -697,6 +723,7 @@ int main(int argc, char** argv) {
     std::cout << c.name << ": reference " << refs.back().how << " ("
               << fmt(threadSeconds() - t0, "%.2f") << " s)\n"
               << std::flush;
+    const size_t first = rows.size();
     for (const Method& m : methods) {
       const double t1 = threadSeconds();
       const size_t before = rows.size();
@@ -705,6 +732,11 @@ int main(int argc, char** argv) {
                 << fmt(threadSeconds() - t1, "%.2f") << " s\n"
                 << std::flush;
     }
+    const double t2 = threadSeconds();
+    retime(c, methods, rows, first, s);
+    std::cout << "  " << s.retimeRounds << " interleaved re-timings of every run, "
+              << fmt(threadSeconds() - t2, "%.2f") << " s\n"
+              << std::flush;
   }
 
   namespace fs = std::filesystem;
