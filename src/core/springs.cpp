@@ -5,22 +5,13 @@
 #include <numeric>
 
 #include "a3/force_jacobian.h"
+#include "a3/kernel_clones.h"
 
 namespace a3 {
 
 namespace {
 // Below this length (relative to nothing: scenes are unit-sized) a spring has no direction.
 constexpr double kTinyLength = 1e-12;
-
-// The kernels below are compiled for AVX-512, AVX2 and the baseline, and the loader picks the
-// best one the machine has. They do only element-wise arithmetic (no fused multiply-add: ISO
-// mode turns contraction off), so every version gives bit-identical results.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define A3_KERNEL \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define A3_KERNEL
-#endif
 
 // Springs per chunk: the forces of one chunk (3 × 512 doubles) stay in the L1 cache between
 // being computed and being summed onto the particles.

@@ -5,19 +5,11 @@
 #include <stdexcept>
 
 #include "a3/force_jacobian.h"
+#include "a3/kernel_clones.h"
 
 namespace a3 {
 
 namespace {
-// The products below are compiled for AVX-512, AVX2 and the baseline, and the loader picks
-// the best one the machine has (element-wise arithmetic only, so every version gives the same
-// bits).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define A3_KERNEL __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define A3_KERNEL
-#endif
-
 // Blocks per chunk of a run: the chunk's nine value arrays (9 × 256 doubles) stay in the L1
 // cache between the two passes over it.
 constexpr int kChunk = 256;
