@@ -70,8 +70,9 @@ TEST(SpringKernel, SpringsAddedInAnyOrderGiveTheSameForces) {
             1e-12);
 }
 
-TEST(SpringKernel, SameBitsForOneAndTwoThreadsAndEveryRun) {
-  // 128 × 128 has enough springs for two threads to be used.
+// Springs::addForces is serial (MechanicalSystem splits the particles over threads, see
+// threaded_evalf_test.cpp): repeated evaluations and any thread limit give the same bits.
+TEST(SpringKernel, SameBitsForEveryEvaluationAndThreadLimit) {
   ClothParams p;
   p.n = 128;
   const ClothSystem cloth(p);
@@ -88,7 +89,7 @@ TEST(SpringKernel, SameBitsForOneAndTwoThreadsAndEveryRun) {
     two = kernelForces(springs, x);
   }
   EXPECT_TRUE(one == again) << "two evaluations differ";
-  EXPECT_TRUE(one == two) << "one and two threads differ";
+  EXPECT_TRUE(one == two) << "thread limits 1 and 2 differ";
 }
 
 // The forces by ranges: every range gathered, then each range's forces, ranges cut at `cuts`.
