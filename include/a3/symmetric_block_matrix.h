@@ -38,7 +38,7 @@ class SymmetricBlockMatrix {
   Eigen::Matrix3d upper(int slot) const;
   /// Block row and column of an upper slot.
   int upperRow(int slot) const { return upperRow_[slot]; }
-  int upperColumn(int slot) const;
+  int upperColumn(int slot) const { return upperColumn_[slot]; }
 
   /// q = A p for component-major vectors of 3n; p and q must not overlap.
   void multiply(const double* p, double* q) const;
@@ -56,8 +56,7 @@ class SymmetricBlockMatrix {
   int n_ = 0;
   std::vector<Run> runs_;
   std::vector<int> upperSlot_;  // per Jacobian block
-  std::vector<int> upperRow_;   // per upper slot
-  std::vector<int> runOf_;      // per upper slot: its run
+  std::vector<int> upperRow_, upperColumn_;  // per upper slot
   // Entry (a, c) of diagonal block i at diag_[(3a + c) n + i]; of upper slot s at
   // upper_[(3a + c) m + s], m = upperBlocks().
   std::vector<double> diag_, upper_;

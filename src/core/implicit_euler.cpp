@@ -176,7 +176,7 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   for (int i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) vn(a, i) = v(a, i) + dv_[a * n + i];
   xn = x + h * vn;
-  ms.setState(next_, t + h);
+  ms.exchangeState(next_, t + h);
 }
 
 }  // namespace a3

@@ -79,25 +79,21 @@ void SymmetricBlockMatrix::setPattern(const ForceJacobian& J) {
   const int m = static_cast<int>(upper.size());
   upperSlot_.assign(J.blockCount(), -1);
   upperRow_.resize(m);
-  runOf_.resize(m);
+  upperColumn_.resize(m);
   runs_.clear();
   for (int s = 0; s < m; ++s) {
     const Upper& u = upper[s];
     upperSlot_[u.block] = s;
     upperRow_[s] = u.row;
+    upperColumn_[s] = u.row + u.offset;
     if (!runs_.empty() && runs_.back().offset == u.offset &&
         runs_.back().row + runs_.back().length == u.row)
       ++runs_.back().length;
     else
       runs_.push_back({s, 1, u.row, u.offset});
-    runOf_[s] = static_cast<int>(runs_.size()) - 1;
   }
   diag_.assign(9 * static_cast<std::size_t>(n_), 0.0);
   upper_.assign(9 * static_cast<std::size_t>(m), 0.0);
-}
-
-int SymmetricBlockMatrix::upperColumn(int slot) const {
-  return upperRow_[slot] + runs_[runOf_[slot]].offset;
 }
 
 void SymmetricBlockMatrix::setDiagonal(int i, const Eigen::Matrix3d& D) {

@@ -9,19 +9,12 @@
 
 #include "a3/springs.h"
 #include "a3/viscous_drag.h"
+#include "dense_jacobian.h"
 
 namespace a3 {
 namespace {
 
-// The dense 3n×3n matrix of the blocks (dx or dv).
-Eigen::MatrixXd dense(const ForceJacobian& J, bool positionPart) {
-  const int n = J.particles();
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(3 * n, 3 * n);
-  for (int i = 0; i < n; ++i)
-    for (int k = J.rowBegin(i); k < J.rowEnd(i); ++k)
-      out.block<3, 3>(3 * i, 3 * J.column(k)) = positionPart ? J.dx(k) : J.dv(k);
-  return out;
-}
+using test::dense;
 
 // Central differences of F(x, v) with respect to x (or v).
 Eigen::MatrixXd numeric(const Effect& e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,

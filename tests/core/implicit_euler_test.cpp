@@ -16,6 +16,7 @@
 #include "a3/simple_system.h"
 #include "a3/stepper_registry.h"
 #include "a3/viscous_drag.h"
+#include "dense_jacobian.h"
 
 namespace a3 {
 namespace {
@@ -114,12 +115,7 @@ TEST(ImplicitEuler, StepSolvesTheLinearizedBackwardEulerSystem) {
   cloth.addForceJacobians(x, v, t, J);
   J.endPattern();
   cloth.addForceJacobians(x, v, t, J);
-  Eigen::MatrixXd Jx = Eigen::MatrixXd::Zero(3 * n, 3 * n), Jv = Jx;
-  for (int i = 0; i < n; ++i)
-    for (int k = J.rowBegin(i); k < J.rowEnd(i); ++k) {
-      Jx.block<3, 3>(3 * i, 3 * J.column(k)) = J.dx(k);
-      Jv.block<3, 3>(3 * i, 3 * J.column(k)) = J.dv(k);
-    }
+  const Eigen::MatrixXd Jx = test::dense(J, true), Jv = test::dense(J, false);
   Eigen::VectorXd mass(3 * n);
   for (int i = 0; i < n; ++i) mass.segment<3>(3 * i).setConstant(cloth.masses()[i]);
   const Eigen::Map<const Eigen::VectorXd> vFlat(v.data(), 3 * n), fFlat(F.data(), 3 * n);
