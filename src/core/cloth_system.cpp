@@ -1,5 +1,6 @@
 #include "a3/cloth_system.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "a3/gravity.h"
@@ -36,11 +37,14 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
   if (p.drag > 0) addEffect(std::make_unique<ViscousDrag>(p.drag));
 
   auto springs = std::make_unique<Springs>();
+  // Rest length r = s · spacing · |(Δi, Δj)|, from the grid rather than from the particles'
+  // rounded positions: every spring of a kind gets the same r to the bit, so the springs'
+  // runs are uniform (springs.h) and the kernel reads no per-spring rest length.
   auto link = [&](int i0, int j0, int i1, int j1, double k, SpringKind kind) {
     if (i1 >= n || j1 < 0 || j1 >= n || k == 0) return;
-    const int a = indexOf(i0, j0), b = indexOf(i1, j1);
-    const double rest = p.restLengthScale * (initialPosition(a) - initialPosition(b)).norm();
-    springs->add(a, b, rest, k, kind);
+    const int di = i1 - i0, dj = j1 - j0;
+    const double rest = p.restLengthScale * spacing * std::sqrt(double(di * di + dj * dj));
+    springs->add(indexOf(i0, j0), indexOf(i1, j1), rest, k, kind);
   };
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {

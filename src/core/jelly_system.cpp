@@ -1,6 +1,7 @@
 #include "a3/jelly_system.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <stdexcept>
 
 #include "a3/gravity.h"
@@ -36,9 +37,11 @@ JellySystem::JellySystem(const JellyParams& p) : MechanicalSystem("jelly"), para
     const int i1 = i + di, j1 = j + dj, k1 = k + dk;
     if (stiffness == 0 || i1 < 0 || i1 >= p.a || j1 < 0 || j1 >= p.b || k1 < 0 || k1 >= p.c)
       return;
-    const int s = indexOf(i, j, k), e = indexOf(i1, j1, k1);
-    const double rest = p.restLengthScale * (initialPosition(s) - initialPosition(e)).norm();
-    springs->add(s, e, rest, stiffness, kind);
+    // r = s · spacing · |(di, dj, dk)|, from the grid rather than from the rounded positions:
+    // the same bits for every spring of an offset, so the springs' runs are uniform.
+    const double rest =
+        p.restLengthScale * p.spacing * std::sqrt(double(di * di + dj * dj + dk * dk));
+    springs->add(indexOf(i, j, k), indexOf(i1, j1, k1), rest, stiffness, kind);
   };
   for (int i = 0; i < p.a; ++i) {
     for (int j = 0; j < p.b; ++j) {

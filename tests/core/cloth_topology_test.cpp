@@ -1,4 +1,5 @@
-// The cloth's springs: counts by kind, no duplicates, rest length = initial length.
+// The cloth's springs: counts by kind, no duplicates, rest length = initial length, one rest
+// length per kind.
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,22 @@ TEST_P(ClothTopology, NoDuplicatesAndRestLengthsAreInitialLengths) {
   }
 }
 
+// Every spring of a kind has the same rest length and stiffness to the bit, at any size (the
+// springs' runs are then uniform: the kernel reads no per-spring parameters). Rest lengths
+// taken from the particles' rounded positions differ in their last bits at most sizes.
+TEST_P(ClothTopology, SpringsOfAKindShareOneRestLengthAndStiffness) {
+  ClothParams p;
+  p.n = GetParam();
+  const ClothSystem cloth(p);
+  const Springs& s = *cloth.find<Springs>();
+  std::set<std::pair<double, double>> byKind[4];
+  for (int k = 0; k < s.size(); ++k)
+    byKind[static_cast<int>(s.kind(k))].insert({s.restLength(k), s.stiffness(k)});
+  for (const SpringKind kind : {SpringKind::kStructural, SpringKind::kShear, SpringKind::kFlex})
+    EXPECT_EQ(byKind[static_cast<int>(kind)].size(), p.n > 2 || kind != SpringKind::kFlex ? 1u : 0u)
+        << toString(kind);
+}
+
 TEST_P(ClothTopology, TwoTopCornersArePinned) {
   ClothParams p;
   p.n = GetParam();
@@ -56,7 +73,7 @@ TEST_P(ClothTopology, TwoTopCornersArePinned) {
   EXPECT_EQ(cloth.inverseMasses()[cloth.indexOf(0, 0)], 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Sizes, ClothTopology, ::testing::Values(2, 3, 8, 15));
+INSTANTIATE_TEST_SUITE_P(Sizes, ClothTopology, ::testing::Values(2, 3, 8, 15, 64, 81, 128));
 
 TEST(ClothSystem, RejectsSizeBelowTwo) {
   ClothParams p;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "a3/floor_collider.h"
@@ -54,6 +57,30 @@ TEST_P(JellyCounts, MatchTheFormulasAndABruteForceCount) {
   for (int k = 0; k < s.size(); ++k)
     EXPECT_TRUE(seen.insert({std::min(s.first(k), s.second(k)), std::max(s.first(k), s.second(k))})
                     .second);
+}
+
+// Rest lengths are the initial lengths (up to round-off), and the springs of one grid offset
+// (di, dj, dk) share one rest length to the bit (their runs are uniform: springs.h).
+TEST_P(JellyCounts, RestLengthsAreInitialLengthsAndOnePerOffset) {
+  const Dims d = GetParam();
+  JellyParams p;
+  p.a = d.a;
+  p.b = d.b;
+  p.c = d.c;
+  p.origin = Eigen::Vector3d(0.3, 0.7, -0.1);  // positions that do not round evenly
+  const JellySystem jelly(p);
+  const Springs& s = *jelly.find<Springs>();
+  const ConstPoints x = positions(jelly.state());
+  std::map<std::array<long, 3>, std::set<double>> restByOffset;
+  for (int k = 0; k < s.size(); ++k) {
+    const Eigen::Vector3d d = x.col(s.second(k)) - x.col(s.first(k));
+    EXPECT_NEAR(s.restLength(k), d.norm(), 1e-15);
+    const Eigen::Vector3d g = d / p.spacing;
+    restByOffset[{std::lround(g.x()), std::lround(g.y()), std::lround(g.z())}].insert(
+        s.restLength(k));
+  }
+  for (const auto& [offset, rests] : restByOffset)
+    EXPECT_EQ(rests.size(), 1u) << offset[0] << " " << offset[1] << " " << offset[2];
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, JellyCounts,
