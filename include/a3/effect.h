@@ -18,24 +18,21 @@ class Effect {
   virtual void addForces(ConstPoints x, ConstPoints v, double t, Points f) const = 0;
 
   // --- optional: evaluation by particle range (MechanicalSystem splits the particles over
-  // threads). An evaluation of n particles calls prepareRanges(n) once, then gatherRange on
-  // ranges covering [0, n), then, once every gatherRange has returned, addRangeForces on the
-  // same ranges; calls on different ranges may run at the same time on different threads.
-  // The forces on a particle must not depend on how [0, n) is cut into ranges, and must be
-  // those addForces adds (bit for bit).
+  // threads). An evaluation of n particles by up to `slots` ranges at once calls
+  // prepareRanges(n, slots) once, then addRangeForces on ranges covering [0, n), each with its
+  // own slot in [0, slots); calls with different slots may run at the same time on different
+  // threads. The forces on a particle must not depend on how [0, n) is cut into ranges, and
+  // must be those addForces adds (bit for bit).
 
   /// True if the effect implements the range form below.
   virtual bool splitsByParticle() const { return false; }
-  /// Before an evaluation by ranges of n particles (one thread): sizes scratch, builds plans.
-  virtual void prepareRanges(int /*particles*/) const {}
-  /// Copies what other ranges' forces read of particles [begin, end) (e.g. positions into
-  /// scratch). The default copies nothing.
-  virtual void gatherRange(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/, int /*begin*/,
-                           int /*end*/) const {}
+  /// Before evaluations by ranges of n particles, up to `slots` at once (one thread): sizes
+  /// scratch, builds plans.
+  virtual void prepareRanges(int /*particles*/, int /*slots*/) const {}
   /// Adds this effect's force on particles [begin, end) to their columns of f (and writes no
-  /// other column). Called only when splitsByParticle().
+  /// other column), using only slot `slot`'s scratch. Called only when splitsByParticle().
   virtual void addRangeForces(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/, Points /*f*/,
-                              int /*begin*/, int /*end*/) const {}
+                              int /*begin*/, int /*end*/, int /*slot*/) const {}
 
   /// Potential energy whose negative gradient is the (conservative part of the) force.
   virtual double potentialEnergy(ConstPoints /*x*/, double /*t*/) const { return 0.0; }

@@ -135,6 +135,8 @@ class MechanicalSystem : public ParticleSystem {
   /// not always equally fast (another process, a shared core), so the particles are cut in
   /// proportion (the forces are the same bits however they are cut).
   mutable std::vector<double> threadRate_;
+  mutable std::vector<int> threadCut_;  ///< the ranges' first particles, and n
+
 };
 
 }  // namespace a3

@@ -17,10 +17,11 @@ struct SpringRun {
   bool uniform;  ///< every spring of the run has the rest length and stiffness of its first
 };
 
-/// The evaluation keeps scratch buffers in the object (no allocation per call once sized), so
-/// one Springs must not be in two evaluations at once. It evaluates by particle range
-/// (effect.h): MechanicalSystem splits the particles over threads; addForces is serial. The
-/// forces are the same, bit for bit, however the particles are cut into ranges.
+/// The evaluation keeps scratch buffers in the object (no allocation per call once sized), one
+/// set per slot, so one Springs must not be in two evaluations at once, nor two ranges of one
+/// evaluation in the same slot. It evaluates by particle range (effect.h): MechanicalSystem
+/// splits the particles over threads; addForces is serial. The forces are the same, bit for
+/// bit, however the particles are cut into ranges.
 class Springs final : public Effect {
  public:
   std::string_view name() const override { return "springs"; }
@@ -34,11 +35,12 @@ class Springs final : public Effect {
   void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
 
   bool splitsByParticle() const override { return true; }
-  void prepareRanges(int particles) const override;
-  /// Positions of [begin, end) to the structure-of-arrays scratch.
-  void gatherRange(ConstPoints x, ConstPoints v, double t, int begin, int end) const override;
-  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin,
-                      int end) const override;
+  void prepareRanges(int particles, int slots) const override;
+  /// Copies the positions of [begin, end) and of the particles within reach of it (the
+  /// largest |j - i| of a spring) into the slot's structure-of-arrays scratch, then sums the
+  /// forces of every spring with an end in [begin, end) onto that end.
+  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin, int end,
+                      int slot) const override;
 
   /// U = Σ ½ k (|d| - r)²
   double potentialEnergy(ConstPoints x, double t) const override;
@@ -67,11 +69,16 @@ class Springs final : public Effect {
   using Run = SpringRun;
   void plan() const;
   mutable bool planned_ = false;
-  mutable int planParticles_ = 0;            ///< particles the plan's scratch is sized for
   mutable std::vector<Run> runs_;
   mutable std::vector<double> planRest_, planK_;  ///< rest length and stiffness, plan order
-  // Scratch (structure-of-arrays): positions and summed forces.
-  mutable std::vector<double> sx_, sy_, sz_, fx_, fy_, fz_;
+  mutable int reach_ = 0;                          ///< the largest |j - i| of a spring
+  // One slot's scratch (structure-of-arrays): the positions of a range and its reach, the
+  // summed forces of the range.
+  struct Scratch {
+    std::vector<double> sx, sy, sz, fx, fy, fz;
+  };
+  mutable int scratchParticles_ = 0;  ///< particles the slots' scratch is sized for
+  mutable std::vector<Scratch> slots_;
 };
 
 }  // namespace a3

@@ -6,11 +6,11 @@ Gravity::Gravity(Eigen::VectorXd masses, const Eigen::Vector3d& g)
     : masses_(std::move(masses)), g_(g) {}
 
 void Gravity::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
-  addRangeForces(x, v, t, f, 0, static_cast<int>(f.cols()));
+  addRangeForces(x, v, t, f, 0, static_cast<int>(f.cols()), 0);
 }
 
-void Gravity::addRangeForces(ConstPoints, ConstPoints, double, Points f, int begin,
-                             int end) const {
+void Gravity::addRangeForces(ConstPoints, ConstPoints, double, Points f, int begin, int end,
+                             int) const {
   // F_i = m_i g, in one pass over the particles.
   double* pf = f.data();
   const double* m = masses_.data();

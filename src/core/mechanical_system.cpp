@@ -113,29 +113,44 @@ void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, 
                                         double* dxdt, int threads, bool scale) const {
   const int n = static_cast<int>(x.cols());
   for (const auto& effect : effects_)
-    if (effect->splitsByParticle()) effect->prepareRanges(n);
+    if (effect->splitsByParticle()) effect->prepareRanges(n, threads);
   const double* w = inverseMass_.data();
   using Clock = std::chrono::steady_clock;
   // One thread's particles [begin, end), each phase on the same ones (they stay in its cache):
-  // dx/dt = v; F = the effects that split, in list order; a = M⁻¹F if `scale`. Returns the
-  // seconds it worked (not those it waited at the barrier).
-  auto range = [&](int begin, int end) {
+  // dx/dt = v; F = the effects that split, in list order, in the thread's own slot of their
+  // scratch; a = M⁻¹F if `scale`. No thread waits for another until the end. Returns the
+  // seconds it worked.
+  auto range = [&](int begin, int end, int slot) {
     const Clock::time_point t0 = Clock::now();
     if (dxdt) std::copy(v.data() + 3 * begin, v.data() + 3 * end, dxdt + 3 * begin);
     std::fill(f.data() + 3 * begin, f.data() + 3 * end, 0.0);
     for (const auto& effect : effects_)
-      if (effect->splitsByParticle()) effect->gatherRange(x, v, t, begin, end);
-    const Clock::time_point t1 = Clock::now();
-    // Every range gathered before any range's forces (a spring reads both of its ends).
-#pragma omp barrier
-    const Clock::time_point t2 = Clock::now();
-    for (const auto& effect : effects_)
-      if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end);
+      if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end, slot);
     if (scale) scaleByInverseMass(f.data(), w, begin, end);
-    return std::chrono::duration<double>((t1 - t0) + (Clock::now() - t2)).count();
+    return std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  if (static_cast<int>(threadRate_.size()) != threads) threadRate_.assign(threads, 0.0);
+  // Range k gets particles in proportion to its thread's rate r_k: [cut_k, cut_{k+1}) with
+  // cut_k = n R_k / R, R_k = Σ_{j<k} r_j, R = R_threads (equal shares until every rate is
+  // measured). The cuts are fixed before the threads start; each thread writes only its rate.
+  if (static_cast<int>(threadRate_.size()) != threads) {
+    threadRate_.assign(threads, 0.0);
+    threadCut_.assign(threads + 1, 0);
+  }
   double* rate = threadRate_.data();
+  int* cut = threadCut_.data();
+  double total = 0.0;
+  bool measured = true;
+  for (int k = 0; k < threads; ++k) {
+    total += rate[k];
+    measured = measured && rate[k] > 0.0;
+  }
+  double before = 0.0;
+  for (int k = 0; k < threads; ++k) {
+    cut[k] = measured ? std::min(n, static_cast<int>(n * (before / total)))
+                      : shareBegin(n, k, threads);
+    before += rate[k];
+  }
+  cut[threads] = n;
 #pragma omp parallel num_threads(threads)
   {
 #ifdef _OPENMP
@@ -143,29 +158,14 @@ void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, 
 #else
     const int part = 0, parts = 1;
 #endif
-    // Thread k gets particles in proportion to its rate r_k: [n R_k / R, n R_{k+1} / R) with
-    // R_k = Σ_{j<k} r_j, R = R_parts (equal shares until every rate is measured). Every
-    // thread computes the same cuts from the same rates, read before the barrier in range and
-    // written only after it.
-    double before = 0.0, total = 0.0;
-    bool measured = parts == threads;
-    for (int k = 0; k < parts; ++k) {
-      if (k == part) before = total;
-      total += rate[k];
-      measured = measured && rate[k] > 0.0;
-    }
-    auto cut = [&](int k, double sum) {
-      if (k == 0) return 0;
-      if (k == parts) return n;
-      return measured ? std::min(n, static_cast<int>(n * (sum / total)))
-                      : shareBegin(n, k, parts);
-    };
-    const int begin = cut(part, before), end = cut(part + 1, before + rate[part]);
-    const double seconds = range(begin, end);
-    // r_k ← particles per second of this evaluation, smoothed over about 8 of them.
-    if (parts == threads && seconds > 0.0) {
-      const double r = (end - begin) / seconds;
-      rate[part] = rate[part] > 0.0 ? rate[part] + (r - rate[part]) / 8 : r;
+    // Every range is evaluated even if the team is smaller than asked for.
+    for (int k = part; k < threads; k += parts) {
+      const double seconds = range(cut[k], cut[k + 1], k);
+      // r_k ← particles per second of this evaluation, smoothed over about 8 of them.
+      if (parts == threads && seconds > 0.0) {
+        const double r = (cut[k + 1] - cut[k]) / seconds;
+        rate[k] = rate[k] > 0.0 ? rate[k] + (r - rate[k]) / 8 : r;
+      }
     }
   }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 
 #include "a3/force_jacobian.h"
@@ -76,17 +77,22 @@ A3_KERNEL void sumSegment(double* __restrict fx, double* __restrict fy, double* 
   }
 }
 
-// Raw views of the plan and the scratch, shared by the stages of one evaluation.
+// Raw views of the plan and one slot's scratch, shared by the stages of one range's
+// evaluation: positions of particles [xBegin, …) at sx[p - xBegin], forces of particles
+// [fBegin, …) at fx[p - fBegin].
 struct Work {
   const SpringRun* runs;
   int runCount;
   const double* rest;
   const double* k;
-  double *sx, *sy, *sz, *fx, *fy, *fz;
+  const double *sx, *sy, *sz;
+  int xBegin;
+  double *fx, *fy, *fz;
+  int fBegin;
 
   // g of plan springs [s, s + count) of run `run`, into (gx, gy, gz)[0, count).
   void forces(const SpringRun& run, int s, int count, double* ox, double* oy, double* oz) const {
-    const int a = run.first + (s - run.spring), b = a + run.offset;
+    const int a = run.first + (s - run.spring) - xBegin, b = a + run.offset;
     if (run.uniform) {
       uniformSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, rest[run.spring],
                            k[run.spring], ox, oy, oz, count);
@@ -102,20 +108,21 @@ struct Work {
     const int a = run.first + (s - run.spring);
     const int aLo = std::max(p0, a), aHi = std::min(p1, a + count);
     if (aLo < aHi)
-      sumSegment<true>(fx + aLo, fy + aLo, fz + aLo, ox + (aLo - a), oy + (aLo - a),
-                       oz + (aLo - a), aHi - aLo);
+      sumSegment<true>(fx + (aLo - fBegin), fy + (aLo - fBegin), fz + (aLo - fBegin),
+                       ox + (aLo - a), oy + (aLo - a), oz + (aLo - a), aHi - aLo);
     const int b = a + run.offset;
     const int bLo = std::max(p0, b), bHi = std::min(p1, b + count);
     if (bLo < bHi)
-      sumSegment<false>(fx + bLo, fy + bLo, fz + bLo, ox + (bLo - b), oy + (bLo - b),
-                        oz + (bLo - b), bHi - bLo);
+      sumSegment<false>(fx + (bLo - fBegin), fy + (bLo - fBegin), fz + (bLo - fBegin),
+                        ox + (bLo - b), oy + (bLo - b), oz + (bLo - b), bHi - bLo);
   }
 };
 
 // Runs are visited in plan order, each in chunks of kChunk springs, and a chunk's a-ends are
-// summed before its b-ends. The forces on the particles [p0, p1) come from every chunk with an
-// end among them (a chunk straddling two ranges is computed for both, with the same bits),
-// summed onto those particles only, in that same order: the forces are the same, bit for bit,
+// summed before its b-ends. The forces on the particles [p0, p1) come from the springs of
+// every chunk with an end among them (only the stretch of the chunk from the first such
+// spring to the last is computed: its ends lie within a spring's reach of [p0, p1)), summed
+// onto those particles only, in that same order: the forces are the same, bit for bit,
 // however the particles are cut into ranges (bands, threads).
 void rangeForces(const Work& w, int p0, int p1) {
   alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
@@ -125,8 +132,11 @@ void rangeForces(const Work& w, int p0, int p1) {
     for (int s = run.spring; s < end; s += kChunk) {
       const int count = std::min(kChunk, end - s);
       const int a = run.first + (s - run.spring), b = a + run.offset;
-      if ((a >= p1 || a + count <= p0) && (b >= p1 || b + count <= p0)) continue;
-      w.forces(run, s, count, bx, by, bz);
+      // Springs q of the chunk with a + q or b + q in [p0, p1), and those between them.
+      const int lo = std::max(0, std::min(p0 - a, p0 - b));
+      const int hi = std::min(count, std::max(p1 - a, p1 - b));
+      if (lo >= hi) continue;
+      w.forces(run, s + lo, hi - lo, bx + lo, by + lo, bz + lo);
       w.sum(run, s, count, bx, by, bz, p0, p1);
     }
   }
@@ -172,6 +182,8 @@ void Springs::plan() const {
     planRest_[q] = rest_[s];
     planK_[q] = k_[s];
   }
+  reach_ = 0;
+  for (const SpringRun& run : runs_) reach_ = std::max(reach_, std::abs(run.offset));
   for (SpringRun& run : runs_)
     for (int q = run.spring + 1; q < run.spring + run.length && run.uniform; ++q)
       run.uniform = planRest_[q] == planRest_[run.spring] && planK_[q] == planK_[run.spring];
@@ -179,47 +191,53 @@ void Springs::plan() const {
 }
 
 void Springs::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
-  const int n = static_cast<int>(x.cols());
-  prepareRanges(n);
-  gatherRange(x, v, t, 0, n);
-  addRangeForces(x, v, t, f, 0, n);
+  prepareRanges(static_cast<int>(x.cols()), 1);
+  addRangeForces(x, v, t, f, 0, static_cast<int>(x.cols()), 0);
 }
 
-void Springs::prepareRanges(int particles) const {
+void Springs::prepareRanges(int particles, int slots) const {
   if (!planned_) plan();
-  if (planParticles_ != particles) {
-    for (auto* a : {&sx_, &sy_, &sz_, &fx_, &fy_, &fz_}) a->resize(particles);
-    planParticles_ = particles;
+  if (scratchParticles_ != particles) {
+    slots_.clear();
+    scratchParticles_ = particles;
+  }
+  while (static_cast<int>(slots_.size()) < slots) {
+    Scratch& s = slots_.emplace_back();
+    for (auto* a : {&s.sx, &s.sy, &s.sz, &s.fx, &s.fy, &s.fz}) a->resize(particles);
   }
 }
 
-void Springs::gatherRange(ConstPoints x, ConstPoints, double, int begin, int end) const {
-  // x to structure-of-arrays.
+void Springs::addRangeForces(ConstPoints x, ConstPoints, double, Points f, int begin, int end,
+                             int slot) const {
+  if (begin >= end) return;
+  const int n = static_cast<int>(x.cols());
+  Scratch& scratch = slots_[slot];
+  // The positions of [xBegin, xEnd): the range and the particles within reach of it, to
+  // structure-of-arrays.
+  const int xBegin = std::max(0, begin - reach_), xEnd = std::min(n, end + reach_);
   const double* px = x.data();
-  double *sx = sx_.data(), *sy = sy_.data(), *sz = sz_.data();
-  for (int p = begin; p < end; ++p) {
-    sx[p] = px[3 * p];
-    sy[p] = px[3 * p + 1];
-    sz[p] = px[3 * p + 2];
+  double *sx = scratch.sx.data(), *sy = scratch.sy.data(), *sz = scratch.sz.data();
+  for (int p = xBegin; p < xEnd; ++p) {
+    sx[p - xBegin] = px[3 * p];
+    sy[p - xBegin] = px[3 * p + 1];
+    sz[p - xBegin] = px[3 * p + 2];
   }
-}
-
-void Springs::addRangeForces(ConstPoints, ConstPoints, double, Points f, int begin,
-                             int end) const {
   const Work w{runs_.data(), static_cast<int>(runs_.size()), planRest_.data(), planK_.data(),
-               sx_.data(), sy_.data(), sz_.data(), fx_.data(),  fy_.data(), fz_.data()};
+               sx, sy, sz, xBegin, scratch.fx.data(), scratch.fy.data(), scratch.fz.data(),
+               begin};
   // F = the springs' forces on [begin, end), band by band (the same bits as one range: see
   // rangeForces).
-  std::fill(w.fx + begin, w.fx + end, 0.0);
-  std::fill(w.fy + begin, w.fy + end, 0.0);
-  std::fill(w.fz + begin, w.fz + end, 0.0);
+  const int count = end - begin;
+  std::fill(w.fx, w.fx + count, 0.0);
+  std::fill(w.fy, w.fy + count, 0.0);
+  std::fill(w.fz, w.fz + count, 0.0);
   for (int p0 = begin; p0 < end; p0 += kBand) rangeForces(w, p0, std::min(end, p0 + kBand));
   // f += F
   double* pf = f.data();
   for (int p = begin; p < end; ++p) {
-    pf[3 * p] += w.fx[p];
-    pf[3 * p + 1] += w.fy[p];
-    pf[3 * p + 2] += w.fz[p];
+    pf[3 * p] += w.fx[p - begin];
+    pf[3 * p + 1] += w.fy[p - begin];
+    pf[3 * p + 2] += w.fz[p - begin];
   }
 }
 

@@ -92,22 +92,21 @@ TEST(SpringKernel, SameBitsForEveryEvaluationAndThreadLimit) {
   EXPECT_TRUE(one == two) << "thread limits 1 and 2 differ";
 }
 
-// The forces by ranges: every range gathered, then each range's forces, ranges cut at `cuts`.
+// The forces by ranges cut at `cuts`, each range in its own slot.
 Eigen::Matrix3Xd rangeForces(const Springs& springs, const Eigen::Matrix3Xd& x,
                              const std::vector<int>& cuts) {
   Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
   const ConstPoints cx(x.data(), 3, x.cols());
   const Points pf(f.data(), 3, f.cols());
   const int n = static_cast<int>(x.cols());
-  springs.prepareRanges(n);
   std::vector<int> ends = cuts;
   ends.insert(ends.begin(), 0);
   ends.push_back(n);
-  for (size_t r = 0; r + 1 < ends.size(); ++r)
-    springs.gatherRange(cx, cx, 0.0, ends[r], ends[r + 1]);
-  // Backwards, so that no range relies on another's forces being there first.
-  for (size_t r = ends.size() - 1; r > 0; --r)
-    springs.addRangeForces(cx, cx, 0.0, pf, ends[r - 1], ends[r]);
+  const int ranges = static_cast<int>(ends.size()) - 1;
+  springs.prepareRanges(n, ranges);
+  // Backwards, so that no range relies on another's forces or scratch being there first.
+  for (int r = ranges; r > 0; --r)
+    springs.addRangeForces(cx, cx, 0.0, pf, ends[r - 1], ends[r], r - 1);
   return f;
 }
 
@@ -122,6 +121,37 @@ TEST(SpringKernel, SameBitsHoweverTheParticlesAreCutIntoRanges) {
   const Eigen::Matrix3Xd whole = kernelForces(springs, x);
   const std::vector<std::vector<int>> cutsList = {
       {1}, {50}, {100}, {5000}, {8191}, {8193}, {9999}, {3333, 6667}, {17, 17, 4000, 9000}};
+  for (const std::vector<int>& cuts : cutsList) {
+    const Eigen::Matrix3Xd f = rangeForces(springs, x, cuts);
+    EXPECT_TRUE(f == whole) << "cut at " << cuts.front() << " (" << cuts.size() << " cuts)";
+  }
+}
+
+TEST(SpringKernel, AnySpringsSameBitsHoweverTheParticlesAreCutIntoRanges) {
+  // Springs that are not a grid: runs with negative offsets (j < i), runs whose rest lengths
+  // and stiffnesses vary, springs reaching across most of the particles, and random pairs.
+  // Each range reads only positions within a spring's reach of it.
+  const int n = 3000;
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> particle(0, n - 1);
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  Springs springs;
+  for (int i = 0; i + 7 < n; ++i) springs.add(i + 7, i, 0.02, 40.0, SpringKind::kOther);
+  for (int i = 0; i + 1 < n; ++i) springs.add(i, i + 1, 0.01 * u(rng), 30.0 * u(rng), SpringKind::kOther);
+  springs.add(0, n - 1, 1.0, 5.0, SpringKind::kOther);
+  springs.add(n - 2, 1, 1.0, 5.0, SpringKind::kOther);
+  for (int k = 0; k < 2000; ++k) {
+    const int a = particle(rng), b = particle(rng);
+    if (a != b) springs.add(a, b, 0.3 * u(rng), 10.0 * u(rng), SpringKind::kOther);
+  }
+  Eigen::Matrix3Xd x(3, n);
+  for (int i = 0; i < n; ++i)
+    x.col(i) = Eigen::Vector3d(0.01 * i, std::sin(0.1 * i), 0.3 * u(rng));
+  const Eigen::Matrix3Xd whole = kernelForces(springs, x);
+  const Eigen::Matrix3Xd textbook = textbookForces(springs, x);
+  EXPECT_LT((whole - textbook).cwiseAbs().maxCoeff(), 1e-12 * textbook.cwiseAbs().maxCoeff());
+  const std::vector<std::vector<int>> cutsList = {
+      {1}, {7}, {1500}, {2993}, {2999}, {1000, 2000}, {3, 3, 1200, 2996}};
   for (const std::vector<int>& cuts : cutsList) {
     const Eigen::Matrix3Xd f = rangeForces(springs, x, cuts);
     EXPECT_TRUE(f == whole) << "cut at " << cuts.front() << " (" << cuts.size() << " cuts)";
