@@ -249,20 +249,32 @@ int main(int argc, char** argv) {
 
   // --- 6. implicit Euler, 81 × 81 at h = 1/60 ---------------------------------------------------
   if (const a3::StepperInfo* info = a3::findStepper('i')) {
+    // Two simulated seconds from the start, again and again: the fall, the swing back and
+    // the first settling, whose linear solves differ (1 to 60 iterations).
+    constexpr long kCycle = 120;
     auto sys = unitCloth(81);
     auto stepper = info->make();
-    long linear = 0, steps = 0;
+    long steps = 0;
     const double step = perCall(
         [&] {
           stepper->takeStep(*sys, 1.0 / 60);
           sys->projectState();
-          linear += stepper->lastStep().linearIterations;
-          ++steps;
+          if (++steps % kCycle == 0) sys->reset();
         },
         false, 5, 0.2);
+    // Linear iterations per step over one cycle, from a fresh cloth and stepper.
+    auto fresh = unitCloth(81);
+    auto counted = info->make();
+    long linear = 0;
+    for (long k = 0; k < kCycle; ++k) {
+      counted->takeStep(*fresh, 1.0 / 60);
+      fresh->projectState();
+      linear += counted->lastStep().linearIterations;
+    }
     r.target("implicit Euler step, 81 x 81 cloth, h = 1/60 (1 thread)",
              fmt(step * 1e3, "%.2f") + " ms (" + fmt(step * 1e3 / 10, "%.2f") + " x the limit; " +
-                 fmt(static_cast<double>(linear) / steps, "%.1f") + " linear iterations/step)",
+                 fmt(static_cast<double>(linear) / kCycle, "%.1f") +
+                 " linear iterations/step over the first 2 s)",
              "<= 10 ms", step <= 10e-3);
   } else {
     r.md << "| implicit Euler step, 81 x 81, h = 1/60 | no stepper `i` registered | <= 10 ms | |\n";

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "a3/kernel_clones.h"
 #include "a3/mechanical_system.h"
 
 namespace a3 {
@@ -25,16 +26,67 @@ Eigen::Matrix3d preconditionerBlock(const Eigen::Matrix3d& D) {
   return inverse;
 }
 
-// s = P⁻¹ r with P⁻¹ the inverses of A's diagonal blocks, entry (a, c) of particle i's at
-// P[(3a + c) n + i]; vectors component-major.
-void precondition(const double* __restrict P, const double* __restrict r, double* __restrict s,
-                  int n) {
-  const double *rx = r, *ry = r + n, *rz = r + 2 * n;
-  for (int i = 0; i < n; ++i) {
-    s[i] = P[i] * rx[i] + P[n + i] * ry[i] + P[2 * n + i] * rz[i];
-    s[n + i] = P[3 * n + i] * rx[i] + P[4 * n + i] * ry[i] + P[5 * n + i] * rz[i];
-    s[2 * n + i] = P[6 * n + i] * rx[i] + P[7 * n + i] * ry[i] + P[8 * n + i] * rz[i];
+// The conjugate-gradient kernels fuse the vector passes of an iteration (four instead of seven).
+// Their sums run in eight lanes, lane l over the entries i ≡ l (mod 8), added up in a fixed
+// order at the end: the same bits whatever vector width the kernel is compiled for.
+constexpr int kLanes = 8;
+
+double addLanes(const double* lane) {
+  return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
+}
+
+// a·b over m entries.
+A3_KERNEL double dot(const double* __restrict a, const double* __restrict b, int m) {
+  double lane[kLanes] = {};
+  int i = 0;
+  for (; i + kLanes <= m; i += kLanes)
+    for (int l = 0; l < kLanes; ++l) lane[l] += a[i + l] * b[i + l];
+  for (int l = 0; i < m; ++i, ++l) lane[l] += a[i] * b[i];
+  return addLanes(lane);
+}
+
+// dv += α p, r -= α q; returns r·r.
+A3_KERNEL double stepSolution(double alpha, const double* __restrict p, const double* __restrict q,
+                              double* __restrict dv, double* __restrict r, int m) {
+  double lane[kLanes] = {};
+  int i = 0;
+  for (; i + kLanes <= m; i += kLanes)
+    for (int l = 0; l < kLanes; ++l) {
+      dv[i + l] += alpha * p[i + l];
+      r[i + l] -= alpha * q[i + l];
+      lane[l] += r[i + l] * r[i + l];
+    }
+  for (int l = 0; i < m; ++i, ++l) {
+    dv[i] += alpha * p[i];
+    r[i] -= alpha * q[i];
+    lane[l] += r[i] * r[i];
   }
+  return addLanes(lane);
+}
+
+// p = s + β p.
+A3_KERNEL void stepDirection(double beta, const double* __restrict s, double* __restrict p, int m) {
+  for (int i = 0; i < m; ++i) p[i] = s[i] + beta * p[i];
+}
+
+// s_i = P_i⁻¹ r_i for particle i, with P_i⁻¹ the inverse of A's diagonal block i, entry (a, c)
+// at P[(3a + c) n + i]; vectors component-major. Returns r·s.
+A3_KERNEL double precondition(const double* __restrict P, const double* __restrict r,
+                              double* __restrict s, int n) {
+  const double *rx = r, *ry = r + n, *rz = r + 2 * n;
+  double *sx = s, *sy = s + n, *sz = s + 2 * n;
+  double lane[kLanes] = {};
+  auto particle = [&](int i) {
+    sx[i] = P[i] * rx[i] + P[n + i] * ry[i] + P[2 * n + i] * rz[i];
+    sy[i] = P[3 * n + i] * rx[i] + P[4 * n + i] * ry[i] + P[5 * n + i] * rz[i];
+    sz[i] = P[6 * n + i] * rx[i] + P[7 * n + i] * ry[i] + P[8 * n + i] * rz[i];
+    return rx[i] * sx[i] + ry[i] * sy[i] + rz[i] * sz[i];
+  };
+  int i = 0;
+  for (; i + kLanes <= n; i += kLanes)
+    for (int l = 0; l < kLanes; ++l) lane[l] += particle(i + l);
+  for (int l = 0; i < n; ++i, ++l) lane[l] += particle(i);
+  return addLanes(lane);
 }
 }  // namespace
 
@@ -61,27 +113,27 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
 }
 
 int ImplicitEuler::solve(double target) {
-  const int n = A_.blockRows();
-  const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * 3 * n;
+  const int n = A_.blockRows(), m = 3 * n;
+  const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m;
+  double *dv = dv_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data(), *s = s_.data();
+  const double* P = blockInverse_.data();
   // r = b - A dv, s = P⁻¹ r, p = s
-  A_.multiply(dv_.data(), r_.data());
+  A_.multiply(dv, r);
   r_ = b_ - r_;
-  precondition(blockInverse_.data(), r_.data(), s_.data(), n);
+  double rs = precondition(P, r, s, n);
   p_ = s_;
-  double rs = r_.dot(s_);
+  double rr = dot(r, r, m);
   int it = 0;
-  while (it < limit && r_.norm() > target) {
+  while (it < limit && std::sqrt(rr) > target) {
     // q = A p, α = (r·s)/(p·q), dv += α p, r -= α q
-    A_.multiply(p_.data(), q_.data());
-    const double pq = p_.dot(q_);
+    A_.multiply(p, q);
+    const double pq = dot(p, q, m);
     if (!(pq > 0.0)) break;  // not positive definite along p (or NaN): give up
     const double alpha = rs / pq;
-    dv_ += alpha * p_;
-    r_ -= alpha * q_;
+    rr = stepSolution(alpha, p, q, dv, r, m);
     // s = P⁻¹ r, β = (r·s)_new / (r·s)_old, p = s + β p
-    precondition(blockInverse_.data(), r_.data(), s_.data(), n);
-    const double rsNew = r_.dot(s_);
-    p_ = s_ + (rsNew / rs) * p_;
+    const double rsNew = precondition(P, r, s, n);
+    stepDirection(rsNew / rs, s, p, m);
     rs = rsNew;
     ++it;
   }
