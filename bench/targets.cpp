@@ -253,14 +253,16 @@ int main(int argc, char** argv) {
       auto rhs = [&](const a3::State& X, a3::State& dXdt, double time) {
         sys->evalF(X, time, dXdt);
       };
+      // The same work as `ours` around the step: the pins put on their trajectory.
       auto peer = [&] {
         rk4.do_step(rhs, x, t, 1e-5);
         t += 1e-5;
+        sys->project(x, t);
         if (++steps % 200 == 0) x = sys->state();
       };
       // Interleaved, so that both see the same machine.
       Pair p{1e300, 1e300};
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 5; ++k) {
         p.ours = std::min(p.ours, perCall(std::ref(ours), false, 3));
         p.peer = std::min(p.peer, perCall(peer, false, 3));
       }
