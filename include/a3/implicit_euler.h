@@ -3,6 +3,7 @@
 // Cloth Simulation").
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 #include "a3/force_jacobian.h"
@@ -20,7 +21,7 @@ class MechanicalSystem;
 /// triangle of 3×3 blocks) whose pattern is built once per structure of the system
 /// (MechanicalSystem::structureVersion) and refilled each step; Δv is found by conjugate
 /// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
-/// warm-started from the previous step's Δv. Pinned particles are eliminated exactly: their Δv is
+/// warm-started from the Δv of the last steps, extrapolated (setWarmStartOrder). Pinned particles are eliminated exactly: their Δv is
 /// the one their prescribed trajectory gives, their rows and columns become identity and move to
 /// the right-hand side. Works only on a MechanicalSystem; takeStep throws std::invalid_argument on
 /// any other system.
@@ -40,6 +41,13 @@ class ImplicitEuler final : public TimeStepper {
   /// At most this many CG iterations per step (0: ten times the dimension 3n; exact CG would
   /// finish within 3n, but round-off slows it on the ill-conditioned matrices of large steps).
   void setMaxIterations(int n) { maxIterations_ = n; }
+  /// CG's first guess extrapolates the Δv of the last order + 1 steps (when they were taken
+  /// one after the other with this step's h) by a polynomial of this order in the step index:
+  /// 0: Δv₁, 1: 2Δv₁ - Δv₂, 2 (the default): 3Δv₁ - 3Δv₂ + Δv₃. A smooth motion's Δv changes
+  /// smoothly, so the guess is off by O(h³) instead of O(h), and CG has less to do (on the
+  /// falling 81 × 81 cloth at h = 1/60, 20.4 iterations per step instead of 46.1 over the
+  /// first 2 s). The solution's tolerance does not change.
+  void setWarmStartOrder(int order) { warmStartOrder_ = std::clamp(order, 0, 2); }
 
  private:
   void rebuildPattern(const MechanicalSystem& ms);
@@ -56,12 +64,18 @@ class ImplicitEuler final : public TimeStepper {
   Eigen::Matrix3Xd F_, z_, moved_;  // forces, pins' prescribed Δv, pins' share of b (3×n)
   // The linear system's vectors, component-major (see SymmetricBlockMatrix).
   Eigen::VectorXd b_, dv_, r_, p_, q_, s_;
+  // The Δv of the last three steps (dvLast_[0] the latest), and how many steps of equal h
+  // ending at historyEnd_ they cover.
+  Eigen::VectorXd dvLast_[3];
+  int history_ = 0;
+  double historyEnd_ = 0.0, historyStep_ = 0.0;
   Eigen::VectorXd blockInverse_;  // the preconditioner: A_ii⁻¹, entry (a, c) at (3a + c) n + i
   State next_;
 
   double relTol_ = 1e-5;
   double absTol_ = 1e-12;
   int maxIterations_ = 0;
+  int warmStartOrder_ = 2;
 };
 
 }  // namespace a3

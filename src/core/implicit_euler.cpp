@@ -106,7 +106,9 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   moved_.resize(3, n);
   for (Eigen::VectorXd* v : {&b_, &r_, &p_, &q_, &s_}) v->resize(3 * n);
   blockInverse_.setZero(9 * n);
-  dv_.setZero(3 * n);  // the warm start of the first step
+  dv_.setZero(3 * n);
+  for (Eigen::VectorXd& d : dvLast_) d.setZero(3 * n);
+  history_ = 0;  // the first step starts from Δv = 0
   seen_ = &ms;
   seenVersion_ = ms.structureVersion();
   seenParticles_ = n;
@@ -201,7 +203,24 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
     for (int a = 0; a < 3; ++a) b_[a * n + i] = bi[a];
   }
 
-  // Warm start: last step's Δv, with the pins' prescribed values (vectors component-major).
+  // Warm start: the last steps' Δv extrapolated (see setWarmStartOrder), with the pins'
+  // prescribed values (vectors component-major). A jump in time (a reset) or a new h starts
+  // the history again.
+  if (t != historyEnd_ || h != historyStep_) history_ = 0;
+  switch (std::min(history_, warmStartOrder_ + 1)) {
+    case 0:
+      dv_.setZero();
+      break;
+    case 1:
+      dv_ = dvLast_[0];
+      break;
+    case 2:
+      dv_ = 2.0 * dvLast_[0] - dvLast_[1];
+      break;
+    default:
+      dv_ = 3.0 * dvLast_[0] - 3.0 * dvLast_[1] + dvLast_[2];
+      break;
+  }
   for (int i = 0; i < n; ++i)
     if (pinned_[i])
       for (int a = 0; a < 3; ++a) dv_[a * n + i] = z_(a, i);
@@ -228,6 +247,13 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   for (int i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) vn(a, i) = v(a, i) + dv_[a * n + i];
   xn = x + h * vn;
+  // History: Δv₃ ← Δv₂ ← Δv₁ ← this step's Δv (dv_ is overwritten by the next guess).
+  dvLast_[2].swap(dvLast_[1]);
+  dvLast_[1].swap(dvLast_[0]);
+  dvLast_[0].swap(dv_);
+  history_ = std::min(history_ + 1, 3);
+  historyEnd_ = t + h;
+  historyStep_ = h;
   ms.exchangeState(next_, t + h);
 }
 

@@ -188,6 +188,57 @@ TEST_P(ImplicitEulerTolerance, CgErrorIsNegligibleBesideTheMethodsError) {
   EXPECT_LT(cgError, 1e-4 * methodError) << "method error " << methodError;
 }
 
+// CG's first guess extrapolates the last steps' Δv. The falling, swinging cloth's Δv changes
+// smoothly, so each order of extrapolation leaves CG less to do: the constant guess is off by
+// O(h) per step, the linear one by O(h²), the quadratic one by O(h³). (Measured over 2 s at
+// h = 1/60: 16.1, 13.6 and 11.6 iterations per step on this 15 × 15 cloth; 46.1, 29.9 and
+// 20.4 on the 81 × 81 cloth of the speed targets.)
+TEST(ImplicitEuler, ExtrapolatedWarmStartTakesFewerIterations) {
+  auto iterations = [](int order) {
+    Scene scene = findScene("cloth")->make(SceneOptions{});
+    ImplicitEuler stepper;
+    stepper.setWarmStartOrder(order);
+    long total = 0;
+    for (int k = 0; k < 120; ++k) {
+      stepper.takeStep(*scene.system, 1.0 / 60);
+      scene.system->projectState();
+      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message;
+      total += stepper.lastStep().linearIterations;
+    }
+    return total;
+  };
+  const long constant = iterations(0), linear = iterations(1), quadratic = iterations(2);
+  EXPECT_LT(linear, constant);
+  EXPECT_LT(quadratic, linear) << constant << " " << linear << " " << quadratic;
+}
+
+// A reset (a jump back in time) or a new step size clears the history: the stepper then
+// repeats, bit for bit, what a fresh one does.
+TEST(ImplicitEuler, ResetOrNewStepSizeStartsTheWarmStartAfresh) {
+  auto run = [](ImplicitEuler& stepper, ParticleSystem& sys, double h, int steps) {
+    for (int k = 0; k < steps; ++k) {
+      stepper.takeStep(sys, h);
+      sys.projectState();
+    }
+    return State(sys.state());
+  };
+  Scene fresh = findScene("cloth")->make(SceneOptions{});
+  ImplicitEuler first;
+  const State expected = run(first, *fresh.system, 1.0 / 60, 30);
+
+  Scene used = findScene("cloth")->make(SceneOptions{});
+  ImplicitEuler stepper;
+  run(stepper, *used.system, 1.0 / 60, 30);
+  used.system->reset();
+  EXPECT_TRUE(run(stepper, *used.system, 1.0 / 60, 30) == expected) << "after a reset";
+
+  // A different h for a few steps, then back at t = 0 with the first h.
+  used.system->reset();
+  run(stepper, *used.system, 1.0 / 50, 5);
+  used.system->reset();
+  EXPECT_TRUE(run(stepper, *used.system, 1.0 / 60, 30) == expected) << "after another h";
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, ImplicitEulerTolerance,
                          ::testing::Values(AccuracyCase{"cloth", 1.0 / 60, 2.0, 2e-4},
                                            AccuracyCase{"stiff-cloth", 1.0 / 30, 1.0, 5e-5}),
