@@ -21,7 +21,7 @@ class MechanicalSystem;
 /// triangle of 3×3 blocks) whose pattern is built once per structure of the system
 /// (MechanicalSystem::structureVersion) and refilled each step; Δv is found by conjugate
 /// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
-/// warm-started from the Δv of the last steps, extrapolated (setWarmStartOrder). Pinned particles are eliminated exactly: their Δv is
+/// warm-started from the best combination of the last steps' Δv (setWarmStartHistory). Pinned particles are eliminated exactly: their Δv is
 /// the one their prescribed trajectory gives, their rows and columns become identity and move to
 /// the right-hand side. Works only on a MechanicalSystem; takeStep throws std::invalid_argument on
 /// any other system.
@@ -41,17 +41,21 @@ class ImplicitEuler final : public TimeStepper {
   /// At most this many CG iterations per step (0: ten times the dimension 3n; exact CG would
   /// finish within 3n, but round-off slows it on the ill-conditioned matrices of large steps).
   void setMaxIterations(int n) { maxIterations_ = n; }
-  /// CG's first guess extrapolates the Δv of the last order + 1 steps (when they were taken
-  /// one after the other with this step's h) by a polynomial of this order in the step index:
-  /// 0: Δv₁, 1: 2Δv₁ - Δv₂, 2 (the default): 3Δv₁ - 3Δv₂ + Δv₃. A smooth motion's Δv changes
-  /// smoothly, so the guess is off by O(h³) instead of O(h), and CG has less to do (on the
-  /// falling 81 × 81 cloth at h = 1/60, 20.4 iterations per step instead of 46.1 over the
-  /// first 2 s). The solution's tolerance does not change.
-  void setWarmStartOrder(int order) { warmStartOrder_ = std::clamp(order, 0, 2); }
+  /// CG's first guess is the combination Δv₀ = V c of the Δv of the last k steps (the columns
+  /// of V; those taken one after the other with this step's h, at most `steps` of them, 0 to
+  /// 3) closest to this step's Δv in A's energy norm: (Vᵀ A V) c = Vᵀ b, a k × k system, for
+  /// k more products with A. It contains every extrapolation of the last k Δv, which is close
+  /// on a smooth motion; on a stiff cloth whose Δv alternate it is still no worse than the
+  /// best multiple of the last one. The default is 3; 0 starts from Δv = 0. The solution's
+  /// tolerance does not change.
+  void setWarmStartHistory(int steps) { warmStartHistory_ = std::clamp(steps, 0, kHistory); }
 
  private:
   void rebuildPattern(const MechanicalSystem& ms);
-  /// Preconditioned CG on A dv = b, starting from dv; returns the iterations taken.
+  /// dv = the warm start (setWarmStartHistory) and r = b - A dv, the pins' entries prescribed.
+  void warmStart(const MechanicalSystem& ms, double t, double h);
+  /// Preconditioned CG on A dv = b, starting from dv with residual r; returns the iterations
+  /// taken.
   int solve(double target);
 
   ForceJacobian J_;
@@ -64,9 +68,10 @@ class ImplicitEuler final : public TimeStepper {
   Eigen::Matrix3Xd F_, z_, moved_;  // forces, pins' prescribed Δv, pins' share of b (3×n)
   // The linear system's vectors, component-major (see SymmetricBlockMatrix).
   Eigen::VectorXd b_, dv_, r_, p_, q_, s_;
-  // The Δv of the last three steps (dvLast_[0] the latest), and how many steps of equal h
-  // ending at historyEnd_ they cover.
-  Eigen::VectorXd dvLast_[3];
+  // The Δv of the last kHistory steps (last_[0] the latest) and A times each; how many of
+  // them are steps of equal h ending at historyEnd_.
+  static constexpr int kHistory = 3;
+  Eigen::VectorXd last_[kHistory], lastA_[kHistory];
   int history_ = 0;
   double historyEnd_ = 0.0, historyStep_ = 0.0;
   Eigen::VectorXd blockInverse_;  // the preconditioner: A_ii⁻¹, entry (a, c) at (3a + c) n + i
@@ -75,7 +80,7 @@ class ImplicitEuler final : public TimeStepper {
   double relTol_ = 1e-5;
   double absTol_ = 1e-12;
   int maxIterations_ = 0;
-  int warmStartOrder_ = 2;
+  int warmStartHistory_ = kHistory;
 };
 
 }  // namespace a3

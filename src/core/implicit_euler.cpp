@@ -1,5 +1,6 @@
 #include "a3/implicit_euler.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -107,7 +108,10 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   for (Eigen::VectorXd* v : {&b_, &r_, &p_, &q_, &s_}) v->resize(3 * n);
   blockInverse_.setZero(9 * n);
   dv_.setZero(3 * n);
-  for (Eigen::VectorXd& d : dvLast_) d.setZero(3 * n);
+  for (int k = 0; k < kHistory; ++k) {
+    last_[k].setZero(3 * n);
+    lastA_[k].setZero(3 * n);
+  }
   history_ = 0;  // the first step starts from Δv = 0
   seen_ = &ms;
   seenVersion_ = ms.structureVersion();
@@ -119,9 +123,7 @@ int ImplicitEuler::solve(double target) {
   const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m;
   double *dv = dv_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data(), *s = s_.data();
   const double* P = blockInverse_.data();
-  // r = b - A dv, s = P⁻¹ r, p = s
-  A_.multiply(dv, r);
-  r_ = b_ - r_;
+  // s = P⁻¹ r, p = s
   double rs = precondition(P, r, s, n);
   p_ = s_;
   double rr = dot(r, r, m);
@@ -140,6 +142,43 @@ int ImplicitEuler::solve(double target) {
     ++it;
   }
   return it;
+}
+
+void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
+  const int n = A_.blockRows(), m = 3 * n;
+  // A jump in time (a reset) or a new h starts the history again.
+  if (t != historyEnd_ || h != historyStep_) history_ = 0;
+  const int k = std::min(history_, warmStartHistory_);
+  // dv = V c with (Vᵀ A V) c = Vᵀ b over the free particles, r = b - (A V) c. A pinned row of
+  // A is the identity and would outweigh the free rows (whose scale is the masses): the pins'
+  // entries of V are zeroed first, which leaves A V's free rows as they are (A's pin columns
+  // are zero).
+  Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (int a = 0; a < k; ++a) {
+    for (const Pin& pin : ms.pins())
+      for (int c = 0; c < 3; ++c) last_[a][c * n + pin.particle] = 0.0;
+    A_.multiply(last_[a].data(), lastA_[a].data());
+  }
+  for (int a = 0; a < k; ++a) {
+    rhs[a] = dot(last_[a].data(), b_.data(), m);
+    for (int c = 0; c < k; ++c) G(a, c) = dot(last_[a].data(), lastA_[c].data(), m);
+  }
+  // Dependent columns (a cloth at rest) leave G singular; LDLT then gives them no weight.
+  const Eigen::Vector3d coefficient = G.ldlt().solve(rhs);
+  dv_.setZero();
+  r_ = b_;
+  if (coefficient.allFinite())
+    for (int a = 0; a < k; ++a) {
+      dv_ += coefficient[a] * last_[a];
+      r_ -= coefficient[a] * lastA_[a];
+    }
+  // The pins' Δv is prescribed: b_p = z_p and A_pp = I, so r_p = 0.
+  for (const Pin& pin : ms.pins())
+    for (int c = 0; c < 3; ++c) {
+      dv_[c * n + pin.particle] = z_(c, pin.particle);
+      r_[c * n + pin.particle] = 0.0;
+    }
 }
 
 void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
@@ -203,28 +242,7 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
     for (int a = 0; a < 3; ++a) b_[a * n + i] = bi[a];
   }
 
-  // Warm start: the last steps' Δv extrapolated (see setWarmStartOrder), with the pins'
-  // prescribed values (vectors component-major). A jump in time (a reset) or a new h starts
-  // the history again.
-  if (t != historyEnd_ || h != historyStep_) history_ = 0;
-  switch (std::min(history_, warmStartOrder_ + 1)) {
-    case 0:
-      dv_.setZero();
-      break;
-    case 1:
-      dv_ = dvLast_[0];
-      break;
-    case 2:
-      dv_ = 2.0 * dvLast_[0] - dvLast_[1];
-      break;
-    default:
-      dv_ = 3.0 * dvLast_[0] - 3.0 * dvLast_[1] + dvLast_[2];
-      break;
-  }
-  for (int i = 0; i < n; ++i)
-    if (pinned_[i])
-      for (int a = 0; a < 3; ++a) dv_[a * n + i] = z_(a, i);
-  if (!dv_.allFinite()) dv_.setZero();
+  warmStart(ms, t, h);
   const double target = std::max(relTol_ * b_.norm(), absTol_ * m.sum());
   const int iterations = solve(target);
   const double residual = r_.norm();
@@ -247,11 +265,10 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   for (int i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) vn(a, i) = v(a, i) + dv_[a * n + i];
   xn = x + h * vn;
-  // History: Δv₃ ← Δv₂ ← Δv₁ ← this step's Δv (dv_ is overwritten by the next guess).
-  dvLast_[2].swap(dvLast_[1]);
-  dvLast_[1].swap(dvLast_[0]);
-  dvLast_[0].swap(dv_);
-  history_ = std::min(history_ + 1, 3);
+  // History: this step's Δv becomes the latest (dv_ is overwritten by the next warm start).
+  for (int k = kHistory - 1; k > 0; --k) last_[k].swap(last_[k - 1]);
+  last_[0].swap(dv_);
+  history_ = std::min(history_ + 1, kHistory);
   historyEnd_ = t + h;
   historyStep_ = h;
   ms.exchangeState(next_, t + h);

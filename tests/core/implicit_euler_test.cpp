@@ -188,29 +188,50 @@ TEST_P(ImplicitEulerTolerance, CgErrorIsNegligibleBesideTheMethodsError) {
   EXPECT_LT(cgError, 1e-4 * methodError) << "method error " << methodError;
 }
 
-// CG's first guess extrapolates the last steps' Δv. The falling, swinging cloth's Δv changes
-// smoothly, so each order of extrapolation leaves CG less to do: the constant guess is off by
-// O(h) per step, the linear one by O(h²), the quadratic one by O(h³). (Measured over 2 s at
-// h = 1/60: 16.1, 13.6 and 11.6 iterations per step on this 15 × 15 cloth; 46.1, 29.9 and
-// 20.4 on the 81 × 81 cloth of the speed targets.)
-TEST(ImplicitEuler, ExtrapolatedWarmStartTakesFewerIterations) {
-  auto iterations = [](int order) {
-    Scene scene = findScene("cloth")->make(SceneOptions{});
+// CG's first guess is the best combination (in A's energy norm) of the last k steps' Δv. The
+// spans are nested, so the guess's error cannot grow with k; on a smooth motion successive Δv
+// are nearly dependent and the guess is close. Also on the stiff cloth, whose Δv alternate
+// from step to step (there, extrapolating the last three Δv instead needs more iterations
+// than starting from the last Δv: 51.2 against 37.2 per step over 20 s at h = 1/30). Measured
+// per step at k = 0, 1, 3: 19.4, 16.0, 11.0 on the cloth; 67.2, 63.4, 58.3 on the stiff cloth
+// (its first 2 s, while it falls and swings).
+struct WarmStartCase {
+  const char* scene;
+  double h;
+  int steps;
+};
+
+class ImplicitEulerWarmStart : public ::testing::TestWithParam<WarmStartCase> {};
+
+TEST_P(ImplicitEulerWarmStart, MoreHistoryTakesFewerIterations) {
+  const WarmStartCase c = GetParam();
+  auto iterations = [&](int history) {
+    Scene scene = findScene(c.scene)->make(SceneOptions{});
     ImplicitEuler stepper;
-    stepper.setWarmStartOrder(order);
+    stepper.setWarmStartHistory(history);
     long total = 0;
-    for (int k = 0; k < 120; ++k) {
-      stepper.takeStep(*scene.system, 1.0 / 60);
+    for (int k = 0; k < c.steps; ++k) {
+      stepper.takeStep(*scene.system, c.h);
       scene.system->projectState();
       EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message;
       total += stepper.lastStep().linearIterations;
     }
     return total;
   };
-  const long constant = iterations(0), linear = iterations(1), quadratic = iterations(2);
-  EXPECT_LT(linear, constant);
-  EXPECT_LT(quadratic, linear) << constant << " " << linear << " " << quadratic;
+  const long none = iterations(0), one = iterations(1), three = iterations(3);
+  EXPECT_LT(one, none);
+  EXPECT_LT(three, one) << none << " " << one << " " << three;
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ImplicitEulerWarmStart,
+                         ::testing::Values(WarmStartCase{"cloth", 1.0 / 60, 120},
+                                           WarmStartCase{"stiff-cloth", 1.0 / 30, 60}),
+                         [](const auto& info) {
+                           std::string name = info.param.scene;
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
+                           return name;
+                         });
 
 // A reset (a jump back in time) or a new step size clears the history: the stepper then
 // repeats, bit for bit, what a fresh one does.
