@@ -21,10 +21,10 @@ class MechanicalSystem;
 /// triangle of 3×3 blocks) whose pattern is built once per structure of the system
 /// (MechanicalSystem::structureVersion) and refilled each step; Δv is found by conjugate
 /// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
-/// warm-started from the best combination of the last steps' Δv (setWarmStartHistory). Pinned particles are eliminated exactly: their Δv is
-/// the one their prescribed trajectory gives, their rows and columns become identity and move to
-/// the right-hand side. Works only on a MechanicalSystem; takeStep throws std::invalid_argument on
-/// any other system.
+/// warm-started from the best combination of the last steps' Δv (setWarmStartHistory). Pinned
+/// particles are eliminated exactly: their Δv is the one their prescribed trajectory gives,
+/// their rows and columns become identity and move to the right-hand side. Works only on a
+/// MechanicalSystem; takeStep throws std::invalid_argument on any other system.
 class ImplicitEuler final : public TimeStepper {
  public:
   void takeStep(ParticleSystem& system, double h) override;
@@ -44,7 +44,7 @@ class ImplicitEuler final : public TimeStepper {
   /// CG's first guess is the combination Δv₀ = V c of the Δv of the last k steps (the columns
   /// of V; those taken one after the other with this step's h, at most `steps` of them, 0 to
   /// 3) closest to this step's Δv in A's energy norm: (Vᵀ A V) c = Vᵀ b, a k × k system, for
-  /// k more products with A. It contains every extrapolation of the last k Δv, which is close
+  /// k more products with A (and one for the guess's residual, as from any guess). It contains every extrapolation of the last k Δv, which is close
   /// on a smooth motion; on a stiff cloth whose Δv alternate it is still no worse than the
   /// best multiple of the last one. The default is 3; 0 starts from Δv = 0. The solution's
   /// tolerance does not change.

@@ -136,7 +136,6 @@ class MechanicalSystem : public ParticleSystem {
   /// proportion (the forces are the same bits however they are cut).
   mutable std::vector<double> threadRate_;
   mutable std::vector<int> threadCut_;  ///< the ranges' first particles, and n
-
 };
 
 }  // namespace a3

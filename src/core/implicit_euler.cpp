@@ -149,10 +149,9 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
   // A jump in time (a reset) or a new h starts the history again.
   if (t != historyEnd_ || h != historyStep_) history_ = 0;
   const int k = std::min(history_, warmStartHistory_);
-  // dv = V c with (Vᵀ A V) c = Vᵀ b over the free particles, r = b - (A V) c. A pinned row of
-  // A is the identity and would outweigh the free rows (whose scale is the masses): the pins'
-  // entries of V are zeroed first, which leaves A V's free rows as they are (A's pin columns
-  // are zero).
+  // dv = V c with (Vᵀ A V) c = Vᵀ b over the free particles. A pinned row of A is the identity
+  // and would outweigh the free rows (whose scale is the masses): the pins' entries of V are
+  // zeroed first, which leaves A V's free rows as they are (A's pin columns are zero).
   Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (int a = 0; a < k; ++a) {
@@ -164,21 +163,27 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
     rhs[a] = dot(last_[a].data(), b_.data(), m);
     for (int c = 0; c < k; ++c) G(a, c) = dot(last_[a].data(), lastA_[c].data(), m);
   }
-  // Dependent columns (a cloth at rest) leave G singular; LDLT then gives them no weight.
   const Eigen::Vector3d coefficient = G.ldlt().solve(rhs);
   dv_.setZero();
-  r_ = b_;
   if (coefficient.allFinite())
-    for (int a = 0; a < k; ++a) {
-      dv_ += coefficient[a] * last_[a];
-      r_ -= coefficient[a] * lastA_[a];
-    }
-  // The pins' Δv is prescribed: b_p = z_p and A_pp = I, so r_p = 0.
-  for (const Pin& pin : ms.pins())
-    for (int c = 0; c < 3; ++c) {
-      dv_[c * n + pin.particle] = z_(c, pin.particle);
-      r_[c * n + pin.particle] = 0.0;
-    }
+    for (int a = 0; a < k; ++a) dv_ += coefficient[a] * last_[a];
+  // The pins' Δv is prescribed (their rows: b_p = z_p, A_pp = I).
+  auto prescribePins = [&] {
+    for (const Pin& pin : ms.pins())
+      for (int c = 0; c < 3; ++c) dv_[c * n + pin.particle] = z_(c, pin.particle);
+  };
+  prescribePins();
+  // r = b - A dv, from the product rather than from A V c: nearly dependent columns of V (a
+  // cloth at rest) make c large and that shortcut inexact. Where round-off has spoilt the
+  // guess, it is worse than none: start from Δv = 0 instead.
+  A_.multiply(dv_.data(), r_.data());
+  r_ = b_ - r_;
+  if (k > 0 && !(r_.squaredNorm() <= b_.squaredNorm())) {
+    dv_.setZero();
+    prescribePins();
+    A_.multiply(dv_.data(), r_.data());
+    r_ = b_ - r_;
+  }
 }
 
 void ImplicitEuler::takeStep(ParticleSystem& system, double h) {

@@ -193,7 +193,7 @@ TEST_P(ImplicitEulerTolerance, CgErrorIsNegligibleBesideTheMethodsError) {
 // are nearly dependent and the guess is close. Also on the stiff cloth, whose Δv alternate
 // from step to step (there, extrapolating the last three Δv instead needs more iterations
 // than starting from the last Δv: 51.2 against 37.2 per step over 20 s at h = 1/30). Measured
-// per step at k = 0, 1, 3: 19.4, 16.0, 11.0 on the cloth; 67.2, 63.4, 58.3 on the stiff cloth
+// per step at k = 0, 1, 3: 19.4, 16.0, 11.0 on the cloth; 67.2, 64.0, 58.0 on the stiff cloth
 // (its first 2 s, while it falls and swings).
 struct WarmStartCase {
   const char* scene;
