@@ -243,22 +243,25 @@ int main(int argc, char** argv) {
     };
     const std::vector<Pair> pairs = onEachCore(cores, [&] {
       Stepping ours{unitCloth(n), a3::findStepper('r')->make(), 1e-5};
-      auto sys = unitCloth(n);
+      // odeint steps its own state through the very same system object (evalF is pure), so
+      // that both use the same scratch memory and only the steppers differ.
+      const a3::ClothSystem& sys = *ours.sys;
       using RK4 = odeint::runge_kutta4<a3::State, double, a3::State, double,
                                        odeint::vector_space_algebra>;
       RK4 rk4;
-      a3::State x = sys->state();
+      const a3::State x0 = sys.state();
+      a3::State x = x0;
       double t = 0;
       long steps = 0;
       auto rhs = [&](const a3::State& X, a3::State& dXdt, double time) {
-        sys->evalF(X, time, dXdt);
+        sys.evalF(X, time, dXdt);
       };
       // The same work as `ours` around the step: the pins put on their trajectory.
       auto peer = [&] {
         rk4.do_step(rhs, x, t, 1e-5);
         t += 1e-5;
-        sys->project(x, t);
-        if (++steps % 200 == 0) x = sys->state();
+        sys.project(x, t);
+        if (++steps % 200 == 0) x = x0;
       };
       // Interleaved, so that both see the same machine.
       Pair p{1e300, 1e300};
