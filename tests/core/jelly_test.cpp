@@ -21,14 +21,19 @@ struct Dims {
   int a, b, c;
 };
 
-class JellyCounts : public ::testing::TestWithParam<Dims> {};
-
-TEST_P(JellyCounts, MatchTheFormulasAndABruteForceCount) {
-  const Dims d = GetParam();
+JellyParams withDims(const Dims& d) {
   JellyParams p;
   p.a = d.a;
   p.b = d.b;
   p.c = d.c;
+  return p;
+}
+
+class JellyCounts : public ::testing::TestWithParam<Dims> {};
+
+TEST_P(JellyCounts, MatchTheFormulasAndABruteForceCount) {
+  const Dims d = GetParam();
+  const JellyParams p = withDims(d);
   const JellySystem jelly(p);
   const Springs& s = *jelly.find<Springs>();
   EXPECT_EQ(s.count(SpringKind::kStructural), JellySystem::structuralCount(d.a, d.b, d.c));
@@ -62,11 +67,7 @@ TEST_P(JellyCounts, MatchTheFormulasAndABruteForceCount) {
 // Rest lengths are the initial lengths (up to round-off), and the springs of one grid offset
 // (di, dj, dk) share one rest length to the bit (their runs are uniform: springs.h).
 TEST_P(JellyCounts, RestLengthsAreInitialLengthsAndOnePerOffset) {
-  const Dims d = GetParam();
-  JellyParams p;
-  p.a = d.a;
-  p.b = d.b;
-  p.c = d.c;
+  JellyParams p = withDims(GetParam());
   p.origin = Eigen::Vector3d(0.3, 0.7, -0.1);  // positions that do not round evenly
   const JellySystem jelly(p);
   const Springs& s = *jelly.find<Springs>();
