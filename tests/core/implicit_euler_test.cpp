@@ -152,8 +152,8 @@ TEST(ImplicitEuler, StepSolvesTheLinearizedBackwardEulerSystem) {
 // The default CG tolerance is set by accuracy: solving each step's linear system only to it
 // (relative residual 1e-5) moves the cloth by less than 1e-4 of implicit Euler's own error,
 // measured against RK4 at a step far below RK4's stability limit. (Measured: 5e-6 of it on the
-// cloth at h = 1/60 and 3e-6 on the stiff cloth at 1/30; a tolerance of 1e-3 gives 1.2e-3 and
-// 1.2e-3 and fails.)
+// cloth at h = 1/60 and 3e-6 on the stiff cloth at 1/30; a tolerance of 1e-3 gives 1.2e-3 on
+// both and fails.)
 struct AccuracyCase {
   const char* scene;
   double h, until, referenceStep;
