@@ -149,6 +149,21 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
   // A jump in time (a reset) or a new h starts the history again.
   if (t != historyEnd_ || h != historyStep_) history_ = 0;
   const int k = std::min(history_, warmStartHistory_);
+  // Δv = 0 but the pins' prescribed Δv: r = b with the pins' entries 0 (A's pin columns are
+  // zero, A_pp = I and b_p = z_p), no product needed.
+  auto startFromZero = [&] {
+    dv_.setZero();
+    r_ = b_;
+    for (const Pin& pin : ms.pins())
+      for (int c = 0; c < 3; ++c) {
+        dv_[c * n + pin.particle] = z_(c, pin.particle);
+        r_[c * n + pin.particle] = 0.0;
+      }
+  };
+  if (k == 0) {
+    startFromZero();
+    return;
+  }
   // dv = V c with (Vᵀ A V) c = Vᵀ b over the free particles. A pinned row of A is the identity
   // and would outweigh the free rows (whose scale is the masses): the pins' entries of V are
   // zeroed first, which leaves A V's free rows as they are (A's pin columns are zero).
@@ -164,26 +179,23 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
     for (int c = 0; c < k; ++c) G(a, c) = dot(last_[a].data(), lastA_[c].data(), m);
   }
   const Eigen::Vector3d coefficient = G.ldlt().solve(rhs);
+  if (!coefficient.allFinite()) {
+    startFromZero();
+    return;
+  }
   dv_.setZero();
-  if (coefficient.allFinite())
-    for (int a = 0; a < k; ++a) dv_ += coefficient[a] * last_[a];
-  // The pins' Δv is prescribed (their rows: b_p = z_p, A_pp = I).
-  auto prescribePins = [&] {
-    for (const Pin& pin : ms.pins())
-      for (int c = 0; c < 3; ++c) dv_[c * n + pin.particle] = z_(c, pin.particle);
-  };
-  prescribePins();
+  for (int a = 0; a < k; ++a) dv_ += coefficient[a] * last_[a];
+  for (const Pin& pin : ms.pins())
+    for (int c = 0; c < 3; ++c) dv_[c * n + pin.particle] = z_(c, pin.particle);
   // r = b - A dv, from the product rather than from A V c: nearly dependent columns of V (a
   // cloth at rest) make c large and that shortcut inexact. Where round-off has spoilt the
   // guess, it is worse than none: start from Δv = 0 instead.
   A_.multiply(dv_.data(), r_.data());
   r_ = b_ - r_;
-  if (k > 0 && !(r_.squaredNorm() <= b_.squaredNorm())) {
-    dv_.setZero();
-    prescribePins();
-    A_.multiply(dv_.data(), r_.data());
-    r_ = b_ - r_;
-  }
+  double fromZero = b_.squaredNorm();  // |r|² from Δv = 0: b's without the pins' entries
+  for (const Pin& pin : ms.pins())
+    for (int c = 0; c < 3; ++c) fromZero -= b_[c * n + pin.particle] * b_[c * n + pin.particle];
+  if (!(r_.squaredNorm() <= fromZero)) startFromZero();
 }
 
 void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
