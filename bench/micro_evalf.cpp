@@ -23,9 +23,9 @@ struct Fixture {
     springs = cloth.find<a3::Springs>();
   }
   static a3::ClothParams params(int n) {
-    a3::ClothParams p;
+    a3::ClothParams p = a3::ClothParams::classic();
     p.n = n;
-    p.mass = 1.0 / (n * n);
+    p.mass = 1.0;
     return p;
   }
   a3::ClothSystem cloth;

@@ -39,7 +39,7 @@ struct Settings {
 };
 
 ClothParams cloth(bool stiff) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   if (stiff) {
     p.kStructural *= 100;
     p.kShear *= 100;

@@ -5,20 +5,32 @@
 #include <vector>
 
 #include "a3/mechanical_system.h"
+#include "a3/strain_limit.h"
 
 namespace a3 {
 
 /// How the cloth starts: flat in the x–z plane (it falls and swings down) or hanging in x–y.
 enum class ClothPlane { kHorizontal, kVertical };
 
+/// The same cloth at every n: the total mass and the total drag are spread evenly over the n²
+/// particles, and each spring keeps its stiffness k (a square lattice of springs k resists a
+/// strain ε with a force k ε per unit width, whatever its spacing, so the sheet's in-plane
+/// stiffness does not change with n; its bending stiffness from the flex springs falls as the
+/// spacing squared).
+///
+/// The defaults are the default cloth (the `cloth` scene): soft springs, so that the explicit
+/// solvers keep it at the steps a person types (the trapezoidal rule up to h = 0.016, RK4 up
+/// to 0.034, forward Euler up to 0.017 at n = 15), dampers along them for the fast modes, and
+/// Provot's strain limit of 5%, without which such soft springs would hang like a rubber net.
 struct ClothParams {
-  int n = 15;                 ///< an n×n grid of particles, n >= 2
-  double width = 2.0;         ///< side length of the square; spacing = width / (n - 1)
-  double mass = 1.0 / 225.0;  ///< per particle (the default cloth weighs 1)
-  double kStructural = 40.0;
-  double kShear = 20.0;
-  double kFlex = 10.0;
-  double drag = 0.02;         ///< per particle
+  int n = 15;            ///< an n×n grid of particles, n >= 2
+  double width = 2.0;    ///< side length of the square; spacing = width / (n - 1)
+  double mass = 1.0;     ///< total; each particle has mass / n²
+  double kStructural = 8.0;
+  double kShear = 4.0;
+  double kFlex = 2.0;
+  double damping = 0.005;  ///< a damper along each spring with c = damping × k (seconds)
+  double drag = 4.5;       ///< total: each particle feels F = -(drag / n²) v
   double gravity = 9.8;
   /// Top-left corner of the grid (row 0, column 0).
   Eigen::Vector3d origin = Eigen::Vector3d(-1, 1, 0);
@@ -26,6 +38,14 @@ struct ClothParams {
   double restLengthScale = 1.0;  ///< rest length = scale × initial length (< 1: taut)
   /// Pinned particles as (row, column); nothing given means the two corners of row 0.
   std::optional<std::vector<std::array<int, 2>>> pins;
+  /// Provot's strain limiting on the structural and shear springs, when given.
+  std::optional<StrainLimitParams> strainLimit = StrainLimitParams{};
+
+  /// The first cloth of this project: springs 5 times stiffer (40, 20, 10), no dampers, no
+  /// strain limit. Stable under the explicit solvers only at small steps (RK4 below 0.0135,
+  /// the trapezoidal rule below 0.0025); the benchmarks and the stability suite's stiff cloth
+  /// (100 times that) are built on it.
+  static ClothParams classic();
 
   /// The pins in effect: the given ones or the two corners of row 0.
   std::vector<std::array<int, 2>> effectivePins() const;
@@ -33,8 +53,8 @@ struct ClothParams {
 
 /// An n×n mass-spring cloth: structural (2n(n-1)), shear (2(n-1)²) and flex (2n(n-2)) springs
 /// whose rest lengths are their initial lengths (times restLengthScale); by default the two
-/// corners of row 0 are pinned. A spring kind of stiffness 0, zero gravity or zero drag is not
-/// created at all.
+/// corners of row 0 are pinned. A spring kind of stiffness 0, zero gravity, zero drag, zero
+/// damping or no strain limit is not created at all.
 class ClothSystem final : public MechanicalSystem {
  public:
   explicit ClothSystem(const ClothParams& p = {});

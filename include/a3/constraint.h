@@ -12,8 +12,10 @@ class Constraint {
  public:
   virtual ~Constraint() = default;
   virtual std::string_view name() const = 0;
-  /// Maps positions x and velocities v at time t back onto the allowed set.
-  virtual void project(Points x, Points v, double t) const = 0;
+  /// Maps positions x and velocities v at time t back onto the allowed set; h is the step just
+  /// taken (0 when the projection follows no step, as at the start), for constraints whose
+  /// velocity correction follows from their position correction (v += Δx / h).
+  virtual void project(Points x, Points v, double t, double h) const = 0;
   /// How far particle positions x violate the constraint (0 when satisfied).
   virtual double violation(ConstPoints x) const = 0;
   /// Adds what should be drawn for it (a sphere, a floor).

@@ -1,6 +1,8 @@
 #pragma once
 // One physical effect (gravity, drag, springs, wind, …): a scene creates only those it names.
 
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include "a3/state.h"
@@ -33,6 +35,13 @@ class Effect {
   /// other column), using only slot `slot`'s scratch. Called only when splitsByParticle().
   virtual void addRangeForces(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/, Points /*f*/,
                               int /*begin*/, int /*end*/, int /*slot*/) const {}
+
+  /// Why positions x are a state no sane run reaches (a spring torn to many times its rest
+  /// length), or nothing; checked after every step, so it must be cheap and must not
+  /// allocate unless it finds something.
+  virtual std::optional<std::string> findDivergence(ConstPoints /*x*/) const {
+    return std::nullopt;
+  }
 
   /// Potential energy whose negative gradient is the (conservative part of the) force.
   virtual double potentialEnergy(ConstPoints /*x*/, double /*t*/) const { return 0.0; }

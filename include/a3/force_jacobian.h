@@ -33,6 +33,8 @@ class ForceJacobian {
   /// For a pair force F_i = g(x_i - x_j), F_j = -F_i with ∂F_i/∂x_i = K:
   /// ∂F_i/∂x_i += K, ∂F_j/∂x_j += K, ∂F_i/∂x_j -= K, ∂F_j/∂x_i -= K.
   void addPairDx(int i, int j, const Eigen::Matrix3d& K);
+  /// The same for ∂F/∂v of a pair force F_i = g(v_i - v_j), F_j = -F_i (a damper).
+  void addPairDv(int i, int j, const Eigen::Matrix3d& D);
 
   int particles() const { return n_; }
   /// Blocks of row i are rowBegin(i) … rowEnd(i)-1; column(k) is the particle j of block k.

@@ -1,6 +1,7 @@
 #pragma once
 // The seam between physics and time stepping: a system is "given X and t, write dX/dt".
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -21,8 +22,13 @@ class ParticleSystem {
   virtual void evalF(const State& X, double t, State& dXdt) const = 0;
 
   /// Hard constraints that are not forces (pins, collisions): maps X at time t back onto the
-  /// constraint set. Called after each full step, never inside a stepper's stages.
-  virtual void project(State& /*X*/, double /*t*/) const {}
+  /// constraint set. Called after each full step of size h (h = 0: after no step), never
+  /// inside a stepper's stages.
+  virtual void project(State& /*X*/, double /*t*/, double /*h*/) const {}
+
+  /// Why X is not a sane state of this system (a3/divergence.h: a non-finite or huge entry; a
+  /// mechanical system adds its effects' own checks, such as a torn spring), or nothing.
+  virtual std::optional<std::string> findDivergence(const State& X) const;
 
   /// Total energy at X (kinetic + potential) or the system's own invariant; used by diagnostics.
   virtual double energy(const State& X, double t) const = 0;
@@ -50,8 +56,8 @@ class ParticleSystem {
     time_ = t;
   }
 
-  /// Applies project() to the stored state.
-  void projectState() { project(state_, time_); }
+  /// Applies project() to the stored state, after a step of size h (0: after none).
+  void projectState(double h = 0.0) { project(state_, time_, h); }
 
   /// Back to the initial state (the `r` key).
   virtual void reset() { setState(initialState_, initialTime_); }

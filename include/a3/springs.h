@@ -26,12 +26,16 @@ class Springs final : public Effect {
  public:
   std::string_view name() const override { return "springs"; }
 
-  /// Adds a spring between particles i and j; returns its index.
-  int add(int i, int j, double restLength, double stiffness, SpringKind kind);
+  /// Adds a spring between particles i and j, with a damper of coefficient `damping` along it
+  /// (0: none); returns its index.
+  int add(int i, int j, double restLength, double stiffness, SpringKind kind,
+          double damping = 0.0);
 
-  /// F_i = -k (|d| - r) d/|d|, F_j = -F_i, with d = x_i - x_j. A spring of (near) zero length
-  /// pushes along no direction: its force is -k d (1 - r/|d|) with r/|d| taken as 0 when
-  /// |d| = 0, so it is finite and continuous for r = 0.
+  /// F_i = -k (|d| - r) d/|d| - c ((v_i - v_j)·u) u, F_j = -F_i, with d = x_i - x_j and
+  /// u = d/|d|. A spring of (near) zero length pushes along no direction: its force is
+  /// -k d (1 - r/|d|) with r/|d| taken as 0 when |d| = 0, so it is finite and continuous for
+  /// r = 0, and its damper does nothing. Without any damper (every c = 0) the kernel reads no
+  /// velocity at all.
   void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
 
   bool splitsByParticle() const override { return true; }
@@ -42,11 +46,15 @@ class Springs final : public Effect {
   void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin, int end,
                       int slot) const override;
 
+  /// A spring longer than kTornStretch times its rest length (a3/divergence.h).
+  std::optional<std::string> findDivergence(ConstPoints x) const override;
+
   /// U = Σ ½ k (|d| - r)²
   double potentialEnergy(ConstPoints x, double t) const override;
 
   /// ∂F_i/∂x_i = -k [u uᵀ + max(0, 1 - r/|d|) (I - u uᵀ)], u = d/|d| (and ∂F_i/∂x_j = -that);
-  /// the clamp keeps -∂F/∂x positive semidefinite (see springs.cpp). No ∂F/∂v.
+  /// the clamp keeps -∂F/∂x positive semidefinite (see springs.cpp). ∂F_i/∂v_i = -c u uᵀ for
+  /// damped springs.
   void addJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const override;
 
   int size() const { return static_cast<int>(i_.size()); }
@@ -55,11 +63,13 @@ class Springs final : public Effect {
   int second(int s) const { return j_[s]; }
   double restLength(int s) const { return rest_[s]; }
   double stiffness(int s) const { return k_[s]; }
+  double damping(int s) const { return c_[s]; }
   SpringKind kind(int s) const { return kind_[s]; }
 
  private:
   std::vector<int> i_, j_;
-  std::vector<double> rest_, k_;
+  std::vector<double> rest_, k_, c_;
+  bool damped_ = false;  ///< some spring has a damper
   std::vector<SpringKind> kind_;
 
   // --- the evaluation plan (built lazily, rebuilt after add) ---
@@ -71,11 +81,13 @@ class Springs final : public Effect {
   mutable bool planned_ = false;
   mutable std::vector<Run> runs_;
   mutable std::vector<double> planRest_, planK_;  ///< rest length and stiffness, plan order
+  mutable std::vector<double> planC_;              ///< damping, plan order (when damped_)
   mutable int reach_ = 0;                          ///< the largest |j - i| of a spring
   // One slot's scratch (structure-of-arrays): the positions of a range and its reach, the
   // summed forces of the range.
   struct Scratch {
     std::vector<double> sx, sy, sz, fx, fy, fz;
+    std::vector<double> svx, svy, svz;  ///< velocities, only when damped_
   };
   mutable int scratchParticles_ = 0;  ///< particles the slots' scratch is sized for
   mutable std::vector<Scratch> slots_;

@@ -9,6 +9,16 @@
 
 namespace a3 {
 
+ClothParams ClothParams::classic() {
+  ClothParams p;
+  p.kStructural = 40.0;
+  p.kShear = 20.0;
+  p.kFlex = 10.0;
+  p.damping = 0.0;
+  p.strainLimit.reset();
+  return p;
+}
+
 std::vector<std::array<int, 2>> ClothParams::effectivePins() const {
   if (pins) return *pins;
   return {{0, 0}, {0, n - 1}};
@@ -18,6 +28,7 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
   if (p.n < 2) throw std::invalid_argument("a cloth needs n >= 2");
   const int n = p.n;
   const double spacing = p.width / (n - 1);
+  const double particles = double(n) * n;
   // Column j runs along +x; row i along +z (horizontal: the cloth starts flat at height
   // origin.y) or along -y (vertical: it starts hanging).
   const Eigen::Vector3d rowStep = p.plane == ClothPlane::kHorizontal
@@ -25,7 +36,8 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
                                       : Eigen::Vector3d(0, -spacing, 0);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, 0) + i * rowStep, p.mass);
+      addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, 0) + i * rowStep,
+                  p.mass / particles);
   for (const auto& rc : p.effectivePins()) {
     if (rc[0] < 0 || rc[0] >= n || rc[1] < 0 || rc[1] >= n)
       throw std::invalid_argument("cloth pin outside the grid");
@@ -34,7 +46,7 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
 
   if (p.gravity != 0)
     addEffect(std::make_unique<Gravity>(masses(), Eigen::Vector3d(0, -p.gravity, 0)));
-  if (p.drag > 0) addEffect(std::make_unique<ViscousDrag>(p.drag));
+  if (p.drag > 0) addEffect(std::make_unique<ViscousDrag>(p.drag / particles));
 
   auto springs = std::make_unique<Springs>();
   // Rest length r = s · spacing · |(Δi, Δj)|, from the grid rather than from the particles'
@@ -44,7 +56,7 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
     if (i1 >= n || j1 < 0 || j1 >= n || k == 0) return;
     const int di = i1 - i0, dj = j1 - j0;
     const double rest = p.restLengthScale * spacing * std::sqrt(double(di * di + dj * dj));
-    springs->add(indexOf(i0, j0), indexOf(i1, j1), rest, k, kind);
+    springs->add(indexOf(i0, j0), indexOf(i1, j1), rest, k, kind, p.damping * k);
   };
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
@@ -56,7 +68,11 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
       link(i, j, i + 2, j, p.kFlex, SpringKind::kFlex);
     }
   }
-  if (springs->size() > 0) addEffect(std::move(springs));
+  if (springs->size() > 0) {
+    const Springs& added = addEffect(std::move(springs));
+    if (p.strainLimit)
+      addConstraint(std::make_unique<StrainLimit>(added, inverseMasses(), *p.strainLimit));
+  }
 
   // Two triangles per cell, split along the (i, j)–(i+1, j+1) diagonal.
   std::vector<Eigen::Vector3i> triangles;

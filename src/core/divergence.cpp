@@ -1,5 +1,7 @@
 #include "a3/divergence.h"
 
+#include "a3/particle_system.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -15,6 +17,10 @@ std::optional<std::string> findDivergence(const State& X, double bound) {
     return std::string(buf);
   }
   return std::nullopt;
+}
+
+std::optional<std::string> ParticleSystem::findDivergence(const State& X) const {
+  return a3::findDivergence(X);
 }
 
 }  // namespace a3

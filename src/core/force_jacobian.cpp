@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace a3 {
 
@@ -98,6 +99,18 @@ void ForceJacobian::addPairDx(int i, int j, const Eigen::Matrix3d& K) {
   dx_[slot(j, j)] += K;
   dx_[ij] -= K;
   dx_[mirror_[ij] >= 0 ? mirror_[ij] : slot(j, i)] -= K;
+}
+
+void ForceJacobian::addPairDv(int i, int j, const Eigen::Matrix3d& D) {
+  if (recording_) {
+    for (const auto& [a, b] : {std::pair{i, i}, std::pair{j, j}, std::pair{i, j}, std::pair{j, i}})
+      recorded_.push_back({a, b, true});
+    return;
+  }
+  addDv(i, i, D);
+  addDv(j, j, D);
+  addDv(i, j, -D);
+  addDv(j, i, -D);
 }
 
 }  // namespace a3

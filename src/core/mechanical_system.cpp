@@ -192,16 +192,24 @@ void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
   }
 }
 
-void MechanicalSystem::project(State& X, double t) const {
+void MechanicalSystem::project(State& X, double t, double h) const {
   Points x = positions(X);
   Points v = velocities(X);
-  for (const auto& c : constraints_) c->project(x, v, t);
+  for (const auto& c : constraints_) c->project(x, v, t, h);
   if (pins_.empty()) return;
   const PinOffset o = swing_.at(t);
   for (const Pin& p : pins_) {
     x.col(p.particle) = p.anchor + o.d;
     v.col(p.particle) = o.v;
   }
+}
+
+std::optional<std::string> MechanicalSystem::findDivergence(const State& X) const {
+  if (auto why = ParticleSystem::findDivergence(X)) return why;
+  const ConstPoints x = positions(X);
+  for (const auto& effect : effects_)
+    if (auto why = effect->findDivergence(x)) return why;
+  return std::nullopt;
 }
 
 double MechanicalSystem::energy(const State& X, double t) const {

@@ -215,6 +215,8 @@ struct CoreEffects {
   double* kShear = nullptr;
   double* kFlex = nullptr;
   double* restScale = nullptr;
+  double* damping = nullptr;                              // cloth: dampers along the springs
+  std::optional<StrainLimitParams>* strainLimit = nullptr;  // cloth
 };
 
 CoreEffects coreEffects(SystemParams& s) {
@@ -234,6 +236,10 @@ CoreEffects coreEffects(SystemParams& s) {
           c.kFlex = &p.kFlex;
           c.restScale = &p.restLengthScale;
         }
+        if constexpr (std::is_same_v<P, ClothParams>) {
+          c.damping = &p.damping;
+          c.strainLimit = &p.strainLimit;
+        }
       },
       s);
   return c;
@@ -245,8 +251,9 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
   // Listed or not: an effect the file does not name is absent.
   if (core.gravity) *core.gravity = 0;
   if (core.drag) *core.drag = 0;
-  for (double* k : {core.kSingle, core.kStructural, core.kShear, core.kFlex})
+  for (double* k : {core.kSingle, core.kStructural, core.kShear, core.kFlex, core.damping})
     if (k) *k = 0;
+  if (core.strainLimit) core.strainLimit->reset();
 
   if (!list.is_array())
     throw SceneError(source + ": effects: found " + list.dump().substr(0, 40) +
@@ -257,7 +264,7 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
     const Reader r(list[k], path, source);
     if (!r.has("type") || !r.json().at("type").is_string())
       r.fail(r.at("type"), r.has("type") ? r.json().at("type") : Json(nullptr),
-             "an effect type: gravity, drag, springs, wind, sphere or floor");
+             "an effect type: gravity, drag, springs, strainLimit (cloth), wind, sphere or floor");
     const std::string name = r.json().at("type").get<std::string>();
     for (const std::string& s : seen)
       if (s == name)
@@ -289,8 +296,24 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
         r.nonNegative("shear", *core.kShear);
         r.nonNegative("flex", *core.kFlex);
         r.positive("restScale", *core.restScale);
-        r.allowOnly({"type", "structural", "shear", "flex", "restScale"});
+        if (core.damping) {
+          r.nonNegative("damping", *core.damping);
+          r.allowOnly({"type", "structural", "shear", "flex", "restScale", "damping"});
+        } else {
+          r.allowOnly({"type", "structural", "shear", "flex", "restScale"});
+        }
       }
+    } else if (name == "strainLimit" && core.strainLimit) {
+      StrainLimitParams l;
+      r.positive("max", l.max);
+      r.integer("iterations", l.iterations, 1, 1000);
+      if (r.has("shear")) {
+        const Json& sh = r.json().at("shear");
+        if (!sh.is_boolean()) r.fail(r.at("shear"), sh, "true or false");
+        l.shear = sh.get<bool>();
+      }
+      r.allowOnly({"type", "max", "iterations", "shear"});
+      *core.strainLimit = l;
     } else if (name == "wind") {
       WindParams w;
       r.vec3("direction", w.direction);
@@ -323,7 +346,7 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
       spec.floor = f;
     } else {
       r.fail(r.at("type"), r.json().at("type"),
-             "an effect type: gravity, drag, springs, wind, sphere or floor");
+             "an effect type: gravity, drag, springs, strainLimit (cloth), wind, sphere or floor");
     }
   }
 }
@@ -336,12 +359,20 @@ Json writeEffects(const SceneSpec& spec) {
   if (core.drag && *core.drag > 0) list.push_back({{"type", "drag"}, {"k", *core.drag}});
   if (core.kSingle && *core.kSingle != 0)
     list.push_back({{"type", "springs"}, {"k", *core.kSingle}});
-  if (core.kStructural && (*core.kStructural != 0 || *core.kShear != 0 || *core.kFlex != 0))
-    list.push_back({{"type", "springs"},
+  if (core.kStructural && (*core.kStructural != 0 || *core.kShear != 0 || *core.kFlex != 0)) {
+    Json springs = {{"type", "springs"},
                     {"structural", *core.kStructural},
                     {"shear", *core.kShear},
                     {"flex", *core.kFlex},
-                    {"restScale", *core.restScale}});
+                    {"restScale", *core.restScale}};
+    if (core.damping && *core.damping != 0) springs["damping"] = *core.damping;
+    list.push_back(springs);
+  }
+  if (core.strainLimit && *core.strainLimit)
+    list.push_back({{"type", "strainLimit"},
+                    {"max", (*core.strainLimit)->max},
+                    {"iterations", (*core.strainLimit)->iterations},
+                    {"shear", (*core.strainLimit)->shear}});
   if (spec.wind)
     list.push_back({{"type", "wind"},
                     {"direction", vec(spec.wind->direction)},

@@ -109,11 +109,13 @@ SceneSpec jellyScene(const SceneOptions&) {
 SceneSpec stiffClothScene(const SceneOptions& o) {
   SceneSpec s = clothScene(o);
   s.name = "stiff-cloth";
-  s.description = "the cloth with springs 100 times stiffer: a case for implicit Euler";
-  auto& p = std::get<ClothParams>(s.system);
+  s.description = "the first cloth with springs 100 times stiffer: a case for implicit Euler";
+  ClothParams p = ClothParams::classic();
+  p.n = clothSize(o);
   p.kStructural *= 100;
   p.kShear *= 100;
   p.kFlex *= 100;
+  s.system = p;
   s.solver = 'i';
   s.stepSize = 1.0 / 30.0;
   return s;

@@ -15,7 +15,7 @@ bool Simulation::step() {
   saved_ = system_->state();
   const double t0 = system_->time();
   stepper_->takeStep(*system_, h_);
-  system_->projectState();
+  system_->projectState(h_);
 
   const StepStats& stats = stepper_->lastStep();
   if (!stats.converged)
@@ -23,7 +23,7 @@ bool Simulation::step() {
   else
     warning_.reset();
 
-  if (auto why = findDivergence(system_->state())) {
+  if (auto why = system_->findDivergence(system_->state())) {
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "diverged at step %ld (t = %.6g s): %s; try a smaller step than h = %g or a "

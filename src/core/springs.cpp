@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <numeric>
 
+#include "a3/divergence.h"
 #include "a3/force_jacobian.h"
 #include "a3/kernel_clones.h"
 
@@ -65,6 +67,57 @@ A3_KERNEL void uniformSpringSegment(const double* __restrict ax, const double* _
   }
 }
 
+// With a damper along the spring: g_q = -k_q (1 - r_q/|d|) d - c_q ((w·d)/|d|²) d, where
+// w = v_a - v_b, i.e. F = -c ((v_a - v_b)·u) u with u = d/|d| (no damping when |d| <= kTinyLength).
+A3_KERNEL void dampedSpringSegment(const double* __restrict ax, const double* __restrict ay,
+                                   const double* __restrict az, const double* __restrict bx,
+                                   const double* __restrict by, const double* __restrict bz,
+                                   const double* __restrict avx, const double* __restrict avy,
+                                   const double* __restrict avz, const double* __restrict bvx,
+                                   const double* __restrict bvy, const double* __restrict bvz,
+                                   const double* __restrict rest, const double* __restrict k,
+                                   const double* __restrict damping, double* __restrict gx,
+                                   double* __restrict gy, double* __restrict gz, int count) {
+  for (int q = 0; q < count; ++q) {
+    const double dx = ax[q] - bx[q];
+    const double dy = ay[q] - by[q];
+    const double dz = az[q] - bz[q];
+    const double wd = (avx[q] - bvx[q]) * dx + (avy[q] - bvy[q]) * dy + (avz[q] - bvz[q]) * dz;
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double inv = 1.0 / std::max(len, kTinyLength);
+    const double restOverLen = len > kTinyLength ? rest[q] * inv : 0.0;
+    const double inv2 = len > kTinyLength ? inv * inv : 0.0;
+    const double c = -k[q] * (1.0 - restOverLen) - damping[q] * wd * inv2;
+    gx[q] = c * dx;
+    gy[q] = c * dy;
+    gz[q] = c * dz;
+  }
+}
+
+// The damped force for a run that shares one r, k and c.
+A3_KERNEL void uniformDampedSpringSegment(
+    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
+    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
+    const double* __restrict avx, const double* __restrict avy, const double* __restrict avz,
+    const double* __restrict bvx, const double* __restrict bvy, const double* __restrict bvz,
+    double rest, double k, double damping, double* __restrict gx, double* __restrict gy,
+    double* __restrict gz, int count) {
+  for (int q = 0; q < count; ++q) {
+    const double dx = ax[q] - bx[q];
+    const double dy = ay[q] - by[q];
+    const double dz = az[q] - bz[q];
+    const double wd = (avx[q] - bvx[q]) * dx + (avy[q] - bvy[q]) * dy + (avz[q] - bvz[q]) * dz;
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double inv = 1.0 / std::max(len, kTinyLength);
+    const double restOverLen = len > kTinyLength ? rest * inv : 0.0;
+    const double inv2 = len > kTinyLength ? inv * inv : 0.0;
+    const double c = -k * (1.0 - restOverLen) - damping * wd * inv2;
+    gx[q] = c * dx;
+    gy[q] = c * dy;
+    gz[q] = c * dz;
+  }
+}
+
 // f_q += sign g_q for q in [0, count): sign = +1 on the a-ends of a run, -1 on the b-ends.
 template <bool kAdd>
 A3_KERNEL void sumSegment(double* __restrict fx, double* __restrict fy, double* __restrict fz,
@@ -85,7 +138,9 @@ struct Work {
   int runCount;
   const double* rest;
   const double* k;
+  const double* damping;  ///< per plan spring, or null when no spring is damped
   const double *sx, *sy, *sz;
+  const double *svx, *svy, *svz;  ///< velocities beside sx, sy, sz (only when damped)
   int xBegin;
   double *fx, *fy, *fz;
   int fBegin;
@@ -93,6 +148,18 @@ struct Work {
   // g of plan springs [s, s + count) of run `run`, into (gx, gy, gz)[0, count).
   void forces(const SpringRun& run, int s, int count, double* ox, double* oy, double* oz) const {
     const int a = run.first + (s - run.spring) - xBegin, b = a + run.offset;
+    if (damping && run.uniform) {
+      uniformDampedSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, svx + a,
+                                 svy + a, svz + a, svx + b, svy + b, svz + b, rest[run.spring],
+                                 k[run.spring], damping[run.spring], ox, oy, oz, count);
+      return;
+    }
+    if (damping) {
+      dampedSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, svx + a, svy + a,
+                          svz + a, svx + b, svy + b, svz + b, rest + s, k + s, damping + s, ox,
+                          oy, oz, count);
+      return;
+    }
     if (run.uniform) {
       uniformSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, rest[run.spring],
                            k[run.spring], ox, oy, oz, count);
@@ -143,12 +210,15 @@ void rangeForces(const Work& w, int p0, int p1) {
 }
 }  // namespace
 
-int Springs::add(int i, int j, double restLength, double stiffness, SpringKind kind) {
+int Springs::add(int i, int j, double restLength, double stiffness, SpringKind kind,
+                 double damping) {
   i_.push_back(i);
   j_.push_back(j);
   rest_.push_back(restLength);
   k_.push_back(stiffness);
+  c_.push_back(damping);
   kind_.push_back(kind);
+  damped_ = damped_ || damping != 0;
   planned_ = false;
   return size() - 1;
 }
@@ -171,6 +241,7 @@ void Springs::plan() const {
   runs_.clear();
   planRest_.resize(m);
   planK_.resize(m);
+  planC_.resize(damped_ ? m : 0);
   for (int q = 0; q < m; ++q) {
     const int s = order[q];
     const int offset = j_[s] - i_[s];
@@ -181,12 +252,14 @@ void Springs::plan() const {
       runs_.push_back({q, 1, i_[s], offset, true});
     planRest_[q] = rest_[s];
     planK_[q] = k_[s];
+    if (damped_) planC_[q] = c_[s];
   }
   reach_ = 0;
   for (const SpringRun& run : runs_) reach_ = std::max(reach_, std::abs(run.offset));
   for (SpringRun& run : runs_)
     for (int q = run.spring + 1; q < run.spring + run.length && run.uniform; ++q)
-      run.uniform = planRest_[q] == planRest_[run.spring] && planK_[q] == planK_[run.spring];
+      run.uniform = planRest_[q] == planRest_[run.spring] && planK_[q] == planK_[run.spring] &&
+                    (!damped_ || planC_[q] == planC_[run.spring]);
   planned_ = true;
 }
 
@@ -204,10 +277,12 @@ void Springs::prepareRanges(int particles, int slots) const {
   while (static_cast<int>(slots_.size()) < slots) {
     Scratch& s = slots_.emplace_back();
     for (auto* a : {&s.sx, &s.sy, &s.sz, &s.fx, &s.fy, &s.fz}) a->resize(particles);
+    if (damped_)
+      for (auto* a : {&s.svx, &s.svy, &s.svz}) a->resize(particles);
   }
 }
 
-void Springs::addRangeForces(ConstPoints x, ConstPoints, double, Points f, int begin, int end,
+void Springs::addRangeForces(ConstPoints x, ConstPoints v, double, Points f, int begin, int end,
                              int slot) const {
   if (begin >= end) return;
   const int n = static_cast<int>(x.cols());
@@ -222,8 +297,31 @@ void Springs::addRangeForces(ConstPoints x, ConstPoints, double, Points f, int b
     sy[p - xBegin] = px[3 * p + 1];
     sz[p - xBegin] = px[3 * p + 2];
   }
-  const Work w{runs_.data(), static_cast<int>(runs_.size()), planRest_.data(), planK_.data(),
-               sx, sy, sz, xBegin, scratch.fx.data(), scratch.fy.data(), scratch.fz.data(),
+  double *svx = nullptr, *svy = nullptr, *svz = nullptr;
+  if (damped_) {
+    const double* pv = v.data();
+    svx = scratch.svx.data(), svy = scratch.svy.data(), svz = scratch.svz.data();
+    for (int p = xBegin; p < xEnd; ++p) {
+      svx[p - xBegin] = pv[3 * p];
+      svy[p - xBegin] = pv[3 * p + 1];
+      svz[p - xBegin] = pv[3 * p + 2];
+    }
+  }
+  const Work w{runs_.data(),
+               static_cast<int>(runs_.size()),
+               planRest_.data(),
+               planK_.data(),
+               damped_ ? planC_.data() : nullptr,
+               sx,
+               sy,
+               sz,
+               svx,
+               svy,
+               svz,
+               xBegin,
+               scratch.fx.data(),
+               scratch.fy.data(),
+               scratch.fz.data(),
                begin};
   // F = the springs' forces on [begin, end), band by band (the same bits as one range: see
   // rangeForces).
@@ -239,6 +337,35 @@ void Springs::addRangeForces(ConstPoints x, ConstPoints, double, Points f, int b
     pf[3 * p + 1] += w.fy[p - begin];
     pf[3 * p + 2] += w.fz[p - begin];
   }
+}
+
+std::optional<std::string> Springs::findDivergence(ConstPoints x) const {
+  // Counts the springs with |d|² > (kTornStretch r)² (a branch-free loop); only when there is
+  // one does it look for the worst and say so. A spring of rest length 0 is never torn.
+  const int m = size();
+  const double* px = x.data();
+  const double bound2 = kTornStretch * kTornStretch;
+  int torn = 0;
+  for (int s = 0; s < m; ++s) {
+    const double* a = px + 3 * i_[s];
+    const double* b = px + 3 * j_[s];
+    const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    torn += dx * dx + dy * dy + dz * dz > bound2 * rest_[s] * rest_[s] && rest_[s] > 0;
+  }
+  if (torn == 0) return std::nullopt;
+  int worst = 0;
+  double worstRatio = 0.0;
+  for (int s = 0; s < m; ++s) {
+    if (!(rest_[s] > 0)) continue;
+    const double ratio = (x.col(i_[s]) - x.col(j_[s])).norm() / rest_[s];
+    if (ratio > worstRatio) worst = s, worstRatio = ratio;
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "%d spring(s) torn beyond %g times their rest length (the worst, between "
+                "particles %d and %d, at %.3g times)",
+                torn, kTornStretch, i_[worst], j_[worst], worstRatio);
+  return std::string(buf);
 }
 
 double Springs::potentialEnergy(ConstPoints x, double) const {
@@ -260,10 +387,18 @@ double Springs::potentialEnergy(ConstPoints x, double) const {
 // their exact Jacobian, compressed ones lose only the part that would make -K indefinite, and
 // -K stays positive semidefinite. A spring shorter than kTinyLength has no direction; there the
 // force is -k d, whose Jacobian -k I we use.
+//
+// The damper F_i = -c (u uᵀ)(v_i - v_j) gives ∂F_i/∂v_i = ∂F_j/∂v_j = -c u uᵀ and
+// ∂F_i/∂v_j = ∂F_j/∂v_i = +c u uᵀ (negative semidefinite: M - h ∂F/∂v stays positive definite).
+// Its ∂F/∂x (u turning) is left out, as Baraff and Witkin do: it is not symmetric and small
+// next to the stiffness.
 void Springs::addJacobians(ConstPoints x, ConstPoints, double, ForceJacobian& J) const {
   const int m = size();
   if (J.recording()) {
-    for (int s = 0; s < m; ++s) J.addPairDx(first(s), second(s), Eigen::Matrix3d::Zero());
+    for (int s = 0; s < m; ++s) {
+      J.addPairDx(first(s), second(s), Eigen::Matrix3d::Zero());
+      if (c_[s] != 0) J.addPairDv(first(s), second(s), Eigen::Matrix3d::Zero());
+    }
     return;
   }
   for (int s = 0; s < m; ++s) {
@@ -276,8 +411,10 @@ void Springs::addJacobians(ConstPoints x, ConstPoints, double, ForceJacobian& J)
       const double transverse = std::max(0.0, 1.0 - restLength(s) / len);
       const Eigen::Matrix3d uu = u * u.transpose();
       K = -stiffness(s) * (uu + transverse * (Eigen::Matrix3d::Identity() - uu));
+      if (c_[s] != 0) J.addPairDv(a, b, -c_[s] * uu);
     } else {
       K = -stiffness(s) * Eigen::Matrix3d::Identity();
+      if (c_[s] != 0) J.addPairDv(a, b, Eigen::Matrix3d::Zero());
     }
     J.addPairDx(a, b, K);
   }

@@ -16,7 +16,7 @@ class ClothTopology : public ::testing::TestWithParam<int> {};
 
 TEST_P(ClothTopology, CountsMatchTheFormulas) {
   const int n = GetParam();
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = n;
   const ClothSystem cloth(p);
   const Springs& s = *cloth.find<Springs>();
@@ -28,7 +28,7 @@ TEST_P(ClothTopology, CountsMatchTheFormulas) {
 }
 
 TEST_P(ClothTopology, NoDuplicatesAndRestLengthsAreInitialLengths) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = GetParam();
   const ClothSystem cloth(p);
   const Springs& s = *cloth.find<Springs>();
@@ -51,7 +51,7 @@ TEST_P(ClothTopology, NoDuplicatesAndRestLengthsAreInitialLengths) {
 // springs' runs are then uniform: the kernel reads no per-spring parameters). Rest lengths
 // taken from the particles' rounded positions differ in their last bits at most sizes.
 TEST_P(ClothTopology, SpringsOfAKindShareOneRestLengthAndStiffness) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = GetParam();
   const ClothSystem cloth(p);
   const Springs& s = *cloth.find<Springs>();
@@ -64,7 +64,7 @@ TEST_P(ClothTopology, SpringsOfAKindShareOneRestLengthAndStiffness) {
 }
 
 TEST_P(ClothTopology, TwoTopCornersArePinned) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = GetParam();
   const ClothSystem cloth(p);
   ASSERT_EQ(cloth.pins().size(), 2u);
@@ -76,7 +76,7 @@ TEST_P(ClothTopology, TwoTopCornersArePinned) {
 INSTANTIATE_TEST_SUITE_P(Sizes, ClothTopology, ::testing::Values(2, 3, 8, 15, 64, 81, 128));
 
 TEST(ClothSystem, RejectsSizeBelowTwo) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 1;
   EXPECT_THROW(ClothSystem{p}, std::invalid_argument);
 }

@@ -37,7 +37,7 @@ TEST(MechanicalSteppers, RefuseAFirstOrderSystemNamingStepperAndSystem) {
 }
 
 TEST(ImplicitEuler, ReportsIterationsAndRebuildsWhenEffectsChange) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 6;
   ClothSystem a(p), b(p);
   ImplicitEuler ia, ib;
@@ -92,7 +92,7 @@ TEST(ImplicitEuler, PendulumComesToRestWhereStaticsSays) {
 // (M - h ∂F/∂v - h² ∂F/∂x) Δv = h (F + h ∂F/∂x v), with the pinned particles' Δv prescribed
 // by their (swinging) trajectory; x' = x + h (v + Δv).
 TEST(ImplicitEuler, StepSolvesTheLinearizedBackwardEulerSystem) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 5;
   ClothSystem cloth(p);
   cloth.swing().start(0.0);

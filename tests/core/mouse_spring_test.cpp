@@ -43,7 +43,7 @@ TEST(MouseSpring, ForceIsMinusTheEnergyGradient) {
 }
 
 TEST(MouseSpring, ExistsOnlyWhileDragging) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 4;
   ClothSystem cloth(p);
   const unsigned before = cloth.structureVersion();

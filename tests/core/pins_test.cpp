@@ -12,7 +12,7 @@ namespace {
 class PinsHold : public ::testing::TestWithParam<char> {};
 
 TEST_P(PinsHold, PinnedCornersDoNotMove) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 8;
   auto cloth = std::make_unique<ClothSystem>(p);
   ClothSystem& c = *cloth;

@@ -45,7 +45,7 @@ Eigen::Matrix3Xd textbookForces(const Springs& springs, const Eigen::Matrix3Xd& 
 
 TEST(SpringKernel, MatchesTheTextbookLoop) {
   for (int n : {2, 3, 7, 40}) {
-    ClothParams p;
+    ClothParams p = ClothParams::classic();
     p.n = n;
     const ClothSystem cloth(p);
     const Springs& springs = *cloth.find<Springs>();
@@ -73,7 +73,7 @@ TEST(SpringKernel, SpringsAddedInAnyOrderGiveTheSameForces) {
 // Springs::addForces is serial (MechanicalSystem splits the particles over threads, see
 // threaded_evalf_test.cpp): repeated evaluations and any thread limit give the same bits.
 TEST(SpringKernel, SameBitsForEveryEvaluationAndThreadLimit) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 128;
   const ClothSystem cloth(p);
   const Springs& springs = *cloth.find<Springs>();
@@ -113,7 +113,7 @@ Eigen::Matrix3Xd rangeForces(const Springs& springs, const Eigen::Matrix3Xd& x,
 TEST(SpringKernel, SameBitsHoweverTheParticlesAreCutIntoRanges) {
   // 100 × 100: 10,000 particles, more than one cache band; cuts inside rows, on row ends,
   // next to a band's end, and empty ranges.
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 100;
   const ClothSystem cloth(p);
   const Springs& springs = *cloth.find<Springs>();

@@ -27,7 +27,7 @@ Eigen::Matrix3Xd springForces(const Springs& springs, const Eigen::Matrix3Xd& x)
 }
 
 TEST(Springs, ForceIsMinusTheEnergyGradient) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 5;
   const ClothSystem cloth(p);
   const Springs& springs = *cloth.find<Springs>();
@@ -50,7 +50,7 @@ TEST(Springs, ForceIsMinusTheEnergyGradient) {
 }
 
 TEST(Springs, InternalForcesSumToZeroForAFreeCloth) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 8;
   const ClothSystem cloth(p);
   const Eigen::Matrix3Xd x = perturbedCloth(cloth, 0.1, 11);

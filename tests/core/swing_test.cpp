@@ -36,7 +36,7 @@ TEST(Swing, StopWaitsForTheEndOfThePeriodAndEndsAtRest) {
 }
 
 TEST(Swing, PinsFollowTheSwingExactly) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 6;
   auto cloth = std::make_unique<ClothSystem>(p);
   ClothSystem& c = *cloth;

@@ -16,7 +16,7 @@ namespace {
 
 // The pattern of a cloth's springs and drag (runs of every offset, short and long).
 ForceJacobian clothPattern(int n) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = n;
   ClothSystem cloth(p);
   ForceJacobian J;

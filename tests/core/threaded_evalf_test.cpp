@@ -23,7 +23,7 @@ struct Fixture {
     for (Eigen::Index k = 0; k < X.size(); ++k) X[k] += u(rng);
   }
   static ClothParams params() {
-    ClothParams p;
+    ClothParams p = ClothParams::classic();
     p.n = 128;
     return p;
   }

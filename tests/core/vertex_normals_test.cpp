@@ -44,7 +44,7 @@ TEST(VertexNormals, RotatedFlatClothHasTheRotatedNormal) {
 }
 
 TEST(VertexNormals, ClothOnACylinderHasRadialNormals) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.n = 15;
   const ClothSystem cloth(p);
   // Wrap the grid onto a cylinder of radius r about the z axis: column j at angle φ_j, row i at

@@ -11,7 +11,7 @@ namespace a3::testing {
 
 /// The default cloth with every spring constant multiplied by `factor` (100: the stiff cloth).
 inline ClothParams stiffClothParams(double factor = 100.0) {
-  ClothParams p;
+  ClothParams p = ClothParams::classic();
   p.kStructural *= factor;
   p.kShear *= factor;
   p.kFlex *= factor;

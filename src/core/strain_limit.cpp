@@ -1,0 +1,86 @@
+#include "a3/strain_limit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "a3/springs.h"
+
+namespace a3 {
+
+namespace {
+}  // namespace
+
+StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseMasses,
+                         const StrainLimitParams& p)
+    : p_(p) {
+  for (int s = 0; s < springs.size(); ++s) {
+    const SpringKind kind = springs.kind(s);
+    if (kind != SpringKind::kStructural && !(p.shear && kind == SpringKind::kShear)) continue;
+    const int a = springs.first(s), b = springs.second(s);
+    const double wa = inverseMasses[a], wb = inverseMasses[b];
+    if (wa + wb == 0) continue;  // both ends pinned: nothing can move
+    i_.push_back(a);
+    j_.push_back(b);
+    rest_.push_back(springs.restLength(s));
+    limit_.push_back((1.0 + p.max) * springs.restLength(s));
+    wi_.push_back(wa / (wa + wb));
+    wj_.push_back(wb / (wa + wb));
+  }
+}
+
+void StrainLimit::project(Points x, Points v, double, double h) const {
+  const int m = size();
+  const Eigen::Index n = x.cols();
+  // x at the start, for the velocity correction; a sweep's Σ |p_k| p_k and Σ |p_k| of the
+  // corrections p_k proposed to each particle.
+  start_ = x;
+  delta_.resize(3, n);
+  count_.resize(n);
+  // Jacobi sweeps: every spring beyond its limit proposes to move its ends (w_a/(w_a+w_b) and
+  // w_b/(w_a+w_b) of its excess), all from the same positions, and each particle moves by
+  // the mean of its proposals p_k weighted by their lengths, Σ |p_k| p_k / Σ |p_k| (over-relaxing
+  // it, as Macklin et al. 2014 do, fed oscillations back through the velocity correction).
+  // The order of the springs does not matter, so a mirror-symmetric cloth stays symmetric (a
+  // Gauss-Seidel sweep would not), and the weights make the move a continuous function of the
+  // positions: a spring that just reaches its limit proposes nothing and weighs nothing (a plain
+  // mean would jump when a proposal appears).
+  int sweep = 0;
+  for (; sweep < p_.iterations; ++sweep) {
+    delta_.setZero();
+    count_.setZero();
+    bool beyond = false;
+    for (int s = 0; s < m; ++s) {
+      const int a = i_[s], b = j_[s];
+      const Eigen::Vector3d d = x.col(a) - x.col(b);
+      const double len2 = d.squaredNorm();
+      if (len2 <= limit_[s] * limit_[s]) continue;
+      const double len = std::sqrt(len2);
+      // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
+      const Eigen::Vector3d excess = (len - limit_[s]) / len * d;
+      const double pa = wi_[s] * excess.norm(), pb = wj_[s] * excess.norm();
+      delta_.col(a) -= pa * wi_[s] * excess;
+      delta_.col(b) += pb * wj_[s] * excess;
+      count_[a] += pa;
+      count_[b] += pb;
+      beyond = beyond || len > (1.0 + p_.tolerance) * limit_[s];
+    }
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (count_[i] > 0) x.col(i) += delta_.col(i) / count_[i];
+    if (!beyond) break;
+  }
+  lastSweeps_ = sweep;
+  // The velocities the corrected positions imply: v += Δx / h (Provot's inverse dynamics), so
+  // that the velocity which carried a particle beyond the limit does not carry it there again.
+  if (h > 0) v += (x - start_) / h;
+}
+
+double StrainLimit::maxStrain(ConstPoints x) const {
+  double worst = 0.0;
+  for (int s = 0; s < size(); ++s)
+    worst = std::max(worst, ((x.col(i_[s]) - x.col(j_[s])).norm() - rest_[s]) / rest_[s]);
+  return worst;
+}
+
+double StrainLimit::violation(ConstPoints x) const { return std::max(0.0, maxStrain(x) - p_.max); }
+
+}  // namespace a3
