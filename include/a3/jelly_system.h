@@ -7,10 +7,13 @@ namespace a3 {
 struct JellyParams {
   int a = 5, b = 5, c = 5;   ///< particles along x, y and z (each >= 2)
   double spacing = 0.25;
-  double mass = 0.01;        ///< per particle
-  double kStructural = 60.0;
-  double kShear = 30.0;
-  double kFlex = 15.0;
+  double mass = 0.02;        ///< per particle
+  // Soft, damped springs: the explicit solvers keep it at the steps a person types (the
+  // trapezoidal rule and RK4 at h = 0.01 to 0.03, forward Euler at 0.001).
+  double kStructural = 20.0;
+  double kShear = 10.0;
+  double kFlex = 5.0;
+  double damping = 0.005;  ///< a damper along each spring with c = damping × k (seconds)
   double restLengthScale = 1.0;
   double drag = 0.01;
   double gravity = 9.8;

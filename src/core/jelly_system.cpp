@@ -41,7 +41,8 @@ JellySystem::JellySystem(const JellyParams& p) : MechanicalSystem("jelly"), para
     // the same bits for every spring of an offset, so the springs' runs are uniform.
     const double rest =
         p.restLengthScale * p.spacing * std::sqrt(double(di * di + dj * dj + dk * dk));
-    springs->add(indexOf(i, j, k), indexOf(i1, j1, k1), rest, stiffness, kind);
+    springs->add(indexOf(i, j, k), indexOf(i1, j1, k1), rest, stiffness, kind,
+                  p.damping * stiffness);
   };
   for (int i = 0; i < p.a; ++i) {
     for (int j = 0; j < p.b; ++j) {

@@ -215,7 +215,7 @@ struct CoreEffects {
   double* kShear = nullptr;
   double* kFlex = nullptr;
   double* restScale = nullptr;
-  double* damping = nullptr;                              // cloth: dampers along the springs
+  double* damping = nullptr;                                // dampers along the springs
   std::optional<StrainLimitParams>* strainLimit = nullptr;  // cloth
 };
 
@@ -235,11 +235,9 @@ CoreEffects coreEffects(SystemParams& s) {
           c.kShear = &p.kShear;
           c.kFlex = &p.kFlex;
           c.restScale = &p.restLengthScale;
-        }
-        if constexpr (std::is_same_v<P, ClothParams>) {
           c.damping = &p.damping;
-          c.strainLimit = &p.strainLimit;
         }
+        if constexpr (std::is_same_v<P, ClothParams>) c.strainLimit = &p.strainLimit;
       },
       s);
   return c;
