@@ -15,8 +15,9 @@ target_link_libraries(a3_allocation_tests PRIVATE a3_core GTest::gtest_main)
 gtest_discover_tests(a3_allocation_tests DISCOVERY_TIMEOUT 30)
 
 # Runs the executables as a user would.
-add_executable(a3_cli_tests cli/cli_test.cpp cli/scene_cli_test.cpp)
-target_link_libraries(a3_cli_tests PRIVATE GTest::gtest_main)
+add_executable(a3_cli_tests cli/cli_test.cpp cli/scene_cli_test.cpp
+                            cli/assignment_commands_test.cpp)
+target_link_libraries(a3_cli_tests PRIVATE a3_app GTest::gtest_main)
 target_compile_definitions(a3_cli_tests PRIVATE
   A3_HEADLESS="$<TARGET_FILE:a3-headless>"
   A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"

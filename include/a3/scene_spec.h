@@ -2,6 +2,7 @@
 // A scene as data: which system with which parameters, which effects, camera, solver.
 // Parsed from and printed to JSON (scene_json.h); built into a simulation (scene_builder.h).
 
+#include <map>
 #include <optional>
 #include <string>
 #include <variant>
@@ -44,6 +45,10 @@ struct SceneSpec {
   CameraSpec camera;
   char solver = 'r';
   double stepSize = 0.01;
+  /// The largest step at which each explicit solver keeps the scene stable at its default size,
+  /// as measured (make stability); solvers not listed are not known to fail. The window leaves a
+  /// solver that would explode here for the scene's own, and divergence messages quote it.
+  std::map<char, double> stableSteps;
 };
 
 /// The system type's name in scene files: "simple", "pendulum", "chain", "cloth", "jelly".

@@ -28,7 +28,9 @@ class Simulation {
   const ParticleSystem& system() const { return *system_; }
   TimeStepper& stepper() { return *stepper_; }
   const TimeStepper& stepper() const { return *stepper_; }
+  /// Another stepper or step size from the current state on (the window's solver keys).
   void setStepper(std::unique_ptr<TimeStepper> stepper) { stepper_ = std::move(stepper); }
+  void setStepSize(double h) { h_ = h; }
   double stepSize() const { return h_; }
   long steps() const { return steps_; }
 

@@ -160,8 +160,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "a3-headless: warning: %ld step(s) did not converge; the first: %s\n",
                    warned, firstWarning.c_str());
     if (!ok) {
-      std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)\n",
-                   sim.divergence()->c_str(), opts.spec.name.c_str(), opts.solver);
+      const std::string advice = app::stabilityAdvice(opts.solver, opts.spec);
+      std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)%s%s\n",
+                   sim.divergence()->c_str(), opts.spec.name.c_str(), opts.solver,
+                   advice.empty() ? "" : "; ", advice.c_str());
       return 3;
     }
     std::printf("system=%s solver=%c (%s) h=%g steps=%ld t=%.6g wall=%.4fs\n",

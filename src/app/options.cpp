@@ -64,12 +64,11 @@ void applySize(const std::string& text, Options& opts) {
                     "image size WxH (e.g. 800x600)");
 }
 
-/// Without a step size: the scene's own when it was made for this solver, else the solver's.
+}  // namespace
+
 double defaultStep(const SceneSpec& spec, const StepperInfo& stepper) {
   return spec.solver == stepper.letter ? spec.stepSize : stepper.defaultStep;
 }
-
-}  // namespace
 
 void selectScene(Options& opts, const SceneInfo& scene) {
   opts.system = std::string(scene.name);
@@ -175,13 +174,52 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
   return std::nullopt;
 }
 
-Scene makeScene(const Options& opts) { return buildScene(opts.spec); }
+std::optional<std::string> unsuitable(char letter, double h, const SceneSpec& spec) {
+  const StepperInfo* stepper = findStepper(letter);
+  if (!stepper) return "there is no solver " + std::string(1, letter);
+  const std::string solver = std::string(1, letter) + " (" + std::string(stepper->name) + ")";
+  if (stepper->mechanicalOnly && std::holds_alternative<SimpleParams>(spec.system))
+    return "solver " + solver + " needs particles with masses and forces; " + spec.name +
+           " has none";
+  const auto limit = spec.stableSteps.find(letter);
+  if (limit != spec.stableSteps.end() && h > limit->second) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "solver %s at h = %g explodes on %s (stable up to h = %.2g)",
+                  solver.c_str(), h, spec.name.c_str(), limit->second);
+    return std::string(buf);
+  }
+  return std::nullopt;
+}
 
-Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
+std::string stabilityAdvice(char letter, const SceneSpec& spec) {
+  std::string advice;
+  char buf[200];
+  const auto limit = spec.stableSteps.find(letter);
+  if (limit != spec.stableSteps.end()) {
+    std::snprintf(buf, sizeof buf, "on %s, %c is stable up to h = %.2g", spec.name.c_str(),
+                  letter, limit->second);
+    advice = buf;
+  }
+  if (spec.solver != letter) {
+    std::snprintf(buf, sizeof buf, "%sthe scene's own solver %c holds at h = %.4g",
+                  advice.empty() ? "" : "; ", spec.solver, spec.stepSize);
+    advice += buf;
+  }
+  return advice;
+}
+
+std::unique_ptr<TimeStepper> makeStepper(const Options& opts) {
   const StepperInfo* stepper = findStepper(opts.solver);
   if (!stepper) throw std::invalid_argument("unknown solver");
   std::unique_ptr<TimeStepper> solver = stepper->make();
   if (auto* adaptive = dynamic_cast<RK45*>(solver.get())) adaptive->setTolerance(opts.tol);
+  return solver;
+}
+
+Scene makeScene(const Options& opts) { return buildScene(opts.spec); }
+
+Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
+  std::unique_ptr<TimeStepper> solver = makeStepper(opts);
   Scene made = makeScene(opts);
   if (camera) *camera = made.camera;
   return Simulation(std::move(made.system), std::move(solver), opts.h);

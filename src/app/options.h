@@ -10,6 +10,7 @@
 #include "a3/scene_registry.h"
 #include "a3/scene_spec.h"
 #include "a3/simulation.h"
+#include "a3/stepper_registry.h"
 
 namespace a3::app {
 
@@ -44,9 +45,22 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
 std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                          const std::string& solverArg, const std::string& stepArg);
 
+/// Without a step size: the scene's own when it was made for this solver, else the solver's.
+double defaultStep(const SceneSpec& spec, const StepperInfo& stepper);
+
 /// Switches opts to a built-in scene (the `t` key): its spec, and its step size for this
 /// solver unless the user gave one.
 void selectScene(Options& opts, const SceneInfo& scene);
+
+/// Why solver `letter` at step h should not run the scene of spec, or nothing: it needs a
+/// mechanical system the scene does not have, or h is beyond the scene's measured stable step
+/// for it (SceneSpec::stableSteps).
+std::optional<std::string> unsuitable(char letter, double h, const SceneSpec& spec);
+/// What to try after solver `letter` diverged on spec's scene: the largest stable step known
+/// for it there, and the scene's own solver and step. Empty when nothing is known.
+std::string stabilityAdvice(char letter, const SceneSpec& spec);
+/// The stepper of opts' solver, set up with its options (the tolerance of RK45).
+std::unique_ptr<TimeStepper> makeStepper(const Options& opts);
 
 /// The scene of opts (its system, camera, default solver); throws std::invalid_argument when
 /// the parameters cannot make a system.

@@ -35,6 +35,7 @@ constexpr double kMaxFrameTime = 0.1;    // simulated seconds one frame may cove
 constexpr double kStepBudget = 0.030;    // wall seconds of stepping per frame before giving up
 constexpr double kGrabRadius = 25.0;     // pixels: how close to a particle a grab must start
 constexpr double kGrabOmega = 50.0;      // rad/s: the mouse spring's k = ω² m of the particle
+constexpr double kNoticeSeconds = 6.0;   // how long a notice (solver switched, ...) stays up
 
 /// The options only the window has: scripted runs.
 struct WindowOptions {
@@ -44,12 +45,15 @@ struct WindowOptions {
 };
 
 const char* const kHint =
-    "h help   space pause   t system   s swing   d wind   w wireframe   r reset   q quit";
+    "h help   space pause   t system   1-6 solver   [ ] step   s swing   d wind   w wireframe   "
+    "r reset   q quit";
 
 // A tab separates a key from what it does (the HUD aligns the second column).
 const std::vector<std::string> kHelp = {
     "keys",
     "  t\tnext system (every registered scene, in turn)",
+    "  1 - 6\tsolver e, t, r, i, a, v from the current state on",
+    "  [  ]\thalve / double the step size h",
     "  s\tstart / stop swinging the pinned particles",
     "  d\twind on / off (the scene's breeze, or a default one)",
     "  arrows\tmove the sphere (page up / down: up and down)",
@@ -84,6 +88,8 @@ class Window {
       : opts_(std::move(opts)), view_(view), script_(std::move(script)), keys_(std::move(keys)) {
     width_ = opts_.imageWidth;
     height_ = opts_.imageHeight;
+    chosenSolver_ = opts_.solver;
+    chosenStep_ = opts_.stepGiven ? opts_.h : 0.0;
     wireframe_ = view_.wireframe;
     const auto& all = a3::scenes();
     for (std::size_t k = 0; k < all.size(); ++k)
@@ -125,8 +131,11 @@ class Window {
       case 't':
         endDrag();
         sceneIndex_ = (sceneIndex_ + 1) % a3::scenes().size();
-        a3::app::selectScene(opts_, a3::scenes()[sceneIndex_]);
-        load();
+        enterScene();
+        break;
+      case '[':
+      case ']':
+        changeStep(k == '[' ? 0.5 : 2.0);
         break;
       case 's':
         if (mech) mech->swing().toggle(mech->time());
@@ -155,7 +164,10 @@ class Window {
       case 'd':
         std::printf("wind %s\n", a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off");
         break;
-      default: break;
+      default:
+        if (k >= '1' && k <= '9' && std::size_t(k - '1') < a3::steppers().size())
+          chooseSolver(a3::steppers()[k - '1'].letter);
+        break;
     }
     glutPostRedisplay();
   }
@@ -229,6 +241,70 @@ class Window {
     return dynamic_cast<a3::MechanicalSystem*>(&sim_->system());
   }
 
+  /// The scene of sceneIndex_ with the solver and step the user chose, unless that solver
+  /// cannot run it or is known to explode on it: then with the scene's own, and a notice.
+  void enterScene() {
+    notice_.clear();
+    opts_.solver = chosenSolver_;
+    opts_.stepGiven = chosenStep_ > 0;
+    if (opts_.stepGiven) opts_.h = chosenStep_;
+    a3::app::selectScene(opts_, a3::scenes()[sceneIndex_]);
+    if (auto why = a3::app::unsuitable(opts_.solver, opts_.h, opts_.spec)) {
+      opts_.solver = opts_.spec.solver;
+      opts_.h = opts_.spec.stepSize;
+      notify(*why + ": switched to its own solver " + solverLabel() + " (keys 1-6 choose)");
+    }
+    load();
+  }
+
+  /// Keys 1-6: solver `letter` from the current state on (and for the scenes `t` reaches).
+  void chooseSolver(char letter) {
+    const a3::StepperInfo* info = a3::findStepper(letter);
+    if (info->mechanicalOnly && !mechanical()) {
+      notify("solver " + std::string(1, letter) + " (" + std::string(info->name) +
+             ") needs particles with masses and forces; this system has none");
+      return;
+    }
+    chosenSolver_ = opts_.solver = letter;
+    if (!opts_.stepGiven) opts_.h = a3::app::defaultStep(opts_.spec, *info);
+    sim_->setStepper(a3::app::makeStepper(opts_));
+    sim_->setStepSize(opts_.h);
+    const auto why = a3::app::unsuitable(letter, opts_.h, opts_.spec);
+    notify("solver " + solverLabel() + (why ? ": " + *why + ", expect a blow-up" : ""));
+  }
+
+  /// Keys [ and ]: h times `factor` from now on.
+  void changeStep(double factor) {
+    const double h = opts_.h * factor;
+    if (!(h >= 1e-7 && h <= 1.0)) {
+      notify("step size stays within 1e-7 .. 1 s");
+      return;
+    }
+    opts_.h = chosenStep_ = h;
+    opts_.stepGiven = true;
+    sim_->setStepSize(h);
+    debt_ = 0;
+    const auto why = a3::app::unsuitable(opts_.solver, h, opts_.spec);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "h = %g", h);
+    notify(buf + (why ? ": " + *why + ", expect a blow-up" : std::string()));
+  }
+
+  std::string solverLabel() const {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%c (%s) at h = %g", opts_.solver,
+                  std::string(a3::findStepper(opts_.solver)->name).c_str(), opts_.h);
+    return buf;
+  }
+
+  void notify(std::string text) {
+    std::printf("a3: %s\n", text.c_str());
+    std::fflush(stdout);
+    notice_ = std::move(text);
+    noticeUntil_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(kNoticeSeconds));
+  }
+
   void load() {
     sim_ = std::make_unique<a3::Simulation>(a3::app::makeSimulation(opts_, &camera_));
     highlight_ = view_.showSprings < sim_->system().particleCount() ? view_.showSprings : -1;
@@ -279,6 +355,12 @@ class Window {
     a3::render::HudText text;
     text.status = a3::app::hudStatus(*sim_, opts_.solver, &timing_, paused_);
     text.alert = a3::app::hudAlert(*sim_);
+    if (sim_->divergence()) {
+      const std::string advice = a3::app::stabilityAdvice(opts_.solver, opts_.spec);
+      if (!advice.empty()) text.alert += "; " + advice;
+    } else if (text.alert.empty() && !notice_.empty() && Clock::now() < noticeUntil_) {
+      text.alert = notice_;
+    }
     text.hint = kHint;
     if (help_) text.help = kHelp;
     a3::render::drawHud(text, width_, height_);
@@ -358,6 +440,10 @@ class Window {
 
   std::unique_ptr<a3::Simulation> sim_;
   std::size_t sceneIndex_ = 0;
+  char chosenSolver_ = 'r';  ///< the solver the user chose (command line, keys 1-6)
+  double chosenStep_ = 0;    ///< the step the user chose, or 0 for each solver's default
+  std::string notice_;
+  Clock::time_point noticeUntil_;
   a3::CameraSpec camera_;
   a3::render::View view3d_;
   a3::render::Renderer renderer_;

@@ -54,6 +54,9 @@ SceneSpec clothScene(const SceneOptions& o) {
   p.n = clothSize(o);
   s.system = p;
   s.camera = camera({0, 0, 0}, 5.0, 30.0, 15.0);
+  // Measured at n = 15 over 10 s with the swing on (make stability); the stability suite
+  // checks each against runs at 0.8 and 1.5 times it.
+  if (p.n == 15) s.stableSteps = {{'e', 0.018}, {'t', 0.017}, {'r', 0.034}, {'v', 0.082}};
   return s;
 }
 
@@ -118,6 +121,8 @@ SceneSpec stiffClothScene(const SceneOptions& o) {
   s.system = p;
   s.solver = 'i';
   s.stepSize = 1.0 / 30.0;
+  s.stableSteps.clear();
+  if (p.n == 15) s.stableSteps = {{'e', 1.1e-5}, {'t', 1.7e-4}, {'r', 1.35e-3}, {'v', 8.6e-4}};
   return s;
 }
 

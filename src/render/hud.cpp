@@ -4,6 +4,7 @@
 #include <stb/stb_easy_font.h>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 namespace a3::render {
@@ -58,6 +59,28 @@ int widthOf(const std::string& line) {
   return stb_easy_font_width(text.data());
 }
 
+/// Splits text at spaces into lines no wider than `limit` font units (a word wider than that
+/// stands on a line of its own).
+std::vector<std::string> wrap(const std::string& text, int limit) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t space = text.find(' ', at);
+    const std::string word = text.substr(at, space == std::string::npos ? space : space - at);
+    at = space == std::string::npos ? text.size() : space + 1;
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && widthOf(longer) > limit) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
 }  // namespace
 
 void drawHud(const HudText& hud, int width, int height) {
@@ -81,10 +104,14 @@ void drawHud(const HudText& hud, int width, int height) {
     for (std::size_t k = 0; k < top.size(); ++k) drawLine(top[k], 4, float(4 + kLineHeight * k));
   }
   if (!hud.alert.empty()) {
+    // Wrapped to the picture's width, so that the advice at its end is never cut off.
+    const std::vector<std::string> lines = wrap(hud.alert, std::max(40, int(w) - 8));
     const float y = float(6 + kLineHeight * int(top.size()));
-    drawPanel(0, y - 2, float(widthOf(hud.alert) + 8), y + kLineHeight);
+    int wide = 0;
+    for (const std::string& s : lines) wide = std::max(wide, widthOf(s));
+    drawPanel(0, y - 2, float(wide + 8), y + float(kLineHeight * lines.size()));
     glColor3f(1.0f, 0.35f, 0.3f);
-    drawLine(hud.alert, 4, y);
+    for (std::size_t k = 0; k < lines.size(); ++k) drawLine(lines[k], 4, y + float(kLineHeight * k));
   }
   if (!hud.hint.empty()) {
     drawPanel(0, h - kLineHeight - 4, w, h);

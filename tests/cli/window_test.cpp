@@ -82,6 +82,43 @@ TEST(Window, HelpPauseAndSingleStepRun) {
   EXPECT_GT(colourCount(render::readPng(saved)), 20u);
 }
 
+// Every solver letter, cycling every scene with `t` and staying a few frames on each (so that
+// each scene steps before the next `t`), with a screenshot (`p`) on each: no abort, exit 0, a
+// picture of every scene. Where the solver cannot run a scene (i and v on the simple system)
+// or is known to explode on it (the explicit ones on stiff-cloth), the window takes the
+// scene's own solver and says so.
+class WindowSolver : public ::testing::TestWithParam<char> {};
+
+TEST_P(WindowSolver, CyclesEverySceneWithoutAbort) {
+  const char letter = GetParam();
+  const std::string dir = tmpPath(std::string("window-solver-") + letter);
+  ASSERT_EQ(runCommand("rm -rf " + dir + " && mkdir -p " + dir).status, 0);
+  std::string keys;
+  for (int k = 0; k < kSystems; ++k) keys += "x x x p t ";
+  const test::Result r = runCommand(
+      "cd " + dir + " && " +
+      underXvfb(std::string(1, letter) + " --size 320x240 --keys \"" + keys +
+                "\" --quit-after " + std::to_string(5 * kSystems + 2)));
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (int k = 0; k < kSystems; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/a3-screenshot-%03d.png", k);
+    const render::Image img = render::readPng(dir + name);
+    ASSERT_EQ(img.width, 320) << name << "\n" << r.out;
+    EXPECT_GT(colourCount(img), 20u) << name;
+  }
+  if (letter == 'i' || letter == 'v') {
+    EXPECT_NE(r.out.find("simple has none: switched to its own solver r"), std::string::npos)
+        << r.out;
+  }
+  if (letter != 'i' && letter != 'a') {
+    EXPECT_NE(r.out.find("explodes on stiff-cloth"), std::string::npos) << r.out;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryLetter, WindowSolver, ::testing::Values('e', 't', 'r', 'i', 'a', 'v'),
+                         [](const auto& info) { return std::string(1, info.param); });
+
 TEST(Window, WithoutADisplayItSaysWhatToDo) {
   const test::Result r = runCommand("env -u DISPLAY " + std::string(A3_WINDOW) + " r");
   EXPECT_EQ(r.status, 1);
