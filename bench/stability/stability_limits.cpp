@@ -1,6 +1,7 @@
 // stability_limits: for every registered solver, the largest step h at which it keeps the
-// default cloth and the stiff cloth (spring constants x100) stable for 20 simulated seconds,
-// found by bisection on log h. Prints Markdown tables.
+// default cloth (at n = 15, 32 and 64), the first cloth of this project and the stiff cloth
+// (the first cloth's spring constants x100) stable for 20 simulated seconds, swinging from
+// t = 2 s to 10 s, found by bisection on log h. Prints Markdown tables.
 //
 // A run at h is *stable* when, for ceil(T / h) steps,
 //   1. the core's divergence check never fires (every state entry finite and below 1e6),
@@ -38,9 +39,16 @@ struct Settings {
   int bisections = 8;       // each halves the bracket in log h
 };
 
-ClothParams cloth(bool stiff) {
-  ClothParams p = ClothParams::classic();
-  if (stiff) {
+/// Which cloth a trial runs.
+struct Cloth {
+  enum Kind { kDefault, kClassic, kStiff } kind;
+  int n = 15;
+};
+
+ClothParams cloth(Cloth c) {
+  ClothParams p = c.kind == Cloth::kDefault ? ClothParams{} : ClothParams::classic();
+  p.n = c.n;
+  if (c.kind == Cloth::kStiff) {
     p.kStructural *= 100;
     p.kShear *= 100;
     p.kFlex *= 100;
@@ -70,13 +78,15 @@ struct Trial {
   long rejections = 0;
 };
 
-Trial run(bool stiff, char letter, double h, const Settings& s) {
-  auto owned = std::make_unique<ClothSystem>(cloth(stiff));
+Trial run(Cloth c, char letter, double h, const Settings& s) {
+  auto owned = std::make_unique<ClothSystem>(cloth(c));
   ClothSystem& sys = *owned;
   Simulation sim(std::move(owned), findStepper(letter)->make(), h);
   const long steps = static_cast<long>(std::ceil(s.duration / h - 1e-9));
   Trial t;
+  const long swingOn = std::lround(2.0 / h), swingOff = std::lround(10.0 / h);
   for (long k = 0; k < steps; ++k) {
+    if (k == swingOn || k == swingOff) sys.swing().toggle(sys.time());
     if (!sim.step()) {
       t.stable = false;
       t.why = *sim.divergence();
@@ -110,16 +120,16 @@ struct Limit {
   bool aboveRange = false;  // the largest step tried was stable
 };
 
-Limit search(bool stiff, char letter, const Settings& s) {
+Limit search(Cloth c, char letter, const Settings& s) {
   const double smallest = s.duration / static_cast<double>(s.maxSteps);
   double lo = 0, hi = 0;
   double h = std::clamp(findStepper(letter)->defaultStep, smallest, s.maxStep);
-  if (run(stiff, letter, h, s).stable) {
+  if (run(c, letter, h, s).stable) {
     lo = h;
     while (true) {
       if (lo >= s.maxStep) return {lo, false, true};
       h = std::min(2 * lo, s.maxStep);
-      if (!run(stiff, letter, h, s).stable) {
+      if (!run(c, letter, h, s).stable) {
         hi = h;
         break;
       }
@@ -130,7 +140,7 @@ Limit search(bool stiff, char letter, const Settings& s) {
     while (true) {
       if (hi <= smallest) return {smallest, true, false};
       h = std::max(hi / 2, smallest);
-      if (run(stiff, letter, h, s).stable) {
+      if (run(c, letter, h, s).stable) {
         lo = h;
         break;
       }
@@ -139,7 +149,7 @@ Limit search(bool stiff, char letter, const Settings& s) {
   }
   for (int k = 0; k < s.bisections; ++k) {
     const double mid = std::sqrt(lo * hi);
-    (run(stiff, letter, mid, s).stable ? lo : hi) = mid;
+    (run(c, letter, mid, s).stable ? lo : hi) = mid;
   }
   return {lo, false, false};
 }
@@ -173,8 +183,8 @@ int main(int argc, char** argv) {
   std::string solvers;
   for (const StepperInfo& info : steppers()) solvers += info.letter;
   CLI::App app(
-      "stability_limits: largest stable step of each solver on the default and the "
-      "stiff cloth");
+      "stability_limits: largest stable step of each solver on the default cloth (15, 32, 64), "
+      "the first cloth and the stiff cloth");
   app.add_option("--solvers", solvers, "solver letters to test")->capture_default_str();
   app.add_option("--duration", s.duration, "simulated seconds per trial")->capture_default_str();
   app.add_option("--strain", s.strainLimit, "largest allowed spring strain")->capture_default_str();
@@ -193,18 +203,25 @@ int main(int argc, char** argv) {
 
   const auto start = std::chrono::steady_clock::now();
   std::printf(
-      "Largest stable step h (s) over %g simulated seconds, 15 x 15 cloth; stable = "
-      "finite, below the divergence bound, every solve converged, strain <= %g.\n\n",
+      "Largest stable step h (s) over %g simulated seconds, swinging from 2 s to 10 s; stable = "
+      "finite, no spring torn, every solve converged, strain <= %g.\n\n",
       s.duration, s.strainLimit);
   std::printf(
-      "| solver | default cloth | stiff cloth (k x100) | sample solution, default cloth |\n");
-  std::printf("|---|---|---|---|\n");
+      "| solver | default cloth 15 x 15 | 32 x 32 | 64 x 64 | first cloth 15 x 15 | stiff "
+      "cloth 15 x 15 | sample solution, 15 x 15 |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
   for (char c : solvers) {
     const StepperInfo* info = findStepper(c);
-    const Limit a = search(false, c, s);
-    const Limit b = search(true, c, s);
-    std::printf("| %c %s | %s | %s | %s |\n", c, std::string(info->name).c_str(),
-                format(a, s).c_str(), format(b, s).c_str(), sampleSolution(c));
+    std::printf("| %c %s |", c, std::string(info->name).c_str());
+    for (const Cloth cl : {Cloth{Cloth::kDefault, 15}, Cloth{Cloth::kDefault, 32},
+                           Cloth{Cloth::kDefault, 64}, Cloth{Cloth::kClassic, 15},
+                           Cloth{Cloth::kStiff, 15}}) {
+      // The larger grids only for the solvers the assignment asks about.
+      const bool wanted = cl.n == 15 || std::string("etrv").find(c) != std::string::npos;
+      std::printf(" %s |", wanted ? format(search(cl, c, s), s).c_str() : "-");
+      std::fflush(stdout);
+    }
+    std::printf(" %s |\n", sampleSolution(c));
     std::fflush(stdout);
   }
 
@@ -213,21 +230,23 @@ int main(int argc, char** argv) {
   std::printf(
       "| run | steps | inner per step | rejections | max strain |\n|---|---|---|---|---|\n");
   struct Case {
-    bool stiff;
+    Cloth cloth;
     char letter;
     double h;
     const char* what;
   };
   const double frame = 1.0 / 30;
-  for (const Case& k : {Case{false, 'i', findStepper('i')->defaultStep, "CG iterations"},
-                        Case{true, 'i', frame, "CG iterations"},
-                        Case{false, 'a', findStepper('a')->defaultStep, "RK45 sub-steps"},
-                        Case{true, 'a', findStepper('a')->defaultStep, "RK45 sub-steps"},
-                        Case{true, 'a', frame, "RK45 sub-steps"}}) {
+  const Cloth plain{Cloth::kDefault, 15}, stiff{Cloth::kStiff, 15};
+  for (const Case& k : {Case{plain, 'i', findStepper('i')->defaultStep, "CG iterations"},
+                        Case{stiff, 'i', frame, "CG iterations"},
+                        Case{plain, 'a', findStepper('a')->defaultStep, "RK45 sub-steps"},
+                        Case{stiff, 'a', findStepper('a')->defaultStep, "RK45 sub-steps"},
+                        Case{stiff, 'a', frame, "RK45 sub-steps"}}) {
     if (solvers.find(k.letter) == std::string::npos) continue;
-    const Trial t = run(k.stiff, k.letter, k.h, s);
+    const Trial t = run(k.cloth, k.letter, k.h, s);
     std::printf("| %c, %s cloth, h = %.4g | %ld%s | %s %d / %.1f / %d | %ld | %.4f |\n", k.letter,
-                k.stiff ? "stiff" : "default", k.h, t.steps, t.stable ? "" : " (unstable)", k.what,
+                k.cloth.kind == Cloth::kStiff ? "stiff" : "default", k.h, t.steps,
+                t.stable ? "" : " (unstable)", k.what,
                 t.minInner, t.steps ? t.sumInner / static_cast<double>(t.steps) : 0.0, t.maxInner,
                 t.rejections, t.strain);
   }

@@ -122,7 +122,7 @@ SceneSpec stiffClothScene(const SceneOptions& o) {
   s.solver = 'i';
   s.stepSize = 1.0 / 30.0;
   s.stableSteps.clear();
-  if (p.n == 15) s.stableSteps = {{'e', 1.1e-5}, {'t', 1.7e-4}, {'r', 1.35e-3}, {'v', 8.6e-4}};
+  if (p.n == 15) s.stableSteps = {{'e', 6.1e-6}, {'t', 1.7e-4}, {'r', 1.35e-3}, {'v', 8.6e-4}};
   return s;
 }
 
