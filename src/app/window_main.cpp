@@ -45,8 +45,7 @@ struct WindowOptions {
 };
 
 const char* const kHint =
-    "h help   space pause   t system   1-6 solver   [ ] step   s swing   d wind   w wireframe   "
-    "r reset   q quit";
+    "h help  t system  1-6 solver  [ ] step  s swing  d wind  w wire  r reset  space pause";
 
 // A tab separates a key from what it does (the HUD aligns the second column).
 const std::vector<std::string> kHelp = {
