@@ -14,7 +14,7 @@ PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
            freeglut3-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev libstb-dev \
            xvfb xauth libboost-dev gnuplot-nox
 
-.PHONY: all deps build test run sanitize stability clean fuzz scenes bench bench-quick
+.PHONY: all deps build test run sanitize stability clean fuzz fuzz-seeds scenes bench bench-quick
 
 all: build
 
@@ -102,10 +102,22 @@ $(FUZZ_BIN): $(FUZZ_SOURCES) $(wildcard include/a3/*.h)
 	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -Iinclude \
 	  -I/usr/include/eigen3 $(FUZZ_SOURCES) -o $@
 
-# Every kept regression input once, then a bounded run from the shipped scenes.
-fuzz: $(FUZZ_BIN)
+# Seeds too large to keep in the repository, made here: 80,000 levels of nesting, a file over
+# the 1 MiB size limit, a name holding a bracketed list of 20,000 numbers.
+FUZZ_SEEDS = $(BUILD)/fuzz-seeds
+fuzz-seeds:
+	@mkdir -p $(FUZZ_SEEDS)
+	@head -c 80000 /dev/zero | tr '\0' '[' > $(FUZZ_SEEDS)/deep-80000.json
+	@{ printf '{"name": "'; head -c 1100000 /dev/zero | tr '\0' 'a'; \
+	   printf '", "system": {"type": "cloth"}}'; } > $(FUZZ_SEEDS)/over-size-limit.json
+	@{ printf '{"name": "['; seq -s, 0 19999 | tr -d '\n'; \
+	   printf ']", "system": {"type": "cloth"}}'; } > $(FUZZ_SEEDS)/long-bracketed-name.json
+
+# Every kept regression input and made seed once (whole, as files), then a bounded run from the
+# shipped scenes and those seeds (cut to -max_len).
+fuzz: $(FUZZ_BIN) fuzz-seeds
 	@mkdir -p $(BUILD)/fuzz-corpus
 	@cp scenes/*.json $(BUILD)/fuzz-corpus/
-	$(FUZZ_BIN) -runs=0 tests/fuzz/regressions
+	$(FUZZ_BIN) tests/fuzz/regressions/* $(FUZZ_SEEDS)/*
 	$(FUZZ_BIN) -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
-	  -artifact_prefix=$(BUILD)/ $(BUILD)/fuzz-corpus
+	  -artifact_prefix=$(BUILD)/ $(BUILD)/fuzz-corpus tests/fuzz/regressions $(FUZZ_SEEDS)

@@ -1,13 +1,19 @@
 #include "a3/scene_json.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
+#include <vector>
 
+#include "a3/printable.h"
 #include "a3/stepper_registry.h"
 
 namespace a3 {
@@ -17,6 +23,133 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// At most `limit` characters of j as compact JSON, then "...". Walks j with an explicit stack
+/// and stops as soon as the text is long enough: bounded work and no recursion, whatever the
+/// value holds.
+std::string preview(const Json& j, std::size_t limit = 40) {
+  // A string shows at most limit bytes (invalid UTF-8 after the cut is replaced, not thrown).
+  auto leaf = [&](const Json& v) {
+    if (!v.is_string()) return v.dump();
+    const std::string& s = v.get_ref<const std::string&>();
+    return Json(s.size() > limit ? s.substr(0, limit) : s)
+        .dump(-1, ' ', false, Json::error_handler_t::replace);
+  };
+  struct Frame {
+    const Json* node;
+    Json::const_iterator next;
+  };
+  std::vector<Frame> stack;
+  std::string out;
+  auto visit = [&](const Json& v) {
+    if (v.is_array() || v.is_object()) {
+      out += v.is_array() ? '[' : '{';
+      stack.push_back({&v, v.cbegin()});
+    } else {
+      out += leaf(v);
+    }
+  };
+  visit(j);
+  while (!stack.empty() && out.size() <= limit) {
+    Frame& f = stack.back();
+    const Json& node = *f.node;
+    if (f.next == node.cend()) {
+      out += node.is_array() ? ']' : '}';
+      stack.pop_back();
+      continue;
+    }
+    if (f.next != node.cbegin()) out += ',';
+    if (node.is_object()) out += leaf(Json(f.next.key())) + ":";
+    const Json& child = *f.next;
+    ++f.next;
+    visit(child);  // may grow the stack: f is not used after this
+  }
+  if (out.size() > limit) out = out.substr(0, limit - 3) + "...";
+  return out;
+}
+
+/// Refuses what nlohmann::json would read wrongly or what could hurt later code: a NUL byte
+/// (the parser takes it for the end of the text and would ignore what follows) and nesting
+/// deeper than kMaxSceneDepth, counted in one pass over the bytes before parsing.
+void checkText(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxSceneBytes)
+    throw SceneError(source + ": the text is " + std::to_string(text.size()) +
+                     " bytes; a scene file may hold at most " + std::to_string(kMaxSceneBytes) +
+                     " bytes (1 MiB)");
+  int depth = 0;
+  bool inString = false, escaped = false;
+  long line = 1, column = 0;
+  for (const char c : text) {
+    ++column;
+    if (c == '\0')
+      throw SceneError(source + ": a NUL byte at line " + std::to_string(line) + ", column " +
+                       std::to_string(column) + "; expected JSON text");
+    if (c == '\n') {
+      ++line;
+      column = 0;
+    }
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+      continue;
+    }
+    if (c == '"') inString = true;
+    else if (c == ']' || c == '}') --depth;
+    else if ((c == '[' || c == '{') && ++depth > kMaxSceneDepth)
+      throw SceneError(source + ": nesting deeper than " + std::to_string(kMaxSceneDepth) +
+                       " levels of arrays and objects at line " + std::to_string(line) +
+                       ", column " + std::to_string(column) + "; a scene file may nest at most " +
+                       std::to_string(kMaxSceneDepth));
+  }
+}
+
+/// One pretty-printed JSON text with each array of numbers on one line ([x, y, z], a pin),
+/// for people to read. A single left-to-right pass that skips strings, so a string's bytes
+/// are copied exactly whatever they hold.
+std::string joinNumberArrays(const std::string& text) {
+  auto numeric = [](char c) {
+    return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+  };
+  auto space = [](char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r'; };
+  std::string out;
+  out.reserve(text.size());
+  bool inString = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      out += c;
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+      continue;
+    }
+    if (c == '"') inString = true;
+    if (c != '[') {
+      out += c;
+      continue;
+    }
+    // An array holding only numbers, commas and white space up to its ']'?
+    std::size_t end = i + 1;
+    bool digits = false;
+    while (end < text.size() && (numeric(text[end]) || space(text[end]) || text[end] == ',')) {
+      digits = digits || numeric(text[end]);
+      ++end;
+    }
+    if (!digits || end == text.size() || text[end] != ']') {
+      out += c;
+      continue;
+    }
+    out += '[';
+    for (std::size_t k = i + 1; k < end; ++k) {
+      if (text[k] == ',') out += ", ";
+      else if (!space(text[k])) out += text[k];
+    }
+    out += ']';
+    i = end;
+  }
+  return out;
+}
 
 /// Reads one JSON object, remembering where it is (for messages) and which keys it used.
 class Reader {
@@ -88,9 +221,8 @@ class Reader {
 
   [[noreturn]] void fail(const std::string& where, const Json& found,
                          const std::string& expected) const {
-    std::string shown = found.dump();
-    if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
-    throw SceneError(source_ + ": " + where + ": found " + shown + ", expected " + expected);
+    throw SceneError(source_ + ": " + where + ": found " + preview(found) + ", expected " +
+                     expected);
   }
 
  private:
@@ -249,7 +381,7 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
     if (k) *k = 0;
 
   if (!list.is_array())
-    throw SceneError(source + ": effects: found " + list.dump().substr(0, 40) +
+    throw SceneError(source + ": effects: found " + preview(list) +
                      ", expected an array of effect objects");
   std::vector<std::string> seen;
   for (std::size_t k = 0; k < list.size(); ++k) {
@@ -394,6 +526,7 @@ std::string systemType(const SystemParams& p) {
 }
 
 SceneSpec parseScene(const std::string& text, const std::string& source) {
+  checkText(text, source);
   Json root;
   try {
     root = Json::parse(text);
@@ -443,11 +576,40 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
 }
 
 SceneSpec loadSceneFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError("cannot read scene file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScene(text.str(), path);
+  const std::string shown = "'" + printable(path, 1024) + "'";
+  // O_NONBLOCK: opening a pipe without a writer must not wait; it is refused below anyway.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    throw SceneError("cannot read scene file " + shown + ": " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0)
+    throw SceneError("cannot read scene file " + shown + ": " + std::strerror(errno));
+  if (S_ISDIR(st.st_mode))
+    throw SceneError("scene file " + shown + " is a directory; expected a JSON file");
+  if (!S_ISREG(st.st_mode))
+    throw SceneError("scene file " + shown +
+                     " is not a regular file (a device, pipe or socket); expected a JSON file");
+  const std::string tooLarge = "scene file " + shown + " is larger than " +
+                               std::to_string(kMaxSceneBytes) +
+                               " bytes (1 MiB), the limit for a scene file";
+  if (st.st_size > static_cast<off_t>(kMaxSceneBytes)) throw SceneError(tooLarge);
+  // Read at most one byte more than the limit: a file that grows meanwhile is caught too.
+  std::string text(kMaxSceneBytes + 1, '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t n = ::read(fd, &text[got], text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw SceneError("cannot read scene file " + shown + ": " + std::strerror(errno));
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  if (got > kMaxSceneBytes) throw SceneError(tooLarge);
+  text.resize(got);
+  return parseScene(text, printable(path, 1024));
 }
 
 std::string sceneToJson(const SceneSpec& spec) {
@@ -463,18 +625,7 @@ std::string sceneToJson(const SceneSpec& spec) {
                         {"fovy", spec.camera.fovy}};
   root["solver"] = std::string(1, spec.solver);
   root["step"] = spec.stepSize;
-  // Indented, but an array of numbers ([x, y, z], a pin) on one line, for people to read.
-  static const std::regex numbers(R"(\[\s*([-+.0-9eE]+(?:,\s*[-+.0-9eE]+)*)\s*\])");
-  std::string text = root.dump(2);
-  std::string out;
-  auto last = text.cbegin();
-  for (std::sregex_iterator it(text.begin(), text.end(), numbers), end; it != end; ++it) {
-    out.append(last, text.cbegin() + it->position());
-    out += "[" + std::regex_replace(it->str(1), std::regex(R"(,\s*)"), ", ") + "]";
-    last = text.cbegin() + it->position() + it->length();
-  }
-  out.append(last, text.cend());
-  return out + "\n";
+  return joinNumberArrays(root.dump(2)) + "\n";
 }
 
 }  // namespace a3

@@ -1,5 +1,6 @@
-// libFuzzer target for the scene parser: any bytes give a scene or a SceneError, never a crash;
-// a parsed scene prints to JSON that parses back to the same scene, and small scenes run.
+// libFuzzer target for the scene parser and printer: any bytes give a scene or a SceneError,
+// never a crash; a parsed scene prints to JSON that parses back to the same scene (its strings
+// byte for byte) and prints again to the same text; small scenes run.
 
 #include <cstddef>
 #include <cstdint>
@@ -37,7 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const std::string printed = a3::sceneToJson(spec);
   try {
-    if (a3::sceneToJson(a3::parseScene(printed, "printed.json")) != printed) std::abort();
+    const a3::SceneSpec back = a3::parseScene(printed, "printed.json");
+    if (back.name != spec.name || back.description != spec.description) std::abort();
+    if (a3::sceneToJson(back) != printed) std::abort();
   } catch (const a3::SceneError&) {
     std::abort();  // what we print must read back
   }
