@@ -57,6 +57,8 @@ class ImplicitEuler final : public TimeStepper {
   /// Preconditioned CG on A dv = b, starting from dv with residual r; returns the iterations
   /// taken.
   int solve(double target);
+  /// Ends a step that cannot be computed: stats say why, the state becomes non-finite.
+  void fail(MechanicalSystem& ms, double h, const char* why);
 
   ForceJacobian J_;
   SymmetricBlockMatrix A_;

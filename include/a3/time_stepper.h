@@ -15,7 +15,10 @@ struct StepStats {
   int rejections = 0;        ///< rejected trial sub-steps (adaptive steppers)
   int linearIterations = 0;  ///< iterations of the linear solver (implicit steppers)
   bool converged = true;     ///< false when an inner solve or controller gave up
-  std::string message;       ///< why, when !converged
+  /// The step could not be computed (a norm, residual or update overflowed or is not
+  /// finite): the state it leaves is not finite, and Simulation reports a divergence.
+  bool diverged = false;
+  std::string message;       ///< why, when !converged or diverged
 };
 
 class TimeStepper {

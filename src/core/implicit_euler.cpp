@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -198,6 +199,18 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
   if (!(r_.squaredNorm() <= fromZero)) startFromZero();
 }
 
+void ImplicitEuler::fail(MechanicalSystem& ms, double h, const char* why) {
+  stats_.converged = false;
+  stats_.diverged = true;
+  stats_.message = why;
+  // The step has no result: a state that is not finite, so that every caller sees it, and no
+  // history (the next step, after a reset, starts afresh).
+  fit(next_, ms.state().size());
+  next_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  history_ = 0;
+  ms.exchangeState(next_, ms.time() + h);
+}
+
 void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   auto* msp = dynamic_cast<MechanicalSystem*>(&system);
   if (!msp)
@@ -259,13 +272,25 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
     for (int a = 0; a < 3; ++a) b_[a * n + i] = bi[a];
   }
 
+  stats_ = StepStats{};
+  // A force so large that |b| overflows would make the target infinite and "converge" at
+  // once with Δv = 0: that, like a non-finite residual or Δv, is a divergence.
+  const double bNorm = b_.norm();
+  if (!std::isfinite(bNorm)) {
+    fail(ms, h, "implicit Euler: the right-hand side h (F + h dF/dx v) is not finite or its norm "
+             "overflows (the forces are too large)");
+    return;
+  }
   warmStart(ms, t, h);
-  const double target = std::max(relTol_ * b_.norm(), absTol_ * m.sum());
+  const double target = std::max(relTol_ * bNorm, absTol_ * m.sum());
   const int iterations = solve(target);
   const double residual = r_.norm();
-
-  stats_ = StepStats{};
   stats_.linearIterations = iterations;
+  if (!std::isfinite(residual) || !dv_.allFinite()) {
+    fail(ms, h, "implicit Euler: conjugate gradients gave a residual or a velocity change that "
+             "is not finite");
+    return;
+  }
   if (!(residual <= target)) {
     stats_.converged = false;
     char buf[200];

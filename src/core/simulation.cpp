@@ -23,7 +23,9 @@ bool Simulation::step() {
   else
     warning_.reset();
 
-  if (auto why = findDivergence(system_->state())) {
+  // The stepper's own finding names the cause; otherwise the state is checked.
+  if (auto why = stats.diverged ? std::optional<std::string>(stats.message)
+                                : findDivergence(system_->state())) {
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "diverged at step %ld (t = %.6g s): %s; try a smaller step than h = %g or a "
