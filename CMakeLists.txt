@@ -47,10 +47,14 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(a3_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
+# --- output files written whole or not at all (both front ends and the PNG writer) ---
+add_library(a3_io STATIC src/io/output_file.cpp)
+target_include_directories(a3_io PUBLIC src/io)
+
 # --- the command line both front ends share ---
-add_library(a3_app STATIC src/app/options.cpp src/app/csv_writer.cpp)
+add_library(a3_app STATIC src/app/options.cpp src/app/arguments.cpp src/app/csv_writer.cpp)
 target_include_directories(a3_app PUBLIC src/app)
-target_link_libraries(a3_app PUBLIC a3_core CLI11::CLI11)
+target_link_libraries(a3_app PUBLIC a3_core a3_io CLI11::CLI11)
 
 # --- a3_render: draws a Geometry with legacy GL. A static library that links no GL library:
 # it needs only GL's headers, and each executable's final link resolves its gl* calls against
@@ -60,7 +64,7 @@ add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/ren
                              src/render/image.cpp src/render/framebuffer.cpp)
 target_include_directories(a3_render PUBLIC src/render)
 target_include_directories(a3_render SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})
-target_link_libraries(a3_render PUBLIC a3_core PkgConfig::STB)
+target_link_libraries(a3_render PUBLIC a3_core a3_io PkgConfig::STB)
 
 # Picture options and HUD text both front ends share.
 add_library(a3_view STATIC src/app/view_options.cpp src/app/hud_status.cpp)

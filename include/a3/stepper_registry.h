@@ -16,6 +16,7 @@ struct StepperInfo {
   std::string_view description;
   double defaultStep;  ///< a step size at which it is stable on the default cloth
   std::unique_ptr<TimeStepper> (*make)();
+  bool mechanicalOnly;  ///< steps only a MechanicalSystem (its takeStep throws on others)
 };
 
 /// Every registered stepper, in the order of the help text.

@@ -1,29 +1,28 @@
 #pragma once
 // Trajectory output: one row per particle per recorded step, full double precision.
 
-#include <cstdio>
 #include <string>
 
 #include "a3/particle_system.h"
+#include "output_file.h"
 
 namespace a3::app {
 
 class CsvWriter {
  public:
-  /// Opens path for writing; throws std::runtime_error naming the path and the cause.
+  /// Starts the file (a temporary until close, see io::OutputFile); throws io::OutputError
+  /// naming the path and the cause.
   explicit CsvWriter(const std::string& path);
-  ~CsvWriter();
-  CsvWriter(const CsvWriter&) = delete;
-  CsvWriter& operator=(const CsvWriter&) = delete;
 
   /// Header step,t,particle,x,y,z (then vx,vy,vz for second-order systems) on the first call.
+  /// Throws io::OutputError as soon as a write fails (a full disk stops the run at once).
   void write(long step, const ParticleSystem& system);
-  /// Flushes and closes; throws std::runtime_error if the data could not be written.
+  /// Completes the file and moves it into place; throws io::OutputError if the data could not
+  /// be written. Without close (an error, a signal) the path is left untouched.
   void close();
 
  private:
-  std::string path_;
-  std::FILE* file_ = nullptr;
+  io::OutputFile file_;
   bool headerDone_ = false;
 };
 

@@ -5,29 +5,33 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "a3/printable.h"
 #include "a3/scene_json.h"
 #include "a3/stepper_registry.h"
+#include "arguments.h"
 #include "csv_writer.h"
 #include "hud.h"
 #include "hud_status.h"
 #include "image.h"
 #include "offscreen_context.h"
 #include "options.h"
+#include "output_file.h"
 #include "renderer.h"
 #include "view_options.h"
 
 namespace {
-
-constexpr double kDefaultUntil = 5.0;  // simulated seconds when neither --steps nor --until
 
 /// The options only a3-headless has: where the pictures go.
 struct FrameOptions {
   std::string png;     ///< the final frame
   std::string frames;  ///< a directory for a numbered series
   double fps = 30.0;   ///< frames per simulated second in the series
+  bool overwrite = false;  ///< --frames may replace the frames a folder already holds
   bool hud = false;    ///< draw the status text into the pictures
 };
 
@@ -62,51 +66,131 @@ class FrameRenderer {
   a3::Geometry geometry_;
 };
 
-void writeOrThrow(const std::string& path, const a3::render::Image& img) {
-  if (!a3::render::writePng(path, img))
-    throw std::runtime_error("cannot write the PNG file '" + path + "'");
+/// The name the summary and messages give the scene: its own (escaped, one line), or its
+/// system's type when it has none.
+std::string sceneLabel(const a3::SceneSpec& spec) {
+  return spec.name.empty() ? a3::systemType(spec.system) : a3::printable(spec.name, 60);
+}
+
+std::string quoted(const std::string& path) { return "'" + a3::printable(path, 1024) + "'"; }
+
+/// Refuses an output that would overwrite the scene file or another output.
+void checkDistinct(const a3::app::Options& opts, const FrameOptions& frames) {
+  struct Named {
+    const char* option;
+    const std::string& path;
+  };
+  const Named outputs[] = {{"--csv", opts.csv}, {"--png", frames.png}};
+  for (const Named& out : outputs) {
+    if (out.path.empty()) continue;
+    if (!opts.sceneFile.empty() && a3::io::sameFile(out.path, opts.sceneFile))
+      throw a3::app::BadArgument(std::string(out.option) + " " + quoted(out.path) +
+                                 " is the scene file (--scene); expected another file: an "
+                                 "output never overwrites an input");
+  }
+  if (!opts.csv.empty() && !frames.png.empty() && a3::io::sameFile(opts.csv, frames.png))
+    throw a3::app::BadArgument("--csv and --png name the same file " + quoted(opts.csv) +
+                               "; expected two different files");
+  if (!frames.frames.empty() && !opts.sceneFile.empty()) {
+    const std::filesystem::path scene(opts.sceneFile);
+    const std::string name = scene.filename().string();
+    if (name.rfind("frame_", 0) == 0 &&
+        a3::io::sameFile(scene.has_parent_path() ? scene.parent_path().string() : ".",
+                         frames.frames))
+      throw a3::app::BadArgument("--frames " + quoted(frames.frames) +
+                                 " holds the scene file " + quoted(name) +
+                                 "; expected another folder: an output never overwrites an input");
+  }
+}
+
+bool isFrameFile(const std::filesystem::path& p) {
+  const std::string name = p.filename().string();
+  return name.rfind("frame_", 0) == 0 && p.extension() == ".png";
+}
+
+/// Makes the frames folder ready before the run: created if missing, writable, and without
+/// older frames (which would mix with the new series) unless --overwrite, which removes them.
+/// Returns the number of older frames removed.
+long prepareFrames(const FrameOptions& frames) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(frames.frames, ec);
+  if (ec || !fs::is_directory(frames.frames))
+    throw a3::io::OutputError("cannot create the frames directory " + quoted(frames.frames) +
+                              ": " + (ec ? ec.message() : "not a directory"));
+  std::vector<fs::path> old;
+  for (fs::directory_iterator it(frames.frames, ec), end; !ec && it != end; it.increment(ec))
+    if (isFrameFile(it->path())) old.push_back(it->path());
+  if (ec)
+    throw a3::io::OutputError("cannot read the frames directory " + quoted(frames.frames) + ": " +
+                              ec.message());
+  { a3::io::OutputFile probe((fs::path(frames.frames) / "frame_00000.png").string(), "frame"); }
+  if (!old.empty() && !frames.overwrite)
+    throw a3::app::BadArgument("--frames " + quoted(frames.frames) + " already holds " +
+                               std::to_string(old.size()) +
+                               " frames (frame_*.png); expected a new or empty folder, or "
+                               "--overwrite to replace them");
+  for (const fs::path& p : old)
+    if (!fs::remove(p, ec) || ec)
+      throw a3::io::OutputError("cannot remove the old frame " + quoted(p.string()) + ": " +
+                                ec.message());
+  return static_cast<long>(old.size());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace a3;
-  CLI::App cli("a3-headless: particle systems and cloth without a window", "a3-headless");
+  const std::string prog = "a3-headless";
+  // An interrupted run removes its unfinished files and leaves the named ones untouched.
+  io::removeTemporariesOnSignals();
+  CLI::App cli("a3-headless: particle systems and cloth without a window", prog);
   app::Options opts;
   std::string solverArg, stepArg;
   app::addCommonOptions(cli, opts, solverArg, stepArg);
+  app::addRunOptions(cli, opts, true);
   app::ViewOptions view;
   app::addViewOptions(cli, view);
   FrameOptions frames;
+  std::string fpsArg;
   cli.add_option("--png", frames.png, "render the final frame to this PNG file (size: --size WxH)");
   auto* dir = cli.add_option("--frames", frames.frames,
                              "write a numbered PNG series frame_00000.png ... into this "
                              "directory, at --fps frames per simulated second");
-  cli.add_option("--fps", frames.fps, "frames per simulated second of the --frames series")
-      ->capture_default_str()
+  cli.add_option("--fps", fpsArg,
+                 "frames per simulated second of the --frames series (0 < F <= 1000, default 30)")
+      ->needs(dir);
+  cli.add_flag("--overwrite", frames.overwrite,
+               "let --frames replace the frame_*.png files a folder already holds (they are "
+               "removed first)")
       ->needs(dir);
   cli.add_flag("--hud", frames.hud, "draw the status text (system, solver, h, t, energy) into "
                                     "the pictures");
   if (auto status = app::parse(cli, argc, argv, opts, solverArg, stepArg)) return *status;
   if (opts.printScene) {
     std::fputs(sceneToJson(opts.spec).c_str(), stdout);
-    return 0;
-  }
-  if (!(frames.fps > 0.0 && std::isfinite(frames.fps)) || frames.fps > 1000.0) {
-    std::fprintf(stderr, "a3-headless: error: --fps %g: expected a number of frames per "
-                         "simulated second from above 0 to 1000\n", frames.fps);
-    return 2;
+    return app::finishOutput(prog, 0);
   }
 
+  std::optional<std::string> divergence;
   try {
+    if (cli.count("--fps")) {
+      const std::string expected = "a number of frames per simulated second from above 0 to 1000";
+      frames.fps = app::parseFinite("--fps", fpsArg, expected);
+      if (!(frames.fps > 0.0) || frames.fps > 1000.0)
+        throw app::BadArgument("--fps " + fpsArg + ": expected " + expected);
+    }
     CameraSpec camera;
     Simulation sim = app::makeSimulation(opts, &camera);
-    if (auto bad = app::checkViewOptions(view, sim.system().particleCount())) {
-      std::fprintf(stderr, "a3-headless: error: %s\n", bad->c_str());
-      return 2;
-    }
+    if (auto bad = app::checkViewOptions(view, sim.system().particleCount()))
+      throw app::BadArgument(*bad);
+
+    // Every output is checked before the run: an error is found at once, not after it.
+    checkDistinct(opts, frames);
     std::unique_ptr<app::CsvWriter> csv;
     if (!opts.csv.empty()) csv = std::make_unique<app::CsvWriter>(opts.csv);
+    if (!frames.png.empty()) io::OutputFile probe(frames.png, "PNG file");
+    const long replaced = frames.frames.empty() ? 0 : prepareFrames(frames);
 
     std::unique_ptr<FrameRenderer> pictures;
     if (!frames.png.empty() || !frames.frames.empty())
@@ -122,28 +206,21 @@ int main(int argc, char** argv) {
       while (frameDue()) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05ld.png", nextFrame);
-        writeOrThrow((std::filesystem::path(frames.frames) / name).string(),
-                     pictures->render(sim, opts.solver));
+        render::savePng((std::filesystem::path(frames.frames) / name).string(),
+                        pictures->render(sim, opts.solver), "frame");
         ++nextFrame;
       }
     };
-    if (!frames.frames.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(frames.frames, ec);
-      if (ec) throw std::runtime_error("cannot create the frames directory '" + frames.frames +
-                                       "': " + ec.message());
-      writeFrames();
-    }
+    if (!frames.frames.empty()) writeFrames();
 
-    const long total = opts.stepCount(kDefaultUntil);
+    const long total = opts.steps;
     if (csv) csv->write(0, sim.system());
     const auto start = std::chrono::steady_clock::now();
-    bool ok = true;
     long warned = 0;            // steps whose inner solve did not converge
     std::string firstWarning;
     for (long k = 1; k <= total; ++k) {
       if (!sim.step()) {
-        ok = false;
+        divergence = *sim.divergence();
         break;
       }
       if (sim.warning() && warned++ == 0) firstWarning = *sim.warning();
@@ -152,30 +229,36 @@ int main(int argc, char** argv) {
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (csv) csv->close();
-    // The last sane state, also after a divergence (it shows where things went wrong).
-    if (!frames.png.empty()) writeOrThrow(frames.png, pictures->render(sim, opts.solver));
-
     if (warned > 0)
       std::fprintf(stderr, "a3-headless: warning: %ld step(s) did not converge; the first: %s\n",
                    warned, firstWarning.c_str());
-    if (!ok) {
-      std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)\n",
-                   sim.divergence()->c_str(), opts.spec.name.c_str(), opts.solver);
-      return 3;
+    if (csv) csv->close();
+    // The last sane state, also after a divergence (it shows where things went wrong).
+    if (!frames.png.empty()) render::savePng(frames.png, pictures->render(sim, opts.solver));
+
+    if (divergence) {
+      std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)\n", divergence->c_str(),
+                   sceneLabel(opts.spec).c_str(), opts.solver);
+      return app::finishOutput(prog, 3);
     }
     std::printf("system=%s solver=%c (%s) h=%g steps=%ld t=%.6g wall=%.4fs\n",
-                opts.spec.name.c_str(), opts.solver, std::string(sim.stepper().name()).c_str(),
-                opts.h, sim.steps(), sim.system().time(), wall);
-    if (!frames.png.empty()) std::printf("wrote %s\n", frames.png.c_str());
-    if (!frames.frames.empty())
-      std::printf("wrote %ld frames to %s\n", nextFrame, frames.frames.c_str());
-  } catch (const std::runtime_error& e) {
+                sceneLabel(opts.spec).c_str(), opts.solver,
+                std::string(sim.stepper().name()).c_str(), opts.h, sim.steps(),
+                sim.system().time(), wall);
+    if (!frames.png.empty()) std::printf("wrote %s\n", printable(frames.png, 1024).c_str());
+    if (!frames.frames.empty()) {
+      std::printf("wrote %ld frames to %s", nextFrame, printable(frames.frames, 1024).c_str());
+      if (replaced > 0) std::printf(" (removed %ld older frames first)", replaced);
+      std::printf("\n");
+    }
+  } catch (const std::exception& e) {
+    // Bad arguments found late, unwritable outputs, scenes a builder refuses: exit 2, and a
+    // divergence that happened before the error is still told.
     std::fprintf(stderr, "a3-headless: error: %s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "a3-headless: error: %s\n", e.what());
-    return 2;
+    if (divergence)
+      std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)\n", divergence->c_str(),
+                   sceneLabel(opts.spec).c_str(), opts.solver);
+    return app::finishOutput(prog, divergence ? 3 : 2);
   }
-  return 0;
+  return app::finishOutput(prog, 0);
 }

@@ -1,15 +1,20 @@
 #include "options.h"
 
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
+#include "a3/mechanical_system.h"
+#include "a3/printable.h"
 #include "a3/rk45.h"
 #include "a3/scene_builder.h"
 #include "a3/scene_json.h"
 #include "a3/stepper_registry.h"
+#include "arguments.h"
 
 namespace a3::app {
 
@@ -18,41 +23,34 @@ namespace {
 constexpr int kMaxClothSize = 1024;
 constexpr int kMaxImageSide = 8192;
 
-struct BadArgument : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+const char* const kStepExpected = "a positive number of seconds such as 0.01";
 
 /// A positive finite number, or BadArgument naming what was wrong.
 double parseStepSize(const std::string& text) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double h = std::strtod(begin, &end);
-  if (end == begin || *end != '\0')
-    throw BadArgument("stepsize '" + text + "' is not a number; expected a positive number of "
-                      "seconds such as 0.01");
-  if (!std::isfinite(h))
-    throw BadArgument("stepsize '" + text + "' is not finite; expected a positive number of "
-                      "seconds such as 0.01");
+  const double h = parseFinite("stepsize", text, kStepExpected);
   if (!(h > 0.0))
-    throw BadArgument("stepsize '" + text + "' is not positive; expected a positive number of "
-                      "seconds such as 0.01");
+    throw BadArgument("stepsize '" + text + "' is not positive; expected " + kStepExpected);
   return h;
 }
 
 /// Reads one --size value: "N" sets the cloth grid, "WxH" the image size.
 void applySize(const std::string& text, Options& opts) {
-  int a = 0, b = 0;
-  char x = 0, extra = 0;
-  const int got = std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra);
-  if (got == 1) {
-    if (a < 2 || a > kMaxClothSize)
+  auto digits = [](const std::string& s) {
+    return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  // Digits only, so no sign and no overflow: more than 9 digits is above every range anyway.
+  auto value = [](const std::string& s) { return s.size() > 9 ? INT_MAX : std::stoi(s); };
+  const std::size_t x = text.find_first_of("xX");
+  if (x == std::string::npos && digits(text)) {
+    const int n = value(text);
+    if (n < 2 || n > kMaxClothSize)
       throw BadArgument("--size " + text + ": the cloth grid must be an integer from 2 to " +
                         std::to_string(kMaxClothSize));
-    opts.scene.clothSize = a;
+    opts.scene.clothSize = n;
     return;
   }
-  if (got == 3 && (x == 'x' || x == 'X')) {
+  if (x != std::string::npos && digits(text.substr(0, x)) && digits(text.substr(x + 1))) {
+    const int a = value(text.substr(0, x)), b = value(text.substr(x + 1));
     if (a < 1 || b < 1 || a > kMaxImageSide || b > kMaxImageSide)
       throw BadArgument("--size " + text + ": image sides must be from 1 to " +
                         std::to_string(kMaxImageSide) + " pixels");
@@ -60,13 +58,105 @@ void applySize(const std::string& text, Options& opts) {
     opts.imageHeight = b;
     return;
   }
-  throw BadArgument("--size '" + text + "' is neither a cloth grid size N (e.g. 15) nor an "
-                    "image size WxH (e.g. 800x600)");
+  throw BadArgument("--size '" + printable(text, 40) + "' is neither a cloth grid size N (e.g. "
+                    "15) nor an image size WxH (e.g. 800x600)");
 }
 
 /// Without a step size: the scene's own when it was made for this solver, else the solver's.
 double defaultStep(const SceneSpec& spec, const StepperInfo& stepper) {
   return spec.solver == stepper.letter ? spec.stepSize : stepper.defaultStep;
+}
+
+std::string shortNumber(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+/// The number of steps of the run: --steps, or the smallest count that reaches --until (or the
+/// default duration). Every conversion is checked: a count that does not fit, or none at all
+/// for a time > 0, is an error rather than a run of 0 steps.
+long stepCount(const CLI::App& app, const Options& opts) {
+  if (app.count("--steps"))
+    return parseWhole("--steps", opts.stepsArg, 0, kMaxSteps, "a whole number of steps");
+  double T = kDefaultUntil;
+  std::string what = "the default duration " + shortNumber(kDefaultUntil) + " s";
+  if (app.count("--until")) {
+    const std::string expected = "a finite number of seconds >= 0";
+    T = parseFinite("--until", opts.untilArg, expected);
+    if (!(T >= 0))
+      throw BadArgument("--until must be " + expected + "; found '" + opts.untilArg + "'");
+    what = "--until " + opts.untilArg;
+  }
+  // The smallest number of steps that reaches T (up to round-off in T / h).
+  const double n = std::ceil(T / opts.h - 1e-9);
+  if (!(n <= static_cast<double>(kMaxSteps)))
+    throw BadArgument(what + " at h = " + shortNumber(opts.h) + " s needs " + shortNumber(n) +
+                      " steps; expected at most " + std::to_string(kMaxSteps) +
+                      " steps (a shorter time or a larger step)");
+  if (T > 0 && n < 1)
+    throw BadArgument(what + " is shorter than one step h = " + shortNumber(opts.h) +
+                      " s; expected a time of at least one step (or --steps N)");
+  return n < 1 ? 0 : static_cast<long>(n);
+}
+
+/// What an option is for (its help text's first line), for messages.
+std::string describe(const CLI::Option& o) {
+  const std::string d = o.get_description();
+  return d.substr(0, d.find('\n'));
+}
+
+/// An option given with an empty value (--scene '') is an error, never "not given".
+void refuseEmptyValues(const CLI::App& app, const std::string& letters) {
+  for (const CLI::Option* o : app.get_options()) {
+    if (o->get_expected_min() == 0) continue;  // a flag
+    for (const std::string& v : o->results()) {
+      if (!v.empty()) continue;
+      const std::string expected = o->get_name() == "solver" ? "a solver letter: " + letters
+                                                             : "a value: " + describe(*o);
+      throw BadArgument(o->get_name() + ": found an empty value; expected " + expected);
+    }
+  }
+}
+
+/// The options a user can give, for messages: "--system, --scene, ...".
+std::string optionNames(const CLI::App& app) {
+  std::string out;
+  for (const CLI::Option* o : app.get_options()) {
+    if (o->get_group().empty() || !o->nonpositional()) continue;
+    out += (out.empty() ? "" : ", ") + o->get_name();
+  }
+  return out;
+}
+
+/// CLI11's message as one line that says what is accepted.
+std::string oneLine(const CLI::ParseError& e, const CLI::App& app) {
+  const std::string prog = app.get_name();
+  const std::string help = "run '" + prog + " --help' for the accepted arguments";
+  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    std::string options, others;
+    for (const std::string& a : app.remaining()) {
+      std::string& list = a.size() > 1 && a[0] == '-' && a != "--" ? options : others;
+      list += (list.empty() ? "'" : ", '") + printable(a, 40) + "'";
+    }
+    std::string out;
+    if (!options.empty())
+      out = "unknown option " + options + "; expected one of " + optionNames(app);
+    if (!others.empty())
+      out += (out.empty() ? "" : "; ") + std::string("unexpected argument ") + others +
+             "; expected a solver letter, an optional step size and options (" + help + ")";
+    if (!out.empty()) return out;
+  }
+  std::string what = e.what();
+  for (char& c : what)
+    if (c == '\n') c = ' ';
+  // "--size: 1 required TEXT missing": say what the value is.
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e))
+    if (const CLI::Option* o = app.get_option_no_throw(what.substr(0, what.find(':'))))
+      return o->get_name() + ": a value is missing; expected " + describe(*o) + " (" + help + ")";
+  if (dynamic_cast<const CLI::RequiredError*>(&e) && what.rfind("solver", 0) == 0)
+    return what + "; expected a solver letter: " + stepperLetters() + " (" + help + ")";
+  return what + "; " + help;
 }
 
 }  // namespace
@@ -76,13 +166,6 @@ void selectScene(Options& opts, const SceneInfo& scene) {
   opts.sceneFile.clear();
   opts.spec = scene.spec(opts.scene);
   if (!opts.stepGiven) opts.h = defaultStep(opts.spec, *findStepper(opts.solver));
-}
-
-long Options::stepCount(double defaultUntil) const {
-  if (steps >= 0) return steps;
-  const double T = until >= 0 ? until : defaultUntil;
-  // The smallest number of steps that reaches T (up to round-off in T / h).
-  return static_cast<long>(std::ceil(T / h - 1e-9));
 }
 
 void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
@@ -107,20 +190,28 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
                "back, and exit");
   app.add_option("--size", opts.sizes,
                  "N: cloth grid N x N (2.." + std::to_string(kMaxClothSize) +
-                     ", default 15); WxH: image size in pixels (default 800x600); may be given "
-                     "twice")
+                     ", default 15); WxH: image size in pixels (1.." +
+                     std::to_string(kMaxImageSide) + ", default 800x600); may be given twice")
       ->expected(1)
       ->take_all();
-  auto* steps = app.add_option("--steps", opts.steps, "number of steps to run (>= 0)");
-  auto* until = app.add_option("--until", opts.until, "simulated seconds to run (>= 0)");
+  app.add_option("--tol", opts.tolArg,
+                 "relative and absolute error tolerance of the adaptive solver a (0 < tol < 1, "
+                 "default 1e-6)");
+}
+
+void addRunOptions(CLI::App& app, Options& opts, bool honoured) {
+  opts.runOptions = honoured;
+  auto* steps = app.add_option("--steps", opts.stepsArg,
+                               "number of steps to run (0 to " + std::to_string(kMaxSteps) + ")");
+  auto* until = app.add_option("--until", opts.untilArg, "simulated seconds to run (>= 0)");
   steps->excludes(until);
-  app.add_option("--csv", opts.csv,
-                 "write the trajectory: step,t,particle,x,y,z[,vx,vy,vz], full precision");
-  app.add_option("--every", opts.every, "record every K-th step in the CSV (K >= 1)")
-      ->capture_default_str();
-  app.add_option("--tol", opts.tol,
-                 "relative and absolute error tolerance of the adaptive solver a (0 < tol < 1)")
-      ->capture_default_str();
+  auto* csv = app.add_option(
+      "--csv", opts.csv, "write the trajectory: step,t,particle,x,y,z[,vx,vy,vz], full precision");
+  auto* every =
+      app.add_option("--every", opts.everyArg, "record every K-th step in the CSV (K >= 1, "
+                                               "default 1)");
+  if (!honoured)
+    for (CLI::Option* o : {steps, until, csv, every}) o->group("");  // hidden from --help
 }
 
 std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
@@ -128,42 +219,61 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
   const std::string prog = app.get_name();
   try {
     app.parse(argc, argv);
+    refuseEmptyValues(app, stepperLetters());
     const StepperInfo* stepper =
         solverArg.size() == 1 ? findStepper(solverArg[0]) : nullptr;
     if (!stepper)
-      throw BadArgument("unknown solver '" + solverArg + "'; expected one of " +
+      throw BadArgument("unknown solver '" + printable(solverArg, 40) + "'; expected one of " +
                         stepperLetters());
     opts.solver = stepper->letter;
+    if (!opts.runOptions)
+      for (const char* name : {"--steps", "--until", "--csv", "--every"})
+        if (app.count(name))
+          throw BadArgument(std::string(name) + ": " + prog + " does not take it (the window " +
+                            "runs in real time until it is closed, or for --quit-after N " +
+                            "frames); a3-headless runs for --steps N or --until T and writes " +
+                            "--csv FILE every --every K steps");
     for (const std::string& s : opts.sizes) applySize(s, opts);
     if (!opts.sceneFile.empty()) {
       opts.spec = loadSceneFile(opts.sceneFile);
-      if (auto* cloth = std::get_if<ClothParams>(&opts.spec.system); cloth && opts.scene.clothSize)
+      auto* cloth = std::get_if<ClothParams>(&opts.spec.system);
+      if (cloth && opts.scene.clothSize) {
         cloth->n = *opts.scene.clothSize;
+        // The changed scene must still be one a scene file could hold (its pins inside the new
+        // grid): what --print-scene prints must read back, and the run must not fail later.
+        try {
+          parseScene(sceneToJson(opts.spec), printable(opts.sceneFile, 1024));
+        } catch (const SceneError& e) {
+          throw BadArgument("--size " + std::to_string(cloth->n) + " does not fit the scene: " +
+                            e.what());
+        }
+      }
     } else {
       const SceneInfo* scene = findScene(opts.system);
       if (!scene)
-        throw BadArgument("unknown system '" + opts.system + "'; expected one of " +
+        throw BadArgument("unknown system '" + printable(opts.system, 40) + "'; expected one of " +
                           sceneNames());
       opts.spec = scene->spec(opts.scene);
     }
-    opts.stepGiven = !stepArg.empty();
+    opts.stepGiven = app.count("stepsize") > 0;
     opts.h = opts.stepGiven ? parseStepSize(stepArg) : defaultStep(opts.spec, *stepper);
-    if (app.count("--steps") && opts.steps < 0)
-      throw BadArgument("--steps " + std::to_string(opts.steps) +
-                        " is negative; expected a whole number >= 0");
-    if (app.count("--until") && !(opts.until >= 0 && std::isfinite(opts.until)))
-      throw BadArgument("--until must be a finite number of seconds >= 0");
-    if (app.count("--tol") && !(opts.tol > 0 && opts.tol < 1))
-      throw BadArgument("--tol must be a number between 0 and 1 (exclusive), such as 1e-6");
-    if (opts.every < 1)
-      throw BadArgument("--every " + std::to_string(opts.every) +
-                        " is not positive; expected a whole number >= 1");
+    if (app.count("--tol")) {
+      const std::string expected = "a number between 0 and 1 (exclusive), such as 1e-6";
+      opts.tol = parseFinite("--tol", opts.tolArg, expected);
+      if (!(opts.tol > 0 && opts.tol < 1))
+        throw BadArgument("--tol must be " + expected + "; found '" + opts.tolArg + "'");
+    }
+    if (opts.runOptions) {
+      if (app.count("--every"))
+        opts.every =
+            parseWhole("--every", opts.everyArg, 1, kMaxSteps, "a whole number of steps");
+      if (!opts.printScene) opts.steps = stepCount(app, opts);
+    }
   } catch (const CLI::CallForHelp&) {
     std::printf("%s", app.help().c_str());
-    return 0;
+    return finishOutput(prog, 0);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: error: %s\nRun '%s --help' for the accepted arguments.\n",
-                 prog.c_str(), e.what(), prog.c_str());
+    std::fprintf(stderr, "%s: error: %s\n", prog.c_str(), oneLine(e, app).c_str());
     return 2;
   } catch (const BadArgument& e) {
     std::fprintf(stderr, "%s: error: %s\n", prog.c_str(), e.what());
@@ -175,14 +285,32 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
   return std::nullopt;
 }
 
+int finishOutput(const std::string& prog, int status) {
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    const int err = errno;
+    std::fprintf(stderr, "%s: error: cannot write to standard output: %s\n", prog.c_str(),
+                 err ? std::strerror(err) : "write error");
+    return status != 0 ? status : 2;
+  }
+  return status;
+}
+
 Scene makeScene(const Options& opts) { return buildScene(opts.spec); }
 
 Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
   const StepperInfo* stepper = findStepper(opts.solver);
   if (!stepper) throw std::invalid_argument("unknown solver");
   std::unique_ptr<TimeStepper> solver = stepper->make();
-  if (auto* adaptive = dynamic_cast<RK45*>(solver.get())) adaptive->setTolerance(opts.tol);
   Scene made = makeScene(opts);
+  // Refused here, before any window or file exists, rather than by the first step.
+  if (stepper->mechanicalOnly && !dynamic_cast<const MechanicalSystem*>(made.system.get()))
+    throw std::invalid_argument("solver " + std::string(1, stepper->letter) + " (" +
+                                std::string(stepper->name) +
+                                ") needs a mechanical system (particles with masses and "
+                                "forces); system '" + std::string(made.system->name()) +
+                                "' is not one");
+  if (auto* adaptive = dynamic_cast<RK45*>(solver.get())) adaptive->setTolerance(opts.tol);
   if (camera) *camera = made.camera;
   return Simulation(std::move(made.system), std::move(solver), opts.h);
 }

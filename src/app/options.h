@@ -13,6 +13,12 @@
 
 namespace a3::app {
 
+/// The most steps one run may take (a3-headless): far more than any run can do, and a count
+/// that every conversion from a duration can be checked against.
+inline constexpr long kMaxSteps = 1000000000000000L;  // 10^15
+/// Simulated seconds a3-headless runs when given neither --steps nor --until.
+inline constexpr double kDefaultUntil = 5.0;
+
 struct Options {
   char solver = 'r';
   double h = 0.0;  ///< the solver's default when not given
@@ -24,25 +30,31 @@ struct Options {
   std::vector<std::string> sizes;  ///< raw --size values: N (cloth grid) or WxH (image)
   SceneOptions scene;
   int imageWidth = 800, imageHeight = 600;
-  long steps = -1;     ///< --steps, or -1
-  double until = -1;   ///< --until, or -1
+  bool runOptions = false;  ///< --steps, --until, --csv, --every are honoured (addRunOptions)
+  long steps = 0;           ///< steps to run: --steps, ceil(--until / h) or the default duration
   std::string csv;
   long every = 1;
   double tol = 1e-6;  ///< --tol: relative and absolute tolerance of adaptive solvers (a)
-
-  /// Number of steps to run: --steps, or ceil(until / h), or the default duration.
-  long stepCount(double defaultUntil) const;
+  /// The raw text of the numeric options, converted and checked by parse.
+  std::string stepsArg, untilArg, everyArg, tolArg;
 };
 
 /// Adds the shared positionals and options to app, writing into opts.
 void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
                       std::string& stepArg);
+/// Adds --steps, --until, --csv and --every. When not honoured (the window, which runs in real
+/// time) they are hidden and parse refuses them with a message saying so.
+void addRunOptions(CLI::App& app, Options& opts, bool honoured);
 
 /// Parses argv into app. Returns an exit status to leave with (0 after --help, 2 after a bad
-/// argument, with one line on stderr naming the problem and what is accepted), or nothing when
-/// the program should go on.
+/// argument, with one line on stderr naming the option, what was found and what is accepted),
+/// or nothing when the program should go on.
 std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                          const std::string& solverArg, const std::string& stepArg);
+
+/// Flushes stdout; on a write error (a full disk, a closed pipe) says so on stderr and returns
+/// 2, else status.
+int finishOutput(const std::string& prog, int status);
 
 /// Switches opts to a built-in scene (the `t` key): its spec, and its step size for this
 /// solver unless the user gave one.
@@ -51,7 +63,8 @@ void selectScene(Options& opts, const SceneInfo& scene);
 /// The scene of opts (its system, camera, default solver); throws std::invalid_argument when
 /// the parameters cannot make a system.
 Scene makeScene(const Options& opts);
-/// A simulation of opts' scene and solver; throws std::invalid_argument on a bad combination.
+/// A simulation of opts' scene and solver; throws std::invalid_argument on a bad combination
+/// (such as a solver that needs a mechanical system on the simple system).
 /// When camera is given, it receives the scene's starting camera.
 Simulation makeSimulation(const Options& opts, CameraSpec* camera = nullptr);
 

@@ -1,5 +1,7 @@
 #include "view_options.h"
 
+#include "arguments.h"
+
 namespace a3::app {
 
 render::DrawOptions ViewOptions::drawOptions(const CameraSpec& camera) const {
@@ -16,14 +18,19 @@ void addViewOptions(CLI::App& app, ViewOptions& opts) {
                             "shaded cloth");
   auto* smooth = app.add_flag("--smooth", opts.smooth, "draw the cloth smooth-shaded (default)");
   wire->excludes(smooth);
-  app.add_option("--show-springs", opts.showSprings,
+  app.add_option("--show-springs", opts.showSpringsArg,
                  "highlight the springs attached to particle I (0-based)");
 }
 
-std::optional<std::string> checkViewOptions(const ViewOptions& opts, int particleCount) {
-  if (opts.showSprings < -1 || opts.showSprings >= particleCount)
-    return "--show-springs " + std::to_string(opts.showSprings) +
-           " is not a particle of this system; expected 0 to " + std::to_string(particleCount - 1);
+std::optional<std::string> checkViewOptions(ViewOptions& opts, int particleCount) {
+  if (opts.showSpringsArg.empty()) return std::nullopt;  // not given (parse refuses '')
+  try {
+    opts.showSprings =
+        static_cast<int>(parseWhole("--show-springs", opts.showSpringsArg, 0, particleCount - 1,
+                                    "a particle index of this system"));
+  } catch (const BadArgument& e) {
+    return std::string(e.what());
+  }
   return std::nullopt;
 }
 

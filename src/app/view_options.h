@@ -14,6 +14,7 @@ struct ViewOptions {
   bool wireframe = false;
   bool smooth = false;
   int showSprings = -1;  ///< particle whose springs are highlighted, or -1
+  std::string showSpringsArg;  ///< --show-springs as given, read by checkViewOptions
 
   /// The renderer's settings, with the reference floor for the scene's camera.
   render::DrawOptions drawOptions(const CameraSpec& camera) const;
@@ -21,7 +22,8 @@ struct ViewOptions {
 
 void addViewOptions(CLI::App& app, ViewOptions& opts);
 
-/// Checks the view options once the system is known; a one-line message when they are bad.
-std::optional<std::string> checkViewOptions(const ViewOptions& opts, int particleCount);
+/// Checks the view options once the system is known (and sets showSprings); a one-line
+/// message when they are bad.
+std::optional<std::string> checkViewOptions(ViewOptions& opts, int particleCount);
 
 }  // namespace a3::app

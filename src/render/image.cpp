@@ -3,13 +3,52 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <string>
+
+#include "output_file.h"
 
 namespace a3::render {
 
+namespace {
+// stb hands the encoded bytes to this C callback: nothing may throw through it.
+struct Encoded {
+  std::string bytes;
+  bool failed = false;
+};
+extern "C" void appendEncoded(void* context, void* data, int size) {
+  auto* out = static_cast<Encoded*>(context);
+  try {
+    out->bytes.append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+  } catch (...) {
+    out->failed = true;
+  }
+}
+}  // namespace
+
+void savePng(const std::string& path, const Image& img, const std::string& what) {
+  const std::size_t expected = 4 * std::size_t(img.width > 0 ? img.width : 0) *
+                               std::size_t(img.height > 0 ? img.height : 0);
+  if (expected == 0 || img.rgba.size() != expected)
+    throw io::OutputError("cannot write " + what + " '" + path + "': the image is empty");
+  // Encoded in memory first, then written through one checked file (stbi_write_png would
+  // ignore write errors and leave a truncated file).
+  Encoded png;
+  if (!stbi_write_png_to_func(appendEncoded, &png, img.width, img.height, 4, img.rgba.data(),
+                              img.width * 4) ||
+      png.failed)
+    throw io::OutputError("cannot write " + what + " '" + path + "': out of memory");
+  io::OutputFile file(path, what);
+  file.write(png.bytes.data(), png.bytes.size());
+  file.commit();
+}
+
 bool writePng(const std::string& path, const Image& img) {
-  if (img.width <= 0 || img.height <= 0) return false;
-  return stbi_write_png(path.c_str(), img.width, img.height, 4, img.rgba.data(),
-                        img.width * 4) != 0;
+  try {
+    savePng(path, img);
+    return true;
+  } catch (const io::OutputError&) {
+    return false;
+  }
 }
 
 Image readPng(const std::string& path) {

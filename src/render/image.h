@@ -19,7 +19,10 @@ struct Image {
 /// (In framebuffer.cpp: the only GL call here, so PNG files can be used without GL.)
 Image readFramebuffer(int width, int height);
 
-/// Writes img as a PNG; false (and errno from the OS) when the file cannot be written.
+/// Writes img as a PNG file, whole or not at all (io::OutputFile); throws io::OutputError
+/// "cannot write WHAT 'PATH': REASON" when it cannot.
+void savePng(const std::string& path, const Image& img, const std::string& what = "PNG file");
+/// savePng, reporting failure as false.
 bool writePng(const std::string& path, const Image& img);
 
 /// Reads a PNG as RGBA; an empty image when the file is missing or not a PNG.

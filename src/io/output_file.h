@@ -1,0 +1,59 @@
+#pragma once
+// Output files written whole or not at all (DESIGN.md, "Outputs and input limits").
+
+#include <cstddef>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace a3::io {
+
+/// An output that could not be written; what() is one line naming the file and the reason.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A file that appears at its path only when complete: the bytes go to a temporary file in the
+/// same folder (so the rename cannot cross file systems), which commit() closes, checks and
+/// renames over the path. Until then the path is untouched; an error, an exception or a signal
+/// (removeTemporariesOnSignals) removes the temporary. A path that already exists and is not a
+/// regular file (a terminal, /dev/null, a pipe) is written directly, every write checked.
+class OutputFile {
+ public:
+  /// Creates the temporary file at once, so that a bad path is found before any work; throws
+  /// OutputError "cannot write WHAT 'PATH': REASON".
+  OutputFile(std::string path, std::string what);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  /// The stream to write to. Errors are sticky: check() or commit() reports them.
+  std::FILE* stream() { return file_; }
+  void write(const void* data, std::size_t size);
+  /// Throws OutputError if a write so far has failed.
+  void check();
+  /// Flushes, closes and renames into place; throws OutputError (and removes the temporary)
+  /// if any of it failed.
+  void commit();
+
+  const std::string& path() const { return path_; }
+
+ private:
+  [[noreturn]] void fail(int error);
+  void discard();
+
+  std::string path_, what_, temporary_;  // temporary_ empty: writing the path directly
+  std::FILE* file_ = nullptr;
+  int slot_ = -1;  // in the signal handler's list of temporaries
+};
+
+/// Makes SIGINT, SIGTERM, SIGHUP and SIGPIPE remove every uncommitted temporary file before
+/// the process ends by the signal as it would have (status 128 + N in a shell).
+void removeTemporariesOnSignals();
+
+/// Whether a and b name the same file: the same inode when both exist, else the same
+/// normalized absolute path.
+bool sameFile(const std::string& a, const std::string& b);
+
+}  // namespace a3::io
