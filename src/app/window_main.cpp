@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -18,12 +20,15 @@
 
 #include "a3/mechanical_system.h"
 #include "a3/mouse_spring.h"
+#include "a3/printable.h"
 #include "a3/scene_builder.h"
 #include "a3/scene_registry.h"
+#include "arguments.h"
 #include "hud.h"
 #include "hud_status.h"
 #include "image.h"
 #include "options.h"
+#include "output_file.h"
 #include "renderer.h"
 #include "view_options.h"
 
@@ -35,6 +40,7 @@ constexpr double kMaxFrameTime = 0.1;    // simulated seconds one frame may cove
 constexpr double kStepBudget = 0.030;    // wall seconds of stepping per frame before giving up
 constexpr double kGrabRadius = 25.0;     // pixels: how close to a particle a grab must start
 constexpr double kGrabOmega = 50.0;      // rad/s: the mouse spring's k = ω² m of the particle
+constexpr unsigned kFrameTimerMs = 100;  // a frame at least this often, even without display
 
 /// The options only the window has: scripted runs.
 struct WindowOptions {
@@ -96,9 +102,14 @@ class Window {
   int exitStatus() const { return exitStatus_; }
 
   void display() {
+    if (finished_) return;  // glutLeaveMainLoop ends the loop only after this round
+    displayed_ = true;
     if (nextKey_ < keys_.size()) key(keys_[nextKey_++]);
     if (!paused_) advance();
     else last_ = Clock::now();
+    // A scripted run tells a script that it diverged (exit 3, the message on stderr), even if
+    // the keys went on after it.
+    if (sim_->divergence() && !divergence_) divergence_ = *sim_->divergence();
     draw();
     ++frame_;
     if (script_.quitAfter >= 0 && frame_ >= script_.quitAfter) quit_ = true;
@@ -108,10 +119,23 @@ class Window {
     }
     if (quit_) {
       if (!script_.screenshot.empty() && !saveScreenshot(script_.screenshot)) exitStatus_ = 2;
+      const bool scripted = script_.quitAfter >= 0 || !keys_.empty();
+      if (scripted && divergence_) {
+        std::fprintf(stderr, "a3: %s (solver %c)\n", divergence_->c_str(), opts_.solver);
+        exitStatus_ = 3;
+      }
+      finished_ = true;
       glutLeaveMainLoop();
       return;
     }
     glutSwapBuffers();
+  }
+
+  /// Whether display ran since the last call (see the frame timer in main).
+  bool displayedSinceLastAsked() {
+    const bool d = displayed_;
+    displayed_ = false;
+    return d;
   }
 
   void reshape(int w, int h) {
@@ -230,7 +254,19 @@ class Window {
   }
 
   void load() {
-    sim_ = std::make_unique<a3::Simulation>(a3::app::makeSimulation(opts_, &camera_));
+    // A scene this solver cannot step (implicit Euler on the simple system) is passed over:
+    // the next one in turn is loaded instead. The first scene was checked before the window
+    // opened, so one of them can always be stepped.
+    for (std::size_t tried = 0;; ++tried) {
+      try {
+        sim_ = std::make_unique<a3::Simulation>(a3::app::makeSimulation(opts_, &camera_));
+        break;
+      } catch (const std::invalid_argument&) {
+        if (tried + 1 >= a3::scenes().size()) throw;
+        sceneIndex_ = (sceneIndex_ + 1) % a3::scenes().size();
+        a3::app::selectScene(opts_, a3::scenes()[sceneIndex_]);
+      }
+    }
     highlight_ = view_.showSprings < sim_->system().particleCount() ? view_.showSprings : -1;
     paused_ = pausedByDivergence_ = false;
     debt_ = 0;
@@ -336,9 +372,10 @@ class Window {
   }
 
   bool saveScreenshot(const std::string& path) {
-    const a3::render::Image img = a3::render::readFramebuffer(width_, height_);
-    if (!a3::render::writePng(path, img)) {
-      std::fprintf(stderr, "a3: error: cannot write the screenshot '%s'\n", path.c_str());
+    try {
+      a3::render::savePng(path, a3::render::readFramebuffer(width_, height_), "screenshot");
+    } catch (const a3::io::OutputError& e) {
+      std::fprintf(stderr, "a3: error: %s\n", e.what());
       return false;
     }
     std::error_code ec;
@@ -355,6 +392,8 @@ class Window {
   std::size_t nextKey_ = 0;
   long frame_ = 0;
   int exitStatus_ = 0;
+  bool displayed_ = false, finished_ = false;
+  std::optional<std::string> divergence_;  // the first divergence of the run
 
   std::unique_ptr<a3::Simulation> sim_;
   std::size_t sceneIndex_ = 0;
@@ -385,17 +424,21 @@ Window* window = nullptr;  // GLUT's callbacks are plain functions
 
 int main(int argc, char** argv) {
   using namespace a3;
-  CLI::App cli("a3: particle systems and cloth in a window", "a3");
+  const std::string prog = "a3";
+  io::removeTemporariesOnSignals();
+  CLI::App cli("a3: particle systems and cloth in a window", prog);
   app::Options opts;
   std::string solverArg, stepArg;
   app::addCommonOptions(cli, opts, solverArg, stepArg);
+  app::addRunOptions(cli, opts, false);  // real time: --steps, --until, --csv, --every refused
   app::ViewOptions view;
   app::addViewOptions(cli, view);
   WindowOptions script;
+  std::string quitAfterArg;
   cli.add_option("--keys", script.keys,
                  "keys to press, one per frame, separated by spaces (e.g. \"t t s w\"; "
                  "space, esc and dot by name)");
-  cli.add_option("--quit-after", script.quitAfter, "quit after this many frames (>= 1)");
+  cli.add_option("--quit-after", quitAfterArg, "quit after this many frames (>= 1)");
   cli.add_option("--screenshot", script.screenshot, "save the last frame as a PNG when quitting");
   if (auto status = app::parse(cli, argc, argv, opts, solverArg, stepArg)) return *status;
 
@@ -407,24 +450,28 @@ int main(int argc, char** argv) {
       unsigned char k = 0;
       if (!parseKeyToken(token, k)) {
         std::fprintf(stderr, "a3: error: --keys: '%s' is not a key; expected single characters "
-                             "or space, esc, dot\n", token.c_str());
+                             "or space, esc, dot\n", printable(token, 40).c_str());
         return 2;
       }
       keys.push_back(k);
     }
   }
-  if (cli.count("--quit-after") && script.quitAfter < 1) {
-    std::fprintf(stderr, "a3: error: --quit-after %ld: expected a number of frames >= 1\n",
-                 script.quitAfter);
-    return 2;
-  }
 
   try {
+    if (cli.count("--quit-after"))
+      script.quitAfter = app::parseWhole("--quit-after", quitAfterArg, 1, LONG_MAX,
+                                         "a whole number of frames");
     CameraSpec camera;
     const Simulation probe = app::makeSimulation(opts, &camera);
-    if (auto bad = app::checkViewOptions(view, probe.system().particleCount())) {
-      std::fprintf(stderr, "a3: error: %s\n", bad->c_str());
-      return 2;
+    if (auto bad = app::checkViewOptions(view, probe.system().particleCount()))
+      throw app::BadArgument(*bad);
+    // The screenshot's folder is checked now, not when quitting; it may not be the scene.
+    if (!script.screenshot.empty()) {
+      if (!opts.sceneFile.empty() && io::sameFile(script.screenshot, opts.sceneFile))
+        throw app::BadArgument("--screenshot '" + printable(script.screenshot, 1024) +
+                               "' is the scene file (--scene); expected another file: an "
+                               "output never overwrites an input");
+      io::OutputFile check(script.screenshot, "screenshot");
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "a3: error: %s\n", e.what());
@@ -447,7 +494,13 @@ int main(int argc, char** argv) {
   glutInitWindowSize(opts.imageWidth, opts.imageHeight);
   glutCreateWindow("a3: particle systems and cloth");
 
-  auto win = std::make_unique<Window>(opts, view, script, std::move(keys));
+  std::unique_ptr<Window> win;
+  try {
+    win = std::make_unique<Window>(opts, view, script, std::move(keys));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "a3: error: %s\n", e.what());
+    return 2;
+  }
   window = win.get();
   glutDisplayFunc([] { window->display(); });
   glutIdleFunc([] { glutPostRedisplay(); });
@@ -456,8 +509,16 @@ int main(int argc, char** argv) {
   glutSpecialFunc([](int k, int, int) { window->special(k); });
   glutMouseFunc([](int b, int s, int x, int y) { window->mouse(b, s, x, y); });
   glutMotionFunc([](int x, int y) { window->motion(x, y); });
+  // freeglut does not call display for a window it takes for invisible (under Xvfb, one with
+  // a side of 1 pixel): then this timer runs the frame itself, so that a scripted run still
+  // steps, draws and quits.
+  static void (*frameTimer)(int) = [](int) {
+    if (!window->displayedSinceLastAsked()) window->display();
+    glutTimerFunc(kFrameTimerMs, frameTimer, 0);
+  };
+  glutTimerFunc(kFrameTimerMs, frameTimer, 0);
   glutMainLoop();
   const int status = win->exitStatus();
   window = nullptr;
-  return status;
+  return app::finishOutput(prog, status);
 }
