@@ -59,3 +59,23 @@ add_dependencies(a3_picture_cli_tests a3-headless a3)
 # Each Xvfb server is a process of its own: run these one at a time, never hang.
 gtest_discover_tests(a3_picture_cli_tests DISCOVERY_TIMEOUT 30
   PROPERTIES RUN_SERIAL TRUE ${A3_PICTURE_TEST_PROPERTIES})
+
+# The hostile cases of the command line (label "hostile"): crashes, overflowing counts, full
+# disks, endless inputs, signals, stale and torn output, ignored values, unclear messages. The
+# window's cases need Xvfb and run one at a time.
+add_executable(a3_hostile_tests cli/hostile_test.cpp)
+target_link_libraries(a3_hostile_tests PRIVATE a3_core a3_render GTest::gtest_main)
+target_compile_definitions(a3_hostile_tests PRIVATE
+  A3_HEADLESS="$<TARGET_FILE:a3-headless>"
+  A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(a3_hostile_tests a3-headless)
+gtest_discover_tests(a3_hostile_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hostile)
+
+add_executable(a3_hostile_window_tests cli/hostile_window_test.cpp)
+target_link_libraries(a3_hostile_window_tests PRIVATE a3_core a3_render GTest::gtest_main)
+target_compile_definitions(a3_hostile_window_tests PRIVATE
+  A3_WINDOW="$<TARGET_FILE:a3>"
+  A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(a3_hostile_window_tests a3)
+gtest_discover_tests(a3_hostile_window_tests DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS hostile RUN_SERIAL TRUE ${A3_PICTURE_TEST_PROPERTIES})

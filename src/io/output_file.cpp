@@ -127,6 +127,9 @@ void OutputFile::discard() {
 
 void removeTemporariesOnSignals() {
   for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
+    // A signal the parent had ignored (nohup, a background job) stays ignored.
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
     struct sigaction sa {};
     sa.sa_handler = removeTemporariesAndDie;
     sigemptyset(&sa.sa_mask);

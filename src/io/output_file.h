@@ -49,7 +49,8 @@ class OutputFile {
 };
 
 /// Makes SIGINT, SIGTERM, SIGHUP and SIGPIPE remove every uncommitted temporary file before
-/// the process ends by the signal as it would have (status 128 + N in a shell).
+/// the process ends by the signal as it would have (status 128 + N in a shell). Signals that
+/// were ignored when the program started stay ignored.
 void removeTemporariesOnSignals();
 
 /// Whether a and b name the same file: the same inode when both exist, else the same

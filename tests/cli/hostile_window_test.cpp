@@ -1,0 +1,123 @@
+// Hostile use of the window under Xvfb: tiny sizes, solvers that cannot step a scene, options
+// it does not honour, full disks, and scripted runs that diverge. `timeout` bounds each run, so
+// a hang shows as status 124.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "a3/stepper_registry.h"
+#include "image.h"
+#include "run_command.h"
+
+namespace a3 {
+namespace {
+
+using test::Result;
+
+/// As in window_test.cpp: a virtual X server, leak checking off for the GL driver's sake.
+Result window(const std::string& args) {
+  return test::runCommand(
+      "ASAN_OPTIONS=detect_leaks=0 timeout -k 5 60 xvfb-run -a -s "
+      "'-screen 0 1024x768x24' " +
+      std::string(A3_WINDOW) + " " + args);
+}
+
+bool contains(const std::string& out, const std::string& what) {
+  return out.find(what) != std::string::npos;
+}
+
+TEST(HostileWindow, EverySizeDownToOneByOneDrawsAndQuits) {
+  for (const char* size : {"1x1", "1x200", "200x1", "2x2"}) {
+    const std::string png = test::tmpPath(std::string("hostile-window-") + size + ".png");
+    std::filesystem::remove(png);
+    const Result r =
+        window(std::string("r --size ") + size + " --quit-after 10 --screenshot " + png);
+    ASSERT_EQ(r.status, 0) << size << ": " << r.out;
+    const render::Image img = render::readPng(png);
+    EXPECT_EQ(std::to_string(img.width) + "x" + std::to_string(img.height), size);
+  }
+}
+
+TEST(HostileWindow, EverySolverOnASceneItCannotStepIsRefusedNotAborted) {
+  for (const StepperInfo& s : steppers()) {
+    const Result r = window(std::string(1, s.letter) + " --system simple --quit-after 3");
+    if (s.mechanicalOnly) {
+      EXPECT_EQ(r.status, 2) << s.letter << ": " << r.out;
+      EXPECT_TRUE(contains(r.out, "needs a mechanical system")) << r.out;
+    } else {
+      EXPECT_EQ(r.status, 0) << s.letter << ": " << r.out;
+    }
+  }
+}
+
+TEST(HostileWindow, CyclingIntoASceneTheSolverCannotStepPassesOverIt) {
+  // From the cloth, `t` reaches every scene, the simple one included.
+  std::string keys;
+  for (int k = 0; k < 12; ++k) keys += "t ";
+  for (const char* solver : {"i", "v"}) {
+    const Result r = window(std::string(solver) + " --keys \"" + keys + "\" --quit-after 14");
+    EXPECT_EQ(r.status, 0) << solver << ": " << r.out;
+  }
+}
+
+TEST(HostileWindow, RunOptionsItDoesNotHonourAreRefused) {
+  for (const char* option : {"--until 3", "--steps 10", "--csv x.csv", "--every 2"}) {
+    const Result r = window(std::string("r ") + option + " --quit-after 3");
+    EXPECT_EQ(r.status, 2) << option << ": " << r.out;
+    EXPECT_TRUE(contains(r.out, "does not take it")) << r.out;
+  }
+  const Result help = window("--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_FALSE(contains(help.out, "--until")) << help.out;
+  EXPECT_FALSE(contains(help.out, "--csv")) << help.out;
+}
+
+TEST(HostileWindow, AScreenshotThatCannotBeWrittenIsAnError) {
+  Result r = window("r --quit-after 3 --screenshot /dev/full");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(contains(r.out, "cannot write screenshot '/dev/full': No space left on device"))
+      << r.out;
+  EXPECT_FALSE(contains(r.out, "saved")) << r.out;
+  // A missing folder is found before the window opens.
+  r = window("r --quit-after 3 --screenshot /nonexistent-dir/s.png");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(contains(r.out, "No such file or directory")) << r.out;
+}
+
+TEST(HostileWindow, AScreenshotNeverOverwritesTheScene) {
+  const std::string scene = test::tmpPath("hostile-window-scene.json");
+  std::ofstream(scene) << R"({"system": {"type": "cloth"}})";
+  const Result r = window("r --scene " + scene + " --quit-after 3 --screenshot " + scene);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(contains(r.out, "is the scene file")) << r.out;
+}
+
+TEST(HostileWindow, BadScenesAndValuesExitTwo) {
+  const std::string deep = test::tmpPath("hostile-window-deep.json");
+  std::ofstream(deep) << std::string(80000, '[');
+  for (const std::string& args :
+       {"r --scene " + deep, std::string("r --scene /dev/zero"), std::string("r --quit-after ''"),
+        std::string("r --quit-after 1e3"), std::string("r --scene ''"),
+        std::string("r --screenshot ''"), std::string("r --keys ''")}) {
+    const Result r = window(args + " --quit-after 3");
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+  }
+}
+
+TEST(HostileWindow, AScriptedRunThatDivergedExitsThreeWithTheMessage) {
+  // Paused at once, then single steps of forward Euler at h = 0.5: the cloth blows up.
+  const std::string steps = "space dot dot dot dot dot dot dot dot dot dot";
+  for (const std::string& keys : {steps, steps + " r"}) {  // also after a reset
+    const Result r = window("e 0.5 --keys \"" + keys + "\" --quit-after 14");
+    EXPECT_EQ(r.status, 3) << keys << ": " << r.out;
+    EXPECT_TRUE(contains(r.out, "a3: diverged at step")) << r.out;
+  }
+  // A run that did not diverge still exits 0.
+  EXPECT_EQ(window("r --keys \"space dot dot\" --quit-after 5").status, 0);
+}
+
+}  // namespace
+}  // namespace a3
