@@ -21,8 +21,9 @@ class SceneError : public std::runtime_error {
 inline constexpr std::size_t kMaxSceneBytes = std::size_t(1) << 20;  // 1 MiB
 inline constexpr int kMaxSceneDepth = 64;  ///< arrays and objects inside one another
 
-/// Parses scene JSON; source names the text in messages (a file name). Text longer than
-/// kMaxSceneBytes, nested deeper than kMaxSceneDepth or holding a NUL byte is a SceneError.
+/// Parses scene JSON; source names the text in messages (a file name; control characters are
+/// escaped there). Text longer than kMaxSceneBytes, nested deeper than kMaxSceneDepth or
+/// holding a NUL byte is a SceneError.
 SceneSpec parseScene(const std::string& text, const std::string& source);
 /// Reads and parses a scene file: a regular file of at most kMaxSceneBytes (directories,
 /// devices and pipes are refused before anything is read).

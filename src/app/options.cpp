@@ -242,7 +242,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
         // The changed scene must still be one a scene file could hold (its pins inside the new
         // grid): what --print-scene prints must read back, and the run must not fail later.
         try {
-          parseScene(sceneToJson(opts.spec), printable(opts.sceneFile, 1024));
+          parseScene(sceneToJson(opts.spec), opts.sceneFile);
         } catch (const SceneError& e) {
           throw BadArgument("--size " + std::to_string(cloth->n) + " does not fit the scene: " +
                             e.what());

@@ -167,8 +167,8 @@ class Reader {
       if (known) continue;
       std::string list;
       for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
-      throw SceneError(source_ + ": " + at(item.key()) + ": unknown field; expected one of " +
-                       list);
+      throw SceneError(source_ + ": " + at(printable(item.key(), 40)) +
+                       ": unknown field; expected one of " + list);
     }
   }
 
@@ -525,7 +525,8 @@ std::string systemType(const SystemParams& p) {
       p);
 }
 
-SceneSpec parseScene(const std::string& text, const std::string& source) {
+SceneSpec parseScene(const std::string& text, const std::string& file) {
+  const std::string source = printable(file, 1024);  // messages stay one line
   checkText(text, source);
   Json root;
   try {
@@ -609,7 +610,7 @@ SceneSpec loadSceneFile(const std::string& path) {
   }
   if (got > kMaxSceneBytes) throw SceneError(tooLarge);
   text.resize(got);
-  return parseScene(text, printable(path, 1024));
+  return parseScene(text, path);
 }
 
 std::string sceneToJson(const SceneSpec& spec) {

@@ -534,6 +534,21 @@ TEST(HostileMessages, ControlCharactersInANameStayInsideTheOneLineSummary) {
   EXPECT_EQ(lines(r.out), 1u) << r.out;
 }
 
+TEST(HostileMessages, ControlCharactersInScenesAreEscapedInParseErrors) {
+  for (const char* text : {"{\"system\": {\"type\": \"cloth\"}, \"a\\nb\": 1}",
+                           "{\"system\": {\"type\": \"cloth\", \"n\": \"x\\ny\"}}",
+                           "{\"system\": {\"type\": \"cl\\noth\"}}"}) {
+    try {
+      parseScene(text, "bad\nfile.json");
+      FAIL() << "accepted " << text;
+    } catch (const SceneError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+      EXPECT_TRUE(contains(what, "\\n")) << what;
+    }
+  }
+}
+
 TEST(HostileMessages, AnUnnamedSceneIsCalledByItsSystem) {
   const std::string dir = folder("unnamed");
   writeFile(dir + "/u.json", R"({"system": {"type": "chain"}})");
