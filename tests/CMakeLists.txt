@@ -69,7 +69,9 @@ target_compile_definitions(a3_hostile_tests PRIVATE
   A3_HEADLESS="$<TARGET_FILE:a3-headless>"
   A3_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(a3_hostile_tests a3-headless)
-gtest_discover_tests(a3_hostile_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS hostile)
+# It renders offscreen (OSMesa): the GL libraries' own leaks are suppressed as for the pictures.
+gtest_discover_tests(a3_hostile_tests DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS hostile ${A3_PICTURE_TEST_PROPERTIES})
 
 add_executable(a3_hostile_window_tests cli/hostile_window_test.cpp)
 target_link_libraries(a3_hostile_window_tests PRIVATE a3_core a3_render GTest::gtest_main)
