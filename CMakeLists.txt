@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(a3 LANGUAGES CXX)
+project(a3 VERSION 0.3.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -11,6 +11,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(A3_WERROR "Treat warnings as errors" OFF)
 option(A3_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# What to build besides a3::core (which needs Eigen and nlohmann-json alone); each part finds
+# only the dependencies it uses.
+option(A3_BUILD_APPS "a3, a3-headless and a3::render (GLUT, OpenGL, OSMesa, CLI11, stb)" ON)
+option(A3_BUILD_TESTS "the tests (GoogleTest; the command-line and picture tests need the apps)"
+       ON)
+option(A3_BUILD_BENCH "the benchmarks and tools (Google Benchmark, Boost, CLI11)" ON)
+option(A3_BUILD_FUZZER "the scene parser's libFuzzer target scene_fuzzer (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(A3_WERROR)
@@ -22,34 +29,52 @@ if(A3_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenGL REQUIRED)
-find_package(GLUT REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+if(A3_BUILD_APPS OR A3_BUILD_BENCH)
+  find_package(CLI11 REQUIRED)
+endif()
+if(A3_BUILD_APPS)
+  find_package(OpenGL REQUIRED)
+  find_package(GLUT REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
 
 # --- a3_core: physics only (Eigen), no GL, no I/O beyond scene parsing ---
 # Every src/core/*.cpp: adding a concept is adding its file.
 file(GLOB A3_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
 add_library(a3_core ${A3_CORE_SOURCES})
-target_include_directories(a3_core PUBLIC include)
+add_library(a3::core ALIAS a3_core)
+set_target_properties(a3_core PROPERTIES EXPORT_NAME core)
+target_include_directories(a3_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(a3_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 # No fused multiply-add contraction: the kernels built for several instruction sets (and
 # compilers) then give bit-identical results. sqrt sets no errno and no code reads the
 # floating-point exception flags, so loops with sqrt and selects vectorize.
-target_compile_options(a3_core PRIVATE -ffp-contract=off -fno-math-errno -fno-trapping-math)
+set(A3_CORE_FLAGS -ffp-contract=off -fno-math-errno -fno-trapping-math)
+target_compile_options(a3_core PRIVATE ${A3_CORE_FLAGS})
 # The force kernels split large systems over threads (a3/parallel.h); serial without OpenMP.
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(a3_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
+install(TARGETS a3_core EXPORT a3Targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+                                         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/a3 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+if(A3_BUILD_APPS)
 # --- output files written whole or not at all (both front ends and the PNG writer) ---
 add_library(a3_io STATIC src/io/output_file.cpp)
-target_include_directories(a3_io PUBLIC src/io)
+set_target_properties(a3_io PROPERTIES EXPORT_NAME io)
+target_include_directories(a3_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/io>
+                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/a3/render>)
 
 # --- the command line both front ends share ---
 add_library(a3_app STATIC src/app/options.cpp src/app/arguments.cpp src/app/csv_writer.cpp)
@@ -62,9 +87,16 @@ target_link_libraries(a3_app PUBLIC a3_core a3_io CLI11::CLI11)
 # would bind the calls to whichever comes first.
 add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/render/hud.cpp
                              src/render/image.cpp src/render/framebuffer.cpp)
-target_include_directories(a3_render PUBLIC src/render)
+add_library(a3::render ALIAS a3_render)
+set_target_properties(a3_render PROPERTIES EXPORT_NAME render)
+target_include_directories(a3_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/render>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/a3/render>)
 target_include_directories(a3_render SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})
 target_link_libraries(a3_render PUBLIC a3_core a3_io PkgConfig::STB)
+install(TARGETS a3_render a3_io EXPORT a3Targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+file(GLOB A3_RENDER_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/render/*.h)
+install(FILES ${A3_RENDER_HEADERS} src/io/output_file.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/a3/render)
 
 # Picture options and HUD text both front ends share.
 add_library(a3_view STATIC src/app/view_options.cpp src/app/hud_status.cpp)
@@ -82,17 +114,38 @@ target_link_libraries(a3-headless PRIVATE a3_view a3_offscreen)
 add_executable(a3 src/app/window_main.cpp)
 target_link_libraries(a3 PRIVATE a3_view GLUT::GLUT OpenGL::GL)
 
-# --- benchmarks ---
-add_subdirectory(bench/effects)
+endif()
+
+# --- the scene parser and printer under libFuzzer, built from the library's sources with the
+# library's flags (make fuzz) ---
+if(A3_BUILD_FUZZER)
+  set(A3_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined)
+  add_executable(scene_fuzzer tests/fuzz/scene_fuzzer.cpp ${A3_CORE_SOURCES})
+  target_include_directories(scene_fuzzer PRIVATE include)
+  target_compile_options(scene_fuzzer PRIVATE ${A3_CORE_FLAGS} ${A3_FUZZ_FLAGS} -g)
+  target_link_options(scene_fuzzer PRIVATE ${A3_FUZZ_FLAGS})
+  target_link_libraries(scene_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+endif()
+
+# --- the package: find_package(a3 CONFIG) gives a3::core (and a3::render when built) ---
+install(EXPORT a3Targets NAMESPACE a3:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/a3)
+set(A3_WITH_RENDER ${A3_BUILD_APPS})
+configure_package_config_file(cmake/a3Config.cmake.in ${PROJECT_BINARY_DIR}/a3Config.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/a3)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/a3ConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/a3Config.cmake ${PROJECT_BINARY_DIR}/a3ConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/a3)
 
 # --- tests ---
-include(CTest)
-if(BUILD_TESTING)
+if(A3_BUILD_TESTS)
+  enable_testing()
   add_subdirectory(tests)
 endif()
 
-# --- benchmarks: the work-precision tool and microbenchmarks ---
-add_subdirectory(bench)
-
-# --- tools ---
-add_subdirectory(bench/stability)
+# --- benchmarks and tools: the work-precision tool, microbenchmarks, stability limits ---
+if(A3_BUILD_BENCH)
+  add_subdirectory(bench/effects)
+  add_subdirectory(bench)
+  add_subdirectory(bench/stability)
+endif()

@@ -10,11 +10,11 @@ endif
 
 # Debian packages the build, the tests and the tools need.
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
-           nlohmann-json3-dev libbenchmark-dev clang libclang-rt-14-dev \
+           nlohmann-json3-dev libbenchmark-dev clang clang-format libclang-rt-14-dev \
            freeglut3-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev libstb-dev \
            xvfb xauth libboost-dev gnuplot-nox
 
-.PHONY: all deps build test run sanitize stability clean fuzz fuzz-seeds scenes bench bench-quick
+.PHONY: all deps build build-all test clang core-only format format-check run sanitize stability clean fuzz fuzz-build fuzz-seeds scenes bench bench-quick
 
 all: build
 
@@ -31,13 +31,20 @@ deps:
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
+# The two executables only; `make test` and `make bench` build the rest.
 build: $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target a3 a3-headless
+	@ln -sf $(BUILD)/a3-headless a3-headless
+	@ln -sf $(BUILD)/a3 a3
+
+# Everything: the library, the executables, every test and benchmark.
+build-all: $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 	@ln -sf $(BUILD)/a3-headless a3-headless
 	@ln -sf $(BUILD)/a3 a3
 
 test: deps
-	$(MAKE) --no-print-directory build
+	$(MAKE) --no-print-directory build-all
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	@if command -v clang++ >/dev/null 2>&1; then \
 	  $(MAKE) --no-print-directory fuzz; \
@@ -47,13 +54,13 @@ test: deps
 # Work-precision study: CSV, Markdown, one figure per system, the performance targets
 # (docs/work-precision/; under 10 minutes on 2 cores).
 bench: deps
-	$(MAKE) --no-print-directory build
+	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/a3-work-precision --out docs/work-precision --plot-dir $(BUILD)/work-precision --png
 	$(BUILD)/bench/a3-targets --out docs/work-precision/targets.md
 
 # A coarse sweep (about a minute) that checks the tool works; no timing is asserted.
 bench-quick: deps
-	$(MAKE) --no-print-directory build
+	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/a3-work-precision --quick --check --csv $(BUILD)/work-precision-quick.csv
 
 # With a display: the window. Without one: a few headless frames of the cloth.
@@ -74,6 +81,32 @@ run: deps
 	       "xvfb-run)"; \
 	fi
 
+# The second compiler: clang++ builds the library and its tests (warnings as errors) and runs
+# them; the window, the pictures and the benchmarks stay with g++.
+CLANG_BUILD = build-clang
+clang: deps
+	cmake -S . -B $(CLANG_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
+	  -DA3_WERROR=ON -DA3_BUILD_APPS=OFF -DA3_BUILD_BENCH=OFF
+	cmake --build $(CLANG_BUILD) -j $(JOBS)
+	cd $(CLANG_BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Every C++ file as .clang-format wants it (format: rewrite them so).
+FORMATTED = $(shell git ls-files '*.cpp' '*.h' 2>/dev/null)
+format-check:
+	clang-format --dry-run -Werror $(FORMATTED)
+format:
+	clang-format -i $(FORMATTED)
+
+# a3::core alone, as a library user builds it: only Eigen and nlohmann-json may be found.
+CORE_BUILD = build-core
+core-only:
+	cmake -S . -B $(CORE_BUILD) -DA3_BUILD_APPS=OFF -DA3_BUILD_TESTS=OFF -DA3_BUILD_BENCH=OFF \
+	  -DCMAKE_DISABLE_FIND_PACKAGE_GLUT=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenGL=ON \
+	  -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON \
+	  -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON -DCMAKE_DISABLE_FIND_PACKAGE_Boost=ON \
+	  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON
+	cmake --build $(CORE_BUILD) -j $(JOBS)
+
 sanitize: deps
 	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DA3_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(ASAN) -j $(JOBS)
@@ -82,11 +115,11 @@ sanitize: deps
 
 # The largest stable step of every solver on the default and the stiff cloth (a few minutes).
 stability: deps
-	$(MAKE) --no-print-directory build
+	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/stability_limits
 
 clean:
-	rm -rf $(BUILD) $(ASAN) a3 a3-headless $(FRAMES)
+	rm -rf $(BUILD) $(ASAN) $(CLANG_BUILD) $(CORE_BUILD) $(FUZZ_BUILD) a3 a3-headless $(FRAMES)
 
 # Rewrites the shipped scene files from the built-in scenes.
 scenes: build
@@ -94,13 +127,15 @@ scenes: build
 
 # --- fuzzing the scene parser (clang's libFuzzer) ---
 FUZZ_SECONDS ?= 60
-FUZZ_BIN = $(BUILD)/scene_fuzzer
-FUZZ_SOURCES = tests/fuzz/scene_fuzzer.cpp $(wildcard src/core/*.cpp)
+FUZZ_BUILD = build-fuzz
+FUZZ_BIN = $(FUZZ_BUILD)/scene_fuzzer
 
-$(FUZZ_BIN): $(FUZZ_SOURCES) $(wildcard include/a3/*.h)
-	@mkdir -p $(BUILD)
-	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -Iinclude \
-	  -I/usr/include/eigen3 $(FUZZ_SOURCES) -o $@
+# The fuzzer is a CMake target of its own build (clang, the library's sources and flags).
+fuzz-build:
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DA3_BUILD_FUZZER=ON -DA3_BUILD_APPS=OFF -DA3_BUILD_TESTS=OFF -DA3_BUILD_BENCH=OFF \
+	  $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target scene_fuzzer
 
 # Seeds too large to keep in the repository, made here: 80,000 levels of nesting, a file over
 # the 1 MiB size limit, a name holding a bracketed list of 20,000 numbers.
@@ -115,7 +150,7 @@ fuzz-seeds:
 
 # Every kept regression input and made seed once (whole, as files), then a bounded run from the
 # shipped scenes and those seeds (cut to -max_len).
-fuzz: $(FUZZ_BIN) fuzz-seeds
+fuzz: fuzz-build fuzz-seeds
 	@mkdir -p $(BUILD)/fuzz-corpus
 	@cp scenes/*.json $(BUILD)/fuzz-corpus/
 	$(FUZZ_BIN) tests/fuzz/regressions/* $(FUZZ_SEEDS)/*

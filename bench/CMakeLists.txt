@@ -22,7 +22,7 @@ target_link_libraries(a3-targets PRIVATE a3_core Boost::headers CLI11::CLI11)
 
 # The tool runs end to end on a tiny sweep and checks the observed orders against theory (a few
 # seconds, sanitizer builds included). `make bench-quick` and `make bench` run the real sweeps.
-if(BUILD_TESTING)
+if(A3_BUILD_TESTS)
   add_test(NAME work_precision_smoke
            COMMAND a3-work-precision --smoke --check
                    --csv ${CMAKE_CURRENT_BINARY_DIR}/work-precision-smoke.csv)

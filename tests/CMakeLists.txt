@@ -14,6 +14,16 @@ add_executable(a3_allocation_tests ${A3_ALLOC_TESTS})
 target_link_libraries(a3_allocation_tests PRIVATE a3_core GTest::gtest_main)
 gtest_discover_tests(a3_allocation_tests DISCOVERY_TIMEOUT 30)
 
+# The stability suite: hard cases for every stepper (stiff cloth, huge steps, degenerate
+# geometry, a long run, symmetry). Its own executable, label "stability"; the 100,000-step run
+# skips itself in unoptimized and sanitized builds.
+file(GLOB A3_STABILITY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*_test.cpp)
+add_executable(a3_stability_tests ${A3_STABILITY_TESTS})
+target_link_libraries(a3_stability_tests PRIVATE a3_core GTest::gtest_main)
+gtest_discover_tests(a3_stability_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS stability)
+
+# The command line, the pictures and the window: only with the apps.
+if(A3_BUILD_APPS)
 # Runs the executables as a user would.
 add_executable(a3_cli_tests cli/cli_test.cpp cli/scene_cli_test.cpp
                             cli/assignment_commands_test.cpp)
@@ -24,14 +34,6 @@ target_compile_definitions(a3_cli_tests PRIVATE
   A3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(a3_cli_tests a3-headless)
 gtest_discover_tests(a3_cli_tests DISCOVERY_TIMEOUT 30)
-
-# The stability suite: hard cases for every stepper (stiff cloth, huge steps, degenerate
-# geometry, a long run, symmetry). Its own executable, label "stability"; the 100,000-step run
-# skips itself in unoptimized and sanitized builds.
-file(GLOB A3_STABILITY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*_test.cpp)
-add_executable(a3_stability_tests ${A3_STABILITY_TESTS})
-target_link_libraries(a3_stability_tests PRIVATE a3_core GTest::gtest_main)
-gtest_discover_tests(a3_stability_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS stability)
 
 # Under the sanitizers, the GL libraries' own never-freed allocations are suppressed.
 set(A3_PICTURE_TEST_PROPERTIES TIMEOUT 120)
@@ -82,3 +84,14 @@ target_compile_definitions(a3_hostile_window_tests PRIVATE
 add_dependencies(a3_hostile_window_tests a3)
 gtest_discover_tests(a3_hostile_window_tests DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS hostile RUN_SERIAL TRUE ${A3_PICTURE_TEST_PROPERTIES})
+endif()
+
+# The installed package as another project uses it: cmake --install into a temporary prefix,
+# then configure, build and run tests/consumer against it.
+add_test(NAME InstalledPackage.ConsumerBuildsAndStepsACloth
+         COMMAND ${CMAKE_COMMAND} -DA3_BUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DA3_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DA3_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DA3_CXX=${CMAKE_CXX_COMPILER} -DA3_SANITIZE=${A3_SANITIZE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(InstalledPackage.ConsumerBuildsAndStepsACloth PROPERTIES TIMEOUT 600)

@@ -1,0 +1,20 @@
+# ctest's InstalledPackage test: install the build tree into a fresh prefix, then configure,
+# build and run the consumer project against that prefix alone.
+file(REMOVE_RECURSE ${A3_WORK_DIR})
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc})")
+  endif()
+endfunction()
+run("cmake --install" ${CMAKE_COMMAND} --install ${A3_BUILD_DIR} --prefix ${A3_WORK_DIR}/prefix)
+set(flags "")
+if(A3_SANITIZE)
+  set(flags "-fsanitize=address,undefined")
+endif()
+run("configuring the consumer" ${CMAKE_COMMAND} -S ${A3_CONSUMER_SOURCE} -B ${A3_WORK_DIR}/build
+    -DCMAKE_PREFIX_PATH=${A3_WORK_DIR}/prefix -DCMAKE_CXX_COMPILER=${A3_CXX}
+    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}")
+run("building the consumer" ${CMAKE_COMMAND} --build ${A3_WORK_DIR}/build)
+run("running the consumer" ${A3_WORK_DIR}/build/step_cloth)
