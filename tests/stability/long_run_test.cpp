@@ -18,7 +18,9 @@ TEST(LongRun, HundredThousandImplicitStepsEndAtRestInEquilibrium) {
   // same stepper code runs under the sanitizers in the shorter tests of this suite.
   GTEST_SKIP() << "the 100,000-step run is only part of optimized, unsanitized builds";
 #endif
-  auto owned = std::make_unique<ClothSystem>();
+  // The first cloth: without a strain limit its rest is a balance of forces alone (the default
+  // cloth's limit holds part of the weight by projection, which no force balance includes).
+  auto owned = std::make_unique<ClothSystem>(ClothParams::classic());
   ClothSystem& cloth = *owned;
   const double h = findStepper('i')->defaultStep;
   Simulation sim(std::move(owned), findStepper('i')->make(), h);
