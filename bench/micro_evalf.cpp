@@ -35,8 +35,8 @@ struct Fixture {
 
 void setCounters(benchmark::State& state, const Fixture& fx) {
   state.counters["springs"] = fx.springs->size();
-  state.counters["springs/s"] = benchmark::Counter(
-      static_cast<double>(fx.springs->size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["springs/s"] = benchmark::Counter(static_cast<double>(fx.springs->size()),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The whole derivative: dx/dt = v, dv/dt = M⁻¹ (gravity + drag + springs).

@@ -44,8 +44,8 @@ void BM_Step(benchmark::State& state) {
     }
   }
   state.counters["particles"] = sys->particleCount();
-  state.counters["particles/s"] = benchmark::Counter(sys->particleCount(),
-                                                     benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["particles/s"] =
+      benchmark::Counter(sys->particleCount(), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["evalF/step"] = static_cast<double>(stepper->evaluations()) / steps;
   state.counters["linear_iterations/step"] = static_cast<double>(linear) / steps;
 }
@@ -60,8 +60,8 @@ void everyStepperAndSize(benchmark::internal::Benchmark* b) {
 void BM_OdeintRK4Step(benchmark::State& state) {
   a3::setThreadCount(1);
   auto sys = unitCloth(static_cast<int>(state.range(0)));
-  using RK4 = odeint::runge_kutta4<a3::State, double, a3::State, double,
-                                   odeint::vector_space_algebra>;
+  using RK4 =
+      odeint::runge_kutta4<a3::State, double, a3::State, double, odeint::vector_space_algebra>;
   RK4 rk4;
   a3::State x = sys->state();
   double t = 0.0;

@@ -25,10 +25,10 @@
 #include "a3/parallel.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"
-#include "unit_cloth.h"
 #include "a3/tolerance_control.h"
 #include "cores.h"
 #include "scalar_springs.h"
+#include "unit_cloth.h"
 
 namespace {
 
@@ -42,8 +42,7 @@ double threadSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 double wallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // Seconds per call of work(), the minimum over `blocks` blocks of calls lasting about
@@ -115,10 +114,10 @@ struct Report {
   std::ostringstream md;
   void target(const std::string& what, const std::string& measured, const std::string& goal,
               bool met) {
-    md << "| " << what << " | " << measured << " | " << goal << " | " << (met ? "met" : "**not met**")
-       << " |\n";
-    std::cout << what << ": " << measured << " (target " << goal << ") " << (met ? "met" : "NOT MET")
-              << "\n"
+    md << "| " << what << " | " << measured << " | " << goal << " | "
+       << (met ? "met" : "**not met**") << " |\n";
+    std::cout << what << ": " << measured << " (target " << goal << ") "
+              << (met ? "met" : "NOT MET") << "\n"
               << std::flush;
   }
 };
@@ -196,7 +195,8 @@ int main(int argc, char** argv) {
     const double rate = springs.size() / best.evalF;
     r.target("evalF of 128 x 128 cloth, 1 thread",
              fmt(rate / 1e6, "%.0f") + " M springs/s on the fastest core (" +
-                 fmt(rate / 300e6, "%.2f") + " x the goal; " + fmt(best.plain / best.evalF, "%.2f") +
+                 fmt(rate / 300e6, "%.2f") + " x the goal; " +
+                 fmt(best.plain / best.evalF, "%.2f") +
                  " x the plain scalar spring loop measured alongside on that core); each core: " +
                  eachCore(cores, each),
              ">= 300 M springs/s", rate >= 300e6);
@@ -246,8 +246,8 @@ int main(int argc, char** argv) {
       // odeint steps its own state through the very same system object (evalF is pure), so
       // that both use the same scratch memory and only the steppers differ.
       const a3::ClothSystem& sys = *ours.sys;
-      using RK4 = odeint::runge_kutta4<a3::State, double, a3::State, double,
-                                       odeint::vector_space_algebra>;
+      using RK4 =
+          odeint::runge_kutta4<a3::State, double, a3::State, double, odeint::vector_space_algebra>;
       RK4 rk4;
       const a3::State x0 = sys.state();
       a3::State x = x0;
@@ -280,10 +280,10 @@ int main(int argc, char** argv) {
                      fmt(p.peer * 1e6, "%.1f") + " us)");
     }
     const Pair& best = pairs[fastest(pairSeconds)];
-    r.target("RK4 step / odeint runge_kutta4 step, " + std::to_string(n) + " x " +
-                 std::to_string(n),
-             fmt(best.ours / best.peer, "%.3f") + " on the fastest core; " + eachCore(cores, each),
-             "<= 1.05", best.ours / best.peer <= 1.05);
+    r.target(
+        "RK4 step / odeint runge_kutta4 step, " + std::to_string(n) + " x " + std::to_string(n),
+        fmt(best.ours / best.peer, "%.3f") + " on the fastest core; " + eachCore(cores, each),
+        "<= 1.05", best.ours / best.peer <= 1.05);
   }
 
   // --- 4. cost per step against the number of particles, explicit steppers -------------------
@@ -332,8 +332,8 @@ int main(int argc, char** argv) {
     const double slope = fits[fastest(sweepSeconds)].slope;
     r.target(std::string("step cost exponent, ") + std::string(info.name) +
                  ", n = 32 ... 256 (1 thread)",
-             fmt(slope, "%.3f") + " on the fastest core; " + eachCore(cores, each),
-             "1.00 +- 0.05", std::abs(slope - 1.0) <= 0.05);
+             fmt(slope, "%.3f") + " on the fastest core; " + eachCore(cores, each), "1.00 +- 0.05",
+             std::abs(slope - 1.0) <= 0.05);
   }
 
   // --- 5. the 15 × 15 cloth with RK4 -------------------------------------------------------
@@ -383,8 +383,7 @@ int main(int argc, char** argv) {
     r.target("implicit Euler step, 81 x 81 cloth, h = 1/60 (1 thread)",
              fmt(best * 1e3, "%.2f") + " ms on the fastest core (" + fmt(best * 1e3 / 10, "%.2f") +
                  " x the limit; " + fmt(static_cast<double>(linear) / kCycle, "%.1f") +
-                 " linear iterations/step over the first 2 s); each core: " +
-                 eachCore(cores, each),
+                 " linear iterations/step over the first 2 s); each core: " + eachCore(cores, each),
              "<= 10 ms", best <= 10e-3);
   } else {
     r.md << "| implicit Euler step, 81 x 81, h = 1/60 | no stepper `i` registered | <= 10 ms | |\n";

@@ -240,10 +240,9 @@ std::vector<Method> allMethods() {
     };
     methods.push_back(std::move(m));
   }
-  methods.push_back({"odeint-rk4", "Boost.Odeint runge_kutta4", false, 4,
-                     [](a3::ParticleSystem& sys, double T, double h) {
-                       return runOdeintRK4(sys, T, h);
-                     }});
+  methods.push_back(
+      {"odeint-rk4", "Boost.Odeint runge_kutta4", false, 4,
+       [](a3::ParticleSystem& sys, double T, double h) { return runOdeintRK4(sys, T, h); }});
   methods.push_back({"odeint-dopri5", "Boost.Odeint runge_kutta_dopri5", true, 0,
                      [](a3::ParticleSystem& sys, double T, double tol) {
                        return runOdeintAdaptive<OdeDopri5>(sys, T, tol, T / kSamples / 100);
@@ -257,15 +256,15 @@ std::vector<Method> allMethods() {
 struct Settings {
   bool quick = false;
   bool smoke = false;
-  int repeats = 3;             // timing repeats (the minimum is kept)
-  double repeatBudget = 0.5;   // CPU s: no further repeat once a setting has taken this long
-  double shortRun = 0.02;      // CPU s: repeat runs shorter than this in total
-  double runCap = 5.0;         // CPU s: no finer setting once the next would exceed this
-  int maxValues = 14;          // settings per method and system
-  int ladderStride = 1;        // take every k-th value of the 1-2-5 ladder
+  int repeats = 3;            // timing repeats (the minimum is kept)
+  double repeatBudget = 0.5;  // CPU s: no further repeat once a setting has taken this long
+  double shortRun = 0.02;     // CPU s: repeat runs shorter than this in total
+  double runCap = 5.0;        // CPU s: no finer setting once the next would exceed this
+  int maxValues = 14;         // settings per method and system
+  int ladderStride = 1;       // take every k-th value of the 1-2-5 ladder
   double referenceTol = 1e-13;
-  double checkTol = 1e-12;     // a second reference: the difference is the first's accuracy
-  int retimeRounds = 2;        // interleaved re-timings of every run of a system (retime)
+  double checkTol = 1e-12;  // a second reference: the difference is the first's accuracy
+  int retimeRounds = 2;     // interleaved re-timings of every run of a system (retime)
 };
 
 // Step sizes 5, 2, 1 × 10^k below hMax, coarse to fine.
@@ -384,8 +383,8 @@ Reference reference(const Case& c, const Settings& s) {
 // kept. A sweep times one method's settings together, so a slow drift of the machine's speed
 // (other work on it) between two methods' sweeps would show as a difference between the
 // methods; interleaved rounds expose every method to the same drift.
-void retime(const Case& c, const std::vector<Method>& methods, std::vector<Row>& rows,
-            size_t first, const Settings& s) {
+void retime(const Case& c, const std::vector<Method>& methods, std::vector<Row>& rows, size_t first,
+            const Settings& s) {
   for (int round = 0; round < s.retimeRounds; ++round)
     for (size_t k = first; k < rows.size(); ++k) {
       Row& row = rows[k];
@@ -426,8 +425,8 @@ void sweep(const Case& c, const Method& m, const Reference& ref, const Settings&
     rows.push_back(row);
     ++stable;
     const double cost = row.secondsPerSimSecond * c.T;
-    const double growth = k + 1 < values.size() ? (m.byTolerance ? 2.5 : values[k] / values[k + 1])
-                                                : 1.0;
+    const double growth =
+        k + 1 < values.size() ? (m.byTolerance ? 2.5 : values[k] / values[k + 1]) : 1.0;
     // Finer than the reference's own accuracy (or rounding) tells nothing; beyond the cap, too
     // long.
     if (row.error.atT < std::max(1e-12, 0.1 * ref.accuracy)) break;
@@ -518,9 +517,10 @@ void writeMarkdown(const std::string& path, const std::vector<Case>& cases,
       out << " | `" << a->solver << "` " << setting(*a) << ", " << fmt(a->secondsPerSimSecond)
           << " s/s";
       if (a != o)
-        out << " (a3: " << (o ? "`" + o->solver + "` " + setting(*o) + ", " +
-                                    fmt(o->secondsPerSimSecond) + " s/s"
-                              : std::string("none"))
+        out << " (a3: "
+            << (o ? "`" + o->solver + "` " + setting(*o) + ", " + fmt(o->secondsPerSimSecond) +
+                        " s/s"
+                  : std::string("none"))
             << ")";
     }
     out << " |\n";
@@ -531,8 +531,8 @@ void writeMarkdown(const std::string& path, const std::vector<Case>& cases,
 
   for (size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
-    out << "## " << c.name << "\n\n" << c.description << "; T = " << c.T << " s. Reference: "
-        << refs[i].how << ".\n\n"
+    out << "## " << c.name << "\n\n"
+        << c.description << "; T = " << c.T << " s. Reference: " << refs[i].how << ".\n\n"
         << "| solver | setting | steps | evalF | error at T | RMS error | s per sim s | "
            "diverged |\n|---|---|---|---|---|---|---|---|\n";
     for (const Row& r : rows) {
@@ -541,11 +541,11 @@ void writeMarkdown(const std::string& path, const std::vector<Case>& cases,
         out << "| `" << r.solver << "` | | | | | | | " << r.note << " |\n";
         continue;
       }
-      out << "| `" << r.solver << "` | " << setting(r) << " | " << r.steps << " | "
-          << r.evaluations << " | " << (r.diverged ? "-" : fmt(r.error.atT, "%.2e")) << " | "
-          << (r.diverged ? "-" : fmt(r.error.rms, "%.2e")) << " | "
-          << fmt(r.secondsPerSimSecond) << " | " << (r.diverged ? "**diverged**" : "")
-          << (r.note.empty() ? "" : " " + r.note) << " |\n";
+      out << "| `" << r.solver << "` | " << setting(r) << " | " << r.steps << " | " << r.evaluations
+          << " | " << (r.diverged ? "-" : fmt(r.error.atT, "%.2e")) << " | "
+          << (r.diverged ? "-" : fmt(r.error.rms, "%.2e")) << " | " << fmt(r.secondsPerSimSecond)
+          << " | " << (r.diverged ? "**diverged**" : "") << (r.note.empty() ? "" : " " + r.note)
+          << " |\n";
     }
     out << "\n";
   }

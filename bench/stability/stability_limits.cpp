@@ -213,9 +213,9 @@ int main(int argc, char** argv) {
   for (char c : solvers) {
     const StepperInfo* info = findStepper(c);
     std::printf("| %c %s |", c, std::string(info->name).c_str());
-    for (const Cloth cl : {Cloth{Cloth::kDefault, 15}, Cloth{Cloth::kDefault, 32},
-                           Cloth{Cloth::kDefault, 64}, Cloth{Cloth::kClassic, 15},
-                           Cloth{Cloth::kStiff, 15}}) {
+    for (const Cloth cl :
+         {Cloth{Cloth::kDefault, 15}, Cloth{Cloth::kDefault, 32}, Cloth{Cloth::kDefault, 64},
+          Cloth{Cloth::kClassic, 15}, Cloth{Cloth::kStiff, 15}}) {
       // The larger grids only for the solvers the assignment asks about.
       const bool wanted = cl.n == 15 || std::string("etrv").find(c) != std::string::npos;
       std::printf(" %s |", wanted ? format(search(cl, c, s), s).c_str() : "-");
@@ -246,9 +246,9 @@ int main(int argc, char** argv) {
     const Trial t = run(k.cloth, k.letter, k.h, s);
     std::printf("| %c, %s cloth, h = %.4g | %ld%s | %s %d / %.1f / %d | %ld | %.4f |\n", k.letter,
                 k.cloth.kind == Cloth::kStiff ? "stiff" : "default", k.h, t.steps,
-                t.stable ? "" : " (unstable)", k.what,
-                t.minInner, t.steps ? t.sumInner / static_cast<double>(t.steps) : 0.0, t.maxInner,
-                t.rejections, t.strain);
+                t.stable ? "" : " (unstable)", k.what, t.minInner,
+                t.steps ? t.sumInner / static_cast<double>(t.steps) : 0.0, t.maxInner, t.rejections,
+                t.strain);
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

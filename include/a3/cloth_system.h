@@ -23,9 +23,9 @@ enum class ClothPlane { kHorizontal, kVertical };
 /// to 0.034, forward Euler up to 0.017 at n = 15), dampers along them for the fast modes, and
 /// Provot's strain limit of 5%, without which such soft springs would hang like a rubber net.
 struct ClothParams {
-  int n = 15;            ///< an n×n grid of particles, n >= 2
-  double width = 2.0;    ///< side length of the square; spacing = width / (n - 1)
-  double mass = 1.0;     ///< total; each particle has mass / n²
+  int n = 15;          ///< an n×n grid of particles, n >= 2
+  double width = 2.0;  ///< side length of the square; spacing = width / (n - 1)
+  double mass = 1.0;   ///< total; each particle has mass / n²
   double kStructural = 8.0;
   double kShear = 4.0;
   double kFlex = 2.0;

@@ -23,19 +23,18 @@ struct SphereShape {
 };
 
 struct Geometry {
-  Eigen::Matrix3Xd points;                ///< one column per particle
-  std::vector<bool> pinned;               ///< per particle: held by a pin
-  std::vector<Segment> segments;          ///< springs and other links between points
-  std::vector<Eigen::Vector3i> triangles; ///< a surface over the points (cloth), may be empty
-  Eigen::Matrix3Xd normals;               ///< per-point unit normals when triangles exist
-  std::vector<SphereShape> spheres;       ///< colliders to draw
-  std::optional<double> floorHeight;      ///< y of the floor collider, when the scene has one
+  Eigen::Matrix3Xd points;                 ///< one column per particle
+  std::vector<bool> pinned;                ///< per particle: held by a pin
+  std::vector<Segment> segments;           ///< springs and other links between points
+  std::vector<Eigen::Vector3i> triangles;  ///< a surface over the points (cloth), may be empty
+  Eigen::Matrix3Xd normals;                ///< per-point unit normals when triangles exist
+  std::vector<SphereShape> spheres;        ///< colliders to draw
+  std::optional<double> floorHeight;       ///< y of the floor collider, when the scene has one
 };
 
 /// Area-weighted vertex normals of a triangle mesh: n_v = normalize(Σ_faces (b-a)×(c-a)).
 /// A vertex that touches no triangle (or only degenerate ones) gets the zero vector.
 void computeVertexNormals(const Eigen::Matrix3Xd& points,
-                          const std::vector<Eigen::Vector3i>& triangles,
-                          Eigen::Matrix3Xd& normals);
+                          const std::vector<Eigen::Vector3i>& triangles, Eigen::Matrix3Xd& normals);
 
 }  // namespace a3

@@ -44,10 +44,10 @@ class ImplicitEuler final : public TimeStepper {
   /// CG's first guess is the combination Δv₀ = V c of the Δv of the last k steps (the columns
   /// of V; those taken one after the other with this step's h, at most `steps` of them, 0 to
   /// 3) closest to this step's Δv in A's energy norm: (Vᵀ A V) c = Vᵀ b, a k × k system, for
-  /// k more products with A (and one for the guess's residual, as from any guess). It contains every extrapolation of the last k Δv, which is close
-  /// on a smooth motion; on a stiff cloth whose Δv alternate it is still no worse than the
-  /// best multiple of the last one. The default is 3; 0 starts from Δv = 0. The solution's
-  /// tolerance does not change.
+  /// k more products with A (and one for the guess's residual, as from any guess). It contains
+  /// every extrapolation of the last k Δv, which is close on a smooth motion; on a stiff cloth
+  /// whose Δv alternate it is still no worse than the best multiple of the last one. The default is
+  /// 3; 0 starts from Δv = 0. The solution's tolerance does not change.
   void setWarmStartHistory(int steps) { warmStartHistory_ = std::clamp(steps, 0, kHistory); }
 
  private:

@@ -5,9 +5,9 @@
 namespace a3 {
 
 struct JellyParams {
-  int a = 5, b = 5, c = 5;   ///< particles along x, y and z (each >= 2)
+  int a = 5, b = 5, c = 5;  ///< particles along x, y and z (each >= 2)
   double spacing = 0.25;
-  double mass = 0.02;        ///< per particle
+  double mass = 0.02;  ///< per particle
   // Soft, damped springs: the explicit solvers keep it at the steps a person types (the
   // trapezoidal rule and RK4 at h = 0.01 to 0.03, forward Euler at 0.001).
   double kStructural = 20.0;

@@ -121,8 +121,8 @@ class MechanicalSystem : public ParticleSystem {
   void evaluate(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt) const;
   /// The effects that split, over `threads` threads; with dxdt, dxdt = v too, and with
   /// `scale`, f = M⁻¹F.
-  void splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt,
-                        int threads, bool scale) const;
+  void splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt, int threads,
+                        bool scale) const;
 
   std::string name_;
   std::vector<Eigen::Vector3d> x0_, v0_;

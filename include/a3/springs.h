@@ -12,8 +12,8 @@ namespace a3 {
 struct SpringRun {
   int spring;  ///< first spring of the run in plan order
   int length;
-  int first;   ///< particle a of the run's first spring
-  int offset;  ///< b - a, the same for every spring of the run
+  int first;     ///< particle a of the run's first spring
+  int offset;    ///< b - a, the same for every spring of the run
   bool uniform;  ///< every spring of the run has the rest length and stiffness of its first
 };
 
@@ -28,8 +28,7 @@ class Springs final : public Effect {
 
   /// Adds a spring between particles i and j, with a damper of coefficient `damping` along it
   /// (0: none); returns its index.
-  int add(int i, int j, double restLength, double stiffness, SpringKind kind,
-          double damping = 0.0);
+  int add(int i, int j, double restLength, double stiffness, SpringKind kind, double damping = 0.0);
 
   /// F_i = -k (|d| - r) d/|d| - c ((v_i - v_j)·u) u, F_j = -F_i, with d = x_i - x_j and
   /// u = d/|d|. A spring of (near) zero length pushes along no direction: its force is
@@ -81,8 +80,8 @@ class Springs final : public Effect {
   mutable bool planned_ = false;
   mutable std::vector<Run> runs_;
   mutable std::vector<double> planRest_, planK_;  ///< rest length and stiffness, plan order
-  mutable std::vector<double> planC_;              ///< damping, plan order (when damped_)
-  mutable int reach_ = 0;                          ///< the largest |j - i| of a spring
+  mutable std::vector<double> planC_;             ///< damping, plan order (when damped_)
+  mutable int reach_ = 0;                         ///< the largest |j - i| of a spring
   // One slot's scratch (structure-of-arrays): the positions of a range and its reach, the
   // summed forces of the range.
   struct Scratch {

@@ -22,9 +22,9 @@ struct StrainLimitParams {
 /// by moving its ends along d, in proportion to their inverse masses (pinned ends, of inverse
 /// mass 0, never move; the momentum is kept). Jacobi sweeps (see strain_limit.cpp) repeat until
 /// no spring is beyond the limit (to `tolerance` of it) or the sweeps run out; violation()
-/// tells how far beyond the worst one still is. The velocities then follow the positions: each particle's
-/// v gains Δx / h, its total correction over the step's length, as Provot does, so that a
-/// correction is not undone by the velocity that caused it.
+/// tells how far beyond the worst one still is. The velocities then follow the positions: each
+/// particle's v gains Δx / h, its total correction over the step's length, as Provot does, so that
+/// a correction is not undone by the velocity that caused it.
 class StrainLimit final : public Constraint {
  public:
   /// Limits the structural (and shear) springs of `springs`; inverseMasses as the system's.

@@ -55,7 +55,7 @@ class SymmetricBlockMatrix {
   };
   int n_ = 0;
   std::vector<Run> runs_;
-  std::vector<int> upperSlot_;  // per Jacobian block
+  std::vector<int> upperSlot_;               // per Jacobian block
   std::vector<int> upperRow_, upperColumn_;  // per upper slot
   // Entry (a, c) of diagonal block i at diag_[(3a + c) n + i]; of upper slot s at
   // upper_[(3a + c) m + s], m = upperBlocks().

@@ -18,7 +18,7 @@ struct StepStats {
   /// The step could not be computed (a norm, residual or update overflowed or is not
   /// finite): the state it leaves is not finite, and Simulation reports a divergence.
   bool diverged = false;
-  std::string message;       ///< why, when !converged or diverged
+  std::string message;  ///< why, when !converged or diverged
 };
 
 class TimeStepper {

@@ -11,14 +11,13 @@ void CsvWriter::write(long step, const ParticleSystem& system) {
   const State& X = system.state();
   const bool secondOrder = dynamic_cast<const MechanicalSystem*>(&system) != nullptr;
   if (!headerDone_) {
-    std::fputs(secondOrder ? "step,t,particle,x,y,z,vx,vy,vz\n" : "step,t,particle,x,y,z\n",
-               out);
+    std::fputs(secondOrder ? "step,t,particle,x,y,z,vx,vy,vz\n" : "step,t,particle,x,y,z\n", out);
     headerDone_ = true;
   }
   const Eigen::Matrix3Xd x = system.particlePositions(X);
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
-    std::fprintf(out, "%ld,%.17g,%ld,%.17g,%.17g,%.17g", step, system.time(),
-                 static_cast<long>(i), x(0, i), x(1, i), x(2, i));
+    std::fprintf(out, "%ld,%.17g,%ld,%.17g,%.17g,%.17g", step, system.time(), static_cast<long>(i),
+                 x(0, i), x(1, i), x(2, i));
     if (secondOrder) {
       const auto v = velocities(X).col(i);
       std::fprintf(out, ",%.17g,%.17g,%.17g", v[0], v[1], v[2]);

@@ -28,11 +28,11 @@ namespace {
 
 /// The options only a3-headless has: where the pictures go.
 struct FrameOptions {
-  std::string png;     ///< the final frame
-  std::string frames;  ///< a directory for a numbered series
-  double fps = 30.0;   ///< frames per simulated second in the series
+  std::string png;         ///< the final frame
+  std::string frames;      ///< a directory for a numbered series
+  double fps = 30.0;       ///< frames per simulated second in the series
   bool overwrite = false;  ///< --frames may replace the frames a folder already holds
-  bool hud = false;    ///< draw the status text into the pictures
+  bool hud = false;        ///< draw the status text into the pictures
 };
 
 /// Draws the current state into the offscreen context and returns the picture.
@@ -97,8 +97,8 @@ void checkDistinct(const a3::app::Options& opts, const FrameOptions& frames) {
     if (name.rfind("frame_", 0) == 0 &&
         a3::io::sameFile(scene.has_parent_path() ? scene.parent_path().string() : ".",
                          frames.frames))
-      throw a3::app::BadArgument("--frames " + quoted(frames.frames) +
-                                 " holds the scene file " + quoted(name) +
+      throw a3::app::BadArgument("--frames " + quoted(frames.frames) + " holds the scene file " +
+                                 quoted(name) +
                                  "; expected another folder: an output never overwrites an input");
   }
 }
@@ -116,8 +116,8 @@ long prepareFrames(const FrameOptions& frames) {
   std::error_code ec;
   fs::create_directories(frames.frames, ec);
   if (ec || !fs::is_directory(frames.frames))
-    throw a3::io::OutputError("cannot create the frames directory " + quoted(frames.frames) +
-                              ": " + (ec ? ec.message() : "not a directory"));
+    throw a3::io::OutputError("cannot create the frames directory " + quoted(frames.frames) + ": " +
+                              (ec ? ec.message() : "not a directory"));
   std::vector<fs::path> old;
   for (fs::directory_iterator it(frames.frames, ec), end; !ec && it != end; it.increment(ec))
     if (isFrameFile(it->path())) old.push_back(it->path());
@@ -164,8 +164,9 @@ int main(int argc, char** argv) {
                "let --frames replace the frame_*.png files a folder already holds (they are "
                "removed first)")
       ->needs(dir);
-  cli.add_flag("--hud", frames.hud, "draw the status text (system, solver, h, t, energy) into "
-                                    "the pictures");
+  cli.add_flag("--hud", frames.hud,
+               "draw the status text (system, solver, h, t, energy) into "
+               "the pictures");
   if (auto status = app::parse(cli, argc, argv, opts, solverArg, stepArg)) return *status;
   if (opts.printScene) {
     std::fputs(sceneToJson(opts.spec).c_str(), stdout);
@@ -194,8 +195,8 @@ int main(int argc, char** argv) {
 
     std::unique_ptr<FrameRenderer> pictures;
     if (!frames.png.empty() || !frames.frames.empty())
-      pictures = std::make_unique<FrameRenderer>(opts.imageWidth, opts.imageHeight, camera,
-                                                 view, frames.hud);
+      pictures = std::make_unique<FrameRenderer>(opts.imageWidth, opts.imageHeight, camera, view,
+                                                 frames.hud);
     // The series samples the state at t_k = k / fps: frame k is the first state with t >= t_k
     // (up to round-off), so its rate does not depend on h.
     long nextFrame = 0;
@@ -216,7 +217,7 @@ int main(int argc, char** argv) {
     const long total = opts.steps;
     if (csv) csv->write(0, sim.system());
     const auto start = std::chrono::steady_clock::now();
-    long warned = 0;            // steps whose inner solve did not converge
+    long warned = 0;  // steps whose inner solve did not converge
     std::string firstWarning;
     for (long k = 1; k <= total; ++k) {
       if (!sim.step()) {
@@ -245,8 +246,8 @@ int main(int argc, char** argv) {
     }
     std::printf("system=%s solver=%c (%s) h=%g steps=%ld t=%.6g wall=%.4fs\n",
                 sceneLabel(opts.spec).c_str(), opts.solver,
-                std::string(sim.stepper().name()).c_str(), opts.h, sim.steps(),
-                sim.system().time(), wall);
+                std::string(sim.stepper().name()).c_str(), opts.h, sim.steps(), sim.system().time(),
+                wall);
     if (!frames.png.empty()) std::printf("wrote %s\n", printable(frames.png, 1024).c_str());
     if (!frames.frames.empty()) {
       std::printf("wrote %ld frames to %s", nextFrame, printable(frames.frames, 1024).c_str());

@@ -17,10 +17,10 @@ std::vector<std::string> hudStatus(const Simulation& sim, char solver, const Fra
   const ParticleSystem& sys = sim.system();
   std::vector<std::string> lines;
   lines.push_back("system " + std::string(sys.name()) + "   solver " + solver + " (" +
-                  std::string(sim.stepper().name()) + ")   h " +
-                  format("%g", sim.stepSize()));
-  lines.push_back(format("t %.3f s   energy %.5g J", sys.time(), sys.energy(sys.state(), sys.time())) +
-                  "   step " + std::to_string(sim.steps()));
+                  std::string(sim.stepper().name()) + ")   h " + format("%g", sim.stepSize()));
+  lines.push_back(
+      format("t %.3f s   energy %.5g J", sys.time(), sys.energy(sys.state(), sys.time())) +
+      "   step " + std::to_string(sim.steps()));
   if (timing) {
     lines.push_back(format("%.0f steps/frame   %.3f ms/step   %.0f fps", timing->stepsPerFrame,
                            timing->msPerStep, timing->fps) +

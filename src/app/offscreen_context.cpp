@@ -19,11 +19,10 @@ OffscreenContext::OffscreenContext(int width, int height)
   impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!impl_->context) throw std::runtime_error("cannot create an OSMesa context");
   impl_->buffer.resize(std::size_t(width) * height * 4);
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width,
-                         height)) {
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
     OSMesaDestroyContext(impl_->context);
-    throw std::runtime_error("cannot make the OSMesa context current at " +
-                             std::to_string(width) + "x" + std::to_string(height));
+    throw std::runtime_error("cannot make the OSMesa context current at " + std::to_string(width) +
+                             "x" + std::to_string(height));
   }
   // Rows of the buffer from the top of the picture down, as PNG stores them.
   OSMesaPixelStore(OSMESA_Y_UP, 0);

@@ -58,7 +58,8 @@ void applySize(const std::string& text, Options& opts) {
     opts.imageHeight = b;
     return;
   }
-  throw BadArgument("--size '" + printable(text, 40) + "' is neither a cloth grid size N (e.g. "
+  throw BadArgument("--size '" + printable(text, 40) +
+                    "' is neither a cloth grid size N (e.g. "
                     "15) nor an image size WxH (e.g. 800x600)");
 }
 
@@ -107,8 +108,8 @@ void refuseEmptyValues(const CLI::App& app, const std::string& letters) {
     if (o->get_expected_min() == 0) continue;  // a flag
     for (const std::string& v : o->results()) {
       if (!v.empty()) continue;
-      const std::string expected = o->get_name() == "solver" ? "a solver letter: " + letters
-                                                             : "a value: " + describe(*o);
+      const std::string expected =
+          o->get_name() == "solver" ? "a solver letter: " + letters : "a value: " + describe(*o);
       throw BadArgument(o->get_name() + ": found an empty value; expected " + expected);
     }
   }
@@ -167,8 +168,7 @@ void selectScene(Options& opts, const SceneInfo& scene) {
   if (!opts.stepGiven) opts.h = defaultStep(opts.spec, *findStepper(opts.solver));
 }
 
-void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
-                      std::string& stepArg) {
+void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg, std::string& stepArg) {
   std::string solverHelp = "solver letter: ";
   for (const StepperInfo& s : steppers()) {
     solverHelp += "\n  ";
@@ -206,9 +206,9 @@ void addRunOptions(CLI::App& app, Options& opts, bool honoured) {
   steps->excludes(until);
   auto* csv = app.add_option(
       "--csv", opts.csv, "write the trajectory: step,t,particle,x,y,z[,vx,vy,vz], full precision");
-  auto* every =
-      app.add_option("--every", opts.everyArg, "record every K-th step in the CSV (K >= 1, "
-                                               "default 1)");
+  auto* every = app.add_option("--every", opts.everyArg,
+                               "record every K-th step in the CSV (K >= 1, "
+                               "default 1)");
   if (!honoured)
     for (CLI::Option* o : {steps, until, csv, every}) o->group("");  // hidden from --help
 }
@@ -219,8 +219,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
   try {
     app.parse(argc, argv);
     refuseEmptyValues(app, stepperLetters());
-    const StepperInfo* stepper =
-        solverArg.size() == 1 ? findStepper(solverArg[0]) : nullptr;
+    const StepperInfo* stepper = solverArg.size() == 1 ? findStepper(solverArg[0]) : nullptr;
     if (!stepper)
       throw BadArgument("unknown solver '" + printable(solverArg, 40) + "'; expected one of " +
                         stepperLetters());
@@ -243,8 +242,8 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
         try {
           parseScene(sceneToJson(opts.spec), opts.sceneFile);
         } catch (const SceneError& e) {
-          throw BadArgument("--size " + std::to_string(cloth->n) + " does not fit the scene: " +
-                            e.what());
+          throw BadArgument("--size " + std::to_string(cloth->n) +
+                            " does not fit the scene: " + e.what());
         }
       }
     } else {
@@ -264,8 +263,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
     }
     if (opts.runOptions) {
       if (app.count("--every"))
-        opts.every =
-            parseWhole("--every", opts.everyArg, 1, kMaxSteps, "a whole number of steps");
+        opts.every = parseWhole("--every", opts.everyArg, 1, kMaxSteps, "a whole number of steps");
       if (!opts.printScene) opts.steps = stepCount(app, opts);
     }
   } catch (const CLI::CallForHelp&) {
@@ -317,8 +315,8 @@ std::string stabilityAdvice(char letter, const SceneSpec& spec) {
   char buf[200];
   const auto limit = spec.stableSteps.find(letter);
   if (limit != spec.stableSteps.end()) {
-    std::snprintf(buf, sizeof buf, "on %s, %c is stable up to h = %.2g", spec.name.c_str(),
-                  letter, limit->second);
+    std::snprintf(buf, sizeof buf, "on %s, %c is stable up to h = %.2g", spec.name.c_str(), letter,
+                  limit->second);
     advice = buf;
   }
   if (spec.solver != letter) {
@@ -349,8 +347,8 @@ Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
     throw std::invalid_argument("solver " + std::string(1, stepper->letter) + " (" +
                                 std::string(stepper->name) +
                                 ") needs a mechanical system (particles with masses and "
-                                "forces); system '" + std::string(made.system->name()) +
-                                "' is not one");
+                                "forces); system '" +
+                                std::string(made.system->name()) + "' is not one");
   if (camera) *camera = made.camera;
   return Simulation(std::move(made.system), std::move(solver), opts.h);
 }

@@ -22,12 +22,12 @@ inline constexpr double kDefaultUntil = 5.0;
 
 struct Options {
   char solver = 'r';
-  double h = 0.0;  ///< the solver's default when not given
+  double h = 0.0;          ///< the solver's default when not given
   bool stepGiven = false;  ///< the user gave a step size (it then holds for every scene)
   std::string system = "cloth";
-  std::string sceneFile;    ///< --scene FILE
-  bool printScene = false;  ///< --print-scene
-  SceneSpec spec;           ///< the scene to run: --scene's file or --system's built-in
+  std::string sceneFile;           ///< --scene FILE
+  bool printScene = false;         ///< --print-scene
+  SceneSpec spec;                  ///< the scene to run: --scene's file or --system's built-in
   std::vector<std::string> sizes;  ///< raw --size values: N (cloth grid) or WxH (image)
   SceneOptions scene;
   int imageWidth = 800, imageHeight = 600;
@@ -41,8 +41,7 @@ struct Options {
 };
 
 /// Adds the shared positionals and options to app, writing into opts.
-void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg,
-                      std::string& stepArg);
+void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg, std::string& stepArg);
 /// Adds --steps, --until, --csv and --every. When not honoured (the window, which runs in real
 /// time) they are hidden and parse refuses them with a message saying so.
 void addRunOptions(CLI::App& app, Options& opts, bool honoured);

@@ -13,7 +13,7 @@ namespace a3::app {
 struct ViewOptions {
   bool wireframe = false;
   bool smooth = false;
-  int showSprings = -1;  ///< particle whose springs are highlighted, or -1
+  int showSprings = -1;        ///< particle whose springs are highlighted, or -1
   std::string showSpringsArg;  ///< --show-springs as given, read by checkViewOptions
 
   /// The renderer's settings, with the reference floor for the scene's camera.

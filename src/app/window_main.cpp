@@ -78,11 +78,16 @@ const std::vector<std::string> kHelp = {
 
 /// A key from --keys: one character, or space / esc / dot by name.
 bool parseKeyToken(const std::string& token, unsigned char& key) {
-  if (token == "space") key = ' ';
-  else if (token == "esc") key = 27;
-  else if (token == "dot") key = '.';
-  else if (token.size() == 1) key = static_cast<unsigned char>(token[0]);
-  else return false;
+  if (token == "space")
+    key = ' ';
+  else if (token == "esc")
+    key = 27;
+  else if (token == "dot")
+    key = '.';
+  else if (token.size() == 1)
+    key = static_cast<unsigned char>(token[0]);
+  else
+    return false;
   return true;
 }
 
@@ -110,8 +115,10 @@ class Window {
     if (finished_) return;  // glutLeaveMainLoop ends the loop only after this round
     displayed_ = true;
     if (nextKey_ < keys_.size()) key(keys_[nextKey_++]);
-    if (!paused_) advance();
-    else last_ = Clock::now();
+    if (!paused_)
+      advance();
+    else
+      last_ = Clock::now();
     // A scripted run tells a script that it diverged (exit 3, the message on stderr), even if
     // the keys went on after it.
     if (sim_->divergence() && !divergence_) divergence_ = *sim_->divergence();
@@ -163,7 +170,9 @@ class Window {
       case 's':
         if (mech) mech->swing().toggle(mech->time());
         break;
-      case 'w': wireframe_ = !wireframe_; break;
+      case 'w':
+        wireframe_ = !wireframe_;
+        break;
       case 'r':
         endDrag();
         sim_->reset();
@@ -180,10 +189,16 @@ class Window {
           timing_.stepsPerFrame = 1;
         }
         break;
-      case 'h': help_ = !help_; break;
-      case 'p': screenshotRequested_ = true; break;
+      case 'h':
+        help_ = !help_;
+        break;
+      case 'p':
+        screenshotRequested_ = true;
+        break;
       case 'q':
-      case 27: quit_ = true; break;
+      case 27:
+        quit_ = true;
+        break;
       case 'd':
         std::printf("wind %s\n", a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off");
         break;
@@ -207,13 +222,26 @@ class Window {
     const Eigen::Vector3d right = away.cross(Eigen::Vector3d::UnitY());
     Eigen::Vector3d delta = Eigen::Vector3d::Zero();
     switch (key) {
-      case GLUT_KEY_LEFT: delta = -step * right; break;
-      case GLUT_KEY_RIGHT: delta = step * right; break;
-      case GLUT_KEY_UP: delta = step * away; break;
-      case GLUT_KEY_DOWN: delta = -step * away; break;
-      case GLUT_KEY_PAGE_UP: delta = step * Eigen::Vector3d::UnitY(); break;
-      case GLUT_KEY_PAGE_DOWN: delta = -step * Eigen::Vector3d::UnitY(); break;
-      default: return;
+      case GLUT_KEY_LEFT:
+        delta = -step * right;
+        break;
+      case GLUT_KEY_RIGHT:
+        delta = step * right;
+        break;
+      case GLUT_KEY_UP:
+        delta = step * away;
+        break;
+      case GLUT_KEY_DOWN:
+        delta = -step * away;
+        break;
+      case GLUT_KEY_PAGE_UP:
+        delta = step * Eigen::Vector3d::UnitY();
+        break;
+      case GLUT_KEY_PAGE_DOWN:
+        delta = -step * Eigen::Vector3d::UnitY();
+        break;
+      default:
+        return;
     }
     a3::moveSphere(sim_->system(), delta);
     glutPostRedisplay();
@@ -235,8 +263,9 @@ class Window {
       drag_ = beginGrab(x, y) ? Drag::kGrab : Drag::kNone;
       return;
     }
-    drag_ = button == GLUT_LEFT_BUTTON ? Drag::kOrbit
-            : button == GLUT_RIGHT_BUTTON ? Drag::kZoom : Drag::kNone;
+    drag_ = button == GLUT_LEFT_BUTTON    ? Drag::kOrbit
+            : button == GLUT_RIGHT_BUTTON ? Drag::kZoom
+                                          : Drag::kNone;
   }
 
   void motion(int x, int y) {
@@ -251,8 +280,11 @@ class Window {
       case Drag::kZoom:
         camera_.distance = std::clamp(camera_.distance * std::exp(0.01 * dy), 0.3, 200.0);
         break;
-      case Drag::kGrab: moveGrab(x, y); break;
-      case Drag::kNone: break;
+      case Drag::kGrab:
+        moveGrab(x, y);
+        break;
+      case Drag::kNone:
+        break;
     }
     glutPostRedisplay();
   }
@@ -420,8 +452,8 @@ class Window {
     const a3::render::View v = a3::render::makeView(camera_, width_, height_);
     sim_->system().geometry(sim_->system().state(), geometry_);
     // Pixel centres are at +0.5; pinned particles cannot be pulled.
-    const int best = a3::render::pickPoint(v, geometry_.points, geometry_.pinned, x + 0.5, y + 0.5,
-                                           kGrabRadius);
+    const int best =
+        a3::render::pickPoint(v, geometry_.points, geometry_.pinned, x + 0.5, y + 0.5, kGrabRadius);
     if (best < 0) return false;
     // The target moves in the plane through the particle that faces the camera.
     grabPoint_ = geometry_.points.col(best);
@@ -534,8 +566,10 @@ int main(int argc, char** argv) {
     while (in >> token) {
       unsigned char k = 0;
       if (!parseKeyToken(token, k)) {
-        std::fprintf(stderr, "a3: error: --keys: '%s' is not a key; expected single characters "
-                             "or space, esc, dot\n", printable(token, 40).c_str());
+        std::fprintf(stderr,
+                     "a3: error: --keys: '%s' is not a key; expected single characters "
+                     "or space, esc, dot\n",
+                     printable(token, 40).c_str());
         return 2;
       }
       keys.push_back(k);
@@ -544,8 +578,8 @@ int main(int argc, char** argv) {
 
   try {
     if (cli.count("--quit-after"))
-      script.quitAfter = app::parseWhole("--quit-after", quitAfterArg, 1, LONG_MAX,
-                                         "a whole number of frames");
+      script.quitAfter =
+          app::parseWhole("--quit-after", quitAfterArg, 1, LONG_MAX, "a whole number of frames");
     CameraSpec camera;
     const Simulation probe = app::makeSimulation(opts, &camera);
     if (auto bad = app::checkViewOptions(view, probe.system().particleCount()))

@@ -36,8 +36,7 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
                                       : Eigen::Vector3d(0, -spacing, 0);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, 0) + i * rowStep,
-                  p.mass / particles);
+      addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, 0) + i * rowStep, p.mass / particles);
   for (const auto& rc : p.effectivePins()) {
     if (rc[0] < 0 || rc[0] >= n || rc[1] < 0 || rc[1] >= n)
       throw std::invalid_argument("cloth pin outside the grid");

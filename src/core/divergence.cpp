@@ -1,9 +1,9 @@
 #include "a3/divergence.h"
 
-#include "a3/particle_system.h"
-
 #include <cmath>
 #include <cstdio>
+
+#include "a3/particle_system.h"
 
 namespace a3 {
 

@@ -277,8 +277,9 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   // once with Δv = 0: that, like a non-finite residual or Δv, is a divergence.
   const double bNorm = b_.norm();
   if (!std::isfinite(bNorm)) {
-    fail(ms, h, "implicit Euler: the right-hand side h (F + h dF/dx v) is not finite or its norm "
-             "overflows (the forces are too large)");
+    fail(ms, h,
+         "implicit Euler: the right-hand side h (F + h dF/dx v) is not finite or its norm "
+         "overflows (the forces are too large)");
     return;
   }
   warmStart(ms, t, h);
@@ -287,8 +288,9 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   const double residual = r_.norm();
   stats_.linearIterations = iterations;
   if (!std::isfinite(residual) || !dv_.allFinite()) {
-    fail(ms, h, "implicit Euler: conjugate gradients gave a residual or a velocity change that "
-             "is not finite");
+    fail(ms, h,
+         "implicit Euler: conjugate gradients gave a residual or a velocity change that "
+         "is not finite");
     return;
   }
   if (!(residual <= target)) {

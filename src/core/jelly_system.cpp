@@ -35,29 +35,28 @@ JellySystem::JellySystem(const JellyParams& p) : MechanicalSystem("jelly"), para
   auto springs = std::make_unique<Springs>();
   auto link = [&](int i, int j, int k, int di, int dj, int dk, double stiffness, SpringKind kind) {
     const int i1 = i + di, j1 = j + dj, k1 = k + dk;
-    if (stiffness == 0 || i1 < 0 || i1 >= p.a || j1 < 0 || j1 >= p.b || k1 < 0 || k1 >= p.c)
-      return;
+    if (stiffness == 0 || i1 < 0 || i1 >= p.a || j1 < 0 || j1 >= p.b || k1 < 0 || k1 >= p.c) return;
     // r = s · spacing · |(di, dj, dk)|, from the grid rather than from the rounded positions:
     // the same bits for every spring of an offset, so the springs' runs are uniform.
     const double rest =
         p.restLengthScale * p.spacing * std::sqrt(double(di * di + dj * dj + dk * dk));
     springs->add(indexOf(i, j, k), indexOf(i1, j1, k1), rest, stiffness, kind,
-                  p.damping * stiffness);
+                 p.damping * stiffness);
   };
   for (int i = 0; i < p.a; ++i) {
     for (int j = 0; j < p.b; ++j) {
       for (int k = 0; k < p.c; ++k) {
         // Each unordered pair once: the offset's first non-zero component is positive.
-        for (const auto& d : {Eigen::Vector3i(1, 0, 0), Eigen::Vector3i(0, 1, 0),
-                              Eigen::Vector3i(0, 0, 1)}) {
+        for (const auto& d :
+             {Eigen::Vector3i(1, 0, 0), Eigen::Vector3i(0, 1, 0), Eigen::Vector3i(0, 0, 1)}) {
           link(i, j, k, d.x(), d.y(), d.z(), p.kStructural, SpringKind::kStructural);
           link(i, j, k, 2 * d.x(), 2 * d.y(), 2 * d.z(), p.kFlex, SpringKind::kFlex);
         }
-        for (const auto& d : {Eigen::Vector3i(1, 1, 0), Eigen::Vector3i(1, -1, 0),
-                              Eigen::Vector3i(1, 0, 1), Eigen::Vector3i(1, 0, -1),
-                              Eigen::Vector3i(0, 1, 1), Eigen::Vector3i(0, 1, -1),
-                              Eigen::Vector3i(1, 1, 1), Eigen::Vector3i(1, 1, -1),
-                              Eigen::Vector3i(1, -1, 1), Eigen::Vector3i(1, -1, -1)})
+        for (const auto& d :
+             {Eigen::Vector3i(1, 1, 0), Eigen::Vector3i(1, -1, 0), Eigen::Vector3i(1, 0, 1),
+              Eigen::Vector3i(1, 0, -1), Eigen::Vector3i(0, 1, 1), Eigen::Vector3i(0, 1, -1),
+              Eigen::Vector3i(1, 1, 1), Eigen::Vector3i(1, 1, -1), Eigen::Vector3i(1, -1, 1),
+              Eigen::Vector3i(1, -1, -1)})
           link(i, j, k, d.x(), d.y(), d.z(), p.kShear, SpringKind::kShear);
       }
     }

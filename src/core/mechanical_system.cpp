@@ -33,8 +33,7 @@ void scaleByInverseMass(double* a, const double* w, int begin, int end) {
 MechanicalSystem::MechanicalSystem(std::string name)
     : name_(std::move(name)), swing_(Eigen::Vector3d::UnitZ(), 0.6, 2.0) {}
 
-int MechanicalSystem::addParticle(const Eigen::Vector3d& x, double mass,
-                                  const Eigen::Vector3d& v) {
+int MechanicalSystem::addParticle(const Eigen::Vector3d& x, double mass, const Eigen::Vector3d& v) {
   if (!(mass > 0.0)) throw std::invalid_argument("particle mass must be positive");
   x0_.push_back(x);
   v0_.push_back(v);
@@ -146,8 +145,8 @@ void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, 
   }
   double before = 0.0;
   for (int k = 0; k < threads; ++k) {
-    cut[k] = measured ? std::min(n, static_cast<int>(n * (before / total)))
-                      : shareBegin(n, k, threads);
+    cut[k] =
+        measured ? std::min(n, static_cast<int>(n * (before / total))) : shareBegin(n, k, threads);
     before += rate[k];
   }
   cut[threads] = n;
@@ -222,9 +221,7 @@ double MechanicalSystem::energy(const State& X, double t) const {
   return e;
 }
 
-Eigen::Matrix3Xd MechanicalSystem::particlePositions(const State& X) const {
-  return positions(X);
-}
+Eigen::Matrix3Xd MechanicalSystem::particlePositions(const State& X) const { return positions(X); }
 
 void MechanicalSystem::geometry(const State& X, Geometry& out) const {
   out.points = positions(X);

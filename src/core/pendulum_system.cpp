@@ -6,8 +6,7 @@
 
 namespace a3 {
 
-PendulumSystem::PendulumSystem(const PendulumParams& p)
-    : MechanicalSystem("pendulum"), params_(p) {
+PendulumSystem::PendulumSystem(const PendulumParams& p) : MechanicalSystem("pendulum"), params_(p) {
   const int anchor = addParticle(p.anchor, p.mass);
   const int bob = addParticle(p.start, p.mass);
   pin(anchor);

@@ -15,8 +15,7 @@ std::unique_ptr<ParticleSystem> makeSystem(const SystemParams& params) {
         using P = std::decay_t<decltype(p)>;
         if constexpr (std::is_same_v<P, SimpleParams>)
           return std::make_unique<SimpleSystem>(p.start);
-        if constexpr (std::is_same_v<P, PendulumParams>)
-          return std::make_unique<PendulumSystem>(p);
+        if constexpr (std::is_same_v<P, PendulumParams>) return std::make_unique<PendulumSystem>(p);
         if constexpr (std::is_same_v<P, ChainParams>) return std::make_unique<ChainSystem>(p);
         if constexpr (std::is_same_v<P, ClothParams>) return std::make_unique<ClothSystem>(p);
         if constexpr (std::is_same_v<P, JellyParams>) return std::make_unique<JellySystem>(p);
@@ -42,8 +41,7 @@ Scene buildScene(const SceneSpec& spec) {
   if (!spec.name.empty()) mech->rename(spec.name);
   if (spec.wind) mech->addEffect(std::make_unique<Wind>(*spec.wind, mech->surface()));
   if (spec.sphere)
-    mech->addConstraint(std::make_unique<SphereCollider>(spec.sphere->center,
-                                                         spec.sphere->radius,
+    mech->addConstraint(std::make_unique<SphereCollider>(spec.sphere->center, spec.sphere->radius,
                                                          spec.sphere->thickness));
   if (spec.floor) mech->addConstraint(std::make_unique<FloorCollider>(spec.floor->height));
   // Start on the constraint set (a particle that begins inside the sphere is pushed out).
@@ -58,8 +56,7 @@ bool toggleWind(ParticleSystem& system, const SceneSpec& spec) {
     mech->removeEffect(wind);
     return false;
   }
-  mech->addEffect(std::make_unique<Wind>(spec.wind.value_or(WindParams{}),
-                                         mech->surface()));
+  mech->addEffect(std::make_unique<Wind>(spec.wind.value_or(WindParams{}), mech->surface()));
   return true;
 }
 

@@ -89,13 +89,18 @@ void checkText(const std::string& text, const std::string& source) {
       column = 0;
     }
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
       continue;
     }
-    if (c == '"') inString = true;
-    else if (c == ']' || c == '}') --depth;
+    if (c == '"')
+      inString = true;
+    else if (c == ']' || c == '}')
+      --depth;
     else if ((c == '[' || c == '{') && ++depth > kMaxSceneDepth)
       throw SceneError(source + ": nesting deeper than " + std::to_string(kMaxSceneDepth) +
                        " levels of arrays and objects at line " + std::to_string(line) +
@@ -119,9 +124,12 @@ std::string joinNumberArrays(const std::string& text) {
     const char c = text[i];
     if (inString) {
       out += c;
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
       continue;
     }
     if (c == '"') inString = true;
@@ -142,8 +150,10 @@ std::string joinNumberArrays(const std::string& text) {
     }
     out += '[';
     for (std::size_t k = i + 1; k < end; ++k) {
-      if (text[k] == ',') out += ", ";
-      else if (!space(text[k])) out += text[k];
+      if (text[k] == ',')
+        out += ", ";
+      else if (!space(text[k]))
+        out += text[k];
     }
     out += ']';
     i = end;
@@ -291,8 +301,8 @@ void readSystem(const Reader& r, ClothParams& p) {
       const long long i = pin[0].get<long long>(), j = pin[1].get<long long>();
       if (i < 0 || j < 0 || i >= p.n || j >= p.n)
         r.fail(where, pin,
-               "a grid position inside the " + std::to_string(p.n) + " x " +
-                   std::to_string(p.n) + " cloth (0.." + std::to_string(p.n - 1) + ")");
+               "a grid position inside the " + std::to_string(p.n) + " x " + std::to_string(p.n) +
+                   " cloth (0.." + std::to_string(p.n - 1) + ")");
       out.push_back({static_cast<int>(i), static_cast<int>(j)});
     }
     p.pins = out;
@@ -313,12 +323,18 @@ Json writeSystem(const SimpleParams& p) {
   return Json{{"type", "simple"}, {"start", vec(p.start)}};
 }
 Json writeSystem(const PendulumParams& p) {
-  return Json{{"type", "pendulum"}, {"anchor", vec(p.anchor)}, {"start", vec(p.start)},
-              {"mass", p.mass}, {"restLength", p.restLength}};
+  return Json{{"type", "pendulum"},
+              {"anchor", vec(p.anchor)},
+              {"start", vec(p.start)},
+              {"mass", p.mass},
+              {"restLength", p.restLength}};
 }
 Json writeSystem(const ChainParams& p) {
-  return Json{{"type", "chain"}, {"particles", p.particles}, {"anchor", vec(p.anchor)},
-              {"mass", p.mass}, {"restLength", p.restLength}};
+  return Json{{"type", "chain"},
+              {"particles", p.particles},
+              {"anchor", vec(p.anchor)},
+              {"mass", p.mass},
+              {"restLength", p.restLength}};
 }
 Json writeSystem(const ClothParams& p) {
   Json pins = Json::array();
@@ -332,8 +348,13 @@ Json writeSystem(const ClothParams& p) {
               {"pins", pins}};
 }
 Json writeSystem(const JellyParams& p) {
-  return Json{{"type", "jelly"}, {"a", p.a}, {"b", p.b}, {"c", p.c},
-              {"spacing", p.spacing}, {"mass", p.mass}, {"origin", vec(p.origin)}};
+  return Json{{"type", "jelly"},
+              {"a", p.a},
+              {"b", p.b},
+              {"c", p.c},
+              {"spacing", p.spacing},
+              {"mass", p.mass},
+              {"origin", vec(p.origin)}};
 }
 
 // --- the effects that live in the system's parameters ---
@@ -447,16 +468,15 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
     } else if (name == "wind") {
       WindParams w;
       r.vec3("direction", w.direction);
-      if (w.direction.norm() == 0) r.fail(r.at("direction"), r.json().at("direction"),
-                                          "a non-zero direction");
+      if (w.direction.norm() == 0)
+        r.fail(r.at("direction"), r.json().at("direction"), "a non-zero direction");
       r.nonNegative("speed", w.speed);
       r.nonNegative("gust", w.gust);
       r.nonNegative("coefficient", w.coefficient);
       r.nonNegative("friction", w.friction);
       if (r.has("seed")) {
         const Json& s = r.json().at("seed");
-        if (!s.is_number_integer() || s.get<long long>() < 0 ||
-            s.get<long long>() > 4294967295LL)
+        if (!s.is_number_integer() || s.get<long long>() < 0 || s.get<long long>() > 4294967295LL)
           r.fail(r.at("seed"), s, "a whole number from 0 to 4294967295");
         w.seed = static_cast<std::uint32_t>(s.get<long long>());
       }
@@ -485,7 +505,8 @@ Json writeEffects(const SceneSpec& spec) {
   Json list = Json::array();
   SystemParams copy = spec.system;
   const CoreEffects core = coreEffects(copy);
-  if (core.gravity && *core.gravity != 0) list.push_back({{"type", "gravity"}, {"g", *core.gravity}});
+  if (core.gravity && *core.gravity != 0)
+    list.push_back({{"type", "gravity"}, {"g", *core.gravity}});
   if (core.drag && *core.drag > 0) list.push_back({{"type", "drag"}, {"k", *core.drag}});
   if (core.kSingle && *core.kSingle != 0)
     list.push_back({{"type", "springs"}, {"k", *core.kSingle}});
@@ -573,13 +594,16 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
   top.text("name", spec.name);
   top.text("description", spec.description);
 
-  if (!top.has("system")) throw SceneError(source + ": system: missing; expected an object "
-                                           "with a \"type\" (simple, pendulum, chain, cloth, "
-                                           "jelly)");
+  if (!top.has("system"))
+    throw SceneError(source +
+                     ": system: missing; expected an object "
+                     "with a \"type\" (simple, pendulum, chain, cloth, "
+                     "jelly)");
   const Reader sys(root.at("system"), "system", source);
   std::string type;
-  if (!sys.has("type")) sys.fail("system.type", Json(nullptr),
-                                 "a system type: simple, pendulum, chain, cloth or jelly");
+  if (!sys.has("type"))
+    sys.fail("system.type", Json(nullptr),
+             "a system type: simple, pendulum, chain, cloth or jelly");
   sys.text("type", type);
   try {
     spec.system = defaultsOf(type);
@@ -609,8 +633,7 @@ SceneSpec loadSceneFile(const std::string& path) {
   const std::string shown = "'" + printable(path, 1024) + "'";
   // O_NONBLOCK: opening a pipe without a writer must not wait; it is refused below anyway.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0)
-    throw SceneError("cannot read scene file " + shown + ": " + std::strerror(errno));
+  if (fd < 0) throw SceneError("cannot read scene file " + shown + ": " + std::strerror(errno));
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }

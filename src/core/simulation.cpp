@@ -6,8 +6,8 @@
 
 namespace a3 {
 
-Simulation::Simulation(std::unique_ptr<ParticleSystem> system,
-                       std::unique_ptr<TimeStepper> stepper, double h)
+Simulation::Simulation(std::unique_ptr<ParticleSystem> system, std::unique_ptr<TimeStepper> stepper,
+                       double h)
     : system_(std::move(system)), stepper_(std::move(stepper)), h_(h) {}
 
 bool Simulation::step() {

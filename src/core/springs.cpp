@@ -149,15 +149,15 @@ struct Work {
   void forces(const SpringRun& run, int s, int count, double* ox, double* oy, double* oz) const {
     const int a = run.first + (s - run.spring) - xBegin, b = a + run.offset;
     if (damping && run.uniform) {
-      uniformDampedSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, svx + a,
-                                 svy + a, svz + a, svx + b, svy + b, svz + b, rest[run.spring],
+      uniformDampedSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, svx + a, svy + a,
+                                 svz + a, svx + b, svy + b, svz + b, rest[run.spring],
                                  k[run.spring], damping[run.spring], ox, oy, oz, count);
       return;
     }
     if (damping) {
-      dampedSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, svx + a, svy + a,
-                          svz + a, svx + b, svy + b, svz + b, rest + s, k + s, damping + s, ox,
-                          oy, oz, count);
+      dampedSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, svx + a, svy + a, svz + a,
+                          svx + b, svy + b, svz + b, rest + s, k + s, damping + s, ox, oy, oz,
+                          count);
       return;
     }
     if (run.uniform) {
@@ -376,7 +376,6 @@ double Springs::potentialEnergy(ConstPoints x, double) const {
   }
   return u;
 }
-
 
 // ∂F_i/∂x_i for F_i = -k (1 - r/l) d, l = |d|, u = d/l:
 //   K = -k [u uᵀ + (1 - r/l) (I - u uᵀ)].

@@ -2,8 +2,8 @@
 
 #include "a3/forward_euler.h"
 #include "a3/implicit_euler.h"
-#include "a3/rk45.h"
 #include "a3/rk4.h"
+#include "a3/rk45.h"
 #include "a3/symplectic_euler.h"
 #include "a3/trapezoidal.h"
 

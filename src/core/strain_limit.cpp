@@ -7,8 +7,7 @@
 
 namespace a3 {
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseMasses,
                          const StrainLimitParams& p)

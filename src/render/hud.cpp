@@ -111,7 +111,8 @@ void drawHud(const HudText& hud, int width, int height) {
     for (const std::string& s : lines) wide = std::max(wide, widthOf(s));
     drawPanel(0, y - 2, float(wide + 8), y + float(kLineHeight * lines.size()));
     glColor3f(1.0f, 0.35f, 0.3f);
-    for (std::size_t k = 0; k < lines.size(); ++k) drawLine(lines[k], 4, y + float(kLineHeight * k));
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      drawLine(lines[k], 4, y + float(kLineHeight * k));
   }
   if (!hud.hint.empty()) {
     drawPanel(0, h - kLineHeight - 4, w, h);
@@ -129,8 +130,8 @@ void drawHud(const HudText& hud, int width, int height) {
     const int column = keyWidth + 10;
     for (const std::string& s : hud.help) {
       const std::size_t tab = s.find('\t');
-      wide = std::max(wide, tab == std::string::npos ? widthOf(s)
-                                                     : column + widthOf(s.substr(tab + 1)));
+      wide = std::max(wide,
+                      tab == std::string::npos ? widthOf(s) : column + widthOf(s.substr(tab + 1)));
     }
     const float boxW = float(wide + 24), boxH = float(kLineHeight * int(hud.help.size()) + 20);
     const float x0 = std::max(0.0f, (w - boxW) / 2), y0 = std::max(0.0f, (h - boxH) / 2);

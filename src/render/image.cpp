@@ -26,8 +26,8 @@ extern "C" void appendEncoded(void* context, void* data, int size) {
 }  // namespace
 
 void savePng(const std::string& path, const Image& img, const std::string& what) {
-  const std::size_t expected = 4 * std::size_t(img.width > 0 ? img.width : 0) *
-                               std::size_t(img.height > 0 ? img.height : 0);
+  const std::size_t expected =
+      4 * std::size_t(img.width > 0 ? img.width : 0) * std::size_t(img.height > 0 ? img.height : 0);
   if (expected == 0 || img.rgba.size() != expected)
     throw io::OutputError("cannot write " + what + " '" + path + "': the image is empty");
   // Encoded in memory first, then written through one checked file (stbi_write_png would

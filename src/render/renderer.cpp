@@ -13,10 +13,18 @@ constexpr double kPi = 3.14159265358979323846;
 
 void colourOf(SpringKind kind, float* rgb) {
   switch (kind) {
-    case SpringKind::kStructural: rgb[0] = 0.92f, rgb[1] = 0.92f, rgb[2] = 0.92f; return;
-    case SpringKind::kShear: rgb[0] = 0.30f, rgb[1] = 0.85f, rgb[2] = 0.35f; return;
-    case SpringKind::kFlex: rgb[0] = 0.35f, rgb[1] = 0.55f, rgb[2] = 1.00f; return;
-    case SpringKind::kOther: rgb[0] = 1.00f, rgb[1] = 0.80f, rgb[2] = 0.30f; return;
+    case SpringKind::kStructural:
+      rgb[0] = 0.92f, rgb[1] = 0.92f, rgb[2] = 0.92f;
+      return;
+    case SpringKind::kShear:
+      rgb[0] = 0.30f, rgb[1] = 0.85f, rgb[2] = 0.35f;
+      return;
+    case SpringKind::kFlex:
+      rgb[0] = 0.35f, rgb[1] = 0.55f, rgb[2] = 1.00f;
+      return;
+    case SpringKind::kOther:
+      rgb[0] = 1.00f, rgb[1] = 0.80f, rgb[2] = 0.30f;
+      return;
   }
 }
 
@@ -237,13 +245,15 @@ void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {
     for (Eigen::Index i = 0; i < g.points.cols(); ++i) {
       const bool pinned = i < Eigen::Index(g.pinned.size()) && g.pinned[i];
       const bool chosen = i == highlight;
-      const bool inPass = pass == 0 ? (!pinned && !chosen && !pinnedOnly)
-                                    : pass == 1 ? (pinned && !chosen) : chosen;
+      const bool inPass = pass == 0   ? (!pinned && !chosen && !pinnedOnly)
+                          : pass == 1 ? (pinned && !chosen)
+                                      : chosen;
       if (!inPass) continue;
       for (int d = 0; d < 3; ++d) pointVertices_.push_back(float(g.points(d, i)));
     }
     if (pointVertices_.empty()) continue;
-    static const float colours[3][3] = {{0.3f, 0.9f, 1.0f}, {1.0f, 0.2f, 0.9f}, {1.0f, 0.45f, 0.0f}};
+    static const float colours[3][3] = {
+        {0.3f, 0.9f, 1.0f}, {1.0f, 0.2f, 0.9f}, {1.0f, 0.45f, 0.0f}};
     // Larger when they are all there is to see (no cloth surface).
     const float sizes[3] = {g.triangles.empty() ? 10.0f : 5.0f, g.triangles.empty() ? 12.0f : 9.0f,
                             10.0f};

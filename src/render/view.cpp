@@ -13,8 +13,7 @@ double radians(double degrees) { return degrees * kPi / 180.0; }
 
 Eigen::Vector3d orbitEye(const CameraSpec& c) {
   const double yaw = radians(c.yaw), pitch = radians(c.pitch);
-  return c.target + c.distance * Eigen::Vector3d(std::cos(pitch) * std::sin(yaw),
-                                                 std::sin(pitch),
+  return c.target + c.distance * Eigen::Vector3d(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
                                                  std::cos(pitch) * std::cos(yaw));
 }
 

@@ -20,8 +20,7 @@ struct Command {
   const char* step;  // "" for the solver's (or the scene's) default
 };
 
-class AssignmentCommand
-    : public ::testing::TestWithParam<std::tuple<Command, std::string>> {};
+class AssignmentCommand : public ::testing::TestWithParam<std::tuple<Command, std::string>> {};
 
 TEST_P(AssignmentCommand, RunsSixtySecondsWithoutDiverging) {
 #if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
@@ -35,9 +34,9 @@ TEST_P(AssignmentCommand, RunsSixtySecondsWithoutDiverging) {
                                  : a3::app::defaultStep(spec, *a3::findStepper(command.solver));
   if (a3::app::unsuitable(command.solver, h, spec))
     GTEST_SKIP() << "the window takes " << scene << "'s own solver for " << command.solver;
-  const a3::test::Result r = a3::test::runCommand(
-      std::string(A3_HEADLESS) + " " + command.solver + " " + command.step + " --system " +
-      scene + " --until 60");
+  const a3::test::Result r =
+      a3::test::runCommand(std::string(A3_HEADLESS) + " " + command.solver + " " + command.step +
+                           " --system " + scene + " --until 60");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("t=60 "), std::string::npos) << r.out;
 }
@@ -48,18 +47,19 @@ std::vector<std::string> sceneNames() {
   return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Handout, AssignmentCommand,
-    ::testing::Combine(::testing::Values(Command{'t', "0.01"}, Command{'r', "0.01"},
-                                         Command{'r', ""}, Command{'t', ""}),
-                       ::testing::ValuesIn(sceneNames())),
-    [](const auto& info) {
-      const Command& c = std::get<0>(info.param);
-      std::string name = std::string(1, c.solver) + (*c.step ? "_0_01_" : "_default_") +
-                         std::get<1>(info.param);
-      for (char& ch : name)
-        if (ch == '-') ch = '_';
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Handout, AssignmentCommand,
+                         ::testing::Combine(::testing::Values(Command{'t', "0.01"},
+                                                              Command{'r', "0.01"},
+                                                              Command{'r', ""}, Command{'t', ""}),
+                                            ::testing::ValuesIn(sceneNames())),
+                         [](const auto& info) {
+                           const Command& c = std::get<0>(info.param);
+                           std::string name = std::string(1, c.solver) +
+                                              (*c.step ? "_0_01_" : "_default_") +
+                                              std::get<1>(info.param);
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
+                           return name;
+                         });
 
 }  // namespace

@@ -76,8 +76,7 @@ TEST(Cli, HelpListsEverySolverAndSystem) {
 TEST(Cli, SummaryLineNamesTheRun) {
   const Result r = run("r 0.01 --system chain --until 1");
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("system=chain solver=r (RK4) h=0.01 steps=100 t=1 wall="),
-            std::string::npos)
+  EXPECT_NE(r.out.find("system=chain solver=r (RK4) h=0.01 steps=100 t=1 wall="), std::string::npos)
       << r.out;
 }
 
@@ -168,8 +167,10 @@ TEST(CliStability, EveryNewSolverRunsTheDefaultClothAtItsDefaultStep) {
 TEST(CliStability, StiffClothDivergesUnderEulerAndTrapezoidalWithExitThree) {
   for (const char* s : {"e", "t"}) {
     const std::string path = tmp(std::string("stiff-") + s + ".csv");
-    const Result r = run(std::string(s) + " 0.0333333333333333 --system stiff-cloth --until 20 "
-                         "--csv " + path);
+    const Result r = run(std::string(s) +
+                         " 0.0333333333333333 --system stiff-cloth --until 20 "
+                         "--csv " +
+                         path);
     EXPECT_EQ(r.status, 3) << s << ": " << r.out;
     EXPECT_NE(r.out.find("diverged at step "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("smaller step"), std::string::npos) << r.out;

@@ -60,8 +60,7 @@ TEST(HeadlessPng, TwoRunsGiveIdenticalBytes) {
 TEST(HeadlessPng, SmoothAndWireframeDiffer) {
   const std::string a = tmpPath("headless-smooth.png"), b = tmpPath("headless-wire.png");
   ASSERT_EQ(runCommand(headless("r --steps 200 --size 200x150 --smooth --png " + a)).status, 0);
-  ASSERT_EQ(runCommand(headless("r --steps 200 --size 200x150 --wireframe --png " + b)).status,
-            0);
+  ASSERT_EQ(runCommand(headless("r --steps 200 --size 200x150 --wireframe --png " + b)).status, 0);
   EXPECT_NE(render::readPng(a).rgba, render::readPng(b).rgba);
 }
 
@@ -71,8 +70,8 @@ TEST(HeadlessFrames, RateIsIndependentOfTheStepSize) {
   for (const char* h : {"0.01", "0.0125", "0.007"}) {
     const std::string dir = tmpPath(std::string("frames-") + h);
     std::filesystem::remove_all(dir);
-    const test::Result r = runCommand(headless(std::string("r ") + h +
-                                               " --until 1 --fps 10 --size 64x48 --frames " + dir));
+    const test::Result r = runCommand(
+        headless(std::string("r ") + h + " --until 1 --fps 10 --size 64x48 --frames " + dir));
     ASSERT_EQ(r.status, 0) << r.out;
     int count = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {

@@ -40,9 +40,10 @@ TEST(Window, CyclesEverySystemInWireframeAndSwingsThenSavesAScreenshot) {
   for (int k = 0; k < kSystems; ++k) keys += "t w s w ";
   const std::string png = tmpPath("window-cycle.png");
   std::remove(png.c_str());
-  const test::Result r =
-      runCommand(underXvfb("r --size 640x480 --keys \"" + keys + "\" --quit-after 40 "
-                           "--screenshot " + png));
+  const test::Result r = runCommand(underXvfb("r --size 640x480 --keys \"" + keys +
+                                              "\" --quit-after 40 "
+                                              "--screenshot " +
+                                              png));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("saved screenshot"), std::string::npos) << r.out;
   const render::Image img = render::readPng(png);
@@ -58,8 +59,8 @@ TEST(Window, EverySystemDrawsSomething) {
     std::string keys = "w ";
     for (int i = 0; i < k; ++i) keys += "t ";
     const std::string png = tmpPath("window-system-" + std::to_string(k) + ".png");
-    const test::Result r = runCommand(underXvfb("r --size 320x240 --keys \"" + keys +
-                                                "\" --quit-after 12 --screenshot " + png));
+    const test::Result r = runCommand(
+        underXvfb("r --size 320x240 --keys \"" + keys + "\" --quit-after 12 --screenshot " + png));
     ASSERT_EQ(r.status, 0) << r.out;
     const render::Image img = render::readPng(png);
     ASSERT_EQ(img.width, 320) << r.out;
@@ -73,8 +74,9 @@ TEST(Window, HelpPauseAndSingleStepRun) {
   const std::string png = tmpPath("window-help.png");
   const std::string saved = tmpPath("a3-screenshot-000.png");
   std::remove(saved.c_str());
-  const test::Result r = runCommand("cd " + std::string(A3_TEST_TMP) + " && " + underXvfb(
-      "e --keys \"h space dot dot r p\" --quit-after 10 --screenshot " + png));
+  const test::Result r =
+      runCommand("cd " + std::string(A3_TEST_TMP) + " && " +
+                 underXvfb("e --keys \"h space dot dot r p\" --quit-after 10 --screenshot " + png));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_GT(colourCount(render::readPng(png)), 20u);
   // `p` saved a numbered screenshot in the current directory and said where.
@@ -95,10 +97,10 @@ TEST_P(WindowSolver, CyclesEverySceneWithoutAbort) {
   ASSERT_EQ(runCommand("rm -rf " + dir + " && mkdir -p " + dir).status, 0);
   std::string keys;
   for (int k = 0; k < kSystems; ++k) keys += "x x x p t ";
-  const test::Result r = runCommand(
-      "cd " + dir + " && " +
-      underXvfb(std::string(1, letter) + " --size 320x240 --keys \"" + keys +
-                "\" --quit-after " + std::to_string(5 * kSystems + 2)));
+  const test::Result r =
+      runCommand("cd " + dir + " && " +
+                 underXvfb(std::string(1, letter) + " --size 320x240 --keys \"" + keys +
+                           "\" --quit-after " + std::to_string(5 * kSystems + 2)));
   ASSERT_EQ(r.status, 0) << r.out;
   for (int k = 0; k < kSystems; ++k) {
     char name[64];
@@ -128,8 +130,8 @@ TEST(Window, WithoutADisplayItSaysWhatToDo) {
 }
 
 TEST(Window, BadScriptedKeysExitTwo) {
-  const test::Result r = runCommand("env -u DISPLAY " + std::string(A3_WINDOW) +
-                                    " r --keys \"t bogus\"");
+  const test::Result r =
+      runCommand("env -u DISPLAY " + std::string(A3_WINDOW) + " r --keys \"t bogus\"");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("bogus"), std::string::npos) << r.out;
 }

@@ -38,8 +38,8 @@ TEST(Colliders, DrapeNeverLeavesAParticleInsideTheSphereOrBelowTheFloor) {
 TEST(Colliders, ParticlesRestingOnTheSphereAndTheFloorGainNoEnergy) {
   for (char letter : {'e', 't', 'r'}) {
     MechanicalSystem sys("beads");
-    sys.addParticle(Eigen::Vector3d(0, 0.5, 0), 1.0);    // on top of the sphere
-    sys.addParticle(Eigen::Vector3d(2, -0.5, 1), 1.0);   // on the floor
+    sys.addParticle(Eigen::Vector3d(0, 0.5, 0), 1.0);   // on top of the sphere
+    sys.addParticle(Eigen::Vector3d(2, -0.5, 1), 1.0);  // on the floor
     sys.addEffect(std::make_unique<Gravity>(sys.masses(), Eigen::Vector3d(0, -9.8, 0)));
     sys.addConstraint(std::make_unique<SphereCollider>(Eigen::Vector3d::Zero(), 0.5, 0.0));
     sys.addConstraint(std::make_unique<FloorCollider>(-0.5));

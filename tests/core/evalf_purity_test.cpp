@@ -39,8 +39,8 @@ TEST_P(EvalFPurity, DerivativeOfTheGivenStateLeavesTheStoredOneAlone) {
   EXPECT_NE(f, f0);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllScenes, EvalFPurity, ::testing::Values("simple", "pendulum",
-                                                                   "chain", "cloth"));
+INSTANTIATE_TEST_SUITE_P(AllScenes, EvalFPurity,
+                         ::testing::Values("simple", "pendulum", "chain", "cloth"));
 
 TEST(SimpleSystem, DerivativeIsMinusYXZero) {
   SimpleSystem s;

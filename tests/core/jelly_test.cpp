@@ -49,8 +49,7 @@ TEST_P(JellyCounts, MatchTheFormulasAndABruteForceCount) {
       const double d2 = g.squaredNorm();
       const int axes = (std::abs(g.x()) > 0.5) + (std::abs(g.y()) > 0.5) + (std::abs(g.z()) > 0.5);
       if (std::abs(d2 - 1) < 1e-9) ++structural;
-      if ((std::abs(d2 - 2) < 1e-9 && axes == 2) || (std::abs(d2 - 3) < 1e-9 && axes == 3))
-        ++shear;
+      if ((std::abs(d2 - 2) < 1e-9 && axes == 2) || (std::abs(d2 - 3) < 1e-9 && axes == 3)) ++shear;
       if (std::abs(d2 - 4) < 1e-9 && axes == 1) ++flex;
     }
   }
@@ -60,8 +59,8 @@ TEST_P(JellyCounts, MatchTheFormulasAndABruteForceCount) {
   // No duplicates.
   std::set<std::pair<int, int>> seen;
   for (int k = 0; k < s.size(); ++k)
-    EXPECT_TRUE(seen.insert({std::min(s.first(k), s.second(k)), std::max(s.first(k), s.second(k))})
-                    .second);
+    EXPECT_TRUE(
+        seen.insert({std::min(s.first(k), s.second(k)), std::max(s.first(k), s.second(k))}).second);
 }
 
 // Rest lengths are the initial lengths (up to round-off), and the springs of one grid offset

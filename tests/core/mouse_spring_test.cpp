@@ -1,9 +1,10 @@
 // The mouse-drag spring: Hooke's law toward the target, its energy, and its life as an effect.
 
+#include "a3/mouse_spring.h"
+
 #include <gtest/gtest.h>
 
 #include "a3/cloth_system.h"
-#include "a3/mouse_spring.h"
 
 namespace a3 {
 namespace {
@@ -28,8 +29,8 @@ TEST(MouseSpring, ForceIsMinusTheEnergyGradient) {
   x.col(0) = Eigen::Vector3d(0.3, -0.7, 1.1);
   const MouseSpring spring(0, Eigen::Vector3d(-0.2, 0.4, 0.9), 3.0);
   Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, 2);
-  spring.addForces(ConstPoints(x.data(), 3, 2), ConstPoints(x.data(), 3, 2),
-                   0.0, Points(f.data(), 3, 2));
+  spring.addForces(ConstPoints(x.data(), 3, 2), ConstPoints(x.data(), 3, 2), 0.0,
+                   Points(f.data(), 3, 2));
   const double eps = 1e-6;
   for (int d = 0; d < 3; ++d) {
     Eigen::Matrix3Xd xp = x, xm = x;

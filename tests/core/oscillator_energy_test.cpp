@@ -36,12 +36,10 @@ TEST_P(EnergyFactor, EveryStepMatchesTheory) {
 
 INSTANTIATE_TEST_SUITE_P(
     Explicit, EnergyFactor,
-    ::testing::Values(EnergyCase{'e', [](double z) { return 1 + z * z; }},
-                      EnergyCase{'t', [](double z) { return 1 + std::pow(z, 4) / 4; }},
-                      EnergyCase{'r',
-                                 [](double z) {
-                                   return 1 - std::pow(z, 6) / 72 + std::pow(z, 8) / 576;
-                                 }}),
+    ::testing::Values(
+        EnergyCase{'e', [](double z) { return 1 + z * z; }},
+        EnergyCase{'t', [](double z) { return 1 + std::pow(z, 4) / 4; }},
+        EnergyCase{'r', [](double z) { return 1 - std::pow(z, 6) / 72 + std::pow(z, 8) / 576; }}),
     [](const auto& info) { return std::string(1, info.param.letter); });
 
 }  // namespace

@@ -1,12 +1,13 @@
 // Scene files: round trips, the shipped files, and a message naming the field for bad ones.
 
+#include "a3/scene_json.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
 #include "a3/scene_builder.h"
-#include "a3/scene_json.h"
 #include "a3/scene_registry.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"

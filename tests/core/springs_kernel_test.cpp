@@ -66,8 +66,7 @@ TEST(SpringKernel, SpringsAddedInAnyOrderGiveTheSameForces) {
   Eigen::Matrix3Xd x(3, n);
   for (int i = 0; i < n; ++i) x.col(i) = Eigen::Vector3d(0.13 * i, std::sin(i), 0.01 * i * i);
   EXPECT_LT((kernelForces(forward, x) - kernelForces(backward, x)).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LT((kernelForces(forward, x) - textbookForces(forward, x)).cwiseAbs().maxCoeff(),
-            1e-12);
+  EXPECT_LT((kernelForces(forward, x) - textbookForces(forward, x)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 // Springs::addForces is serial (MechanicalSystem splits the particles over threads, see
@@ -137,7 +136,8 @@ TEST(SpringKernel, AnySpringsSameBitsHoweverTheParticlesAreCutIntoRanges) {
   std::uniform_real_distribution<double> u(0.5, 1.5);
   Springs springs;
   for (int i = 0; i + 7 < n; ++i) springs.add(i + 7, i, 0.02, 40.0, SpringKind::kOther);
-  for (int i = 0; i + 1 < n; ++i) springs.add(i, i + 1, 0.01 * u(rng), 30.0 * u(rng), SpringKind::kOther);
+  for (int i = 0; i + 1 < n; ++i)
+    springs.add(i, i + 1, 0.01 * u(rng), 30.0 * u(rng), SpringKind::kOther);
   springs.add(0, n - 1, 1.0, 5.0, SpringKind::kOther);
   springs.add(n - 2, 1, 1.0, 5.0, SpringKind::kOther);
   for (int k = 0; k < 2000; ++k) {
@@ -145,8 +145,7 @@ TEST(SpringKernel, AnySpringsSameBitsHoweverTheParticlesAreCutIntoRanges) {
     if (a != b) springs.add(a, b, 0.3 * u(rng), 10.0 * u(rng), SpringKind::kOther);
   }
   Eigen::Matrix3Xd x(3, n);
-  for (int i = 0; i < n; ++i)
-    x.col(i) = Eigen::Vector3d(0.01 * i, std::sin(0.1 * i), 0.3 * u(rng));
+  for (int i = 0; i < n; ++i) x.col(i) = Eigen::Vector3d(0.01 * i, std::sin(0.1 * i), 0.3 * u(rng));
   const Eigen::Matrix3Xd whole = kernelForces(springs, x);
   const Eigen::Matrix3Xd textbook = textbookForces(springs, x);
   EXPECT_LT((whole - textbook).cwiseAbs().maxCoeff(), 1e-12 * textbook.cwiseAbs().maxCoeff());

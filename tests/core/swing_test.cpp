@@ -1,5 +1,7 @@
 // The swing: a smooth prescribed motion that starts and ends at rest.
 
+#include "a3/swing.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include "a3/cloth_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
-#include "a3/swing.h"
 
 namespace a3 {
 namespace {

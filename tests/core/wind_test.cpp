@@ -1,17 +1,18 @@
 // Wind: the force law against a hand computation, reproducibility, and the `d` toggle.
 
+#include "a3/wind.h"
+
 #include <gtest/gtest.h>
 
 #include "a3/scene_builder.h"
 #include "a3/scene_registry.h"
 #include "a3/stepper_registry.h"
-#include "a3/wind.h"
 
 namespace a3 {
 namespace {
 
-Eigen::Matrix3Xd windForces(const Wind& wind, const Eigen::Matrix3Xd& x,
-                            const Eigen::Matrix3Xd& v, double t) {
+Eigen::Matrix3Xd windForces(const Wind& wind, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                            double t) {
   Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
   wind.addForces(ConstPoints(x.data(), 3, x.cols()), ConstPoints(v.data(), 3, v.cols()), t,
                  Points(f.data(), 3, f.cols()));
@@ -43,8 +44,8 @@ TEST(Wind, TriangleForceIsNormalComponentTimesArea) {
   // Edge-on to the wind (w = (2, 0, 0) in the triangle's plane): no pressure, only skin
   // friction along the wind, c_t |w| A = 0.1 · 2 · 1.
   p.direction = Eigen::Vector3d(1, 0, 0);
-  const Eigen::Matrix3Xd g = windForces(Wind(p, {Eigen::Vector3i(0, 1, 2)}), x,
-                                        Eigen::Matrix3Xd::Zero(3, 3), 0.0);
+  const Eigen::Matrix3Xd g =
+      windForces(Wind(p, {Eigen::Vector3i(0, 1, 2)}), x, Eigen::Matrix3Xd::Zero(3, 3), 0.0);
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(g(0, k), 0.1 * 2.0 / 3, 1e-15);
     EXPECT_NEAR(g(1, k), 0.0, 1e-15);

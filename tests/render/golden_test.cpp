@@ -34,10 +34,14 @@ struct GoldenCase {
 };
 
 const GoldenCase kCases[] = {
-    {"simple", 20, false, "simple.png"},     {"pendulum", 60, false, "pendulum.png"},
-    {"chain", 60, false, "chain.png"},       {"cloth", 200, false, "cloth.png"},
-    {"cloth", 200, true, "cloth-wireframe.png"}, {"flag", 200, false, "flag.png"},
-    {"drape", 300, false, "drape.png"},      {"jelly", 200, false, "jelly.png"},
+    {"simple", 20, false, "simple.png"},
+    {"pendulum", 60, false, "pendulum.png"},
+    {"chain", 60, false, "chain.png"},
+    {"cloth", 200, false, "cloth.png"},
+    {"cloth", 200, true, "cloth-wireframe.png"},
+    {"flag", 200, false, "flag.png"},
+    {"drape", 300, false, "drape.png"},
+    {"jelly", 200, false, "jelly.png"},
     {"stiff-cloth", 30, false, "stiff-cloth.png"},
 };
 
@@ -57,18 +61,17 @@ TEST_P(Golden, MatchesTheCommittedPicture) {
   ASSERT_EQ(golden.width, kW) << "missing or wrong golden picture " << path;
   ASSERT_EQ(golden.height, kH) << path;
   const long differing = test::pixelsDiffering(s.image, golden, kLevels);
-  EXPECT_LE(differing, kMaxDiffering) << c.scene << ": " << differing << " pixels differ from "
-                                      << path;
+  EXPECT_LE(differing, kMaxDiffering)
+      << c.scene << ": " << differing << " pixels differ from " << path;
 }
 
-INSTANTIATE_TEST_SUITE_P(EverySystem, Golden, ::testing::ValuesIn(kCases),
-                         [](const auto& info) {
-                           std::string name = info.param.file;
-                           name = name.substr(0, name.find('.'));
-                           for (char& ch : name)
-                             if (ch == '-') ch = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(EverySystem, Golden, ::testing::ValuesIn(kCases), [](const auto& info) {
+  std::string name = info.param.file;
+  name = name.substr(0, name.find('.'));
+  for (char& ch : name)
+    if (ch == '-') ch = '_';
+  return name;
+});
 
 // The tolerance is not so loose that real changes pass.
 TEST(GoldenTolerance, RejectsATurnedCamera) {

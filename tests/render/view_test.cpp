@@ -1,11 +1,11 @@
 // The camera's matrices against their definitions: no GL needed.
 
+#include "view.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
-
-#include "view.h"
 
 namespace a3 {
 namespace {

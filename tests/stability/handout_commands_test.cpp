@@ -31,8 +31,7 @@ bool reached(const SceneSpec& spec, char letter, double h) {
   return limit == spec.stableSteps.end() || h <= limit->second;
 }
 
-class HandoutCommand
-    : public ::testing::TestWithParam<std::tuple<Command, std::string>> {};
+class HandoutCommand : public ::testing::TestWithParam<std::tuple<Command, std::string>> {};
 
 TEST_P(HandoutCommand, SwingAndWindOnAndOffForSixtySeconds) {
 #if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
@@ -42,7 +41,7 @@ TEST_P(HandoutCommand, SwingAndWindOnAndOffForSixtySeconds) {
   const SceneInfo* info = findScene(name);
   const SceneSpec spec = info->spec(SceneOptions{});
   const StepperInfo* stepper = findStepper(command.solver);
-  const double h = command.h > 0              ? command.h
+  const double h = command.h > 0                    ? command.h
                    : spec.solver == stepper->letter ? spec.stepSize
                                                     : stepper->defaultStep;
   if (!reached(spec, command.solver, h)) GTEST_SKIP() << "the window takes the scene's solver";
@@ -75,19 +74,20 @@ std::vector<std::string> names() {
   return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EveryScene, HandoutCommand,
-    ::testing::Combine(::testing::Values(Command{'t', 0.01}, Command{'r', 0.01}, Command{'r', 0},
-                                         Command{'t', 0}),
-                       ::testing::ValuesIn(names())),
-    [](const auto& info) {
-      const Command& c = std::get<0>(info.param);
-      std::string name = std::string(1, c.solver) + (c.h > 0 ? "_0_01_" : "_default_") +
-                         std::get<1>(info.param);
-      for (char& ch : name)
-        if (ch == '-') ch = '_';
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(EveryScene, HandoutCommand,
+                         ::testing::Combine(::testing::Values(Command{'t', 0.01},
+                                                              Command{'r', 0.01}, Command{'r', 0},
+                                                              Command{'t', 0}),
+                                            ::testing::ValuesIn(names())),
+                         [](const auto& info) {
+                           const Command& c = std::get<0>(info.param);
+                           std::string name = std::string(1, c.solver) +
+                                              (c.h > 0 ? "_0_01_" : "_default_") +
+                                              std::get<1>(info.param);
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace a3

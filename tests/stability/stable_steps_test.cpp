@@ -41,8 +41,8 @@ double worstStretch(const MechanicalSystem& sys) {
   double worst = 0;
   for (int q = 0; q < s->size(); ++q)
     if (s->kind(q) != SpringKind::kFlex)
-      worst = std::max(worst, (x.col(s->first(q)) - x.col(s->second(q))).norm() /
-                                      s->restLength(q) - 1);
+      worst =
+          std::max(worst, (x.col(s->first(q)) - x.col(s->second(q))).norm() / s->restLength(q) - 1);
   return worst;
 }
 
