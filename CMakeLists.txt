@@ -61,7 +61,8 @@ target_link_libraries(a3_app PUBLIC a3_core a3_io CLI11::CLI11)
 # the one provider it chooses (libGL through GLUT, or OSMesa). Linking both into one binary
 # would bind the calls to whichever comes first.
 add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/render/hud.cpp
-                             src/render/image.cpp src/render/framebuffer.cpp)
+                             src/render/image.cpp src/render/framebuffer.cpp
+                             src/render/shadow.cpp src/render/checker_texture.cpp)
 target_include_directories(a3_render PUBLIC src/render)
 target_include_directories(a3_render SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})
 target_link_libraries(a3_render PUBLIC a3_core a3_io PkgConfig::STB)

@@ -15,8 +15,9 @@ struct OffscreenContext::Impl {
 OffscreenContext::OffscreenContext(int width, int height)
     : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   if (width < 1 || height < 1) throw std::runtime_error("offscreen image must be at least 1x1");
-  // RGBA colour, 24-bit depth, no stencil or accumulation buffer, no shared context.
-  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  // RGBA colour, 24-bit depth, an 8-bit stencil (the shadows darken each floor pixel once), no
+  // accumulation buffer, no shared context.
+  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!impl_->context) throw std::runtime_error("cannot create an OSMesa context");
   impl_->buffer.resize(std::size_t(width) * height * 4);
   if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width,
@@ -40,6 +41,9 @@ render::Image OffscreenContext::image() const {
   img.width = width_;
   img.height = height_;
   img.rgba.assign(impl_->buffer.begin(), impl_->buffer.end());
+  // Blending (shadows, trails, HUD panels) also blends the alpha channel; the picture itself
+  // is opaque.
+  for (std::size_t p = 3; p < img.rgba.size(); p += 4) img.rgba[p] = 255;
   return img;
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shadow.h"
+
 namespace a3::render {
 
 namespace {
@@ -37,13 +39,18 @@ double referenceFloorFor(const CameraSpec& camera) {
 }
 
 Renderer::Renderer() {
-  // Unit sphere, stacks × slices: each stack is one strip of (slices + 1) vertex pairs.
+  // Unit sphere, stacks × slices: each stack is one strip of (slices + 1) vertex pairs, the
+  // lower ring's vertex first. With P(θ, φ) = (sin θ cos φ, cos θ, sin θ sin φ) the strip's
+  // first triangle (P(θ+dθ, φ), P(θ, φ), P(θ+dθ, φ+dφ)) has the normal
+  // -∂P/∂θ × ∂P/∂φ = sin θ P: counter-clockwise seen from outside, so the front face is the
+  // outside, where the normals (= positions) point. (The other order made two-sided lighting
+  // flip them: a dark sphere with a lit rim.)
   sphereStacks_ = 16;
   sphereSlices_ = 32;
   for (int i = 0; i < sphereStacks_; ++i) {
     for (int j = 0; j <= sphereSlices_; ++j) {
       const double phi = 2 * kPi * j / sphereSlices_;
-      for (int k = 0; k < 2; ++k) {
+      for (int k = 1; k >= 0; --k) {
         const double theta = kPi * (i + k) / sphereStacks_;
         sphere_.push_back(float(std::sin(theta) * std::cos(phi)));
         sphere_.push_back(float(std::cos(theta)));
@@ -83,11 +90,14 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
   glViewport(0, 0, view.width, view.height);
   glClearColor(0.08f, 0.09f, 0.12f, 1.0f);  // the fog's colour below
   glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
+  glDisable(GL_TEXTURE_2D);
   glShadeModel(GL_SMOOTH);
   glEnable(GL_NORMALIZE);
   setUpLights();
@@ -109,22 +119,27 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
 
   const Eigen::Vector3d centre =
       g.points.cols() > 0 ? Eigen::Vector3d(g.points.rowwise().mean()) : Eigen::Vector3d::Zero();
-  drawFloor(g.floorHeight ? *g.floorHeight : options.referenceFloor, centre);
+  const double floorY = g.floorHeight ? *g.floorHeight : options.referenceFloor;
+  drawFloor(floorY, centre);
+  if (options.shadows) drawShadows(g, floorY, options);
   for (const SphereShape& s : g.spheres) drawSphere(s);
 
   const bool surface = !options.wireframe && !g.triangles.empty();
-  if (surface) drawSurface(g);
+  if (surface) drawSurface(g, options);
   // The shaded cloth hides its springs, except those --show-springs asks for.
-  if (!surface || options.highlight >= 0) drawSegments(g, !surface, options.highlight);
+  if (!surface || options.highlight >= 0)
+    drawSegments(g, !surface, options.highlight, options.springKinds);
+  drawCurves(options);
   drawPoints(g, surface, options.highlight);
   glDisable(GL_FOG);
 }
 
 void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
-  // A red checkerboard 40 × 40 units around the scene's centre, lit from above; fog (below)
-  // fades its far part into the background so it has no visible edge.
+  // A quiet grey checkerboard 40 × 40 units around the scene's centre, lit from above: two
+  // neutral greys, darker than the cloth and without colour, far enough apart to read
+  // distance, height and a turn of the camera. Fog (below) fades its far part into the background so it has no visible edge.
   glEnable(GL_LIGHTING);
-  const float dark[4] = {0.55f, 0.08f, 0.07f, 1}, light[4] = {0.75f, 0.13f, 0.11f, 1};
+  const float dark[4] = {0.27f, 0.28f, 0.30f, 1}, light[4] = {0.45f, 0.46f, 0.48f, 1};
   const float specular[4] = {0, 0, 0, 1};
   // Cells are fixed in the world (cell (ix, iz) covers [ix, ix + 1] × [iz, iz + 1], dark when
   // ix + iz is odd): only which of them are drawn follows the scene, so a centre that moves by
@@ -132,7 +147,7 @@ void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
   const int cells = 40;
   const long ix0 = std::lround(std::floor(around.x())) - cells / 2,
              iz0 = std::lround(std::floor(around.z())) - cells / 2;
-  // Pulled back in depth a little so particles and springs lying on it stay visible.
+  // Pulled back in depth a little so particles, springs and shadows lying on it stay visible.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
   glNormal3f(0, 1, 0);
@@ -151,13 +166,55 @@ void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-void Renderer::drawSphere(const SphereShape& s) {
-  glEnable(GL_LIGHTING);
-  const float yellow[4] = {0.9f, 0.8f, 0.1f, 1}, specular[4] = {0.5f, 0.5f, 0.4f, 1};
-  material(yellow, specular, 40);
+void Renderer::drawShadows(const Geometry& g, double floorY, const DrawOptions& options) {
+  // Translucent black, each floor pixel darkened once however many layers of cloth lie over
+  // it: the stencil counts the layers and lets only the first one through. No depth writes:
+  // the shadow lies on the floor (in front of it by the floor's polygon offset) and whatever
+  // is drawn later over it stays visible.
+  glDisable(GL_LIGHTING);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, 0, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  glColor4f(0.0f, 0.0f, 0.0f, 0.45f);
   glPushMatrix();
-  glTranslated(s.center.x(), s.center.y(), s.center.z());
-  glScaled(s.radius, s.radius, s.radius);
+  glMultMatrixd(planarShadow(shadowLight(), floorY).data());
+  for (const SphereShape& s : g.spheres) {
+    glPushMatrix();
+    glTranslated(s.center.x(), s.center.y(), s.center.z());
+    glScaled(s.radius, s.radius, s.radius);
+    drawSphereMesh();
+    glPopMatrix();
+  }
+  const bool surface = !options.wireframe && !g.triangles.empty();
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_DOUBLE, 0, g.points.data());
+  if (surface) {
+    glDrawElements(GL_TRIANGLES, GLsizei(3 * g.triangles.size()), GL_UNSIGNED_INT,
+                   g.triangles.data());
+  } else {
+    glLineWidth(g.triangles.empty() ? 3.0f : 1.0f);
+    glBegin(GL_LINES);
+    for (const Segment& s : g.segments) {
+      glArrayElement(s.i);
+      glArrayElement(s.j);
+    }
+    glEnd();
+    glLineWidth(1.0f);
+    glPointSize((g.triangles.empty() ? 10.0f : 5.0f) * pointScale_);
+    glDrawArrays(GL_POINTS, 0, GLsizei(g.points.cols()));
+    glPointSize(1.0f);
+  }
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glPopMatrix();
+  glDisable(GL_STENCIL_TEST);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+}
+
+void Renderer::drawSphereMesh() {
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, sphere_.data());
@@ -166,64 +223,135 @@ void Renderer::drawSphere(const SphereShape& s) {
   for (int i = 0; i < sphereStacks_; ++i) glDrawArrays(GL_TRIANGLE_STRIP, i * strip, strip);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+void Renderer::drawSphere(const SphereShape& s) {
+  glEnable(GL_LIGHTING);
+  const float yellow[4] = {0.9f, 0.8f, 0.1f, 1}, specular[4] = {0.5f, 0.5f, 0.4f, 1};
+  material(yellow, specular, 40);
+  glPushMatrix();
+  glTranslated(s.center.x(), s.center.y(), s.center.z());
+  glScaled(s.radius, s.radius, s.radius);
+  drawSphereMesh();
   glPopMatrix();
 }
 
-void Renderer::drawSurface(const Geometry& g) {
-  // White cloth, lit on both sides with the per-vertex normals (GL flips them for back faces).
+void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
+  // White cloth, lit on both sides with the per-vertex normals (GL flips them for back faces);
+  // with the checker, the texture's colour times the lighting (GL_MODULATE).
   glEnable(GL_LIGHTING);
   const float white[4] = {0.92f, 0.92f, 0.92f, 1}, specular[4] = {0.25f, 0.25f, 0.25f, 1};
   material(white, specular, 30);
+  const bool textured = options.checker && options.texCoords &&
+                        options.texCoords->cols() == g.points.cols();
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_DOUBLE, 0, g.points.data());
   glNormalPointer(GL_DOUBLE, 0, g.normals.data());
+  if (textured) {
+    // The texture holds 2 × 2 squares: (u, v) ∈ [0, 1]² is scaled to kCells / 2 periods.
+    texCoords_.resize(std::size_t(2 * g.points.cols()));
+    const double scale = CheckerTexture::kCells / 2.0;
+    for (Eigen::Index i = 0; i < g.points.cols(); ++i) {
+      texCoords_[2 * i] = float(scale * (*options.texCoords)(0, i));
+      texCoords_[2 * i + 1] = float(scale * (*options.texCoords)(1, i));
+    }
+    glEnable(GL_TEXTURE_2D);
+    checker_.bind();
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, texCoords_.data());
+  }
   glDrawElements(GL_TRIANGLES, GLsizei(3 * g.triangles.size()), GL_UNSIGNED_INT,
                  g.triangles.data());
+  if (textured) {
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glDisable(GL_TEXTURE_2D);
+  }
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
 }
 
-void Renderer::drawSegments(const Geometry& g, bool all, int highlight) {
+void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned kinds) {
   glDisable(GL_LIGHTING);
-  lineVertices_.clear();
-  lineColours_.clear();
+  // Thin lines in a cloth's dense mesh, thicker ones for a few springs; a flex spring lies on
+  // the two structural ones it spans, so it is drawn first and wider: a blue edge on each side
+  // of the white line. Larger pictures get proportionally wider lines.
+  const float base = (g.triangles.empty() ? 2.0f : 1.0f) * std::max(1.0f, pointScale_);
+  struct Pass {
+    SpringKind kind;
+    float width;
+  };
+  const Pass passes[] = {{SpringKind::kFlex, base + 2.5f},
+                         {SpringKind::kShear, base + 0.5f},
+                         {SpringKind::kOther, base},
+                         {SpringKind::kStructural, base}};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  auto flush = [&](float width) {
+    if (lineVertices_.empty()) return;
+    glVertexPointer(3, GL_FLOAT, 0, lineVertices_.data());
+    glColorPointer(3, GL_FLOAT, 0, lineColours_.data());
+    glLineWidth(width);
+    glDrawArrays(GL_LINES, 0, GLsizei(lineVertices_.size() / 3));
+  };
   auto add = [&](const Segment& s, const float* rgb) {
     for (int end : {s.i, s.j}) {
       for (int d = 0; d < 3; ++d) lineVertices_.push_back(float(g.points(d, end)));
       lineColours_.insert(lineColours_.end(), rgb, rgb + 3);
     }
   };
-  if (all) {
-    for (const Segment& s : g.segments) {
-      float rgb[3];
-      colourOf(s.kind, rgb);
-      add(s, rgb);
-    }
+  for (const Pass& pass : passes) {
+    if (!all || (kinds & (1u << unsigned(pass.kind))) == 0) continue;
+    lineVertices_.clear();
+    lineColours_.clear();
+    float rgb[3];
+    colourOf(pass.kind, rgb);
+    for (const Segment& s : g.segments)
+      if (s.kind == pass.kind) add(s, rgb);
+    flush(pass.width);
   }
-  const std::size_t plain = lineVertices_.size() / 3;
   if (highlight >= 0) {
+    lineVertices_.clear();
+    lineColours_.clear();
     const float orange[3] = {1.0f, 0.45f, 0.0f};
     for (const Segment& s : g.segments)
       if (s.i == highlight || s.j == highlight) add(s, orange);
+    flush(base + 2.0f);
   }
-  if (lineVertices_.empty()) return;
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, lineVertices_.data());
-  glColorPointer(3, GL_FLOAT, 0, lineColours_.data());
-  // Thin lines in a cloth's dense mesh, thicker ones for a few springs.
-  const float width = g.triangles.empty() ? 2.0f : 1.0f;
-  glLineWidth(width);
-  glDrawArrays(GL_LINES, 0, GLsizei(plain));
-  const std::size_t total = lineVertices_.size() / 3;
-  if (total > plain) {
-    glLineWidth(width + 2.0f);
-    glDrawArrays(GL_LINES, GLint(plain), GLsizei(total - plain));
-    glLineWidth(1.0f);
-  }
+  glLineWidth(1.0f);
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+void Renderer::drawCurves(const DrawOptions& options) {
+  glDisable(GL_LIGHTING);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  const float scale = std::max(1.0f, pointScale_);
+  if (options.reference && options.reference->size() > 1) {
+    glColor4f(0.55f, 0.9f, 0.55f, 0.8f);
+    glLineWidth(1.5f * scale);
+    glBegin(GL_LINE_LOOP);
+    for (const Eigen::Vector3d& p : *options.reference) glVertex3d(p.x(), p.y(), p.z());
+    glEnd();
+  }
+  if (options.trail && options.trail->size() > 1) {
+    // Opacity grows linearly from the oldest sample (0) to the newest (1).
+    const std::size_t n = options.trail->size();
+    glLineWidth(2.0f * scale);
+    glBegin(GL_LINE_STRIP);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector3d& p = (*options.trail)[k];
+      glColor4f(1.0f, 0.62f, 0.15f, float(k + 1) / float(n));
+      glVertex3d(p.x(), p.y(), p.z());
+    }
+    glEnd();
+  }
+  glLineWidth(1.0f);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
 }
 
 void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {

@@ -1,22 +1,44 @@
 #pragma once
 // Draws a Geometry with legacy fixed-function OpenGL: particles, springs coloured by kind, the
-// cloth smooth-shaded (two-sided lighting, per-vertex normals) or as a wireframe, the floor and
-// the scene's spheres. It calls GL only: no GLU, no GLUT, and links no GL library itself (the
-// executable provides one: libGL through GLUT, or OSMesa).
+// cloth smooth-shaded (two-sided lighting, per-vertex normals, optionally a checker texture in
+// its (u, v) coordinates) or as a wireframe, the floor with the planar shadows of what stands
+// over it, the scene's spheres, a particle's trail and a reference curve. It calls GL only: no
+// GLU, no GLUT, and links no GL library itself (the executable provides one: libGL through
+// GLUT, or OSMesa).
 
 #include <optional>
 #include <vector>
 
 #include "a3/geometry.h"
+#include "checker_texture.h"
 #include "view.h"
 
 namespace a3::render {
+
+/// Which spring kinds the wireframe shows: a bit per SpringKind.
+enum SpringKinds : unsigned {
+  kStructuralSprings = 1u << unsigned(SpringKind::kStructural),
+  kShearSprings = 1u << unsigned(SpringKind::kShear),
+  kFlexSprings = 1u << unsigned(SpringKind::kFlex),
+  kOtherSprings = 1u << unsigned(SpringKind::kOther),
+  kAllSprings = kStructuralSprings | kShearSprings | kFlexSprings | kOtherSprings,
+};
 
 struct DrawOptions {
   bool wireframe = false;  ///< springs and particles instead of the shaded surface
   int highlight = -1;      ///< particle whose springs are highlighted (--show-springs), or -1
   /// Height of the floor drawn when the scene has no floor collider.
   double referenceFloor = -2.0;
+  bool shadows = true;     ///< planar shadows of the surface, spheres, springs and particles
+  unsigned springKinds = kAllSprings;  ///< the kinds the wireframe shows
+  /// Per-point (u, v) coordinates of the surface (one column per point), or nullptr; with
+  /// checker set the surface is textured with CheckerTexture in them.
+  const Eigen::Matrix2Xd* texCoords = nullptr;
+  bool checker = false;
+  /// Past positions of one particle, oldest first: drawn as a line fading into the past.
+  const std::vector<Eigen::Vector3d>* trail = nullptr;
+  /// A closed reference curve (the simple system's exact circle), or nullptr.
+  const std::vector<Eigen::Vector3d>* reference = nullptr;
 };
 
 /// Height of the reference floor for a camera: below the scene, far enough not to cut it.
@@ -31,19 +53,28 @@ class Renderer {
  private:
   void setUpLights();
   void drawFloor(double y, const Eigen::Vector3d& around);
-  void drawSurface(const Geometry& g);
-  /// Every spring when all, then the highlighted particle's springs wider and orange.
-  void drawSegments(const Geometry& g, bool all, int highlight);
+  /// Everything over the floor flattened onto it along shadowLight(), in translucent black.
+  void drawShadows(const Geometry& g, double floorY, const DrawOptions& options);
+  void drawSurface(const Geometry& g, const DrawOptions& options);
+  /// The springs of the kinds asked for when all (flex wide beneath, shear, then structural
+  /// thin on top, so that collinear kinds stay apart), then the highlighted particle's springs
+  /// wider and orange.
+  void drawSegments(const Geometry& g, bool all, int highlight, unsigned kinds);
   void drawPoints(const Geometry& g, bool pinnedOnly, int highlight);
   void drawSphere(const SphereShape& s);
+  void drawSphereMesh();
+  void drawCurves(const DrawOptions& options);
 
   // Scratch arrays reused from frame to frame.
   std::vector<float> lineVertices_, lineColours_;
   std::vector<float> pointVertices_, pointColours_;
-  // A unit sphere as triangle strips: positions double as normals.
+  std::vector<float> texCoords_;
+  // A unit sphere as triangle strips, wound counter-clockwise seen from outside: positions
+  // double as (outward) normals.
   std::vector<float> sphere_;
   int sphereStacks_ = 0, sphereSlices_ = 0;
   float pointScale_ = 1.0f;  ///< particle size relative to a 600-pixel-high picture
+  CheckerTexture checker_;
 };
 
 }  // namespace a3::render

@@ -21,19 +21,40 @@ struct Snapshot {
 
 /// The scene after `steps` steps of its own solver and step size, drawn at width × height.
 /// Draws `geometry` as the scene views do (camera, floor) into a new picture.
+/// With `options` as given (their referenceFloor is set from the camera).
 inline Snapshot renderGeometry(const Geometry& geometry, const CameraSpec& camera, int width,
-                               int height, bool wireframe) {
+                               int height, render::DrawOptions options) {
   Snapshot s;
   app::OffscreenContext context(width, height);
   s.view = render::makeView(camera, width, height);
   s.geometry = geometry;
-  render::DrawOptions options;
-  options.wireframe = wireframe;
   options.referenceFloor = render::referenceFloorFor(camera);
   render::Renderer renderer;
   renderer.draw(s.geometry, s.view, options);
   s.image = context.image();
   return s;
+}
+
+inline Snapshot renderGeometry(const Geometry& geometry, const CameraSpec& camera, int width,
+                               int height, bool wireframe) {
+  render::DrawOptions options;
+  options.wireframe = wireframe;
+  return renderGeometry(geometry, camera, width, height, options);
+}
+
+/// The scene after `steps` steps of its own solver and step size, its geometry and camera.
+struct SceneState {
+  Geometry geometry;
+  CameraSpec camera;
+};
+inline SceneState sceneAfter(const std::string& name, long steps) {
+  Scene scene = findScene(name)->make(SceneOptions{});
+  SceneState out;
+  out.camera = scene.camera;
+  Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
+  sim.advance(steps);
+  sim.system().geometry(sim.system().state(), out.geometry);
+  return out;
 }
 
 inline Snapshot renderScene(const std::string& name, long steps, int width, int height,
