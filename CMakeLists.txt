@@ -62,17 +62,22 @@ target_link_libraries(a3_app PUBLIC a3_core a3_io CLI11::CLI11)
 # would bind the calls to whichever comes first.
 add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/render/hud.cpp
                              src/render/image.cpp src/render/framebuffer.cpp
-                             src/render/shadow.cpp src/render/checker_texture.cpp)
+                             src/render/shadow.cpp src/render/checker_texture.cpp
+                             src/render/plot.cpp src/render/hud_text.cpp
+                             src/render/antialias.cpp)
 target_include_directories(a3_render PUBLIC src/render)
 target_include_directories(a3_render SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})
 target_link_libraries(a3_render PUBLIC a3_core a3_io PkgConfig::STB)
 
 # Picture options and HUD text both front ends share.
-add_library(a3_view STATIC src/app/view_options.cpp src/app/hud_status.cpp)
+add_library(a3_view STATIC src/app/view_options.cpp src/app/hud_status.cpp
+                           src/app/surface_uv.cpp src/app/trail.cpp src/app/simple_lesson.cpp
+                           src/app/series.cpp src/app/obj_writer.cpp src/app/picture_state.cpp
+                           src/app/frame_clock.cpp)
 target_link_libraries(a3_view PUBLIC a3_app a3_render)
 
 # The offscreen (OSMesa) context: a3-headless and the snapshot tests.
-add_library(a3_offscreen STATIC src/app/offscreen_context.cpp)
+add_library(a3_offscreen STATIC src/app/offscreen_context.cpp src/app/antialiased_frame.cpp)
 target_include_directories(a3_offscreen PUBLIC src/app)
 target_link_libraries(a3_offscreen PUBLIC a3_render PkgConfig::OSMESA)
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "a3/printable.h"
+#include "antialiased_frame.h"
 #include "a3/scene_json.h"
 #include "a3/stepper_registry.h"
 #include "arguments.h"
@@ -18,10 +19,14 @@
 #include "hud.h"
 #include "hud_status.h"
 #include "image.h"
+#include "obj_writer.h"
 #include "offscreen_context.h"
 #include "options.h"
 #include "output_file.h"
+#include "picture_state.h"
 #include "renderer.h"
+#include "simple_lesson.h"
+#include "surface_uv.h"
 #include "view_options.h"
 
 namespace {
@@ -30,6 +35,7 @@ namespace {
 struct FrameOptions {
   std::string png;     ///< the final frame
   std::string frames;  ///< a directory for a numbered series
+  std::string obj;     ///< a directory for a numbered series of OBJ meshes
   double fps = 30.0;   ///< frames per simulated second in the series
   bool overwrite = false;  ///< --frames may replace the frames a folder already holds
   bool hud = false;    ///< draw the status text into the pictures
@@ -39,30 +45,48 @@ struct FrameOptions {
 class FrameRenderer {
  public:
   FrameRenderer(int width, int height, const a3::CameraSpec& camera,
-                const a3::app::ViewOptions& view, bool hud)
+                const a3::app::ViewOptions& view, bool hud, const a3::ParticleSystem& system)
       : context_(width, height),
-        view_(a3::render::makeView(camera, width, height)),
+        camera_(camera),
         draw_(view.drawOptions(camera)),
-        hud_(hud) {}
+        hud_(hud),
+        antialias_(!view.noAntialias),
+        picture_(view.trail) {
+    picture_.reset(system);
+  }
+
+  /// After each step: the trail and the plot follow the run, not only the frames.
+  void record(const a3::ParticleSystem& system) { picture_.record(system); }
 
   a3::render::Image render(const a3::Simulation& sim, char solver) {
     sim.system().geometry(sim.system().state(), geometry_);
-    renderer_.draw(geometry_, view_, draw_);
-    if (hud_) {
-      a3::render::HudText text;
-      text.status = a3::app::hudStatus(sim, solver, nullptr, false);
-      text.alert = a3::app::hudAlert(sim);
-      a3::render::drawHud(text, view_.width, view_.height);
-    }
+    // The simple system's view widens to keep its whole orbit and trail in the picture.
+    const a3::CameraSpec camera = a3::app::fitToPoints(camera_, picture_.mustSee());
+    const a3::render::View view = a3::render::makeView(camera, context_.width(), context_.height());
+    a3::render::DrawOptions options = picture_.drawOptions(draw_);
+    options.referenceFloor = a3::render::referenceFloorFor(camera);
+    a3::render::Image img =
+        a3::app::drawFrame(context_, renderer_, geometry_, view, options, antialias_);
+    if (!hud_) return img;
+    a3::render::HudText text;
+    text.status = a3::app::hudStatus(sim, solver, nullptr, false);
+    text.alert = a3::app::hudAlert(sim);
+    text.plot = picture_.plot();
+    text.plotSeconds = picture_.plotSeconds();
+    a3::render::drawHud(text, view.width, view.height);
     return context_.image();
   }
 
+  const a3::Geometry& geometry() const { return geometry_; }
+  const a3::app::PictureState& picture() const { return picture_; }
+
  private:
   a3::app::OffscreenContext context_;
-  a3::render::View view_;
+  a3::CameraSpec camera_;
   a3::render::DrawOptions draw_;
-  bool hud_;
+  bool hud_, antialias_;
   a3::render::Renderer renderer_;
+  a3::app::PictureState picture_;
   a3::Geometry geometry_;
 };
 
@@ -103,37 +127,54 @@ void checkDistinct(const a3::app::Options& opts, const FrameOptions& frames) {
   }
 }
 
-bool isFrameFile(const std::filesystem::path& p) {
+/// A series' files: frame_NNNNN.png (--frames) or mesh_NNNNN.obj (--obj).
+struct SeriesKind {
+  const char* option;  ///< "--frames"
+  const char* prefix;  ///< "frame_"
+  const char* ext;     ///< ".png"
+  const char* what;    ///< "frame"
+};
+constexpr SeriesKind kPngSeries{"--frames", "frame_", ".png", "frame"};
+constexpr SeriesKind kObjSeries{"--obj", "mesh_", ".obj", "mesh"};
+
+bool isSeriesFile(const std::filesystem::path& p, const SeriesKind& kind) {
   const std::string name = p.filename().string();
-  return name.rfind("frame_", 0) == 0 && p.extension() == ".png";
+  return name.rfind(kind.prefix, 0) == 0 && p.extension() == kind.ext;
 }
 
-/// Makes the frames folder ready before the run: created if missing, writable, and without
-/// older frames (which would mix with the new series) unless --overwrite, which removes them.
-/// Returns the number of older frames removed.
-long prepareFrames(const FrameOptions& frames) {
+std::string seriesName(const SeriesKind& kind, long k) {
+  char name[48];
+  std::snprintf(name, sizeof name, "%s%05ld%s", kind.prefix, k, kind.ext);
+  return name;
+}
+
+/// Makes a series' folder ready before the run: created if missing, writable, and without
+/// older files of the series (which would mix with the new one) unless --overwrite, which
+/// removes them. Returns the number of older files removed.
+long prepareSeries(const std::string& folder, const SeriesKind& kind, bool overwrite) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  fs::create_directories(frames.frames, ec);
-  if (ec || !fs::is_directory(frames.frames))
-    throw a3::io::OutputError("cannot create the frames directory " + quoted(frames.frames) +
-                              ": " + (ec ? ec.message() : "not a directory"));
+  fs::create_directories(folder, ec);
+  if (ec || !fs::is_directory(folder))
+    throw a3::io::OutputError(std::string("cannot create the ") + kind.option + " directory " +
+                              quoted(folder) + ": " + (ec ? ec.message() : "not a directory"));
   std::vector<fs::path> old;
-  for (fs::directory_iterator it(frames.frames, ec), end; !ec && it != end; it.increment(ec))
-    if (isFrameFile(it->path())) old.push_back(it->path());
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (isSeriesFile(it->path(), kind)) old.push_back(it->path());
   if (ec)
-    throw a3::io::OutputError("cannot read the frames directory " + quoted(frames.frames) + ": " +
-                              ec.message());
-  { a3::io::OutputFile probe((fs::path(frames.frames) / "frame_00000.png").string(), "frame"); }
-  if (!old.empty() && !frames.overwrite)
-    throw a3::app::BadArgument("--frames " + quoted(frames.frames) + " already holds " +
-                               std::to_string(old.size()) +
-                               " frames (frame_*.png); expected a new or empty folder, or "
-                               "--overwrite to replace them");
+    throw a3::io::OutputError(std::string("cannot read the ") + kind.option + " directory " +
+                              quoted(folder) + ": " + ec.message());
+  { a3::io::OutputFile probe((fs::path(folder) / seriesName(kind, 0)).string(), kind.what); }
+  if (!old.empty() && !overwrite)
+    throw a3::app::BadArgument(std::string(kind.option) + " " + quoted(folder) +
+                               " already holds " + std::to_string(old.size()) + " " + kind.what +
+                               "s (" + kind.prefix + "*" + kind.ext +
+                               "); expected a new or empty folder, or --overwrite to replace "
+                               "them");
   for (const fs::path& p : old)
     if (!fs::remove(p, ec) || ec)
-      throw a3::io::OutputError("cannot remove the old frame " + quoted(p.string()) + ": " +
-                                ec.message());
+      throw a3::io::OutputError(std::string("cannot remove the old ") + kind.what + " " +
+                                quoted(p.string()) + ": " + ec.message());
   return static_cast<long>(old.size());
 }
 
@@ -157,15 +198,18 @@ int main(int argc, char** argv) {
   auto* dir = cli.add_option("--frames", frames.frames,
                              "write a numbered PNG series frame_00000.png ... into this "
                              "directory, at --fps frames per simulated second");
+  (void)dir;
+  cli.add_option("--obj", frames.obj,
+                 "write a numbered series of Wavefront OBJ meshes mesh_00000.obj ... (positions, "
+                 "normals, (u, v), faces) into this directory, at the frames' times");
   cli.add_option("--fps", fpsArg,
-                 "frames per simulated second of the --frames series (0 < F <= 1000, default 30)")
-      ->needs(dir);
+                 "frames per simulated second of the --frames and --obj series (0 < F <= 1000, "
+                 "default 30)");
   cli.add_flag("--overwrite", frames.overwrite,
-               "let --frames replace the frame_*.png files a folder already holds (they are "
-               "removed first)")
-      ->needs(dir);
-  cli.add_flag("--hud", frames.hud, "draw the status text (system, solver, h, t, energy) into "
-                                    "the pictures");
+               "let --frames and --obj replace the files a folder already holds of their "
+               "series (they are removed first)");
+  cli.add_flag("--hud", frames.hud, "draw the status text (system, solver, h, t, energy) and "
+                                    "the energy plot into the pictures");
   if (auto status = app::parse(cli, argc, argv, opts, solverArg, stepArg)) return *status;
   if (opts.printScene) {
     std::fputs(sceneToJson(opts.spec).c_str(), stdout);
@@ -174,6 +218,10 @@ int main(int argc, char** argv) {
 
   std::optional<std::string> divergence;
   try {
+    const bool series = !frames.frames.empty() || !frames.obj.empty();
+    if (!series && (cli.count("--fps") || frames.overwrite))
+      throw app::BadArgument(std::string(cli.count("--fps") ? "--fps" : "--overwrite") +
+                             " needs --frames DIR or --obj DIR");
     if (cli.count("--fps")) {
       const std::string expected = "a number of frames per simulated second from above 0 to 1000";
       frames.fps = app::parseFinite("--fps", fpsArg, expected);
@@ -190,12 +238,17 @@ int main(int argc, char** argv) {
     std::unique_ptr<app::CsvWriter> csv;
     if (!opts.csv.empty()) csv = std::make_unique<app::CsvWriter>(opts.csv);
     if (!frames.png.empty()) io::OutputFile probe(frames.png, "PNG file");
-    const long replaced = frames.frames.empty() ? 0 : prepareFrames(frames);
+    const long replaced =
+        frames.frames.empty() ? 0 : prepareSeries(frames.frames, kPngSeries, frames.overwrite);
+    const long replacedMeshes =
+        frames.obj.empty() ? 0 : prepareSeries(frames.obj, kObjSeries, frames.overwrite);
 
     std::unique_ptr<FrameRenderer> pictures;
     if (!frames.png.empty() || !frames.frames.empty())
       pictures = std::make_unique<FrameRenderer>(opts.imageWidth, opts.imageHeight, camera,
-                                                 view, frames.hud);
+                                                 view, frames.hud, sim.system());
+    const std::optional<Eigen::Matrix2Xd> uv = app::surfaceCoordinates(sim.system());
+    Geometry mesh;
     // The series samples the state at t_k = k / fps: frame k is the first state with t >= t_k
     // (up to round-off), so its rate does not depend on h.
     long nextFrame = 0;
@@ -204,14 +257,20 @@ int main(int argc, char** argv) {
     };
     auto writeFrames = [&] {
       while (frameDue()) {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%05ld.png", nextFrame);
-        render::savePng((std::filesystem::path(frames.frames) / name).string(),
-                        pictures->render(sim, opts.solver), "frame");
+        if (!frames.frames.empty())
+          render::savePng(
+              (std::filesystem::path(frames.frames) / seriesName(kPngSeries, nextFrame)).string(),
+              pictures->render(sim, opts.solver), "frame");
+        if (!frames.obj.empty()) {
+          sim.system().geometry(sim.system().state(), mesh);
+          app::writeObj(
+              (std::filesystem::path(frames.obj) / seriesName(kObjSeries, nextFrame)).string(),
+              mesh, uv ? &*uv : nullptr);
+        }
         ++nextFrame;
       }
     };
-    if (!frames.frames.empty()) writeFrames();
+    if (series) writeFrames();
 
     const long total = opts.steps;
     if (csv) csv->write(0, sim.system());
@@ -225,7 +284,8 @@ int main(int argc, char** argv) {
       }
       if (sim.warning() && warned++ == 0) firstWarning = *sim.warning();
       if (csv && (k % opts.every == 0 || k == total)) csv->write(k, sim.system());
-      if (!frames.frames.empty()) writeFrames();
+      if (pictures) pictures->record(sim.system());
+      if (series) writeFrames();
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -251,6 +311,11 @@ int main(int argc, char** argv) {
     if (!frames.frames.empty()) {
       std::printf("wrote %ld frames to %s", nextFrame, printable(frames.frames, 1024).c_str());
       if (replaced > 0) std::printf(" (removed %ld older frames first)", replaced);
+      std::printf("\n");
+    }
+    if (!frames.obj.empty()) {
+      std::printf("wrote %ld meshes to %s", nextFrame, printable(frames.obj, 1024).c_str());
+      if (replacedMeshes > 0) std::printf(" (removed %ld older meshes first)", replacedMeshes);
       std::printf("\n");
     }
   } catch (const std::exception& e) {

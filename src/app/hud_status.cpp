@@ -2,6 +2,10 @@
 
 #include <cstdio>
 
+#include "a3/mechanical_system.h"
+#include "a3/wind.h"
+#include "simple_lesson.h"
+
 namespace a3::app {
 
 namespace {
@@ -19,18 +23,34 @@ std::vector<std::string> hudStatus(const Simulation& sim, char solver, const Fra
   lines.push_back("system " + std::string(sys.name()) + "   solver " + solver + " (" +
                   std::string(sim.stepper().name()) + ")   h " +
                   format("%g", sim.stepSize()));
-  lines.push_back(format("t %.3f s   energy %.5g J", sys.time(), sys.energy(sys.state(), sys.time())) +
+  // The simple system's lesson is its radius: the exact flow keeps |x| = r0, Euler's grows.
+  const std::optional<double> drift = radiusDrift(sys);
+  lines.push_back(format("t %.3f s   ", sys.time()) +
+                  (drift ? format("|x| - r0 %+.3e", *drift)
+                         : format("energy %.5g J", sys.energy(sys.state(), sys.time()))) +
                   "   step " + std::to_string(sim.steps()));
-  if (timing) {
-    lines.push_back(format("%.0f steps/frame   %.3f ms/step   %.0f fps", timing->stepsPerFrame,
-                           timing->msPerStep, timing->fps) +
-                    (timing->behind ? "   (cannot keep up: slow motion)" : ""));
+  // Timing from a window of recent frames, and only while the clock runs.
+  if (timing && !paused && timing->fps > 0) {
+    std::string line = format("%.0f fps", timing->fps);
+    if (timing->stepsPerFrame > 0)
+      line += format("   %.1f steps/frame   %.3f ms/step", timing->stepsPerFrame,
+                     timing->msPerStep);
+    if (timing->behind) line += "   (cannot keep up: slow motion)";
+    lines.push_back(line);
   }
+  // The stepper's statistics where they mean something: CG iterations for implicit Euler,
+  // accepted and rejected sub-steps for the adaptive RK45.
   const StepStats& st = sim.stepper().lastStep();
-  if (st.substeps != 1 || st.rejections != 0 || st.linearIterations != 0) {
-    lines.push_back("last step: " + std::to_string(st.substeps) + " substeps, " +
-                    std::to_string(st.rejections) + " rejected, " +
-                    std::to_string(st.linearIterations) + " CG iterations");
+  if (solver == 'i' && sim.steps() > 0)
+    lines.push_back("last step: " + std::to_string(st.linearIterations) + " CG iterations");
+  else if (solver == 'a' && sim.steps() > 0)
+    lines.push_back("last step: " + std::to_string(st.substeps) + " sub-steps, " +
+                    std::to_string(st.rejections) + " rejected");
+  if (const auto* mech = dynamic_cast<const MechanicalSystem*>(&sys)) {
+    const bool swinging = mech->swing().activeAt(sys.time());
+    const bool wind = mech->find<Wind>() != nullptr;
+    lines.push_back(std::string("swing ") + (swinging ? "ON" : "off") + "   wind " +
+                    (wind ? "ON" : "off"));
   }
   if (paused) lines.push_back("PAUSED");
   return lines;

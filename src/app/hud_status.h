@@ -8,15 +8,16 @@
 
 namespace a3::app {
 
-/// How the last frames went, when a clock runs (the window); headless frames have none.
+/// How the recent frames went, when a clock runs (the window); headless frames have none.
 struct FrameTiming {
-  int stepsPerFrame = 0;
-  double msPerStep = 0.0;
-  double fps = 0.0;
+  double stepsPerFrame = 0.0;  ///< mean over the recent frames
+  double msPerStep = 0.0;      ///< mean over their steps
+  double fps = 0.0;            ///< frames / elapsed time over them; 0: not known yet
   bool behind = false;  ///< the solver cannot keep up with real time
 };
 
-/// system, solver, h, t, energy, then timing and the stepper's statistics when non-trivial.
+/// system, solver, h, t, energy (the radius drift |x| - r0 for the simple system), then the
+/// timing while running, the statistics of implicit Euler and RK45, the swing and the wind.
 std::vector<std::string> hudStatus(const Simulation& sim, char solver, const FrameTiming* timing,
                                    bool paused);
 

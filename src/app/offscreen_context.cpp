@@ -2,6 +2,7 @@
 
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -45,6 +46,13 @@ render::Image OffscreenContext::image() const {
   // is opaque.
   for (std::size_t p = 3; p < img.rgba.size(); p += 4) img.rgba[p] = 255;
   return img;
+}
+
+void OffscreenContext::setImage(const render::Image& img) {
+  if (img.width != width_ || img.height != height_ || img.rgba.size() != impl_->buffer.size())
+    throw std::runtime_error("offscreen image of the wrong size");
+  glFinish();
+  std::copy(img.rgba.begin(), img.rgba.end(), impl_->buffer.begin());
 }
 
 }  // namespace a3::app

@@ -22,6 +22,8 @@ class OffscreenContext {
   int height() const { return height_; }
   /// Finishes drawing and returns the picture (rows from the top).
   render::Image image() const;
+  /// Replaces the picture in the buffer (an averaged frame, for a HUD to be drawn over).
+  void setImage(const render::Image& img);
 
  private:
   struct Impl;

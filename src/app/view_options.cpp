@@ -1,14 +1,29 @@
 #include "view_options.h"
 
+#include "a3/printable.h"
 #include "arguments.h"
 
 namespace a3::app {
+
+namespace {
+struct NamedKinds {
+  const char* name;
+  unsigned kinds;
+};
+const NamedKinds kKinds[] = {{"all", render::kAllSprings},
+                             {"structural", render::kStructuralSprings},
+                             {"shear", render::kShearSprings},
+                             {"flex", render::kFlexSprings}};
+}  // namespace
 
 render::DrawOptions ViewOptions::drawOptions(const CameraSpec& camera) const {
   render::DrawOptions d;
   d.wireframe = wireframe;
   d.highlight = showSprings;
   d.referenceFloor = render::referenceFloorFor(camera);
+  d.springKinds = springKinds;
+  d.checker = checker;
+  d.shadows = !noShadows;
   return d;
 }
 
@@ -20,9 +35,25 @@ void addViewOptions(CLI::App& app, ViewOptions& opts) {
   wire->excludes(smooth);
   app.add_option("--show-springs", opts.showSpringsArg,
                  "highlight the springs attached to particle I (0-based)");
+  app.add_option("--springs", opts.springsArg,
+                 "the springs the wireframe shows: all (default), structural, shear or flex");
+  app.add_flag("--checker", opts.checker,
+               "texture the cloth with a checker in its (u, v) coordinates (shows stretch and "
+               "shear)");
+  app.add_flag("--trail", opts.trail,
+               "draw the fading trail of one particle (the pendulum's bob, a cloth's free "
+               "corner; always on for the simple system)");
+  app.add_flag("--no-shadows", opts.noShadows, "draw no shadows on the floor");
+  app.add_flag("--no-aa", opts.noAntialias, "no anti-aliasing (faster, staircase edges)");
 }
 
 std::optional<std::string> checkViewOptions(ViewOptions& opts, int particleCount) {
+  bool known = false;
+  for (const NamedKinds& k : kKinds)
+    if (opts.springsArg == k.name) opts.springKinds = k.kinds, known = true;
+  if (!known)
+    return "--springs '" + printable(opts.springsArg, 40) +
+           "': expected all, structural, shear or flex";
   if (opts.showSpringsArg.empty()) return std::nullopt;  // not given (parse refuses '')
   try {
     opts.showSprings =
@@ -32,6 +63,19 @@ std::optional<std::string> checkViewOptions(ViewOptions& opts, int particleCount
     return std::string(e.what());
   }
   return std::nullopt;
+}
+
+unsigned nextSpringKinds(unsigned kinds) {
+  const std::size_t n = sizeof kKinds / sizeof kKinds[0];
+  for (std::size_t k = 0; k < n; ++k)
+    if (kKinds[k].kinds == kinds) return kKinds[(k + 1) % n].kinds;
+  return render::kAllSprings;
+}
+
+std::string springKindsName(unsigned kinds) {
+  for (const NamedKinds& k : kKinds)
+    if (k.kinds == kinds) return k.name;
+  return "some";
 }
 
 }  // namespace a3::app

@@ -1,11 +1,13 @@
 #include "hud.h"
 
 #include <GL/gl.h>
-#include <stb/stb_easy_font.h>
 
 #include <algorithm>
 #include <string>
 #include <vector>
+
+#include "hud_text.h"
+#include "plot.h"
 
 namespace a3::render {
 
@@ -28,9 +30,9 @@ void loadPixelProjection(int width, int height, double scale) {
   glLoadIdentity();
 }
 
-/// A translucent dark box behind text, in font units.
-void drawPanel(float x0, float y0, float x1, float y1) {
-  glColor4f(0.0f, 0.0f, 0.0f, 0.55f);
+/// A dark box behind text, in font units: translucent, or opaque (the help).
+void drawPanel(float x0, float y0, float x1, float y1, float alpha = 0.55f) {
+  glColor4f(0.0f, 0.0f, 0.0f, alpha);
   glBegin(GL_QUADS);
   glVertex2f(x0, y0);
   glVertex2f(x1, y0);
@@ -39,25 +41,8 @@ void drawPanel(float x0, float y0, float x1, float y1) {
   glEnd();
 }
 
-/// One line of text at (x, y) in font units, in the current colour.
-void drawLine(const std::string& line, float x, float y) {
-  // stb_easy_font: quads of 4 vertices, 16 bytes each (x, y, z floats and a colour).
-  static std::vector<char> buffer(1 << 16);
-  std::vector<char> text(line.begin(), line.end());
-  text.push_back('\0');
-  const int quads = stb_easy_font_print(x, y, text.data(), nullptr, buffer.data(),
-                                        static_cast<int>(buffer.size()));
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 16, buffer.data());
-  glDrawArrays(GL_QUADS, 0, quads * 4);
-  glDisableClientState(GL_VERTEX_ARRAY);
-}
-
-int widthOf(const std::string& line) {
-  std::vector<char> text(line.begin(), line.end());
-  text.push_back('\0');
-  return stb_easy_font_width(text.data());
-}
+void drawLine(const std::string& line, float x, float y) { hudLine(line, x, y); }
+int widthOf(const std::string& line) { return hudWidth(line); }
 
 /// Splits text at spaces into lines no wider than `limit` font units (a word wider than that
 /// stands on a line of its own).
@@ -90,8 +75,9 @@ void drawHud(const HudText& hud, int width, int height) {
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  // Glyphs are 7 units tall: larger on larger pictures, 1:1 on thumbnails.
-  const double scale = width >= 1000 && height >= 600 ? 2.0 : width >= 640 ? 1.5 : 1.0;
+  // Glyphs are 7 units tall: larger on larger pictures, 1:1 on small ones.
+  const double scale = width >= 1000 && height >= 600 ? 2.0
+                       : width >= 640 && height >= 400 ? 1.5 : 1.0;
   loadPixelProjection(width, height, scale);
   const float w = float(width / scale), h = float(height / scale);
 
@@ -113,10 +99,26 @@ void drawHud(const HudText& hud, int width, int height) {
     glColor3f(1.0f, 0.35f, 0.3f);
     for (std::size_t k = 0; k < lines.size(); ++k) drawLine(lines[k], 4, y + float(kLineHeight * k));
   }
+  // The key hint, wrapped to the picture's width: every key stays readable in a narrow window.
+  float bottom = h;  // the top of the hint
   if (!hud.hint.empty()) {
-    drawPanel(0, h - kLineHeight - 4, w, h);
+    const std::vector<std::string> lines = wrap(hud.hint, std::max(40, int(w) - 8));
+    const float top = h - float(kLineHeight * lines.size()) - 3;
+    drawPanel(0, top, w, h);
     glColor3f(0.8f, 0.8f, 0.8f);
-    drawLine(hud.hint, 4, h - kLineHeight - 1);
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      drawLine(lines[k], 4, top + 2 + float(kLineHeight * k));
+    bottom = top;
+  }
+  // The plot in the top-right corner, beside the status when there is room, else under it.
+  if (!hud.plot.empty()) {
+    int statusWidth = 0;
+    for (const std::string& line : top) statusWidth = std::max(statusWidth, widthOf(line));
+    const float pw = std::min(250.0f, w - 8), graph = 40;
+    const float ph = plotHeight(hud.plot.size(), graph);
+    const bool beside = w - pw - 4 > float(statusWidth + 12);
+    const float y0 = beside ? 4.0f : float(10 + kLineHeight * int(top.size()) + kLineHeight * 3);
+    if (pw >= 120 && y0 + ph + 4 < bottom) drawPlot(hud.plot, hud.plotSeconds, w - pw - 4, y0, pw, ph);
   }
   if (!hud.help.empty()) {
     // "key\twhat it does": the second column starts after the widest key.
@@ -134,7 +136,8 @@ void drawHud(const HudText& hud, int width, int height) {
     }
     const float boxW = float(wide + 24), boxH = float(kLineHeight * int(hud.help.size()) + 20);
     const float x0 = std::max(0.0f, (w - boxW) / 2), y0 = std::max(0.0f, (h - boxH) / 2);
-    drawPanel(x0, y0, x0 + boxW, y0 + boxH);
+    // Opaque: the scene behind does not show through the text.
+    drawPanel(x0, y0, x0 + boxW, y0 + boxH, 1.0f);
     glColor3f(1.0f, 1.0f, 0.75f);
     for (std::size_t k = 0; k < hud.help.size(); ++k) {
       const std::string& s = hud.help[k];
