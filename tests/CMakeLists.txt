@@ -50,7 +50,8 @@ gtest_discover_tests(a3_render_tests DISCOVERY_TIMEOUT 30
   PROPERTIES ${A3_PICTURE_TEST_PROPERTIES})
 
 # The picture options of a3-headless and the window under Xvfb, run as a user would.
-add_executable(a3_picture_cli_tests cli/headless_frames_test.cpp cli/window_test.cpp)
+add_executable(a3_picture_cli_tests cli/headless_frames_test.cpp cli/window_test.cpp
+                                    cli/obj_export_test.cpp)
 target_link_libraries(a3_picture_cli_tests PRIVATE a3_render GTest::gtest_main)
 target_compile_definitions(a3_picture_cli_tests PRIVATE
   A3_HEADLESS="$<TARGET_FILE:a3-headless>"

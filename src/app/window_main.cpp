@@ -24,12 +24,15 @@
 #include "a3/scene_builder.h"
 #include "a3/scene_registry.h"
 #include "arguments.h"
+#include "frame_clock.h"
 #include "hud.h"
 #include "hud_status.h"
 #include "image.h"
 #include "options.h"
 #include "output_file.h"
+#include "picture_state.h"
 #include "renderer.h"
+#include "simple_lesson.h"
 #include "view_options.h"
 
 namespace {
@@ -51,7 +54,8 @@ struct WindowOptions {
 };
 
 const char* const kHint =
-    "h help  t system  1-6 solver  [ ] step  s swing  d wind  w wire  r reset  space pause";
+    "h help  t system  1-6 solver  [ ] step  s swing  d wind  w wire  k springs  c checker  "
+    "l trail  e plot  r reset  space pause";
 
 // A tab separates a key from what it does (the HUD aligns the second column).
 const std::vector<std::string> kHelp = {
@@ -63,6 +67,10 @@ const std::vector<std::string> kHelp = {
     "  d\twind on / off (the scene's breeze, or a default one)",
     "  arrows\tmove the sphere (page up / down: up and down)",
     "  w\twireframe (springs by kind) / smooth-shaded cloth",
+    "  k\twireframe: all springs, structural, shear or flex alone",
+    "  c\tchecker texture on the cloth (shows stretch and shear)",
+    "  l\ttrail of one particle (the simple system's is always on)",
+    "  e\tenergy plot (and the simple system's radius) on / off",
     "  r\treset the current system (also after a divergence)",
     "  space\tpause / run",
     "  .\tone step while paused",
@@ -73,7 +81,7 @@ const std::vector<std::string> kHelp = {
     "  left drag\torbit the camera",
     "  wheel, right drag\tzoom",
     "  shift + left drag\tpull a particle with a spring",
-    "springs: white structural, green shear, blue flex; orange: --show-springs",
+    "springs: white structural, green shear, blue flex (wide, beneath); orange: --show-springs",
 };
 
 /// A key from --keys: one character, or space / esc / dot by name.
@@ -96,6 +104,9 @@ class Window {
     chosenSolver_ = opts_.solver;
     chosenStep_ = opts_.stepGiven ? opts_.h : 0.0;
     wireframe_ = view_.wireframe;
+    checker_ = view_.checker;
+    springKinds_ = view_.springKinds;
+    picture_ = a3::app::PictureState(view_.trail);
     const auto& all = a3::scenes();
     for (std::size_t k = 0; k < all.size(); ++k)
       if (all[k].name == opts_.system) sceneIndex_ = k;
@@ -103,6 +114,8 @@ class Window {
   }
 
   int width() const { return width_; }
+  /// The window has a multisampled visual: GL_MULTISAMPLE is switched on for the scene.
+  void setMultisample(bool on) { multisample_ = on; }
   int height() const { return height_; }
   int exitStatus() const { return exitStatus_; }
 
@@ -164,20 +177,33 @@ class Window {
         if (mech) mech->swing().toggle(mech->time());
         break;
       case 'w': wireframe_ = !wireframe_; break;
+      case 'c': checker_ = !checker_; break;
+      case 'k':
+        springKinds_ = a3::app::nextSpringKinds(springKinds_);
+        notify("wireframe shows " + a3::app::springKindsName(springKinds_) + " springs" +
+               (wireframe_ ? "" : " (w: wireframe)"));
+        break;
+      case 'l':
+        picture_.toggleTrail();
+        picture_.reset(sim_->system());
+        break;
+      case 'e': plot_ = !plot_; break;
       case 'r':
         endDrag();
         sim_->reset();
+        picture_.reset(sim_->system());
         if (pausedByDivergence_) paused_ = pausedByDivergence_ = false;
         debt_ = 0;
         break;
       case ' ':
         paused_ = !paused_;
         pausedByDivergence_ = false;
+        frames_.clear();
         break;
       case '.':
         if (paused_ && !sim_->divergence()) {
           sim_->step();
-          timing_.stepsPerFrame = 1;
+          picture_.record(sim_->system());
         }
         break;
       case 'h': help_ = !help_; break;
@@ -185,7 +211,8 @@ class Window {
       case 'q':
       case 27: quit_ = true; break;
       case 'd':
-        std::printf("wind %s\n", a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off");
+        notify(std::string("wind ") +
+               (a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off"));
         break;
       default:
         if (k >= '1' && k <= '9' && std::size_t(k - '1') < a3::steppers().size())
@@ -229,6 +256,7 @@ class Window {
     lastY_ = y;
     if (button == 3 || button == 4) {  // freeglut reports the wheel as buttons 3 and 4
       camera_.distance = std::clamp(camera_.distance * (button == 3 ? 0.9 : 1.0 / 0.9), 0.3, 200.0);
+      camera_.pitch = std::max(camera_.pitch, lowestPitch());
       return;
     }
     if (button == GLUT_LEFT_BUTTON && (glutGetModifiers() & GLUT_ACTIVE_SHIFT)) {
@@ -246,10 +274,11 @@ class Window {
     switch (drag_) {
       case Drag::kOrbit:
         camera_.yaw -= 0.4 * dx;
-        camera_.pitch = std::clamp(camera_.pitch + 0.4 * dy, -89.0, 89.0);
+        camera_.pitch = std::clamp(camera_.pitch + 0.4 * dy, lowestPitch(), 89.0);
         break;
       case Drag::kZoom:
         camera_.distance = std::clamp(camera_.distance * std::exp(0.01 * dy), 0.3, 200.0);
+        camera_.pitch = std::max(camera_.pitch, lowestPitch());
         break;
       case Drag::kGrab: moveGrab(x, y); break;
       case Drag::kNone: break;
@@ -259,6 +288,13 @@ class Window {
 
  private:
   enum class Drag { kNone, kOrbit, kZoom, kGrab };
+
+  /// The orbit may not take the eye under the floor (the scene's, or the reference one).
+  double lowestPitch() const {
+    const double floorY = geometry_.floorHeight ? *geometry_.floorHeight
+                                                : a3::render::referenceFloorFor(camera_);
+    return std::min(89.0, a3::render::lowestPitch(camera_, floorY));
+  }
 
   a3::MechanicalSystem* mechanical() {
     return dynamic_cast<a3::MechanicalSystem*>(&sim_->system());
@@ -343,6 +379,8 @@ class Window {
       }
     }
     highlight_ = view_.showSprings < sim_->system().particleCount() ? view_.showSprings : -1;
+    picture_.reset(sim_->system());
+    frames_.clear();
     paused_ = pausedByDivergence_ = false;
     debt_ = 0;
     last_ = Clock::now();
@@ -354,7 +392,6 @@ class Window {
     const Clock::time_point now = Clock::now();
     const double wall = std::chrono::duration<double>(now - last_).count();
     last_ = now;
-    fps_ = fps_ == 0 ? 1.0 / std::max(wall, 1e-6) : 0.9 * fps_ + 0.1 / std::max(wall, 1e-6);
     debt_ += std::min(wall, kMaxFrameTime);
     const double h = sim_->stepSize();
     const long wanted = static_cast<long>(std::floor(debt_ / h));
@@ -372,23 +409,32 @@ class Window {
     }
     behind_ = done < wanted && !paused_;
     debt_ = behind_ ? 0.0 : debt_ - done * h;
-    timing_.stepsPerFrame = static_cast<int>(done);
-    timing_.msPerStep = done > 0 ? 1000.0 * spent / done : 0.0;
+    frames_.frame(Clock::now(), done, spent);
+    if (done > 0) picture_.record(sim_->system());
   }
 
   void draw() {
     sim_->system().geometry(sim_->system().state(), geometry_);
-    view3d_ = a3::render::makeView(camera_, width_, height_);
-    a3::render::DrawOptions d = view_.drawOptions(camera_);
+    // The simple system's view widens to keep its orbit and trail in the window.
+    const a3::CameraSpec camera = a3::app::fitToPoints(camera_, picture_.mustSee());
+    view3d_ = a3::render::makeView(camera, width_, height_);
+    a3::render::DrawOptions d = picture_.drawOptions(view_.drawOptions(camera));
     d.wireframe = wireframe_;
     d.highlight = highlight_;
+    d.checker = checker_;
+    d.springKinds = springKinds_;
+    if (multisample_) glEnable(GL_MULTISAMPLE);
     renderer_.draw(geometry_, view3d_, d);
     if (spring_) drawGrabLine();
 
-    timing_.fps = fps_;
-    timing_.behind = behind_;
+    a3::app::FrameTiming timing = frames_.timing();
+    timing.behind = behind_;
     a3::render::HudText text;
-    text.status = a3::app::hudStatus(*sim_, opts_.solver, &timing_, paused_);
+    text.status = a3::app::hudStatus(*sim_, opts_.solver, &timing, paused_);
+    if (plot_) {
+      text.plot = picture_.plot();
+      text.plotSeconds = picture_.plotSeconds();
+    }
     text.alert = a3::app::hudAlert(*sim_);
     if (sim_->divergence()) {
       const std::string advice = a3::app::stabilityAdvice(opts_.solver, opts_.spec);
@@ -493,9 +539,12 @@ class Window {
   int screenshotCount_ = 0;
 
   Clock::time_point last_;
-  double debt_ = 0, fps_ = 0;
+  double debt_ = 0;
   bool behind_ = false;
-  a3::app::FrameTiming timing_;
+  a3::app::FrameClock frames_;
+  a3::app::PictureState picture_{false};
+  bool checker_ = false, plot_ = true, multisample_ = false;
+  unsigned springKinds_ = a3::render::kAllSprings;
 
   Drag drag_ = Drag::kNone;
   int lastX_ = 0, lastY_ = 0;
@@ -575,7 +624,16 @@ int main(int argc, char** argv) {
   char* glutArgv[] = {name, nullptr};
   glutInit(&glutArgc, glutArgv);
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
-  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
+  // Multisampling when the display offers it (and --no-aa does not refuse it); a stencil for
+  // the shadows.
+  const unsigned mode = GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL;
+  bool multisample = false;
+  if (!view.noAntialias) {
+    glutSetOption(GLUT_MULTISAMPLE, 4);
+    glutInitDisplayMode(mode | GLUT_MULTISAMPLE);
+    multisample = glutGet(GLUT_DISPLAY_MODE_POSSIBLE) != 0;
+  }
+  if (!multisample) glutInitDisplayMode(mode);
   glutInitWindowSize(opts.imageWidth, opts.imageHeight);
   glutCreateWindow("a3: particle systems and cloth");
 
@@ -586,6 +644,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "a3: error: %s\n", e.what());
     return 2;
   }
+  win->setMultisample(multisample);
   window = win.get();
   glutDisplayFunc([] { window->display(); });
   glutIdleFunc([] { glutPostRedisplay(); });

@@ -43,6 +43,12 @@ Eigen::Matrix4d perspective(double fovyDegrees, double aspect, double zNear, dou
   return m;
 }
 
+double lowestPitch(const CameraSpec& c, double floorY) {
+  const double d = std::max(c.distance, 1e-9);
+  const double s = std::clamp((floorY - c.target.y()) / d + 0.05, -1.0, 1.0);
+  return std::asin(s) * 180.0 / kPi;
+}
+
 View makeView(const CameraSpec& camera, int width, int height) {
   View v;
   v.width = std::max(width, 1);

@@ -31,6 +31,10 @@ Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target
 /// f = cot(fovy/2); [f/a 0 0 0; 0 f 0 0; 0 0 (n+f)/(n-f) 2nf/(n-f); 0 0 -1 0].
 Eigen::Matrix4d perspective(double fovyDegrees, double aspect, double zNear, double zFar);
 
+/// The lowest pitch (degrees) at which the orbit camera's eye stays above the floor y = floorY
+/// by 5% of its distance: target_y + d sin p >= floorY + 0.05 d.
+double lowestPitch(const CameraSpec& camera, double floorY);
+
 /// The orbit camera's view of a width × height image; near and far planes scale with distance.
 View makeView(const CameraSpec& camera, int width, int height);
 
