@@ -20,15 +20,20 @@ void writeObj(const std::string& path, const Geometry& g, const Eigen::Matrix2Xd
     for (Eigen::Index i = 0; i < n; ++i)
       std::fprintf(out, "vn %.6f %.6f %.6f\n", g.normals(0, i), g.normals(1, i), g.normals(2, i));
   if (coords)
-    for (Eigen::Index i = 0; i < n; ++i) std::fprintf(out, "vt %.6f %.6f\n", (*uv)(0, i), (*uv)(1, i));
+    for (Eigen::Index i = 0; i < n; ++i)
+      std::fprintf(out, "vt %.6f %.6f\n", (*uv)(0, i), (*uv)(1, i));
   for (const Eigen::Vector3i& t : g.triangles) {
     std::fputc('f', out);
     for (int k = 0; k < 3; ++k) {
       const int v = t[k] + 1;
-      if (normals && coords) std::fprintf(out, " %d/%d/%d", v, v, v);
-      else if (normals) std::fprintf(out, " %d//%d", v, v);
-      else if (coords) std::fprintf(out, " %d/%d", v, v);
-      else std::fprintf(out, " %d", v);
+      if (normals && coords)
+        std::fprintf(out, " %d/%d/%d", v, v, v);
+      else if (normals)
+        std::fprintf(out, " %d//%d", v, v);
+      else if (coords)
+        std::fprintf(out, " %d/%d", v, v);
+      else
+        std::fprintf(out, " %d", v);
     }
     std::fputc('\n', out);
   }

@@ -10,7 +10,8 @@ std::optional<Eigen::Matrix2Xd> surfaceCoordinates(const ParticleSystem& system)
   const int n = cloth->n();
   Eigen::Matrix2Xd uv(2, cloth->particleCount());
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) uv.col(cloth->indexOf(i, j)) << double(j) / (n - 1), double(i) / (n - 1);
+    for (int j = 0; j < n; ++j)
+      uv.col(cloth->indexOf(i, j)) << double(j) / (n - 1), double(i) / (n - 1);
   return uv;
 }
 

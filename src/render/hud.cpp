@@ -118,7 +118,8 @@ void drawHud(const HudText& hud, int width, int height) {
     const float ph = plotHeight(hud.plot.size(), graph);
     const bool beside = w - pw - 4 > float(statusWidth + 12);
     const float y0 = beside ? 4.0f : float(10 + kLineHeight * int(top.size()) + kLineHeight * 3);
-    if (pw >= 120 && y0 + ph + 4 < bottom) drawPlot(hud.plot, hud.plotSeconds, w - pw - 4, y0, pw, ph);
+    if (pw >= 120 && y0 + ph + 4 < bottom)
+      drawPlot(hud.plot, hud.plotSeconds, w - pw - 4, y0, pw, ph);
   }
   if (!hud.help.empty()) {
     // "key\twhat it does": the second column starts after the widest key.

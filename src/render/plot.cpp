@@ -59,7 +59,8 @@ void drawPlot(const std::vector<PlotCurve>& curves, double seconds, float x0, fl
     glBegin(GL_LINE_STRIP);
     for (const auto& s : c.samples) {
       const float x = x0 + 2 + float((s.first - tStart) / seconds) * (w - 4);
-      const float y = graphBottom - float((s.second - bottom) / (top - bottom)) * (graphBottom - graphTop);
+      const float y =
+          graphBottom - float((s.second - bottom) / (top - bottom)) * (graphBottom - graphTop);
       glVertex2f(std::max(x, x0 + 2), y);
     }
     glEnd();

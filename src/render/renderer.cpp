@@ -137,7 +137,8 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
 void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
   // A quiet grey checkerboard 40 × 40 units around the scene's centre, lit from above: two
   // neutral greys, darker than the cloth and without colour, far enough apart to read
-  // distance, height and a turn of the camera. Fog (below) fades its far part into the background so it has no visible edge.
+  // distance, height and a turn of the camera. Fog (below) fades its far part into the
+  // background so it has no visible edge.
   glEnable(GL_LIGHTING);
   const float dark[4] = {0.27f, 0.28f, 0.30f, 1}, light[4] = {0.45f, 0.46f, 0.48f, 1};
   const float specular[4] = {0, 0, 0, 1};

@@ -6,9 +6,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
-#include <cstdio>
-
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -141,10 +140,8 @@ long blendedPixels(const render::Image& img) {
 
 TEST(AntiAliasing, SoftensEdgesAndNoAaTurnsItOff) {
   const std::string aa = tmpPath("aa-on.png"), plain = tmpPath("aa-off.png");
-  ASSERT_EQ(runCommand(headless("r --steps 100 --wireframe --size 200x150 --png " + aa)).status,
-            0);
-  ASSERT_EQ(runCommand(headless("r --steps 100 --wireframe --size 200x150 --no-aa --png " +
-                                plain))
+  ASSERT_EQ(runCommand(headless("r --steps 100 --wireframe --size 200x150 --png " + aa)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --steps 100 --wireframe --size 200x150 --no-aa --png " + plain))
                 .status,
             0);
   const render::Image a = render::readPng(aa), b = render::readPng(plain);
