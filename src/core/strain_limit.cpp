@@ -18,6 +18,9 @@ StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseM
     const int a = springs.first(s), b = springs.second(s);
     const double wa = inverseMasses[a], wb = inverseMasses[b];
     if (wa + wb == 0) continue;  // both ends pinned: nothing can move
+    // A spring of rest length 0 has no strain to limit ((|d| - r) / r is undefined); every
+    // length would be beyond its limit of 0, and the sweeps would never end early.
+    if (!(springs.restLength(s) > 0)) continue;
     i_.push_back(a);
     j_.push_back(b);
     rest_.push_back(springs.restLength(s));
