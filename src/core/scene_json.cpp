@@ -68,6 +68,28 @@ std::string preview(const Json& j, std::size_t limit = 40) {
   return out;
 }
 
+/// Where a left-to-right pass over JSON text stands with respect to strings: feed() each byte
+/// in turn; it says whether that byte belongs to a string (its quotes included).
+class StringTracker {
+ public:
+  bool feed(char c) {
+    if (inString_) {
+      if (escaped_)
+        escaped_ = false;
+      else if (c == '\\')
+        escaped_ = true;
+      else if (c == '"')
+        inString_ = false;
+      return true;
+    }
+    inString_ = c == '"';
+    return inString_;
+  }
+
+ private:
+  bool inString_ = false, escaped_ = false;
+};
+
 /// Refuses what nlohmann::json would read wrongly or what could hurt later code: a NUL byte
 /// (the parser takes it for the end of the text and would ignore what follows) and nesting
 /// deeper than kMaxSceneDepth, counted in one pass over the bytes before parsing.
@@ -77,7 +99,7 @@ void checkText(const std::string& text, const std::string& source) {
                      " bytes; a scene file may hold at most " + std::to_string(kMaxSceneBytes) +
                      " bytes (1 MiB)");
   int depth = 0;
-  bool inString = false, escaped = false;
+  StringTracker strings;
   long line = 1, column = 0;
   for (const char c : text) {
     ++column;
@@ -88,18 +110,8 @@ void checkText(const std::string& text, const std::string& source) {
       ++line;
       column = 0;
     }
-    if (inString) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        inString = false;
-      continue;
-    }
-    if (c == '"')
-      inString = true;
-    else if (c == ']' || c == '}')
+    if (strings.feed(c)) continue;
+    if (c == ']' || c == '}')
       --depth;
     else if ((c == '[' || c == '{') && ++depth > kMaxSceneDepth)
       throw SceneError(source + ": nesting deeper than " + std::to_string(kMaxSceneDepth) +
@@ -119,20 +131,13 @@ std::string joinNumberArrays(const std::string& text) {
   auto space = [](char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r'; };
   std::string out;
   out.reserve(text.size());
-  bool inString = false, escaped = false;
+  StringTracker strings;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
-    if (inString) {
+    if (strings.feed(c)) {
       out += c;
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        inString = false;
       continue;
     }
-    if (c == '"') inString = true;
     if (c != '[') {
       out += c;
       continue;
