@@ -3,9 +3,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "a3/mechanical_system.h"
 #include "a3/scene_builder.h"
 #include "a3/scene_json.h"
 #include "a3/scene_registry.h"
+#include "a3/wind.h"
 
 namespace {
 

@@ -4,6 +4,8 @@
 
 namespace a3 {
 
+struct SystemType;
+
 struct ChainParams {
   int particles = 4;        ///< including the fixed endpoint
   double mass = 0.5;        ///< per particle
@@ -23,5 +25,8 @@ class ChainSystem final : public MechanicalSystem {
  private:
   ChainParams params_;
 };
+
+/// The chain as scene files spell it ("system": {"type": ...}).
+const SystemType& chainSystemType();
 
 }  // namespace a3

@@ -9,6 +9,8 @@
 
 namespace a3 {
 
+struct SystemType;
+
 /// How the cloth starts: flat in the x–z plane (it falls and swings down) or hanging in x–y.
 enum class ClothPlane { kHorizontal, kVertical };
 
@@ -67,5 +69,8 @@ class ClothSystem final : public MechanicalSystem {
  private:
   ClothParams params_;
 };
+
+/// The cloth as scene files spell it ("system": {"type": ...}).
+const SystemType& clothSystemType();
 
 }  // namespace a3

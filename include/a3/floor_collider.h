@@ -4,6 +4,12 @@
 
 namespace a3 {
 
+struct EffectType;
+
+struct FloorParams {
+  double height = -1.5;
+};
+
 /// A frictionless floor, the plane y = height. After each step a particle below it is put on
 /// it (y ← height) and its downward velocity removed (v_y ← max(v_y, 0)).
 class FloorCollider final : public Constraint {
@@ -18,5 +24,8 @@ class FloorCollider final : public Constraint {
  private:
   double height_;
 };
+
+/// The floor as scene files spell it ({"type": "floor", "height": -1.5}).
+const EffectType& floorEffectType();
 
 }  // namespace a3

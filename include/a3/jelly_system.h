@@ -4,6 +4,8 @@
 
 namespace a3 {
 
+struct SystemType;
+
 struct JellyParams {
   int a = 5, b = 5, c = 5;  ///< particles along x, y and z (each >= 2)
   double spacing = 0.25;
@@ -40,5 +42,8 @@ class JellySystem final : public MechanicalSystem {
  private:
   JellyParams params_;
 };
+
+/// The jelly as scene files spell it ("system": {"type": ...}).
+const SystemType& jellySystemType();
 
 }  // namespace a3

@@ -4,6 +4,8 @@
 
 namespace a3 {
 
+struct SystemType;
+
 struct PendulumParams {
   Eigen::Vector3d anchor = Eigen::Vector3d(0, 1, 0);
   Eigen::Vector3d start = Eigen::Vector3d(1, 1, 0);  ///< the bob starts level with the anchor
@@ -24,5 +26,8 @@ class PendulumSystem final : public MechanicalSystem {
  private:
   PendulumParams params_;
 };
+
+/// The pendulum as scene files spell it ("system": {"type": ...}).
+const SystemType& pendulumSystemType();
 
 }  // namespace a3

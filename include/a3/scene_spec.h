@@ -3,45 +3,24 @@
 // Parsed from and printed to JSON (scene_json.h); built into a simulation (scene_builder.h).
 
 #include <map>
-#include <optional>
 #include <string>
-#include <variant>
+#include <vector>
 
 #include "a3/camera.h"
-#include "a3/chain_system.h"
-#include "a3/cloth_system.h"
-#include "a3/jelly_system.h"
-#include "a3/pendulum_system.h"
-#include "a3/wind.h"
+#include "a3/effect_type.h"
+#include "a3/system_type.h"
 
 namespace a3 {
-
-struct SimpleParams {
-  Eigen::Vector3d start = Eigen::Vector3d(1, 0, 0);
-};
-
-/// Gravity, drag and spring constants live in each system's parameters (a zero means the
-/// effect is absent); a scene file lists them under "effects".
-using SystemParams =
-    std::variant<SimpleParams, PendulumParams, ChainParams, ClothParams, JellyParams>;
-
-struct SphereParams {
-  Eigen::Vector3d center = Eigen::Vector3d(0, 0, 0);
-  double radius = 0.5;
-  double thickness = 0.03;  ///< particles stop this far outside the surface
-};
-
-struct FloorParams {
-  double height = -1.5;
-};
 
 struct SceneSpec {
   std::string name;
   std::string description;
+  /// The system and its own effects: gravity, drag and spring constants live in each
+  /// system's parameters (a zero means the effect is absent); a scene file lists them under
+  /// "effects" (system_type.h).
   SystemParams system;
-  std::optional<WindParams> wind;
-  std::optional<SphereParams> sphere;
-  std::optional<FloorParams> floor;
+  /// The effects added to the system beyond its own (wind, colliders), in the order listed.
+  std::vector<EffectSpec> effects;
   CameraSpec camera;
   char solver = 'r';
   double stepSize = 0.01;
@@ -49,9 +28,19 @@ struct SceneSpec {
   /// as measured (make stability); solvers not listed are not known to fail. The window leaves a
   /// solver that would explode here for the scene's own, and divergence messages quote it.
   std::map<char, double> stableSteps;
-};
 
-/// The system type's name in scene files: "simple", "pendulum", "chain", "cloth", "jelly".
-std::string systemType(const SystemParams& p);
+  /// The parameters of the scene's first effect of parameter type P (WindParams), or nullptr.
+  template <class P>
+  const P* find() const {
+    for (const EffectSpec& e : effects)
+      if (const P* p = e.get_if<P>()) return p;
+    return nullptr;
+  }
+  /// Adds an effect by its parameters (its type is the one registered for P).
+  template <class P>
+  void add(P params) {
+    effects.push_back(EffectSpec::of(std::move(params)));
+  }
+};
 
 }  // namespace a3

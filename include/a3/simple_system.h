@@ -4,6 +4,12 @@
 
 namespace a3 {
 
+struct SystemType;
+
+struct SimpleParams {
+  Eigen::Vector3d start = Eigen::Vector3d(1, 0, 0);
+};
+
 /// The assignment's first-order test system: one particle, f(X) = (-y, x, 0). The exact
 /// solution rotates the start point about the z axis by the angle t.
 class SimpleSystem final : public ParticleSystem {
@@ -22,5 +28,8 @@ class SimpleSystem final : public ParticleSystem {
  private:
   Eigen::Vector3d start_;
 };
+
+/// The simple system as scene files spell it ("system": {"type": ...}).
+const SystemType& simpleSystemType();
 
 }  // namespace a3

@@ -4,6 +4,14 @@
 
 namespace a3 {
 
+struct EffectType;
+
+struct SphereParams {
+  Eigen::Vector3d center = Eigen::Vector3d(0, 0, 0);
+  double radius = 0.5;
+  double thickness = 0.03;  ///< particles stop this far outside the surface
+};
+
 /// A frictionless solid sphere. After each step a particle inside the collision radius
 /// (radius + thickness) is moved radially to its surface, x ← c + (r + δ) (x - c)/|x - c|,
 /// and its inward normal velocity is removed, v ← v - min(v·n, 0) n.
@@ -26,5 +34,8 @@ class SphereCollider final : public Constraint {
   double radius_;
   double thickness_;
 };
+
+/// The sphere as scene files spell it ({"type": "sphere", "radius": 0.5, …}).
+const EffectType& sphereEffectType();
 
 }  // namespace a3

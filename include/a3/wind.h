@@ -9,6 +9,8 @@
 
 namespace a3 {
 
+struct EffectType;
+
 struct WindParams {
   Eigen::Vector3d direction = Eigen::Vector3d(0, 0, 1);  ///< mean direction (normalized)
   double speed = 2.0;                                    ///< mean wind speed
@@ -44,5 +46,8 @@ class Wind final : public Effect {
   std::array<double, 3> gustFrequencies_;
   std::array<double, 3> gustPhases_;
 };
+
+/// Wind as scene files spell it ({"type": "wind", "speed": 2, …}).
+const EffectType& windEffectType();
 
 }  // namespace a3

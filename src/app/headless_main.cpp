@@ -93,7 +93,7 @@ class FrameRenderer {
 /// The name the summary and messages give the scene: its own (escaped, one line), or its
 /// system's type when it has none.
 std::string sceneLabel(const a3::SceneSpec& spec) {
-  return spec.name.empty() ? a3::systemType(spec.system) : a3::printable(spec.name, 60);
+  return spec.name.empty() ? std::string(spec.system.typeName()) : a3::printable(spec.name, 60);
 }
 
 std::string quoted(const std::string& path) { return "'" + a3::printable(path, 1024) + "'"; }

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "a3/cloth_system.h"
 #include "a3/mechanical_system.h"
 #include "a3/printable.h"
 #include "a3/rk45.h"
@@ -234,7 +235,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
     for (const std::string& s : opts.sizes) applySize(s, opts);
     if (!opts.sceneFile.empty()) {
       opts.spec = loadSceneFile(opts.sceneFile);
-      auto* cloth = std::get_if<ClothParams>(&opts.spec.system);
+      auto* cloth = opts.spec.system.get_if<ClothParams>();
       if (cloth && opts.scene.clothSize) {
         cloth->n = *opts.scene.clothSize;
         // The changed scene must still be one a scene file could hold (its pins inside the new
@@ -286,7 +287,7 @@ std::optional<std::string> unsuitable(char letter, double h, const SceneSpec& sp
   const StepperInfo* stepper = findStepper(letter);
   if (!stepper) return "there is no solver " + std::string(1, letter);
   const std::string solver = std::string(1, letter) + " (" + std::string(stepper->name) + ")";
-  if (stepper->mechanicalOnly && std::holds_alternative<SimpleParams>(spec.system))
+  if (stepper->mechanicalOnly && !spec.system.type().mechanical)
     return "solver " + solver + " needs particles with masses and forces; " + spec.name +
            " has none";
   const auto limit = spec.stableSteps.find(letter);

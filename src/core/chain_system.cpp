@@ -4,6 +4,7 @@
 
 #include "a3/gravity.h"
 #include "a3/springs.h"
+#include "a3/system_type.h"
 #include "a3/viscous_drag.h"
 
 namespace a3 {
@@ -21,6 +22,38 @@ ChainSystem::ChainSystem(const ChainParams& p) : MechanicalSystem("chain"), para
     springs->add(k, k + 1, p.restLength, p.stiffness, SpringKind::kStructural);
   if (p.stiffness != 0) addEffect(std::move(springs));
   finalize();
+}
+
+const SystemType& chainSystemType() {
+  static const SystemType type{
+      "chain",
+      "particles joined in a line by springs",
+      typeid(ChainParams),
+      [] { return std::any(ChainParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<ChainParams>(a);
+        f.integer("particles", p.particles, 2, 10000);
+        f.vec3("anchor", p.anchor);
+        f.positive("mass", p.mass);
+        f.positive("restLength", p.restLength);
+      },
+      [](std::any& a) {
+        auto& p = paramsOf<ChainParams>(a);
+        return std::vector<SystemEffect>{gravityEffect(p.gravity),
+                                         dragEffect(p.drag, ChainParams{}.drag),
+                                         {"springs", p.stiffness != 0, [&p] { p.stiffness = 0; },
+                                          [&p](SceneFields& f) {
+                                            if (f.reading()) p.stiffness = ChainParams{}.stiffness;
+                                            f.nonNegative("k", p.stiffness);
+                                          }}};
+      },
+      [](const std::any& a) -> std::unique_ptr<ParticleSystem> {
+        return std::make_unique<ChainSystem>(paramsOf<ChainParams>(a));
+      },
+      [](const std::any& a) { return long(paramsOf<ChainParams>(a).particles); },
+      true,
+  };
+  return type;
 }
 
 }  // namespace a3

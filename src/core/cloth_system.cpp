@@ -5,7 +5,9 @@
 
 #include "a3/gravity.h"
 #include "a3/springs.h"
+#include "a3/system_type.h"
 #include "a3/viscous_drag.h"
+#include "lattice_springs_effect.h"
 
 namespace a3 {
 
@@ -84,6 +86,53 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
   }
   setSurface(std::move(triangles));
   finalize();
+}
+
+const SystemType& clothSystemType() {
+  static const SystemType type{
+      "cloth",
+      "an n x n mass-spring cloth",
+      typeid(ClothParams),
+      [] { return std::any(ClothParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<ClothParams>(a);
+        f.integer("n", p.n, 2, 1024);
+        f.positive("width", p.width);
+        f.positive("mass", p.mass);
+        f.vec3("origin", p.origin);
+        f.choice("plane", p.plane,
+                 {{"horizontal", ClothPlane::kHorizontal}, {"vertical", ClothPlane::kVertical}});
+        std::vector<std::array<int, 2>> pins = p.effectivePins();
+        const std::string grid = std::to_string(p.n) + " x " + std::to_string(p.n);
+        f.pairs(
+            "pins", pins, p.n, "[row, column]",
+            "a grid position inside the " + grid + " cloth (0.." + std::to_string(p.n - 1) + ")");
+        if (f.reading() && f.has("pins")) p.pins = pins;
+      },
+      [](std::any& a) {
+        auto& p = paramsOf<ClothParams>(a);
+        return std::vector<SystemEffect>{
+            gravityEffect(p.gravity),
+            dragEffect(p.drag, ClothParams{}.drag),
+            latticeSpringsEffect(p),
+            {"strainLimit", p.strainLimit.has_value(), [&p] { p.strainLimit.reset(); },
+             [&p](SceneFields& f) {
+               if (f.reading()) p.strainLimit = StrainLimitParams{};
+               f.positive("max", p.strainLimit->max);
+               f.integer("iterations", p.strainLimit->iterations, 1, 1000);
+               f.boolean("shear", p.strainLimit->shear);
+             }}};
+      },
+      [](const std::any& a) -> std::unique_ptr<ParticleSystem> {
+        return std::make_unique<ClothSystem>(paramsOf<ClothParams>(a));
+      },
+      [](const std::any& a) {
+        const auto& p = paramsOf<ClothParams>(a);
+        return long(p.n) * p.n;
+      },
+      true,
+  };
+  return type;
 }
 
 }  // namespace a3

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "a3/effect_type.h"
+#include "a3/mechanical_system.h"
+
 namespace a3 {
 
 void FloorCollider::project(Points x, Points v, double, double) const {
@@ -14,6 +17,19 @@ void FloorCollider::project(Points x, Points v, double, double) const {
 
 double FloorCollider::violation(ConstPoints x) const {
   return x.cols() ? std::max(0.0, height_ - x.row(1).minCoeff()) : 0.0;
+}
+
+const EffectType& floorEffectType() {
+  static const EffectType type{
+      "floor",
+      typeid(FloorParams),
+      [] { return std::any(FloorParams{}); },
+      [](SceneFields& f, std::any& a) { f.number("height", paramsOf<FloorParams>(a).height); },
+      [](MechanicalSystem& s, const std::any& a) {
+        s.addConstraint(std::make_unique<FloorCollider>(paramsOf<FloorParams>(a).height));
+      },
+  };
+  return type;
 }
 
 }  // namespace a3

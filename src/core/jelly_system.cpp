@@ -6,7 +6,9 @@
 
 #include "a3/gravity.h"
 #include "a3/springs.h"
+#include "a3/system_type.h"
 #include "a3/viscous_drag.h"
+#include "lattice_springs_effect.h"
 
 namespace a3 {
 
@@ -95,6 +97,39 @@ JellySystem::JellySystem(const JellyParams& p) : MechanicalSystem("jelly"), para
   }
   setSurface(std::move(triangles));
   finalize();
+}
+
+const SystemType& jellySystemType() {
+  static const SystemType type{
+      "jelly",
+      "a 3-D lattice of particles and springs",
+      typeid(JellyParams),
+      [] { return std::any(JellyParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<JellyParams>(a);
+        f.integer("a", p.a, 2, 64);
+        f.integer("b", p.b, 2, 64);
+        f.integer("c", p.c, 2, 64);
+        f.positive("spacing", p.spacing);
+        f.positive("mass", p.mass);
+        f.vec3("origin", p.origin);
+      },
+      [](std::any& a) {
+        auto& p = paramsOf<JellyParams>(a);
+        return std::vector<SystemEffect>{gravityEffect(p.gravity),
+                                         dragEffect(p.drag, JellyParams{}.drag),
+                                         latticeSpringsEffect(p)};
+      },
+      [](const std::any& a) -> std::unique_ptr<ParticleSystem> {
+        return std::make_unique<JellySystem>(paramsOf<JellyParams>(a));
+      },
+      [](const std::any& a) {
+        const auto& p = paramsOf<JellyParams>(a);
+        return long(p.a) * p.b * p.c;
+      },
+      true,
+  };
+  return type;
 }
 
 }  // namespace a3

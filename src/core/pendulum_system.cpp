@@ -2,6 +2,7 @@
 
 #include "a3/gravity.h"
 #include "a3/springs.h"
+#include "a3/system_type.h"
 #include "a3/viscous_drag.h"
 
 namespace a3 {
@@ -17,6 +18,39 @@ PendulumSystem::PendulumSystem(const PendulumParams& p) : MechanicalSystem("pend
   springs->add(anchor, bob, p.restLength, p.stiffness, SpringKind::kStructural);
   if (p.stiffness != 0) addEffect(std::move(springs));
   finalize();
+}
+
+const SystemType& pendulumSystemType() {
+  static const SystemType type{
+      "pendulum",
+      "a particle on a spring",
+      typeid(PendulumParams),
+      [] { return std::any(PendulumParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<PendulumParams>(a);
+        f.vec3("anchor", p.anchor);
+        f.vec3("start", p.start);
+        f.positive("mass", p.mass);
+        f.nonNegative("restLength", p.restLength);
+      },
+      [](std::any& a) {
+        auto& p = paramsOf<PendulumParams>(a);
+        return std::vector<SystemEffect>{gravityEffect(p.gravity),
+                                         dragEffect(p.drag, PendulumParams{}.drag),
+                                         {"springs", p.stiffness != 0, [&p] { p.stiffness = 0; },
+                                          [&p](SceneFields& f) {
+                                            if (f.reading())
+                                              p.stiffness = PendulumParams{}.stiffness;
+                                            f.nonNegative("k", p.stiffness);
+                                          }}};
+      },
+      [](const std::any& a) -> std::unique_ptr<ParticleSystem> {
+        return std::make_unique<PendulumSystem>(paramsOf<PendulumParams>(a));
+      },
+      [](const std::any&) { return 2L; },
+      true,
+  };
+  return type;
 }
 
 }  // namespace a3

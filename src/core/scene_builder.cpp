@@ -1,49 +1,27 @@
 #include "a3/scene_builder.h"
 
-#include "a3/floor_collider.h"
 #include "a3/mechanical_system.h"
-#include "a3/simple_system.h"
 #include "a3/sphere_collider.h"
+#include "a3/wind.h"
 
 namespace a3 {
 
-namespace {
-
-std::unique_ptr<ParticleSystem> makeSystem(const SystemParams& params) {
-  return std::visit(
-      [](const auto& p) -> std::unique_ptr<ParticleSystem> {
-        using P = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<P, SimpleParams>)
-          return std::make_unique<SimpleSystem>(p.start);
-        if constexpr (std::is_same_v<P, PendulumParams>) return std::make_unique<PendulumSystem>(p);
-        if constexpr (std::is_same_v<P, ChainParams>) return std::make_unique<ChainSystem>(p);
-        if constexpr (std::is_same_v<P, ClothParams>) return std::make_unique<ClothSystem>(p);
-        if constexpr (std::is_same_v<P, JellyParams>) return std::make_unique<JellySystem>(p);
-      },
-      params);
-}
-
-}  // namespace
-
 Scene buildScene(const SceneSpec& spec) {
   Scene scene;
-  scene.system = makeSystem(spec.system);
+  scene.system = spec.system.type().build(spec.system.value());
   scene.camera = spec.camera;
   scene.solver = spec.solver;
   scene.stepSize = spec.stepSize;
   scene.spec = spec;
   auto* mech = dynamic_cast<MechanicalSystem*>(scene.system.get());
   if (!mech) {
-    if (spec.wind || spec.sphere || spec.floor)
-      throw std::invalid_argument("the " + systemType(spec.system) + " system takes no effects");
+    if (!spec.effects.empty())
+      throw std::invalid_argument("the " + std::string(spec.system.typeName()) +
+                                  " system takes no effects");
     return scene;
   }
   if (!spec.name.empty()) mech->rename(spec.name);
-  if (spec.wind) mech->addEffect(std::make_unique<Wind>(*spec.wind, mech->surface()));
-  if (spec.sphere)
-    mech->addConstraint(std::make_unique<SphereCollider>(spec.sphere->center, spec.sphere->radius,
-                                                         spec.sphere->thickness));
-  if (spec.floor) mech->addConstraint(std::make_unique<FloorCollider>(spec.floor->height));
+  for (const EffectSpec& effect : spec.effects) effect.type->apply(*mech, effect.params);
   // Start on the constraint set (a particle that begins inside the sphere is pushed out).
   scene.system->projectState();
   return scene;
@@ -56,7 +34,8 @@ bool toggleWind(ParticleSystem& system, const SceneSpec& spec) {
     mech->removeEffect(wind);
     return false;
   }
-  mech->addEffect(std::make_unique<Wind>(spec.wind.value_or(WindParams{}), mech->surface()));
+  const WindParams* wind = spec.find<WindParams>();
+  mech->addEffect(std::make_unique<Wind>(wind ? *wind : WindParams{}, mech->surface()));
   return true;
 }
 

@@ -166,81 +166,150 @@ std::string joinNumberArrays(const std::string& text) {
   return out;
 }
 
-/// Reads one JSON object, remembering where it is (for messages) and which keys it used.
-class Reader {
+/// Reads one JSON object's fields, remembering where it is (for messages) and which fields
+/// were asked for (allowOnlyAsked refuses any other).
+class JsonReader final : public SceneFields {
  public:
-  Reader(const Json& j, std::string path, const std::string& source)
+  JsonReader(const Json& j, std::string path, const std::string& source)
       : j_(j), path_(std::move(path)), source_(source) {
-    if (!j_.is_object()) fail(path_, j_, "an object");
+    if (!j_.is_object()) failAt(path_, j_, "an object");
   }
 
-  /// Every key must be one of these (call after reading them all).
-  void allowOnly(std::initializer_list<const char*> keys) const {
+  bool reading() const override { return true; }
+  bool has(const char* key) const override { return j_.contains(key); }
+
+  void number(const char* key, double& out, double lo, double hi, bool openLo) override {
+    const Json* v = field(key);
+    if (!v) return;
+    if (!v->is_number()) failAt(at(key), *v, "a number");
+    const double x = v->get<double>();
+    const bool low = openLo ? !(x > lo) : !(x >= lo);
+    if (!std::isfinite(x) || low || x > hi) failAt(at(key), *v, range(lo, hi, openLo));
+    out = x;
+  }
+
+  void integer(const char* key, long long& out, long long lo, long long hi) override {
+    const Json* v = field(key);
+    if (!v) return;
+    if (!v->is_number_integer()) failAt(at(key), *v, "a whole number");
+    // Beyond long long, nlohmann stores an unsigned; such a number is out of any range here.
+    const bool huge = v->is_number_unsigned() &&
+                      v->get<unsigned long long>() > static_cast<unsigned long long>(hi);
+    const long long x = huge ? hi : v->get<long long>();
+    if (huge || x < lo || x > hi)
+      failAt(at(key), *v,
+             "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    out = x;
+  }
+
+  void vec3(const char* key, Eigen::Vector3d& out) override {
+    const Json* v = field(key);
+    if (!v) return;
+    if (!v->is_array() || v->size() != 3) failAt(at(key), *v, "an array of 3 numbers [x, y, z]");
+    for (int k = 0; k < 3; ++k) {
+      const Json& e = (*v)[k];
+      if (!e.is_number() || !std::isfinite(e.get<double>()))
+        failAt(at(key) + "[" + std::to_string(k) + "]", e, "a finite number");
+      out[k] = e.get<double>();
+    }
+  }
+
+  void boolean(const char* key, bool& out) override {
+    const Json* v = field(key);
+    if (!v) return;
+    if (!v->is_boolean()) failAt(at(key), *v, "true or false");
+    out = v->get<bool>();
+  }
+
+  void word(const char* key, int& index, const std::vector<std::string_view>& words) override {
+    const Json* v = field(key);
+    if (!v) return;
+    std::string list;
+    for (std::size_t k = 0; k < words.size(); ++k) {
+      if (k > 0) list += k + 1 == words.size() ? " or " : ", ";
+      list += "\"" + std::string(words[k]) + "\"";
+    }
+    if (v->is_string())
+      for (std::size_t k = 0; k < words.size(); ++k)
+        if (v->get_ref<const std::string&>() == words[k]) {
+          index = static_cast<int>(k);
+          return;
+        }
+    failAt(at(key), *v, list);
+  }
+
+  void pairs(const char* key, std::vector<std::array<int, 2>>& out, int bound, const char* pair,
+             const std::string& inside) override {
+    const Json* v = field(key);
+    if (!v) return;
+    if (!v->is_array()) failAt(at(key), *v, std::string("an array of ") + pair + " pairs");
+    std::vector<std::array<int, 2>> read;
+    for (std::size_t k = 0; k < v->size(); ++k) {
+      const std::string where = at(key) + "[" + std::to_string(k) + "]";
+      const Json& e = (*v)[k];
+      const bool whole =
+          e.is_array() && e.size() == 2 && e[0].is_number_integer() && e[1].is_number_integer();
+      if (!whole) failAt(where, e, std::string("a ") + pair + " pair of whole numbers");
+      // Non-negative numbers are stored unsigned (and may exceed long long), others signed.
+      auto inside_ = [bound](const Json& c) {
+        return c.is_number_unsigned() ? c.get<unsigned long long>() < unsigned(bound)
+                                      : c.get<long long>() >= 0 && c.get<long long>() < bound;
+      };
+      if (!inside_(e[0]) || !inside_(e[1])) failAt(where, e, inside);
+      read.push_back(
+          {static_cast<int>(e[0].get<long long>()), static_cast<int>(e[1].get<long long>())});
+    }
+    out = read;
+  }
+
+  [[noreturn]] void fail(const char* key, const std::string& expected) const override {
+    failAt(at(key), has(key) ? j_.at(key) : Json(nullptr), expected);
+  }
+
+  void text(const char* key, std::string& out) {
+    const Json* v = field(key);
+    if (!v) return;
+    if (!v->is_string()) failAt(at(key), *v, "a string");
+    out = v->get<std::string>();
+  }
+
+  /// Every field must be one of those asked for so far, or of `also` (call after reading).
+  void allowOnlyAsked(std::initializer_list<const char*> also = {}) const {
     for (const auto& item : j_.items()) {
       bool known = false;
-      for (const char* k : keys) known = known || item.key() == k;
+      for (const char* k : also) known = known || item.key() == k;
+      for (const std::string& k : asked_) known = known || item.key() == k;
       if (known) continue;
       std::string list;
-      for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
+      for (const char* k : also) list += std::string(list.empty() ? "" : ", ") + k;
+      for (const std::string& k : asked_) list += (list.empty() ? "" : ", ") + k;
       throw SceneError(source_ + ": " + at(printable(item.key(), 40)) +
                        ": unknown field; expected one of " + list);
     }
   }
 
-  bool has(const char* key) const { return j_.contains(key); }
-
-  void number(const char* key, double& out, double lo = -kInf, double hi = kInf,
-              bool openLo = false) const {
-    if (!has(key)) return;
-    const Json& v = j_.at(key);
-    if (!v.is_number()) fail(at(key), v, "a number");
-    const double x = v.get<double>();
-    const bool low = openLo ? !(x > lo) : !(x >= lo);
-    if (!std::isfinite(x) || low || x > hi) fail(at(key), v, range(lo, hi, openLo));
-    out = x;
-  }
-  void positive(const char* key, double& out) const { number(key, out, 0.0, kInf, true); }
-  void nonNegative(const char* key, double& out) const { number(key, out, 0.0); }
-
-  void integer(const char* key, int& out, int lo, int hi) const {
-    if (!has(key)) return;
-    const Json& v = j_.at(key);
-    if (!v.is_number_integer()) fail(at(key), v, "a whole number");
-    const long long x = v.get<long long>();
-    if (x < lo || x > hi)
-      fail(at(key), v, "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
-    out = static_cast<int>(x);
-  }
-
-  void vec3(const char* key, Eigen::Vector3d& out) const {
-    if (!has(key)) return;
-    const Json& v = j_.at(key);
-    if (!v.is_array() || v.size() != 3) fail(at(key), v, "an array of 3 numbers [x, y, z]");
-    for (int k = 0; k < 3; ++k) {
-      if (!v[k].is_number() || !std::isfinite(v[k].get<double>()))
-        fail(at(key) + "[" + std::to_string(k) + "]", v[k], "a finite number");
-      out[k] = v[k].get<double>();
-    }
-  }
-
-  void text(const char* key, std::string& out) const {
-    if (!has(key)) return;
-    const Json& v = j_.at(key);
-    if (!v.is_string()) fail(at(key), v, "a string");
-    out = v.get<std::string>();
-  }
+  /// Counts `key` as asked for (a field read by other means).
+  void ask(const char* key) { field(key); }
 
   const Json& json() const { return j_; }
   std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  const std::string& path() const { return path_; }
 
-  [[noreturn]] void fail(const std::string& where, const Json& found,
-                         const std::string& expected) const {
+  [[noreturn]] void failAt(const std::string& where, const Json& found,
+                           const std::string& expected) const {
     throw SceneError(source_ + ": " + where + ": found " + preview(found) + ", expected " +
                      expected);
   }
 
  private:
+  /// The field's value, or nullptr when absent; either way the key counts as asked for.
+  const Json* field(const char* key) {
+    bool seen = false;
+    for (const std::string& k : asked_) seen = seen || k == key;
+    if (!seen) asked_.emplace_back(key);
+    const auto it = j_.find(key);
+    return it == j_.end() ? nullptr : &*it;
+  }
+
   static std::string range(double lo, double hi, bool openLo) {
     std::ostringstream os;
     os << "a finite number";
@@ -254,331 +323,128 @@ class Reader {
   const Json& j_;
   std::string path_;
   const std::string& source_;
+  std::vector<std::string> asked_;
 };
 
 Json vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
-// --- systems ---
-
-void readSystem(const Reader& r, SimpleParams& p) {
-  r.vec3("start", p.start);
-  r.allowOnly({"type", "start"});
-}
-void readSystem(const Reader& r, PendulumParams& p) {
-  r.vec3("anchor", p.anchor);
-  r.vec3("start", p.start);
-  r.positive("mass", p.mass);
-  r.nonNegative("restLength", p.restLength);
-  r.allowOnly({"type", "anchor", "start", "mass", "restLength"});
-}
-void readSystem(const Reader& r, ChainParams& p) {
-  r.integer("particles", p.particles, 2, 10000);
-  r.vec3("anchor", p.anchor);
-  r.positive("mass", p.mass);
-  r.positive("restLength", p.restLength);
-  r.allowOnly({"type", "particles", "anchor", "mass", "restLength"});
-}
-void readSystem(const Reader& r, ClothParams& p) {
-  r.integer("n", p.n, 2, 1024);
-  r.positive("width", p.width);
-  r.positive("mass", p.mass);
-  r.vec3("origin", p.origin);
-  if (r.has("plane")) {
-    std::string plane;
-    r.text("plane", plane);
-    if (plane == "horizontal")
-      p.plane = ClothPlane::kHorizontal;
-    else if (plane == "vertical")
-      p.plane = ClothPlane::kVertical;
-    else
-      r.fail(r.at("plane"), r.json().at("plane"), "\"horizontal\" or \"vertical\"");
+/// Writes the fields into one JSON object, in the order they are given.
+class JsonWriter final : public SceneFields {
+ public:
+  explicit JsonWriter(Json& out) : out_(out) {}
+  bool reading() const override { return false; }
+  bool has(const char*) const override { return true; }
+  void number(const char* key, double& x, double, double, bool) override { out_[key] = x; }
+  void integer(const char* key, long long& x, long long, long long) override { out_[key] = x; }
+  void vec3(const char* key, Eigen::Vector3d& x) override { out_[key] = vec(x); }
+  void boolean(const char* key, bool& x) override { out_[key] = x; }
+  void word(const char* key, int& index, const std::vector<std::string_view>& words) override {
+    out_[key] = std::string(words.at(static_cast<std::size_t>(index)));
   }
-  if (r.has("pins")) {
-    const Json& pins = r.json().at("pins");
-    if (!pins.is_array()) r.fail(r.at("pins"), pins, "an array of [row, column] pairs");
-    std::vector<std::array<int, 2>> out;
-    for (std::size_t k = 0; k < pins.size(); ++k) {
-      const std::string where = r.at("pins") + "[" + std::to_string(k) + "]";
-      const Json& pin = pins[k];
-      const bool pair = pin.is_array() && pin.size() == 2 && pin[0].is_number_integer() &&
-                        pin[1].is_number_integer();
-      if (!pair) r.fail(where, pin, "a [row, column] pair of whole numbers");
-      const long long i = pin[0].get<long long>(), j = pin[1].get<long long>();
-      if (i < 0 || j < 0 || i >= p.n || j >= p.n)
-        r.fail(where, pin,
-               "a grid position inside the " + std::to_string(p.n) + " x " + std::to_string(p.n) +
-                   " cloth (0.." + std::to_string(p.n - 1) + ")");
-      out.push_back({static_cast<int>(i), static_cast<int>(j)});
-    }
-    p.pins = out;
+  void pairs(const char* key, std::vector<std::array<int, 2>>& x, int, const char*,
+             const std::string&) override {
+    Json list = Json::array();
+    for (const auto& p : x) list.push_back(Json::array({p[0], p[1]}));
+    out_[key] = list;
   }
-  r.allowOnly({"type", "n", "width", "mass", "origin", "plane", "pins"});
-}
-void readSystem(const Reader& r, JellyParams& p) {
-  r.integer("a", p.a, 2, 64);
-  r.integer("b", p.b, 2, 64);
-  r.integer("c", p.c, 2, 64);
-  r.positive("spacing", p.spacing);
-  r.positive("mass", p.mass);
-  r.vec3("origin", p.origin);
-  r.allowOnly({"type", "a", "b", "c", "spacing", "mass", "origin"});
-}
+  [[noreturn]] void fail(const char* key, const std::string& expected) const override {
+    throw std::logic_error(std::string("writing ") + key + ": expected " + expected);
+  }
 
-Json writeSystem(const SimpleParams& p) {
-  return Json{{"type", "simple"}, {"start", vec(p.start)}};
-}
-Json writeSystem(const PendulumParams& p) {
-  return Json{{"type", "pendulum"},
-              {"anchor", vec(p.anchor)},
-              {"start", vec(p.start)},
-              {"mass", p.mass},
-              {"restLength", p.restLength}};
-}
-Json writeSystem(const ChainParams& p) {
-  return Json{{"type", "chain"},
-              {"particles", p.particles},
-              {"anchor", vec(p.anchor)},
-              {"mass", p.mass},
-              {"restLength", p.restLength}};
-}
-Json writeSystem(const ClothParams& p) {
-  Json pins = Json::array();
-  for (const auto& rc : p.effectivePins()) pins.push_back(Json::array({rc[0], rc[1]}));
-  return Json{{"type", "cloth"},
-              {"n", p.n},
-              {"width", p.width},
-              {"mass", p.mass},
-              {"origin", vec(p.origin)},
-              {"plane", p.plane == ClothPlane::kHorizontal ? "horizontal" : "vertical"},
-              {"pins", pins}};
-}
-Json writeSystem(const JellyParams& p) {
-  return Json{{"type", "jelly"},
-              {"a", p.a},
-              {"b", p.b},
-              {"c", p.c},
-              {"spacing", p.spacing},
-              {"mass", p.mass},
-              {"origin", vec(p.origin)}};
-}
-
-// --- the effects that live in the system's parameters ---
-
-/// Gravity, drag and springs of a system: pointers into its parameters (null: not supported).
-struct CoreEffects {
-  double* gravity = nullptr;
-  double* drag = nullptr;
-  double* kSingle = nullptr;  // pendulum, chain: one stiffness
-  double* kStructural = nullptr;
-  double* kShear = nullptr;
-  double* kFlex = nullptr;
-  double* restScale = nullptr;
-  double* damping = nullptr;                                // dampers along the springs
-  std::optional<StrainLimitParams>* strainLimit = nullptr;  // cloth
+ private:
+  Json& out_;
 };
 
-CoreEffects coreEffects(SystemParams& s) {
-  CoreEffects c;
-  std::visit(
-      [&](auto& p) {
-        using P = std::decay_t<decltype(p)>;
-        if constexpr (!std::is_same_v<P, SimpleParams>) {
-          c.gravity = &p.gravity;
-          c.drag = &p.drag;
-        }
-        if constexpr (std::is_same_v<P, PendulumParams> || std::is_same_v<P, ChainParams>)
-          c.kSingle = &p.stiffness;
-        if constexpr (std::is_same_v<P, ClothParams> || std::is_same_v<P, JellyParams>) {
-          c.kStructural = &p.kStructural;
-          c.kShear = &p.kShear;
-          c.kFlex = &p.kFlex;
-          c.restScale = &p.restLengthScale;
-          c.damping = &p.damping;
-        }
-        if constexpr (std::is_same_v<P, ClothParams>) c.strainLimit = &p.strainLimit;
-      },
-      s);
-  return c;
+// --- effects ---
+
+/// "gravity, drag, springs, wind, sphere or floor": the effects a system of this type takes.
+std::string effectNames(std::vector<SystemEffect>& own) {
+  std::vector<std::string_view> names;
+  for (const SystemEffect& e : own) names.push_back(e.name);
+  for (const EffectType* t : effectTypes()) names.push_back(t->name);
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k > 0) out += k + 1 == names.size() ? " or " : ", ";
+    out += names[k];
+  }
+  return out;
 }
 
+/// The "effects" list: the system's own effects are switched on in its parameters (and those
+/// not listed off); the others become the scene's effects, in the order listed.
 void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
-  CoreEffects core = coreEffects(spec.system);
-  const std::string type = systemType(spec.system);
-  // Listed or not: an effect the file does not name is absent.
-  if (core.gravity) *core.gravity = 0;
-  if (core.drag) *core.drag = 0;
-  for (double* k : {core.kSingle, core.kStructural, core.kShear, core.kFlex, core.damping})
-    if (k) *k = 0;
-  if (core.strainLimit) core.strainLimit->reset();
+  const SystemType& type = spec.system.type();
+  std::vector<SystemEffect> own = type.effects(spec.system.value());
+  for (SystemEffect& e : own) e.off();
+  spec.effects.clear();
 
   if (!list.is_array())
     throw SceneError(source + ": effects: found " + preview(list) +
                      ", expected an array of effect objects");
+  const std::string expected =
+      "an effect type of the " + std::string(type.name) + " system: " + effectNames(own);
   std::vector<std::string> seen;
   for (std::size_t k = 0; k < list.size(); ++k) {
-    const std::string path = "effects[" + std::to_string(k) + "]";
-    const Reader r(list[k], path, source);
-    if (!r.has("type") || !r.json().at("type").is_string())
-      r.fail(r.at("type"), r.has("type") ? r.json().at("type") : Json(nullptr),
-             "an effect type: gravity, drag, springs, strainLimit (cloth), wind, sphere or floor");
-    const std::string name = r.json().at("type").get<std::string>();
+    JsonReader r(list[k], "effects[" + std::to_string(k) + "]", source);
+    const Json type_ = r.has("type") ? r.json().at("type") : Json(nullptr);
+    if (!type.mechanical)
+      r.failAt(r.at("type"), type_,
+               "no effect: the " + std::string(type.name) + " system takes none");
+    if (!type_.is_string()) r.failAt(r.at("type"), type_, expected);
+    const std::string name = type_.get<std::string>();
     for (const std::string& s : seen)
       if (s == name)
-        r.fail(r.at("type"), r.json().at("type"),
-               "each effect at most once (\"" + name + "\" appears twice)");
+        r.failAt(r.at("type"), type_, "each effect at most once (\"" + name + "\" appears twice)");
     seen.push_back(name);
-    const bool mechanical = core.gravity != nullptr;
-    if (!mechanical)
-      r.fail(r.at("type"), r.json().at("type"), "no effect: the " + type + " system takes none");
 
-    if (name == "gravity") {
-      double g = 9.8;
-      r.number("g", g);
-      *core.gravity = g;
-      r.allowOnly({"type", "g"});
-    } else if (name == "drag") {
-      double k = 0.0;
-      r.nonNegative("k", k);
-      *core.drag = k;
-      r.allowOnly({"type", "k"});
-    } else if (name == "springs") {
-      if (core.kSingle) {
-        double k = 0.0;
-        r.nonNegative("k", k);
-        *core.kSingle = k;
-        r.allowOnly({"type", "k"});
-      } else {
-        r.nonNegative("structural", *core.kStructural);
-        r.nonNegative("shear", *core.kShear);
-        r.nonNegative("flex", *core.kFlex);
-        r.positive("restScale", *core.restScale);
-        if (core.damping) {
-          r.nonNegative("damping", *core.damping);
-          r.allowOnly({"type", "structural", "shear", "flex", "restScale", "damping"});
-        } else {
-          r.allowOnly({"type", "structural", "shear", "flex", "restScale"});
-        }
-      }
-    } else if (name == "strainLimit" && core.strainLimit) {
-      StrainLimitParams l;
-      r.positive("max", l.max);
-      r.integer("iterations", l.iterations, 1, 1000);
-      if (r.has("shear")) {
-        const Json& sh = r.json().at("shear");
-        if (!sh.is_boolean()) r.fail(r.at("shear"), sh, "true or false");
-        l.shear = sh.get<bool>();
-      }
-      r.allowOnly({"type", "max", "iterations", "shear"});
-      *core.strainLimit = l;
-    } else if (name == "wind") {
-      WindParams w;
-      r.vec3("direction", w.direction);
-      if (w.direction.norm() == 0)
-        r.fail(r.at("direction"), r.json().at("direction"), "a non-zero direction");
-      r.nonNegative("speed", w.speed);
-      r.nonNegative("gust", w.gust);
-      r.nonNegative("coefficient", w.coefficient);
-      r.nonNegative("friction", w.friction);
-      if (r.has("seed")) {
-        const Json& s = r.json().at("seed");
-        if (!s.is_number_integer() || s.get<long long>() < 0 || s.get<long long>() > 4294967295LL)
-          r.fail(r.at("seed"), s, "a whole number from 0 to 4294967295");
-        w.seed = static_cast<std::uint32_t>(s.get<long long>());
-      }
-      r.allowOnly({"type", "direction", "speed", "gust", "coefficient", "friction", "seed"});
-      spec.wind = w;
-    } else if (name == "sphere") {
-      SphereParams s;
-      r.vec3("center", s.center);
-      r.positive("radius", s.radius);
-      r.nonNegative("thickness", s.thickness);
-      r.allowOnly({"type", "center", "radius", "thickness"});
-      spec.sphere = s;
-    } else if (name == "floor") {
-      FloorParams f;
-      r.number("height", f.height);
-      r.allowOnly({"type", "height"});
-      spec.floor = f;
-    } else {
-      r.fail(r.at("type"), r.json().at("type"),
-             "an effect type: gravity, drag, springs, strainLimit (cloth), wind, sphere or floor");
+    bool found = false;
+    for (SystemEffect& e : own) {
+      if (e.name != name) continue;
+      e.fields(r);
+      found = true;
     }
+    if (!found) {
+      const EffectType* t = findEffectType(name);
+      if (!t) r.failAt(r.at("type"), type_, expected);
+      EffectSpec effect{t, t->defaults()};
+      t->fields(r, effect.params);
+      spec.effects.push_back(std::move(effect));
+    }
+    r.allowOnlyAsked({"type"});
   }
 }
 
 Json writeEffects(const SceneSpec& spec) {
   Json list = Json::array();
-  SystemParams copy = spec.system;
-  const CoreEffects core = coreEffects(copy);
-  if (core.gravity && *core.gravity != 0)
-    list.push_back({{"type", "gravity"}, {"g", *core.gravity}});
-  if (core.drag && *core.drag > 0) list.push_back({{"type", "drag"}, {"k", *core.drag}});
-  if (core.kSingle && *core.kSingle != 0)
-    list.push_back({{"type", "springs"}, {"k", *core.kSingle}});
-  if (core.kStructural && (*core.kStructural != 0 || *core.kShear != 0 || *core.kFlex != 0)) {
-    Json springs = {{"type", "springs"},
-                    {"structural", *core.kStructural},
-                    {"shear", *core.kShear},
-                    {"flex", *core.kFlex},
-                    {"restScale", *core.restScale}};
-    if (core.damping && *core.damping != 0) springs["damping"] = *core.damping;
-    list.push_back(springs);
+  std::any params = spec.system.value();  // SystemEffect refers into it
+  for (SystemEffect& e : spec.system.type().effects(params)) {
+    if (!e.on) continue;
+    Json entry = {{"type", std::string(e.name)}};
+    JsonWriter w(entry);
+    e.fields(w);
+    list.push_back(entry);
   }
-  if (core.strainLimit && *core.strainLimit)
-    list.push_back({{"type", "strainLimit"},
-                    {"max", (*core.strainLimit)->max},
-                    {"iterations", (*core.strainLimit)->iterations},
-                    {"shear", (*core.strainLimit)->shear}});
-  if (spec.wind)
-    list.push_back({{"type", "wind"},
-                    {"direction", vec(spec.wind->direction)},
-                    {"speed", spec.wind->speed},
-                    {"gust", spec.wind->gust},
-                    {"coefficient", spec.wind->coefficient},
-                    {"friction", spec.wind->friction},
-                    {"seed", spec.wind->seed}});
-  if (spec.sphere)
-    list.push_back({{"type", "sphere"},
-                    {"center", vec(spec.sphere->center)},
-                    {"radius", spec.sphere->radius},
-                    {"thickness", spec.sphere->thickness}});
-  if (spec.floor) list.push_back({{"type", "floor"}, {"height", spec.floor->height}});
+  for (const EffectSpec& e : spec.effects) {
+    Json entry = {{"type", std::string(e.type->name)}};
+    JsonWriter w(entry);
+    std::any copy = e.params;
+    e.type->fields(w, copy);
+    list.push_back(entry);
+  }
   return list;
 }
 
-void readCamera(const Reader& r, CameraSpec& c) {
-  r.vec3("target", c.target);
-  r.positive("distance", c.distance);
-  r.number("yaw", c.yaw);
-  r.number("pitch", c.pitch, -90, 90);
-  r.number("fovy", c.fovy, 0, 180, true);
-  if (c.fovy >= 180) r.fail(r.at("fovy"), r.json().at("fovy"), "an angle below 180");
-  r.allowOnly({"target", "distance", "yaw", "pitch", "fovy"});
-}
-
-SystemParams defaultsOf(const std::string& type) {
-  if (type == "simple") return SimpleParams{};
-  if (type == "pendulum") return PendulumParams{};
-  if (type == "chain") return ChainParams{};
-  if (type == "cloth") return ClothParams{};
-  if (type == "jelly") return JellyParams{};
-  throw std::invalid_argument(type);
+/// The camera, read or written.
+void cameraFields(SceneFields& f, CameraSpec& c) {
+  f.vec3("target", c.target);
+  f.positive("distance", c.distance);
+  f.number("yaw", c.yaw);
+  f.number("pitch", c.pitch, -90, 90);
+  f.number("fovy", c.fovy, 0, 180, true);
+  if (f.reading() && c.fovy >= 180) f.fail("fovy", "an angle below 180");
 }
 
 }  // namespace
-
-std::string systemType(const SystemParams& p) {
-  return std::visit(
-      [](const auto& s) -> std::string {
-        using P = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<P, SimpleParams>) return "simple";
-        if constexpr (std::is_same_v<P, PendulumParams>) return "pendulum";
-        if constexpr (std::is_same_v<P, ChainParams>) return "chain";
-        if constexpr (std::is_same_v<P, ClothParams>) return "cloth";
-        return "jelly";
-      },
-      p);
-}
 
 SceneSpec parseScene(const std::string& text, const std::string& file) {
   const std::string source = printable(file, 1024);  // messages stay one line
@@ -594,43 +460,43 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
     if (cut != std::string::npos) what = what.substr(cut + 2);
     throw SceneError(source + ": " + what);
   }
-  const Reader top(root, "", source);
+  JsonReader top(root, "", source);
   SceneSpec spec;
   top.text("name", spec.name);
   top.text("description", spec.description);
+  for (const char* key : {"system", "effects", "camera", "solver"}) top.ask(key);
 
+  const std::string types = "a system type: " + systemTypeNames();
   if (!top.has("system"))
-    throw SceneError(source +
-                     ": system: missing; expected an object "
-                     "with a \"type\" (simple, pendulum, chain, cloth, "
-                     "jelly)");
-  const Reader sys(root.at("system"), "system", source);
-  std::string type;
-  if (!sys.has("type"))
-    sys.fail("system.type", Json(nullptr),
-             "a system type: simple, pendulum, chain, cloth or jelly");
-  sys.text("type", type);
-  try {
-    spec.system = defaultsOf(type);
-  } catch (const std::invalid_argument&) {
-    sys.fail("system.type", root.at("system").at("type"),
-             "a system type: simple, pendulum, chain, cloth or jelly");
-  }
-  std::visit([&](auto& p) { readSystem(sys, p); }, spec.system);
+    throw SceneError(source + ": system: missing; expected an object with a \"type\" (" +
+                     systemTypeNames() + ")");
+  JsonReader sys(root.at("system"), "system", source);
+  if (!sys.has("type")) sys.failAt("system.type", Json(nullptr), types);
+  std::string typeName;
+  sys.text("type", typeName);
+  const SystemType* type = findSystemType(typeName);
+  if (!type) sys.failAt("system.type", root.at("system").at("type"), types);
+  spec.system = SystemParams(*type, type->defaults());
+  type->fields(sys, spec.system.value());
+  sys.allowOnlyAsked();
 
   // Without an "effects" list the system keeps its defaults (the simple system has none).
   if (top.has("effects")) readEffects(root.at("effects"), spec, source);
-  if (top.has("camera")) readCamera(Reader(root.at("camera"), "camera", source), spec.camera);
+  if (top.has("camera")) {
+    JsonReader camera(root.at("camera"), "camera", source);
+    cameraFields(camera, spec.camera);
+    camera.allowOnlyAsked();
+  }
 
   if (top.has("solver")) {
     const Json& s = root.at("solver");
     const bool ok = s.is_string() && s.get<std::string>().size() == 1 &&
                     findStepper(s.get<std::string>()[0]) != nullptr;
-    if (!ok) top.fail("solver", s, "a solver letter: " + stepperLetters());
+    if (!ok) top.failAt("solver", s, "a solver letter: " + stepperLetters());
     spec.solver = s.get<std::string>()[0];
   }
   top.positive("step", spec.stepSize);
-  top.allowOnly({"name", "description", "system", "effects", "camera", "solver", "step"});
+  top.allowOnlyAsked();
   return spec;
 }
 
@@ -674,13 +540,17 @@ std::string sceneToJson(const SceneSpec& spec) {
   Json root;
   root["name"] = spec.name;
   root["description"] = spec.description;
-  root["system"] = std::visit([](const auto& p) { return writeSystem(p); }, spec.system);
+  Json system = {{"type", std::string(spec.system.typeName())}};
+  JsonWriter sys(system);
+  std::any params = spec.system.value();
+  spec.system.type().fields(sys, params);
+  root["system"] = system;
   root["effects"] = writeEffects(spec);
-  root["camera"] = Json{{"target", vec(spec.camera.target)},
-                        {"distance", spec.camera.distance},
-                        {"yaw", spec.camera.yaw},
-                        {"pitch", spec.camera.pitch},
-                        {"fovy", spec.camera.fovy}};
+  Json camera = Json::object();
+  JsonWriter cam(camera);
+  CameraSpec c = spec.camera;
+  cameraFields(cam, c);
+  root["camera"] = camera;
   root["solver"] = std::string(1, spec.solver);
   root["step"] = spec.stepSize;
   return joinNumberArrays(root.dump(2)) + "\n";

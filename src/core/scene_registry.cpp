@@ -1,6 +1,14 @@
 #include "a3/scene_registry.h"
 
+#include "a3/chain_system.h"
+#include "a3/cloth_system.h"
+#include "a3/floor_collider.h"
+#include "a3/jelly_system.h"
+#include "a3/pendulum_system.h"
 #include "a3/scene_builder.h"
+#include "a3/simple_system.h"
+#include "a3/sphere_collider.h"
+#include "a3/wind.h"
 
 namespace a3 {
 
@@ -77,7 +85,7 @@ SceneSpec flagScene(const SceneOptions& o) {
   w.speed = 8.0;
   w.gust = 0.6;
   w.friction = 0.2;
-  s.wind = w;
+  s.add(w);
   s.camera = camera({0, 0, 0}, 5.0, 35.0, 10.0);
   return s;
 }
@@ -91,8 +99,8 @@ SceneSpec drapeScene(const SceneOptions& o) {
   p.origin = Eigen::Vector3d(-1, 1, -1);
   p.pins = std::vector<std::array<int, 2>>{};
   s.system = p;
-  s.sphere = SphereParams{Eigen::Vector3d(0, 0, 0), 0.5, 0.03};
-  s.floor = FloorParams{-0.5};
+  s.add(SphereParams{Eigen::Vector3d(0, 0, 0), 0.5, 0.03});
+  s.add(FloorParams{-0.5});
   s.camera = camera({0, 0, 0}, 4.5, 30.0, 25.0);
   return s;
 }
@@ -102,7 +110,7 @@ SceneSpec jellyScene(const SceneOptions&) {
   s.name = "jelly";
   s.description = "a wobbly 3-D lattice of particles dropped on the floor";
   s.system = JellyParams{};
-  s.floor = FloorParams{-0.5};
+  s.add(FloorParams{-0.5});
   s.camera = camera({0, 0, 0}, 4.5, 30.0, 20.0);
   s.solver = 'r';
   s.stepSize = 0.005;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "a3/system_type.h"
+
 namespace a3 {
 
 SimpleSystem::SimpleSystem(const Eigen::Vector3d& start) : start_(start) {
@@ -32,6 +34,23 @@ Eigen::Vector3d SimpleSystem::exact(double t) const {
   // Rotation of the start point about z by the angle t.
   const double c = std::cos(t), s = std::sin(t);
   return {c * start_.x() - s * start_.y(), s * start_.x() + c * start_.y(), start_.z()};
+}
+
+const SystemType& simpleSystemType() {
+  static const SystemType type{
+      "simple",
+      "one particle circling the origin (first order)",
+      typeid(SimpleParams),
+      [] { return std::any(SimpleParams{}); },
+      [](SceneFields& f, std::any& a) { f.vec3("start", paramsOf<SimpleParams>(a).start); },
+      [](std::any&) { return std::vector<SystemEffect>{}; },
+      [](const std::any& a) -> std::unique_ptr<ParticleSystem> {
+        return std::make_unique<SimpleSystem>(paramsOf<SimpleParams>(a).start);
+      },
+      [](const std::any&) { return 1L; },
+      false,
+  };
+  return type;
 }
 
 }  // namespace a3

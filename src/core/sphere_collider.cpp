@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "a3/effect_type.h"
+#include "a3/mechanical_system.h"
+
 namespace a3 {
 
 SphereCollider::SphereCollider(const Eigen::Vector3d& center, double radius, double thickness)
@@ -35,5 +38,24 @@ double SphereCollider::violation(ConstPoints x) const {
 }
 
 void SphereCollider::describe(Geometry& out) const { out.spheres.push_back({center_, radius_}); }
+
+const EffectType& sphereEffectType() {
+  static const EffectType type{
+      "sphere",
+      typeid(SphereParams),
+      [] { return std::any(SphereParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& s = paramsOf<SphereParams>(a);
+        f.vec3("center", s.center);
+        f.positive("radius", s.radius);
+        f.nonNegative("thickness", s.thickness);
+      },
+      [](MechanicalSystem& s, const std::any& a) {
+        const auto& p = paramsOf<SphereParams>(a);
+        s.addConstraint(std::make_unique<SphereCollider>(p.center, p.radius, p.thickness));
+      },
+  };
+  return type;
+}
 
 }  // namespace a3

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <random>
 
+#include "a3/effect_type.h"
+#include "a3/mechanical_system.h"
+
 namespace a3 {
 
 namespace {
@@ -61,6 +64,30 @@ void Wind::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
     const Eigen::Vector3d F = ((c - ct) * u.dot(N) / (2.0 * len)) * N + (ct * 0.5 * len) * u;
     for (int k = 0; k < 3; ++k) f.col(tri[k]) += F / 3.0;
   }
+}
+
+const EffectType& windEffectType() {
+  static const EffectType type{
+      "wind",
+      typeid(WindParams),
+      [] { return std::any(WindParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& w = paramsOf<WindParams>(a);
+        f.vec3("direction", w.direction);
+        if (f.reading() && w.direction.norm() == 0) f.fail("direction", "a non-zero direction");
+        f.nonNegative("speed", w.speed);
+        f.nonNegative("gust", w.gust);
+        f.nonNegative("coefficient", w.coefficient);
+        f.nonNegative("friction", w.friction);
+        long long seed = w.seed;
+        f.integer("seed", seed, 0, 4294967295LL);
+        w.seed = static_cast<std::uint32_t>(seed);
+      },
+      [](MechanicalSystem& s, const std::any& a) {
+        s.addEffect(std::make_unique<Wind>(paramsOf<WindParams>(a), s.surface()));
+      },
+  };
+  return type;
 }
 
 }  // namespace a3

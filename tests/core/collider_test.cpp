@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "a3/cloth_system.h"
 #include "a3/floor_collider.h"
 #include "a3/gravity.h"
 #include "a3/scene_builder.h"

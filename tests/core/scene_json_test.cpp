@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "a3/cloth_system.h"
+#include "a3/mechanical_system.h"
 #include "a3/scene_builder.h"
 #include "a3/scene_registry.h"
 #include "a3/springs.h"
@@ -62,7 +64,7 @@ INSTANTIATE_TEST_SUITE_P(BuiltIn, EveryScene, ::testing::ValuesIn(sceneNameList(
 
 TEST(SceneJson, DefaultsFillInWhatAFileLeavesOut) {
   const SceneSpec s = parseScene(R"({"system": {"type": "cloth", "n": 4}})", "small.json");
-  const auto& p = std::get<ClothParams>(s.system);
+  const auto& p = *s.system.get_if<ClothParams>();
   EXPECT_EQ(p.n, 4);
   EXPECT_EQ(p.kStructural, ClothParams{}.kStructural);  // no "effects": the cloth's defaults
   EXPECT_EQ(p.effectivePins().size(), 2u);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "a3/mechanical_system.h"
 #include "a3/scene_builder.h"
 #include "a3/scene_registry.h"
 #include "a3/stepper_registry.h"
@@ -111,7 +112,7 @@ TEST(Wind, PushesTheFlagDownwind) {
   o.clothSize = 8;
   Scene windy = findScene("flag")->make(o);
   SceneSpec calmSpec = findScene("flag")->spec(o);
-  calmSpec.wind.reset();
+  calmSpec.effects.clear();  // the flag's only added effect is its wind
   Scene calm = buildScene(calmSpec);
   auto rk4 = findStepper('r')->make();
   for (int k = 0; k < 2000; ++k) {

@@ -11,23 +11,6 @@
 #include "a3/scene_json.h"
 #include "a3/stepper_registry.h"
 
-namespace {
-
-/// Particles the scene would make: building is skipped above a few thousand (time, not bugs).
-long particleCount(const a3::SystemParams& p) {
-  return std::visit(
-      [](const auto& s) -> long {
-        using P = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<P, a3::ClothParams>) return long(s.n) * s.n;
-        if constexpr (std::is_same_v<P, a3::JellyParams>) return long(s.a) * s.b * s.c;
-        if constexpr (std::is_same_v<P, a3::ChainParams>) return s.particles;
-        return 2;
-      },
-      p);
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   a3::SceneSpec spec;
@@ -44,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const a3::SceneError&) {
     std::abort();  // what we print must read back
   }
-  if (particleCount(spec.system) > 4000) return 0;
+  if (spec.system.type().particles(spec.system.value()) > 4000) return 0;
   try {
     a3::Scene scene = a3::buildScene(spec);
     auto rk4 = a3::findStepper('r')->make();

@@ -25,8 +25,7 @@ struct Command {
 /// Whether solver `letter` at h is one the window keeps on this scene (app::unsuitable's rule,
 /// restated here because the stability suite links only the core).
 bool reached(const SceneSpec& spec, char letter, double h) {
-  if (findStepper(letter)->mechanicalOnly && std::holds_alternative<SimpleParams>(spec.system))
-    return false;
+  if (findStepper(letter)->mechanicalOnly && !spec.system.type().mechanical) return false;
   const auto limit = spec.stableSteps.find(letter);
   return limit == spec.stableSteps.end() || h <= limit->second;
 }
