@@ -86,6 +86,9 @@ class MechanicalSystem : public ParticleSystem {
   /// (effect.h) come first, the particles split over threads when there are enough of them;
   /// the result is the same, bit for bit, for any thread count.
   void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
+  /// The particle ranges the last forces or evalF call cut the effects that split into: 1 when
+  /// it ran on one thread, else the threads it used (tests check that a split happened).
+  int lastRangeCount() const { return lastRanges_; }
   /// Adds every effect's ∂F/∂x and ∂F/∂v at (x, v, t) to J (effects without one add nothing).
   void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;
 
@@ -138,6 +141,7 @@ class MechanicalSystem : public ParticleSystem {
   /// proportion (the forces are the same bits however they are cut).
   mutable std::vector<double> threadRate_;
   mutable std::vector<int> threadCut_;  ///< the ranges' first particles, and n
+  mutable int lastRanges_ = 1;
 };
 
 }  // namespace a3

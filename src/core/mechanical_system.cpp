@@ -90,6 +90,7 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
   bool allSplit = true;
   for (const auto& effect : effects_) allSplit = allSplit && effect->splitsByParticle();
   const int threads = threadsFor(n, kMinParticlesPerThread);
+  lastRanges_ = threads;
   bool scaled = false;
   if (threads > 1) {
     scaled = dxdt && allSplit;

@@ -43,15 +43,23 @@ struct Fixture {
   State X;
 };
 
+// The 128 × 128 cloth has 16,384 particles, enough for 13 threads: a limit of 2 cuts it into 2
+// ranges, a limit of 3 into 3 uneven ones (5461, 5461 and 5462 particles, cut inside rows of 128).
+// The first evaluation after a change of limit cuts in equal shares, the later ones where the
+// threads' measured speeds put the cuts; every one gives the serial bits.
 TEST(ThreadedEvalF, SameBitsForOneTwoAndThreeThreads) {
   for (bool wind : {false, true}) {
     const Fixture fx(wind);
     const State one = fx.evalF(1);
-    EXPECT_TRUE(one == fx.evalF(2)) << "wind " << wind;
-    EXPECT_TRUE(one == fx.evalF(3)) << "wind " << wind;
+    ASSERT_EQ(fx.cloth.lastRangeCount(), 1) << "wind " << wind;
     const Eigen::Matrix3Xd f = fx.forces(1);
-    EXPECT_TRUE(f == fx.forces(2)) << "wind " << wind;
-    EXPECT_TRUE(f == fx.forces(3)) << "wind " << wind;
+    for (int threads : {2, 3})
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_TRUE(one == fx.evalF(threads)) << threads << " threads, wind " << wind;
+        ASSERT_EQ(fx.cloth.lastRangeCount(), threads) << "wind " << wind;
+        EXPECT_TRUE(f == fx.forces(threads)) << threads << " threads, wind " << wind;
+        ASSERT_EQ(fx.cloth.lastRangeCount(), threads) << "wind " << wind;
+      }
   }
 }
 
