@@ -1,6 +1,5 @@
 // The vectorized spring kernel: the same forces as the textbook loop, and the same bits
-// whatever the number of threads, however the particles are cut into ranges and from one
-// evaluation to the next.
+// however the particles are cut into ranges and from one evaluation to the next.
 
 #include <gtest/gtest.h>
 
@@ -9,9 +8,7 @@
 #include <vector>
 
 #include "a3/cloth_system.h"
-#include "a3/parallel.h"
 #include "a3/springs.h"
-#include "thread_limit.h"
 
 namespace a3 {
 namespace {
@@ -69,26 +66,17 @@ TEST(SpringKernel, SpringsAddedInAnyOrderGiveTheSameForces) {
   EXPECT_LT((kernelForces(forward, x) - textbookForces(forward, x)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-// Springs::addForces is serial (MechanicalSystem splits the particles over threads, see
-// threaded_evalf_test.cpp): repeated evaluations and any thread limit give the same bits.
-TEST(SpringKernel, SameBitsForEveryEvaluationAndThreadLimit) {
+// Repeated evaluations give the same bits (the scratch of one leaves nothing behind for the next).
+// Springs::addForces is serial whatever the thread limit: the split over threads is
+// MechanicalSystem's, tested in threaded_evalf_test.cpp, and the cut into ranges below.
+TEST(SpringKernel, SameBitsForEveryEvaluation) {
   ClothParams p = ClothParams::classic();
   p.n = 128;
   const ClothSystem cloth(p);
   const Springs& springs = *cloth.find<Springs>();
   const Eigen::Matrix3Xd x = crumpled(cloth, 3);
-  Eigen::Matrix3Xd one, two, again;
-  {
-    ThreadLimit limit(1);
-    one = kernelForces(springs, x);
-    again = kernelForces(springs, x);
-  }
-  {
-    ThreadLimit limit(2);
-    two = kernelForces(springs, x);
-  }
-  EXPECT_TRUE(one == again) << "two evaluations differ";
-  EXPECT_TRUE(one == two) << "thread limits 1 and 2 differ";
+  const Eigen::Matrix3Xd one = kernelForces(springs, x);
+  EXPECT_TRUE(one == kernelForces(springs, x)) << "two evaluations differ";
 }
 
 // The forces by ranges cut at `cuts`, each range in its own slot.
