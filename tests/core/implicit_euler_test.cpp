@@ -233,16 +233,18 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ImplicitEulerWarmStart,
                            return name;
                          });
 
-// A reset (a jump back in time) or a new step size clears the history: the stepper then
-// repeats, bit for bit, what a fresh one does.
-TEST(ImplicitEuler, ResetOrNewStepSizeStartsTheWarmStartAfresh) {
-  auto run = [](ImplicitEuler& stepper, ParticleSystem& sys, double h, int steps) {
-    for (int k = 0; k < steps; ++k) {
-      stepper.takeStep(sys, h);
-      sys.projectState();
-    }
-    return State(sys.state());
-  };
+// `steps` steps of h, each followed by the projection; the state after them.
+State run(ImplicitEuler& stepper, ParticleSystem& sys, double h, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    stepper.takeStep(sys, h);
+    sys.projectState();
+  }
+  return sys.state();
+}
+
+// A reset (a jump back in time) clears the history: the stepper then repeats, bit for bit,
+// what a fresh one does, also after steps of another h.
+TEST(ImplicitEuler, ResetStartsTheWarmStartAfresh) {
   Scene fresh = findScene("cloth")->make(SceneOptions{});
   ImplicitEuler first;
   const State expected = run(first, *fresh.system, 1.0 / 60, 30);
@@ -258,6 +260,23 @@ TEST(ImplicitEuler, ResetOrNewStepSizeStartsTheWarmStartAfresh) {
   run(stepper, *used.system, 1.0 / 50, 5);
   used.system->reset();
   EXPECT_TRUE(run(stepper, *used.system, 1.0 / 60, 30) == expected) << "after another h";
+}
+
+// A new step size with no jump in time (the window's [ and ] keys) clears the history too: the
+// history holds only steps of this step's h. The next steps are then, bit for bit, those of a
+// fresh stepper from the same state. With the same h they are not: the history is in use, and
+// a guess from it leaves CG a different (if as accurate) solution.
+TEST(ImplicitEuler, NewStepSizeStartsTheWarmStartAfresh) {
+  constexpr double h = 1.0 / 60;
+  // Five steps of `next` after 30 of h, by the stepper that took those 30 or by a fresh one.
+  auto after = [](double next, bool freshStepper) {
+    Scene scene = findScene("cloth")->make(SceneOptions{});
+    ImplicitEuler warm, fresh;
+    run(warm, *scene.system, h, 30);
+    return run(freshStepper ? fresh : warm, *scene.system, next, 5);
+  };
+  ASSERT_FALSE(after(h, false) == after(h, true)) << "the warm start is not in use";
+  EXPECT_TRUE(after(1.0 / 50, false) == after(1.0 / 50, true));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ImplicitEulerTolerance,
