@@ -38,7 +38,7 @@ double addLanes(const double* lane) {
 }
 
 // a·b over m entries.
-A3_KERNEL double dot(const double* __restrict a, const double* __restrict b, int m) {
+A3_KERNEL_BODY double dotBody(const double* __restrict a, const double* __restrict b, int m) {
   double lane[kLanes] = {};
   int i = 0;
   for (; i + kLanes <= m; i += kLanes)
@@ -46,10 +46,12 @@ A3_KERNEL double dot(const double* __restrict a, const double* __restrict b, int
   for (int l = 0; i < m; ++i, ++l) lane[l] += a[i] * b[i];
   return addLanes(lane);
 }
+A3_KERNEL_CLONES(dot, dotBody)
 
 // dv += α p, r -= α q; returns r·r.
-A3_KERNEL double stepSolution(double alpha, const double* __restrict p, const double* __restrict q,
-                              double* __restrict dv, double* __restrict r, int m) {
+A3_KERNEL_BODY double stepSolutionBody(double alpha, const double* __restrict p,
+                                       const double* __restrict q, double* __restrict dv,
+                                       double* __restrict r, int m) {
   double lane[kLanes] = {};
   int i = 0;
   for (; i + kLanes <= m; i += kLanes)
@@ -65,16 +67,19 @@ A3_KERNEL double stepSolution(double alpha, const double* __restrict p, const do
   }
   return addLanes(lane);
 }
+A3_KERNEL_CLONES(stepSolution, stepSolutionBody)
 
 // p = s + β p.
-A3_KERNEL void stepDirection(double beta, const double* __restrict s, double* __restrict p, int m) {
+A3_KERNEL_BODY void stepDirectionBody(double beta, const double* __restrict s, double* __restrict p,
+                                      int m) {
   for (int i = 0; i < m; ++i) p[i] = s[i] + beta * p[i];
 }
+A3_KERNEL_CLONES(stepDirection, stepDirectionBody)
 
 // s_i = P_i⁻¹ r_i for particle i, with P_i⁻¹ the inverse of A's diagonal block i, entry (a, c)
 // at P[(3a + c) n + i]; vectors component-major. Returns r·s.
-A3_KERNEL double precondition(const double* __restrict P, const double* __restrict r,
-                              double* __restrict s, int n) {
+A3_KERNEL_BODY double preconditionBody(const double* __restrict P, const double* __restrict r,
+                                       double* __restrict s, int n) {
   const double *rx = r, *ry = r + n, *rz = r + 2 * n;
   double *sx = s, *sy = s + n, *sz = s + 2 * n;
   double lane[kLanes] = {};
@@ -90,6 +95,7 @@ A3_KERNEL double precondition(const double* __restrict P, const double* __restri
   for (int l = 0; i < n; ++i, ++l) lane[l] += particle(i);
   return addLanes(lane);
 }
+A3_KERNEL_CLONES(precondition, preconditionBody)
 }  // namespace
 
 void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {

@@ -26,12 +26,12 @@ constexpr int kBand = 8192;
 // g_q = F_a = -k_q (|d| - r_q) d/|d| = -k_q (1 - r_q/|d|) d with d = x_a - x_b, for the `count`
 // springs of one run (a = a0 + q, b = b0 + q); r/|d| is taken as 0 when |d| <= kTinyLength
 // (computed for every lane, then selected, so that the loop vectorizes).
-A3_KERNEL void springSegment(const double* __restrict ax, const double* __restrict ay,
-                             const double* __restrict az, const double* __restrict bx,
-                             const double* __restrict by, const double* __restrict bz,
-                             const double* __restrict rest, const double* __restrict k,
-                             double* __restrict gx, double* __restrict gy, double* __restrict gz,
-                             int count) {
+A3_KERNEL_BODY void springSegmentBody(const double* __restrict ax, const double* __restrict ay,
+                                      const double* __restrict az, const double* __restrict bx,
+                                      const double* __restrict by, const double* __restrict bz,
+                                      const double* __restrict rest, const double* __restrict k,
+                                      double* __restrict gx, double* __restrict gy,
+                                      double* __restrict gz, int count) {
   for (int q = 0; q < count; ++q) {
     const double dx = ax[q] - bx[q];
     const double dy = ay[q] - by[q];
@@ -45,14 +45,15 @@ A3_KERNEL void springSegment(const double* __restrict ax, const double* __restri
     gz[q] = c * dz;
   }
 }
+A3_KERNEL_CLONES(springSegment, springSegmentBody)
 
 // The same for a run whose springs share one rest length r and stiffness k (the cloth's runs
 // all do): two loads fewer per spring, the same arithmetic, the same bits.
-A3_KERNEL void uniformSpringSegment(const double* __restrict ax, const double* __restrict ay,
-                                    const double* __restrict az, const double* __restrict bx,
-                                    const double* __restrict by, const double* __restrict bz,
-                                    double rest, double k, double* __restrict gx,
-                                    double* __restrict gy, double* __restrict gz, int count) {
+A3_KERNEL_BODY void uniformSpringSegmentBody(
+    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
+    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
+    double rest, double k, double* __restrict gx, double* __restrict gy, double* __restrict gz,
+    int count) {
   for (int q = 0; q < count; ++q) {
     const double dx = ax[q] - bx[q];
     const double dy = ay[q] - by[q];
@@ -66,18 +67,17 @@ A3_KERNEL void uniformSpringSegment(const double* __restrict ax, const double* _
     gz[q] = c * dz;
   }
 }
+A3_KERNEL_CLONES(uniformSpringSegment, uniformSpringSegmentBody)
 
 // With a damper along the spring: g_q = -k_q (1 - r_q/|d|) d - c_q ((w·d)/|d|²) d, where
 // w = v_a - v_b, i.e. F = -c ((v_a - v_b)·u) u with u = d/|d| (no damping when |d| <= kTinyLength).
-A3_KERNEL void dampedSpringSegment(const double* __restrict ax, const double* __restrict ay,
-                                   const double* __restrict az, const double* __restrict bx,
-                                   const double* __restrict by, const double* __restrict bz,
-                                   const double* __restrict avx, const double* __restrict avy,
-                                   const double* __restrict avz, const double* __restrict bvx,
-                                   const double* __restrict bvy, const double* __restrict bvz,
-                                   const double* __restrict rest, const double* __restrict k,
-                                   const double* __restrict damping, double* __restrict gx,
-                                   double* __restrict gy, double* __restrict gz, int count) {
+A3_KERNEL_BODY void dampedSpringSegmentBody(
+    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
+    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
+    const double* __restrict avx, const double* __restrict avy, const double* __restrict avz,
+    const double* __restrict bvx, const double* __restrict bvy, const double* __restrict bvz,
+    const double* __restrict rest, const double* __restrict k, const double* __restrict damping,
+    double* __restrict gx, double* __restrict gy, double* __restrict gz, int count) {
   for (int q = 0; q < count; ++q) {
     const double dx = ax[q] - bx[q];
     const double dy = ay[q] - by[q];
@@ -93,9 +93,10 @@ A3_KERNEL void dampedSpringSegment(const double* __restrict ax, const double* __
     gz[q] = c * dz;
   }
 }
+A3_KERNEL_CLONES(dampedSpringSegment, dampedSpringSegmentBody)
 
 // The damped force for a run that shares one r, k and c.
-A3_KERNEL void uniformDampedSpringSegment(
+A3_KERNEL_BODY void uniformDampedSpringSegmentBody(
     const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
     const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
     const double* __restrict avx, const double* __restrict avy, const double* __restrict avz,
@@ -117,18 +118,22 @@ A3_KERNEL void uniformDampedSpringSegment(
     gz[q] = c * dz;
   }
 }
+A3_KERNEL_CLONES(uniformDampedSpringSegment, uniformDampedSpringSegmentBody)
 
 // f_q += sign g_q for q in [0, count): sign = +1 on the a-ends of a run, -1 on the b-ends.
 template <bool kAdd>
-A3_KERNEL void sumSegment(double* __restrict fx, double* __restrict fy, double* __restrict fz,
-                          const double* __restrict gx, const double* __restrict gy,
-                          const double* __restrict gz, int count) {
+A3_KERNEL_BODY void sumSegmentBody(double* __restrict fx, double* __restrict fy,
+                                   double* __restrict fz, const double* __restrict gx,
+                                   const double* __restrict gy, const double* __restrict gz,
+                                   int count) {
   for (int q = 0; q < count; ++q) {
     fx[q] = kAdd ? fx[q] + gx[q] : fx[q] - gx[q];
     fy[q] = kAdd ? fy[q] + gy[q] : fy[q] - gy[q];
     fz[q] = kAdd ? fz[q] + gz[q] : fz[q] - gz[q];
   }
 }
+A3_KERNEL_CLONES(addSegment, sumSegmentBody<true>)
+A3_KERNEL_CLONES(subtractSegment, sumSegmentBody<false>)
 
 // Raw views of the plan and one slot's scratch, shared by the stages of one range's
 // evaluation: positions of particles [xBegin, …) at sx[p - xBegin], forces of particles
@@ -175,13 +180,13 @@ struct Work {
     const int a = run.first + (s - run.spring);
     const int aLo = std::max(p0, a), aHi = std::min(p1, a + count);
     if (aLo < aHi)
-      sumSegment<true>(fx + (aLo - fBegin), fy + (aLo - fBegin), fz + (aLo - fBegin),
-                       ox + (aLo - a), oy + (aLo - a), oz + (aLo - a), aHi - aLo);
+      addSegment(fx + (aLo - fBegin), fy + (aLo - fBegin), fz + (aLo - fBegin), ox + (aLo - a),
+                 oy + (aLo - a), oz + (aLo - a), aHi - aLo);
     const int b = a + run.offset;
     const int bLo = std::max(p0, b), bHi = std::min(p1, b + count);
     if (bLo < bHi)
-      sumSegment<false>(fx + (bLo - fBegin), fy + (bLo - fBegin), fz + (bLo - fBegin),
-                        ox + (bLo - b), oy + (bLo - b), oz + (bLo - b), bHi - bLo);
+      subtractSegment(fx + (bLo - fBegin), fy + (bLo - fBegin), fz + (bLo - fBegin), ox + (bLo - b),
+                      oy + (bLo - b), oz + (bLo - b), bHi - bLo);
   }
 };
 

@@ -20,40 +20,46 @@ struct Entries {
 };
 
 // q_i = D_i p_i for i in [0, count).
-A3_KERNEL void diagonalProduct(Entries d, const double* __restrict px, const double* __restrict py,
-                               const double* __restrict pz, double* __restrict qx,
-                               double* __restrict qy, double* __restrict qz, int count) {
+A3_KERNEL_BODY void diagonalProductBody(Entries d, const double* __restrict px,
+                                        const double* __restrict py, const double* __restrict pz,
+                                        double* __restrict qx, double* __restrict qy,
+                                        double* __restrict qz, int count) {
   for (int i = 0; i < count; ++i) {
     qx[i] = d.e[0][i] * px[i] + d.e[1][i] * py[i] + d.e[2][i] * pz[i];
     qy[i] = d.e[3][i] * px[i] + d.e[4][i] * py[i] + d.e[5][i] * pz[i];
     qz[i] = d.e[6][i] * px[i] + d.e[7][i] * py[i] + d.e[8][i] * pz[i];
   }
 }
+A3_KERNEL_CLONES(diagonalProduct, diagonalProductBody)
 
 // q_t += B_t p_t for t in [0, count): with p at the blocks' columns and q at their rows this
 // is the upper triangle's share, q_i += A_ij p_j.
-A3_KERNEL void blockProduct(Entries b, const double* __restrict px, const double* __restrict py,
-                            const double* __restrict pz, double* __restrict qx,
-                            double* __restrict qy, double* __restrict qz, int count) {
+A3_KERNEL_BODY void blockProductBody(Entries b, const double* __restrict px,
+                                     const double* __restrict py, const double* __restrict pz,
+                                     double* __restrict qx, double* __restrict qy,
+                                     double* __restrict qz, int count) {
   for (int t = 0; t < count; ++t) {
     qx[t] += b.e[0][t] * px[t] + b.e[1][t] * py[t] + b.e[2][t] * pz[t];
     qy[t] += b.e[3][t] * px[t] + b.e[4][t] * py[t] + b.e[5][t] * pz[t];
     qz[t] += b.e[6][t] * px[t] + b.e[7][t] * py[t] + b.e[8][t] * pz[t];
   }
 }
+A3_KERNEL_CLONES(blockProduct, blockProductBody)
 
 // q_t += B_tᵀ p_t: with p at the blocks' rows and q at their columns, the lower triangle's
 // share, q_j += A_ijᵀ p_i.
-A3_KERNEL void transposedBlockProduct(Entries b, const double* __restrict px,
-                                      const double* __restrict py, const double* __restrict pz,
-                                      double* __restrict qx, double* __restrict qy,
-                                      double* __restrict qz, int count) {
+A3_KERNEL_BODY void transposedBlockProductBody(Entries b, const double* __restrict px,
+                                               const double* __restrict py,
+                                               const double* __restrict pz, double* __restrict qx,
+                                               double* __restrict qy, double* __restrict qz,
+                                               int count) {
   for (int t = 0; t < count; ++t) {
     qx[t] += b.e[0][t] * px[t] + b.e[3][t] * py[t] + b.e[6][t] * pz[t];
     qy[t] += b.e[1][t] * px[t] + b.e[4][t] * py[t] + b.e[7][t] * pz[t];
     qz[t] += b.e[2][t] * px[t] + b.e[5][t] * py[t] + b.e[8][t] * pz[t];
   }
 }
+A3_KERNEL_CLONES(transposedBlockProduct, transposedBlockProductBody)
 }  // namespace
 
 void SymmetricBlockMatrix::setPattern(const ForceJacobian& J) {
