@@ -7,6 +7,10 @@ add_executable(a3_core_tests ${A3_CORE_TESTS})
 target_link_libraries(a3_core_tests PRIVATE a3_core GTest::gtest_main)
 target_compile_definitions(a3_core_tests PRIVATE A3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(a3_core_tests DISCOVERY_TIMEOUT 30)
+# The kernel clone A3_KERNEL names is the one the kernels start with (a3/kernel_clones.h).
+add_test(NAME KernelCloneFromTheEnvironment
+         COMMAND a3_core_tests --gtest_filter=KernelClone.TheEnvironmentChoosesTheFirstClone)
+set_tests_properties(KernelCloneFromTheEnvironment PROPERTIES ENVIRONMENT A3_KERNEL=baseline)
 
 # Replaces the global operator new to count allocations: a binary of its own.
 file(GLOB A3_ALLOC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/*_test.cpp)
