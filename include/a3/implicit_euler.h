@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "a3/force_jacobian.h"
@@ -19,7 +20,7 @@ class MechanicalSystem;
 /// everything evaluated at the start of the step. The matrix (symmetric positive definite
 /// because the effects keep -∂F/∂x and -∂F/∂v semidefinite) is a SymmetricBlockMatrix (upper
 /// triangle of 3×3 blocks) whose pattern is built once per structure of the system
-/// (MechanicalSystem::structureVersion) and refilled each step; Δv is found by conjugate
+/// (MechanicalSystem::id and structureVersion) and refilled each step; Δv is found by conjugate
 /// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
 /// warm-started from the best combination of the last steps' Δv (setWarmStartHistory). Pinned
 /// particles are eliminated exactly: their Δv is the one their prescribed trajectory gives,
@@ -62,8 +63,8 @@ class ImplicitEuler final : public TimeStepper {
 
   ForceJacobian J_;
   SymmetricBlockMatrix A_;
-  std::vector<char> pinned_;  // per particle
-  const MechanicalSystem* seen_ = nullptr;
+  std::vector<char> pinned_;      // per particle
+  std::uint64_t seenSystem_ = 0;  // MechanicalSystem::id (0: none yet)
   unsigned seenVersion_ = 0;
   int seenParticles_ = -1;
 

@@ -1,6 +1,7 @@
 #pragma once
 // A second-order system of particles: masses, a list of effects, pins, constraints.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +67,10 @@ class MechanicalSystem : public ParticleSystem {
   /// Changes whenever the list of effects changes: steppers that cache a sparsity pattern
   /// rebuild it when this differs from the value they saw.
   unsigned structureVersion() const { return structureVersion_; }
+  /// A number no other MechanicalSystem of this process has had; a move gives both systems new
+  /// ones. With structureVersion it names the structure a stepper's cache was built for: an
+  /// address can be reused by another system, this cannot.
+  std::uint64_t id() const { return id_.value(); }
   /// The triangles over the particles that form a surface (the cloth), for drawing and wind.
   void setSurface(std::vector<Eigen::Vector3i> triangles) { triangles_ = std::move(triangles); }
   const std::vector<Eigen::Vector3i>& surface() const { return triangles_; }
@@ -127,6 +132,24 @@ class MechanicalSystem : public ParticleSystem {
   void splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt, int threads,
                         bool scale) const;
 
+  /// Drawn from a process-wide counter on construction, and for both sides of a move.
+  class Id {
+   public:
+    Id() : value_(next()) {}
+    Id(Id&& other) noexcept : Id() { other.value_ = next(); }
+    Id& operator=(Id&& other) noexcept {
+      value_ = next();
+      other.value_ = next();
+      return *this;
+    }
+    std::uint64_t value() const { return value_; }
+
+   private:
+    static std::uint64_t next();
+    std::uint64_t value_;
+  };
+
+  Id id_;
   std::string name_;
   std::vector<Eigen::Vector3d> x0_, v0_;
   Eigen::VectorXd mass_, inverseMass_;

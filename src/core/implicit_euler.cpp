@@ -120,7 +120,7 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
     lastA_[k].setZero(3 * n);
   }
   history_ = 0;  // the first step starts from Δv = 0
-  seen_ = &ms;
+  seenSystem_ = ms.id();
   seenVersion_ = ms.structureVersion();
   seenParticles_ = n;
 }
@@ -225,7 +225,8 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
                                 "system (particles with masses and forces); system '" +
                                 std::string(system.name()) + "' is not one");
   MechanicalSystem& ms = *msp;
-  if (seen_ != &ms || seenVersion_ != ms.structureVersion() || seenParticles_ != ms.particleCount())
+  if (seenSystem_ != ms.id() || seenVersion_ != ms.structureVersion() ||
+      seenParticles_ != ms.particleCount())
     rebuildPattern(ms);
 
   const int n = ms.particleCount();

@@ -1,6 +1,7 @@
 #include "a3/mechanical_system.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <stdexcept>
 
@@ -29,6 +30,11 @@ void scaleByInverseMass(double* a, const double* w, int begin, int end) {
   }
 }
 }  // namespace
+
+std::uint64_t MechanicalSystem::Id::next() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
 
 MechanicalSystem::MechanicalSystem(std::string name)
     : name_(std::move(name)), swing_(Eigen::Vector3d::UnitZ(), 0.6, 2.0) {}

@@ -6,8 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "a3/cloth_system.h"
 #include "a3/force_jacobian.h"
@@ -277,6 +282,45 @@ TEST(ImplicitEuler, NewStepSizeStartsTheWarmStartAfresh) {
   };
   ASSERT_FALSE(after(h, false) == after(h, true)) << "the warm start is not in use";
   EXPECT_TRUE(after(1.0 / 50, false) == after(1.0 / 50, true));
+}
+
+// The stepper knows its system by MechanicalSystem::id, not by its address: a different system
+// built where the last one was, with as many particles and the same structure version, gets a
+// pattern of its own (this one has flex springs where the last had none, and other pins), and
+// its steps are a fresh stepper's, bit for bit.
+TEST(ImplicitEuler, ANewSystemWhereTheOldOneWasIsNotTakenForIt) {
+  constexpr double h = 1.0 / 60;
+  ClothParams first;
+  first.n = 8;
+  first.kFlex = 0.0;
+  ClothParams second = first;
+  second.kFlex = 2.0;
+  second.kShear = 0.0;
+  second.pins = std::vector<std::array<int, 2>>{{0, 3}, {0, 4}};
+  std::optional<ClothSystem> slot;
+  slot.emplace(first);
+  const MechanicalSystem* address = &*slot;
+  const unsigned version = slot->structureVersion();
+  ImplicitEuler stepper;
+  run(stepper, *slot, h, 5);
+
+  slot.emplace(second);
+  ASSERT_EQ(&*slot, address);
+  ASSERT_EQ(slot->structureVersion(), version);
+  ASSERT_EQ(slot->particleCount(), first.n * first.n);
+  ClothSystem alone(second);
+  ImplicitEuler fresh;
+  EXPECT_TRUE(run(stepper, *slot, h, 5) == run(fresh, alone, h, 5));
+}
+
+TEST(MechanicalSystem, IdsDifferAndAMoveDrawsNewOnes) {
+  ClothSystem a, b;
+  EXPECT_NE(a.id(), b.id());
+  const std::uint64_t before = a.id();
+  ClothSystem moved(std::move(a));
+  EXPECT_NE(moved.id(), before);
+  EXPECT_NE(a.id(), before);  // the moved-from system is not the one it was
+  EXPECT_NE(moved.id(), a.id());
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ImplicitEulerTolerance,
