@@ -1,5 +1,9 @@
 #pragma once
-// The command line both front ends share (DESIGN.md's contract), parsed with CLI11.
+// The command line both front ends share, parsed with CLI11: the solver letter and step size,
+// the scene (--system, --scene, --size, --print-scene), --tol, and the run options (--steps,
+// --until, --csv, --every) that a3-headless honours and the window refuses. A bad value ends
+// the program with exit status 2 and one line naming the option, what was found and what is
+// accepted.
 
 #include <CLI/CLI.hpp>
 #include <memory>

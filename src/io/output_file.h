@@ -1,5 +1,5 @@
 #pragma once
-// Output files written whole or not at all (DESIGN.md, "Outputs and input limits").
+// Output files written whole or not at all: a failed or interrupted run leaves no truncated file.
 
 #include <cstddef>
 #include <cstdio>
