@@ -12,14 +12,15 @@ namespace a3 {
 struct WindParams {
   Eigen::Vector3d direction = Eigen::Vector3d(0, 0, 1);  ///< mean direction (normalized)
   double speed = 2.0;                                    ///< mean wind speed
-  double gust = 0.8;         ///< amplitude of the gusts, in units of speed
+  double gust = 0.8;         ///< the three gusts' amplitudes together, in units of speed
   double coefficient = 0.5;  ///< c_n: pressure, force per (area × normal speed)
   double friction = 0.05;    ///< c_t: skin friction, force per (area × tangential speed)
   std::uint32_t seed = 1;    ///< picks the gusts' phases, frequencies and directions
 };
 
-/// Air moving with velocity w(t) = speed dir + gust Σ_k sin(ω_k t + φ_k) e_k (three smooth
-/// sinusoids whose ω_k, φ_k, e_k come from the seed, so runs are reproducible).
+/// Air moving with velocity w(t) = speed (dir + (gust / 3) Σ_k sin(ω_k t + φ_k) e_k): three
+/// smooth sinusoids of amplitude gust / 3 each (so together at most gust, relative to the mean
+/// wind) whose ω_k, φ_k and unit directions e_k come from the seed, so runs are reproducible.
 ///
 /// On a surface (the cloth's triangles) each triangle of area A, unit normal n and mean
 /// vertex velocity v̄ feels, with u = w - v̄ the air's velocity relative to it,

@@ -29,7 +29,7 @@ Wind::Wind(const WindParams& params, std::vector<Eigen::Vector3i> triangles)
 }
 
 Eigen::Vector3d Wind::velocity(double t) const {
-  // w(t) = speed (dir + gust Σ_k sin(ω_k t + φ_k) e_k) / normalization of the three gusts
+  // w(t) = speed (dir + (gust / 3) Σ_k sin(ω_k t + φ_k) e_k)
   Eigen::Vector3d w = params_.direction;
   for (int k = 0; k < 3; ++k)
     w += (params_.gust / 3.0) * std::sin(gustFrequencies_[k] * t + gustPhases_[k]) *
