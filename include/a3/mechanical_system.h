@@ -83,7 +83,8 @@ class MechanicalSystem : public ParticleSystem {
   /// 1/m for free particles, 0 for pinned ones.
   const Eigen::VectorXd& inverseMasses() const { return inverseMass_; }
   const std::vector<Pin>& pins() const { return pins_; }
-  /// Prescribed position, velocity, acceleration of pin k at time t.
+  /// The prescribed position of pin k at time t: its anchor plus the swing's offset (its
+  /// velocity and acceleration are pinMotion(t).v and .a, the same for every pin).
   Eigen::Vector3d pinPosition(int k, double t) const;
   PinOffset pinMotion(double t) const { return swing_.at(t); }
 
