@@ -27,11 +27,6 @@ class RK45 final : public TimeStepper, public ToleranceControl {
   void setTolerance(double tol) override { setTolerance(tol, tol); }
   double relativeTolerance() const { return rtol_; }
   double absoluteTolerance() const { return atol_; }
-  /// Forgets the remembered sub-step size and the FSAL stage.
-  void restart() {
-    hNext_ = 0.0;
-    fsalValid_ = false;
-  }
 
  private:
   double rtol_ = 1e-6, atol_ = 1e-6;
