@@ -32,9 +32,8 @@ class TimeStepper {
   virtual std::string_view name() const = 0;
 
   const StepStats& lastStep() const { return stats_; }
-  /// evalF calls made since construction (or the last resetCounters).
+  /// evalF calls made since construction.
   std::uint64_t evaluations() const { return evaluations_; }
-  void resetCounters() { evaluations_ = 0; }
 
  protected:
   /// Every evalF a stepper makes goes through here, so that calls are counted.
