@@ -28,10 +28,6 @@ class Swing {
 
   PinOffset at(double t) const;
 
-  double period() const { return period_; }
-  double amplitude() const { return amplitude_; }
-  const Eigen::Vector3d& axis() const { return axis_; }
-
  private:
   Eigen::Vector3d axis_;
   double amplitude_;
