@@ -36,8 +36,11 @@ class Simulation {
 
   /// The message of the last divergence: step, time, cause and what to try.
   const std::optional<std::string>& divergence() const { return divergence_; }
-  /// Set when an inner solve did not converge on the last step (the step was still taken).
-  const std::optional<std::string>& warning() const { return warning_; }
+  /// Set when an inner solve did not converge on the last step (the step was still taken):
+  /// "step N: " and the stepper's message, written when asked (a step does not allocate).
+  std::optional<std::string> warning() const;
+  /// Whether there is a warning, without writing it.
+  bool hasWarning() const { return warningStep_ != 0; }
 
  private:
   std::unique_ptr<ParticleSystem> system_;
@@ -46,7 +49,8 @@ class Simulation {
   long steps_ = 0;
   State saved_;
   std::optional<std::string> divergence_;
-  std::optional<std::string> warning_;
+  long warningStep_ = 0;  ///< the step warningStats_ are of, 0 for none
+  StepStats warningStats_;
 };
 
 }  // namespace a3

@@ -18,7 +18,21 @@ struct StepStats {
   /// The step could not be computed (a norm, residual or update overflowed or is not
   /// finite): the state it leaves is not finite, and Simulation reports a divergence.
   bool diverged = false;
-  std::string message;  ///< why, when !converged or diverged
+  /// Why, when !converged or diverged, recorded without allocating (a step that fails must
+  /// not allocate either): a printf format of static storage duration and the numbers it
+  /// prints, in order, all doubles (%.0f for a count). message() writes the text.
+  const char* why = nullptr;
+  double whyValues[3] = {};
+
+  /// Records why the step failed, with up to three numbers for the format.
+  void explain(const char* format, double a = 0.0, double b = 0.0, double c = 0.0) {
+    why = format;
+    whyValues[0] = a;
+    whyValues[1] = b;
+    whyValues[2] = c;
+  }
+  /// The text of why with its numbers; empty when the step went well.
+  std::string message() const;
 };
 
 class TimeStepper {

@@ -283,7 +283,7 @@ int main(int argc, char** argv) {
         divergence = *sim.divergence();
         break;
       }
-      if (sim.warning() && warned++ == 0) firstWarning = *sim.warning();
+      if (sim.hasWarning() && warned++ == 0) firstWarning = *sim.warning();
       if (csv && (k % opts.every == 0 || k == total)) csv->write(k, sim.system());
       if (pictures) pictures->record(sim.system());
       if (series) writeFrames();

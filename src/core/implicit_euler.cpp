@@ -4,7 +4,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -208,7 +207,7 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
 void ImplicitEuler::fail(MechanicalSystem& ms, double h, const char* why) {
   stats_.converged = false;
   stats_.diverged = true;
-  stats_.message = why;
+  stats_.explain(why);
   // The step has no result: a state that is not finite, so that every caller sees it, and no
   // history (the next step, after a reset, starts afresh).
   fit(next_, ms.state().size());
@@ -302,12 +301,10 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   }
   if (!(residual <= target)) {
     stats_.converged = false;
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "implicit Euler: conjugate gradients stopped after %d iterations with "
-                  "residual %.3g (target %.3g); try a smaller step",
-                  iterations, residual, target);
-    stats_.message = buf;
+    stats_.explain(
+        "implicit Euler: conjugate gradients stopped after %.0f iterations with residual %.3g "
+        "(target %.3g); try a smaller step",
+        iterations, residual, target);
   }
 
   // v' = v + Δv, x' = x + h v'

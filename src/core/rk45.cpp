@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace a3 {
 
@@ -51,12 +50,10 @@ void RK45::takeStep(ParticleSystem& system, double h) {
     const double step = last ? remaining : hs;
     if (!(step > 1e-14 * std::max(1.0, std::abs(t))) || stats_.substeps >= kMaxSubsteps) {
       stats_.converged = false;
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "RK45: could not meet the tolerance (sub-step %.3g s after %d sub-steps); "
-                    "the rest of the step was taken unchecked",
-                    step, stats_.substeps);
-      stats_.message = buf;
+      stats_.explain(
+          "RK45: could not meet the tolerance (sub-step %.3g s after %.0f sub-steps); the rest "
+          "of the step was taken unchecked",
+          step, stats_.substeps);
       // Cover the rest with one unchecked sub-step so that the step still ends at tEnd.
       trial_ = y_ + remaining * k1_;
       y_ = trial_;

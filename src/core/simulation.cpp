@@ -18,13 +18,15 @@ bool Simulation::step() {
   system_->projectState(h_);
 
   const StepStats& stats = stepper_->lastStep();
-  if (!stats.converged)
-    warning_ = "step " + std::to_string(steps_ + 1) + ": " + stats.message;
-  else
-    warning_.reset();
+  if (!stats.converged) {
+    warningStep_ = steps_ + 1;
+    warningStats_ = stats;
+  } else {
+    warningStep_ = 0;
+  }
 
   // The stepper's own finding names the cause; otherwise the state is checked.
-  if (auto why = stats.diverged ? std::optional<std::string>(stats.message)
+  if (auto why = stats.diverged ? std::optional<std::string>(stats.message())
                                 : system_->findDivergence(system_->state())) {
     char buf[512];
     std::snprintf(buf, sizeof buf,
@@ -45,11 +47,16 @@ long Simulation::advance(long n) {
   return k;
 }
 
+std::optional<std::string> Simulation::warning() const {
+  if (warningStep_ == 0) return std::nullopt;
+  return "step " + std::to_string(warningStep_) + ": " + warningStats_.message();
+}
+
 void Simulation::reset() {
   system_->reset();
   steps_ = 0;
   divergence_.reset();
-  warning_.reset();
+  warningStep_ = 0;
 }
 
 }  // namespace a3

@@ -1,4 +1,5 @@
-// No heap allocation inside takeStep once the scratch buffers are sized.
+// No heap allocation inside takeStep once the scratch buffers are sized, also in a step that
+// fails.
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 #include <new>
 
 #include "a3/cloth_system.h"
+#include "a3/implicit_euler.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 
@@ -52,6 +54,26 @@ TEST_P(NoAllocation, InASimulationStepWithTheSwingOn) {
   const long before = gAllocations.load();
   sim.advance(20);
   EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
+}
+
+// A step whose linear solve gives up records why without allocating; the message is written
+// when asked, after the step.
+TEST(NoAllocation, WhenTheImplicitSolveStopsShort) {
+  auto stepper = std::make_unique<ImplicitEuler>();
+  ImplicitEuler& ie = *stepper;
+  Simulation sim(std::make_unique<ClothSystem>(), std::move(stepper), 0.05);
+  sim.advance(3);  // sizes the buffers; the cloth is then moving and bent: a real solve
+  ie.setMaxIterations(1);
+  const long before = gAllocations.load();
+  EXPECT_EQ(sim.advance(5), 5);
+  EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 5 steps";
+  ASSERT_FALSE(ie.lastStep().converged);
+  ASSERT_TRUE(sim.hasWarning());
+  EXPECT_EQ(sim.warning()->rfind("step 8: implicit Euler: conjugate gradients stopped after 1 "
+                                 "iterations",
+                                 0),
+            0u)
+      << *sim.warning();
 }
 
 std::vector<char> allLetters() {

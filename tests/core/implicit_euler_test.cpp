@@ -72,9 +72,9 @@ TEST(ImplicitEuler, NonConvergenceIsReportedNotHidden) {
   ie.takeStep(cloth, 0.05);
   EXPECT_FALSE(ie.lastStep().converged);
   EXPECT_EQ(ie.lastStep().linearIterations, 2);
-  EXPECT_NE(ie.lastStep().message.find("conjugate gradients stopped after 2 iterations"),
+  EXPECT_NE(ie.lastStep().message().find("conjugate gradients stopped after 2 iterations"),
             std::string::npos)
-      << ie.lastStep().message;
+      << ie.lastStep().message();
 }
 
 TEST(ImplicitEuler, PendulumComesToRestWhereStaticsSays) {
@@ -144,7 +144,7 @@ TEST(ImplicitEuler, StepSolvesTheLinearizedBackwardEulerSystem) {
   ImplicitEuler ie;
   ie.setTolerance(1e-13, 0.0);
   ie.takeStep(cloth, h);
-  ASSERT_TRUE(ie.lastStep().converged) << ie.lastStep().message;
+  ASSERT_TRUE(ie.lastStep().converged) << ie.lastStep().message();
   const State& next = cloth.state();
   const Eigen::Map<const Eigen::VectorXd> vNext(velocities(next).data(), 3 * n);
   const Eigen::Map<const Eigen::VectorXd> xNext(positions(next).data(), 3 * n);
@@ -175,7 +175,7 @@ TEST_P(ImplicitEulerTolerance, CgErrorIsNegligibleBesideTheMethodsError) {
     for (long k = 0; k < steps; ++k) {
       stepper.takeStep(sys, c.until / steps);
       sys.projectState();
-      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message;
+      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message();
     }
     return Eigen::Matrix3Xd(positions(sys.state()));
   };
@@ -218,7 +218,7 @@ TEST_P(ImplicitEulerWarmStart, MoreHistoryTakesFewerIterations) {
     for (int k = 0; k < c.steps; ++k) {
       stepper.takeStep(*scene.system, c.h);
       scene.system->projectState();
-      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message;
+      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message();
       total += stepper.lastStep().linearIterations;
     }
     return total;

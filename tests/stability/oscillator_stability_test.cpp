@@ -37,7 +37,7 @@ TEST(ImplicitEulerOscillator, EnergyFactorIsOneOverOnePlusHOmegaSquared) {
       const double ratio = sys->energy(sys->state(), sys->time()) / before;
       // Backward Euler on x'' = -ω² x: the amplification matrix is (I - hA)⁻¹, |λ|² = 1/(1+z²).
       ASSERT_NEAR(ratio * (1 + z * z), 1.0, 1e-10) << "hω = " << z << ", step " << s;
-      ASSERT_TRUE(stepper->lastStep().converged) << stepper->lastStep().message;
+      ASSERT_TRUE(stepper->lastStep().converged) << stepper->lastStep().message();
     }
   }
 }
