@@ -1,6 +1,7 @@
 #pragma once
 // A second-order system of particles: masses, a list of effects, pins, constraints.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +67,10 @@ class MechanicalSystem : public ParticleSystem {
   /// Changes whenever the list of effects changes: steppers that cache a sparsity pattern
   /// rebuild it when this differs from the value they saw.
   unsigned structureVersion() const { return structureVersion_; }
+  /// A number no other MechanicalSystem of this process has had; a move gives both systems new
+  /// ones. With structureVersion it names the structure a stepper's cache was built for: an
+  /// address can be reused by another system, this cannot.
+  std::uint64_t id() const { return id_.value(); }
   /// The triangles over the particles that form a surface (the cloth), for drawing and wind.
   void setSurface(std::vector<Eigen::Vector3i> triangles) { triangles_ = std::move(triangles); }
   const std::vector<Eigen::Vector3i>& surface() const { return triangles_; }
@@ -78,7 +83,8 @@ class MechanicalSystem : public ParticleSystem {
   /// 1/m for free particles, 0 for pinned ones.
   const Eigen::VectorXd& inverseMasses() const { return inverseMass_; }
   const std::vector<Pin>& pins() const { return pins_; }
-  /// Prescribed position, velocity, acceleration of pin k at time t.
+  /// The prescribed position of pin k at time t: its anchor plus the swing's offset (its
+  /// velocity and acceleration are pinMotion(t).v and .a, the same for every pin).
   Eigen::Vector3d pinPosition(int k, double t) const;
   PinOffset pinMotion(double t) const { return swing_.at(t); }
 
@@ -86,6 +92,9 @@ class MechanicalSystem : public ParticleSystem {
   /// (effect.h) come first, the particles split over threads when there are enough of them;
   /// the result is the same, bit for bit, for any thread count.
   void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
+  /// The particle ranges the last forces or evalF call cut the effects that split into: 1 when
+  /// it ran on one thread, else the threads it used (tests check that a split happened).
+  int lastRangeCount() const { return lastRanges_; }
   /// Adds every effect's ∂F/∂x and ∂F/∂v at (x, v, t) to J (effects without one add nothing).
   void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;
 
@@ -124,6 +133,24 @@ class MechanicalSystem : public ParticleSystem {
   void splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt, int threads,
                         bool scale) const;
 
+  /// Drawn from a process-wide counter on construction, and for both sides of a move.
+  class Id {
+   public:
+    Id() : value_(next()) {}
+    Id(Id&& other) noexcept : Id() { other.value_ = next(); }
+    Id& operator=(Id&& other) noexcept {
+      value_ = next();
+      other.value_ = next();
+      return *this;
+    }
+    std::uint64_t value() const { return value_; }
+
+   private:
+    static std::uint64_t next();
+    std::uint64_t value_;
+  };
+
+  Id id_;
   std::string name_;
   std::vector<Eigen::Vector3d> x0_, v0_;
   Eigen::VectorXd mass_, inverseMass_;
@@ -138,6 +165,7 @@ class MechanicalSystem : public ParticleSystem {
   /// proportion (the forces are the same bits however they are cut).
   mutable std::vector<double> threadRate_;
   mutable std::vector<int> threadCut_;  ///< the ranges' first particles, and n
+  mutable int lastRanges_ = 1;
 };
 
 }  // namespace a3

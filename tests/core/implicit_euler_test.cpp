@@ -6,8 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "a3/cloth_system.h"
 #include "a3/force_jacobian.h"
@@ -67,9 +72,9 @@ TEST(ImplicitEuler, NonConvergenceIsReportedNotHidden) {
   ie.takeStep(cloth, 0.05);
   EXPECT_FALSE(ie.lastStep().converged);
   EXPECT_EQ(ie.lastStep().linearIterations, 2);
-  EXPECT_NE(ie.lastStep().message.find("conjugate gradients stopped after 2 iterations"),
+  EXPECT_NE(ie.lastStep().message().find("conjugate gradients stopped after 2 iterations"),
             std::string::npos)
-      << ie.lastStep().message;
+      << ie.lastStep().message();
 }
 
 TEST(ImplicitEuler, PendulumComesToRestWhereStaticsSays) {
@@ -139,7 +144,7 @@ TEST(ImplicitEuler, StepSolvesTheLinearizedBackwardEulerSystem) {
   ImplicitEuler ie;
   ie.setTolerance(1e-13, 0.0);
   ie.takeStep(cloth, h);
-  ASSERT_TRUE(ie.lastStep().converged) << ie.lastStep().message;
+  ASSERT_TRUE(ie.lastStep().converged) << ie.lastStep().message();
   const State& next = cloth.state();
   const Eigen::Map<const Eigen::VectorXd> vNext(velocities(next).data(), 3 * n);
   const Eigen::Map<const Eigen::VectorXd> xNext(positions(next).data(), 3 * n);
@@ -170,7 +175,7 @@ TEST_P(ImplicitEulerTolerance, CgErrorIsNegligibleBesideTheMethodsError) {
     for (long k = 0; k < steps; ++k) {
       stepper.takeStep(sys, c.until / steps);
       sys.projectState();
-      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message;
+      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message();
     }
     return Eigen::Matrix3Xd(positions(sys.state()));
   };
@@ -213,7 +218,7 @@ TEST_P(ImplicitEulerWarmStart, MoreHistoryTakesFewerIterations) {
     for (int k = 0; k < c.steps; ++k) {
       stepper.takeStep(*scene.system, c.h);
       scene.system->projectState();
-      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message;
+      EXPECT_TRUE(stepper.lastStep().converged) << stepper.lastStep().message();
       total += stepper.lastStep().linearIterations;
     }
     return total;
@@ -233,16 +238,18 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ImplicitEulerWarmStart,
                            return name;
                          });
 
-// A reset (a jump back in time) or a new step size clears the history: the stepper then
-// repeats, bit for bit, what a fresh one does.
-TEST(ImplicitEuler, ResetOrNewStepSizeStartsTheWarmStartAfresh) {
-  auto run = [](ImplicitEuler& stepper, ParticleSystem& sys, double h, int steps) {
-    for (int k = 0; k < steps; ++k) {
-      stepper.takeStep(sys, h);
-      sys.projectState();
-    }
-    return State(sys.state());
-  };
+// `steps` steps of h, each followed by the projection; the state after them.
+State run(ImplicitEuler& stepper, ParticleSystem& sys, double h, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    stepper.takeStep(sys, h);
+    sys.projectState();
+  }
+  return sys.state();
+}
+
+// A reset (a jump back in time) clears the history: the stepper then repeats, bit for bit,
+// what a fresh one does, also after steps of another h.
+TEST(ImplicitEuler, ResetStartsTheWarmStartAfresh) {
   Scene fresh = findScene("cloth")->make(SceneOptions{});
   ImplicitEuler first;
   const State expected = run(first, *fresh.system, 1.0 / 60, 30);
@@ -258,6 +265,62 @@ TEST(ImplicitEuler, ResetOrNewStepSizeStartsTheWarmStartAfresh) {
   run(stepper, *used.system, 1.0 / 50, 5);
   used.system->reset();
   EXPECT_TRUE(run(stepper, *used.system, 1.0 / 60, 30) == expected) << "after another h";
+}
+
+// A new step size with no jump in time (the window's [ and ] keys) clears the history too: the
+// history holds only steps of this step's h. The next steps are then, bit for bit, those of a
+// fresh stepper from the same state. With the same h they are not: the history is in use, and
+// a guess from it leaves CG a different (if as accurate) solution.
+TEST(ImplicitEuler, NewStepSizeStartsTheWarmStartAfresh) {
+  constexpr double h = 1.0 / 60;
+  // Five steps of `next` after 30 of h, by the stepper that took those 30 or by a fresh one.
+  auto after = [](double next, bool freshStepper) {
+    Scene scene = findScene("cloth")->make(SceneOptions{});
+    ImplicitEuler warm, fresh;
+    run(warm, *scene.system, h, 30);
+    return run(freshStepper ? fresh : warm, *scene.system, next, 5);
+  };
+  ASSERT_FALSE(after(h, false) == after(h, true)) << "the warm start is not in use";
+  EXPECT_TRUE(after(1.0 / 50, false) == after(1.0 / 50, true));
+}
+
+// The stepper knows its system by MechanicalSystem::id, not by its address: a different system
+// built where the last one was, with as many particles and the same structure version, gets a
+// pattern of its own (this one has flex springs where the last had none, and other pins), and
+// its steps are a fresh stepper's, bit for bit.
+TEST(ImplicitEuler, ANewSystemWhereTheOldOneWasIsNotTakenForIt) {
+  constexpr double h = 1.0 / 60;
+  ClothParams first;
+  first.n = 8;
+  first.kFlex = 0.0;
+  ClothParams second = first;
+  second.kFlex = 2.0;
+  second.kShear = 0.0;
+  second.pins = std::vector<std::array<int, 2>>{{0, 3}, {0, 4}};
+  std::optional<ClothSystem> slot;
+  slot.emplace(first);
+  const MechanicalSystem* address = &*slot;
+  const unsigned version = slot->structureVersion();
+  ImplicitEuler stepper;
+  run(stepper, *slot, h, 5);
+
+  slot.emplace(second);
+  ASSERT_EQ(&*slot, address);
+  ASSERT_EQ(slot->structureVersion(), version);
+  ASSERT_EQ(slot->particleCount(), first.n * first.n);
+  ClothSystem alone(second);
+  ImplicitEuler fresh;
+  EXPECT_TRUE(run(stepper, *slot, h, 5) == run(fresh, alone, h, 5));
+}
+
+TEST(MechanicalSystem, IdsDifferAndAMoveDrawsNewOnes) {
+  ClothSystem a, b;
+  EXPECT_NE(a.id(), b.id());
+  const std::uint64_t before = a.id();
+  ClothSystem moved(std::move(a));
+  EXPECT_NE(moved.id(), before);
+  EXPECT_NE(a.id(), before);  // the moved-from system is not the one it was
+  EXPECT_NE(moved.id(), a.id());
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ImplicitEulerTolerance,
