@@ -3,10 +3,15 @@
 
 namespace a3 {
 
-/// Threads a kernel may use at most. Default: the A3_THREADS environment variable if set,
-/// else OpenMP's default (OMP_NUM_THREADS, or the number of cores).
+/// The most threads one evaluation is split over, whatever the limit asks for (a split
+/// evaluation keeps its per-thread bookkeeping in fixed arrays of this size).
+constexpr int kMaxThreads = 64;
+
+/// Threads a kernel may use at most, in [1, kMaxThreads]. Default: the A3_THREADS environment
+/// variable if set, else OpenMP's default (OMP_NUM_THREADS, or the number of cores). Safe to
+/// read and set from any thread.
 int threadCount();
-/// Sets the limit (clamped to at least 1); 1 makes every kernel serial.
+/// Sets the limit (clamped to [1, kMaxThreads]); 1 makes every kernel serial.
 void setThreadCount(int n);
 
 /// Threads worth using for `work` items when one thread should get at least `minPerThread`

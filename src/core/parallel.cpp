@@ -1,6 +1,7 @@
 #include "a3/parallel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 
 #ifdef _OPENMP
@@ -10,27 +11,31 @@
 namespace a3 {
 
 namespace {
+int clampThreads(int n) { return std::clamp(n, 1, kMaxThreads); }
+
 int initialThreads() {
   if (const char* env = std::getenv("A3_THREADS")) {
     const int n = std::atoi(env);
-    if (n >= 1) return n;
+    if (n >= 1) return clampThreads(n);
   }
 #ifdef _OPENMP
-  return std::max(1, omp_get_max_threads());
+  return clampThreads(omp_get_max_threads());
 #else
   return 1;
 #endif
 }
 
-int& limit() {
-  static int n = initialThreads();
+// Relaxed: the limit orders nothing else, it only has to be read whole while another thread
+// sets it.
+std::atomic<int>& limit() {
+  static std::atomic<int> n{initialThreads()};
   return n;
 }
 }  // namespace
 
-int threadCount() { return limit(); }
+int threadCount() { return limit().load(std::memory_order_relaxed); }
 
-void setThreadCount(int n) { limit() = std::max(1, n); }
+void setThreadCount(int n) { limit().store(clampThreads(n), std::memory_order_relaxed); }
 
 int threadsFor(long work, long minPerThread) {
   const long byWork = minPerThread > 0 ? work / minPerThread : work;
