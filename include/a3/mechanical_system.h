@@ -9,6 +9,7 @@
 #include "a3/effect.h"
 #include "a3/particle_system.h"
 #include "a3/swing.h"
+#include "a3/thread_rates.h"
 
 namespace a3 {
 
@@ -133,11 +134,9 @@ class MechanicalSystem : public ParticleSystem {
   std::vector<Eigen::Vector3i> triangles_;
   Swing swing_;
   unsigned structureVersion_ = 0;
-  /// Particles per second of work of each thread of the split evaluation, smoothed: cores are
-  /// not always equally fast (another process, a shared core), so the particles are cut in
-  /// proportion (the forces are the same bits however they are cut).
-  mutable std::vector<double> threadRate_;
-  mutable std::vector<int> threadCut_;  ///< the ranges' first particles, and n
+  /// How fast each thread of a split evaluation works: where the particles are cut (never the
+  /// forces). Learned by const evaluations, and safe for several at once (thread_rates.h).
+  mutable ThreadRates rates_;
 };
 
 }  // namespace a3

@@ -1,6 +1,7 @@
 #include "a3/mechanical_system.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <stdexcept>
 
@@ -128,28 +129,10 @@ void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, 
     if (scale) scaleByInverseMass(f.data(), w, begin, end);
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  // Range k gets particles in proportion to its thread's rate r_k: [cut_k, cut_{k+1}) with
-  // cut_k = n R_k / R, R_k = Σ_{j<k} r_j, R = R_threads (equal shares until every rate is
-  // measured). The cuts are fixed before the threads start; each thread writes only its rate.
-  if (static_cast<int>(threadRate_.size()) != threads) {
-    threadRate_.assign(threads, 0.0);
-    threadCut_.assign(threads + 1, 0);
-  }
-  double* rate = threadRate_.data();
-  int* cut = threadCut_.data();
-  double total = 0.0;
-  bool measured = true;
-  for (int k = 0; k < threads; ++k) {
-    total += rate[k];
-    measured = measured && rate[k] > 0.0;
-  }
-  double before = 0.0;
-  for (int k = 0; k < threads; ++k) {
-    cut[k] =
-        measured ? std::min(n, static_cast<int>(n * (before / total))) : shareBegin(n, k, threads);
-    before += rate[k];
-  }
-  cut[threads] = n;
+  // Range k gets particles in proportion to its thread's rate (ThreadRates). The cuts are
+  // fixed before the threads start, in this evaluation's own array.
+  std::array<int, kMaxThreads + 1> cut;
+  rates_.cut(n, threads, cut.data());
 #pragma omp parallel num_threads(threads)
   {
 #ifdef _OPENMP
@@ -160,11 +143,7 @@ void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, 
     // Every range is evaluated even if the team is smaller than asked for.
     for (int k = part; k < threads; k += parts) {
       const double seconds = range(cut[k], cut[k + 1], k);
-      // r_k ← particles per second of this evaluation, smoothed over about 8 of them.
-      if (parts == threads && seconds > 0.0) {
-        const double r = (cut[k + 1] - cut[k]) / seconds;
-        rate[k] = rate[k] > 0.0 ? rate[k] + (r - rate[k]) / 8 : r;
-      }
+      if (parts == threads) rates_.record(k, threads, cut[k + 1] - cut[k], seconds);
     }
   }
 }
