@@ -11,6 +11,10 @@ namespace a3 {
 
 class ForceJacobian;
 
+/// Every const member may run on several threads at once: MechanicalSystem splits one
+/// evaluation over threads, and several evaluations of one system may run at once (evalF is
+/// pure). So an effect keeps no state of an evaluation in itself: scratch memory it needs is
+/// the calling thread's own (Springs), and a cache it fills lazily is guarded (Springs' plan).
 class Effect {
  public:
   virtual ~Effect() = default;
@@ -20,21 +24,16 @@ class Effect {
   virtual void addForces(ConstPoints x, ConstPoints v, double t, Points f) const = 0;
 
   // --- optional: evaluation by particle range (MechanicalSystem splits the particles over
-  // threads). An evaluation of n particles by up to `slots` ranges at once calls
-  // prepareRanges(n, slots) once, then addRangeForces on ranges covering [0, n), each with its
-  // own slot in [0, slots); calls with different slots may run at the same time on different
-  // threads. The forces on a particle must not depend on how [0, n) is cut into ranges, and
-  // must be those addForces adds (bit for bit).
+  // threads): addRangeForces on ranges covering [0, n), at the same time on different threads.
+  // The forces on a particle must not depend on how [0, n) is cut into ranges, and must be
+  // those addForces adds (bit for bit).
 
   /// True if the effect implements the range form below.
   virtual bool splitsByParticle() const { return false; }
-  /// Before evaluations by ranges of n particles, up to `slots` at once (one thread): sizes
-  /// scratch, builds plans.
-  virtual void prepareRanges(int /*particles*/, int /*slots*/) const {}
   /// Adds this effect's force on particles [begin, end) to their columns of f (and writes no
-  /// other column), using only slot `slot`'s scratch. Called only when splitsByParticle().
+  /// other column). Called only when splitsByParticle().
   virtual void addRangeForces(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/, Points /*f*/,
-                              int /*begin*/, int /*end*/, int /*slot*/) const {}
+                              int /*begin*/, int /*end*/) const {}
 
   /// Why positions x are a state no sane run reaches (a spring torn to many times its rest
   /// length), or nothing; checked after every step, so it must be cheap and must not

@@ -13,8 +13,8 @@ class Gravity final : public Effect {
   std::string_view name() const override { return "gravity"; }
   void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
   bool splitsByParticle() const override { return true; }
-  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin, int end,
-                      int slot) const override;
+  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin,
+                      int end) const override;
   /// U = -Σ m_i g·x_i
   double potentialEnergy(ConstPoints x, double t) const override;
   const Eigen::Vector3d& acceleration() const { return g_; }

@@ -1,6 +1,8 @@
 #pragma once
 // A set of Hookean springs, stored structure-of-arrays.
 
+#include <atomic>
+#include <mutex>
 #include <vector>
 
 #include "a3/effect.h"
@@ -17,11 +19,12 @@ struct SpringRun {
   bool uniform;  ///< every spring of the run has the rest length and stiffness of its first
 };
 
-/// The evaluation keeps scratch buffers in the object (no allocation per call once sized), one
-/// set per slot, so one Springs must not be in two evaluations at once, nor two ranges of one
-/// evaluation in the same slot. It evaluates by particle range (effect.h): MechanicalSystem
-/// splits the particles over threads; addForces is serial. The forces are the same, bit for
-/// bit, however the particles are cut into ranges.
+/// Springs evaluate by particle range (effect.h): MechanicalSystem splits the particles over
+/// threads; addForces is serial. The forces are the same, bit for bit, however the particles
+/// are cut into ranges. Evaluations may run at once on any threads: each gathers its range
+/// into the calling thread's own structure-of-arrays scratch (no allocation once it has grown
+/// to the system), and the plan, built on the first evaluation after add(), is built once
+/// (under a lock) and only read after. add() must not run during an evaluation.
 class Springs final : public Effect {
  public:
   std::string_view name() const override { return "springs"; }
@@ -38,12 +41,11 @@ class Springs final : public Effect {
   void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
 
   bool splitsByParticle() const override { return true; }
-  void prepareRanges(int particles, int slots) const override;
   /// Copies the positions of [begin, end) and of the particles within reach of it (the
-  /// largest |j - i| of a spring) into the slot's structure-of-arrays scratch, then sums the
-  /// forces of every spring with an end in [begin, end) onto that end.
-  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin, int end,
-                      int slot) const override;
+  /// largest |j - i| of a spring) into the thread's structure-of-arrays scratch, then sums
+  /// the forces of every spring with an end in [begin, end) onto that end.
+  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin,
+                      int end) const override;
 
   /// A spring longer than kTornStretch times its rest length (a3/divergence.h).
   std::optional<std::string> findDivergence(ConstPoints x) const override;
@@ -71,25 +73,22 @@ class Springs final : public Effect {
   bool damped_ = false;  ///< some spring has a damper
   std::vector<SpringKind> kind_;
 
-  // --- the evaluation plan (built lazily, rebuilt after add) ---
+  // --- the evaluation plan (built on the first evaluation after add) ---
   // Springs whose ends are (a + q, a + q + offset) for q = 0 … length-1 form a run: the cloth
   // grid makes about 4n runs of n springs, so the kernel reads positions with unit stride
   // instead of gathering them. Plan order is by (offset, first particle).
   using Run = SpringRun;
+  /// Builds the plan unless it is built: the first of the evaluations that start at once builds
+  /// it under planLock_ while the others wait; planned_ (release/acquire) then publishes it, and
+  /// from there on it is only read.
+  void ensurePlanned() const;
   void plan() const;
-  mutable bool planned_ = false;
+  mutable std::mutex planLock_;
+  mutable std::atomic<bool> planned_{false};
   mutable std::vector<Run> runs_;
   mutable std::vector<double> planRest_, planK_;  ///< rest length and stiffness, plan order
   mutable std::vector<double> planC_;             ///< damping, plan order (when damped_)
   mutable int reach_ = 0;                         ///< the largest |j - i| of a spring
-  // One slot's scratch (structure-of-arrays): the positions of a range and its reach, the
-  // summed forces of the range.
-  struct Scratch {
-    std::vector<double> sx, sy, sz, fx, fy, fz;
-    std::vector<double> svx, svy, svz;  ///< velocities, only when damped_
-  };
-  mutable int scratchParticles_ = 0;  ///< particles the slots' scratch is sized for
-  mutable std::vector<Scratch> slots_;
 };
 
 }  // namespace a3

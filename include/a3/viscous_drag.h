@@ -11,8 +11,8 @@ class ViscousDrag final : public Effect {
   std::string_view name() const override { return "drag"; }
   void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
   bool splitsByParticle() const override { return true; }
-  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin, int end,
-                      int slot) const override;
+  void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin,
+                      int end) const override;
   /// ∂F_i/∂v_i = -k I
   void addJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const override;
   double coefficient() const { return k_; }

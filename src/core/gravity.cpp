@@ -6,11 +6,10 @@ Gravity::Gravity(Eigen::VectorXd masses, const Eigen::Vector3d& g)
     : masses_(std::move(masses)), g_(g) {}
 
 void Gravity::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
-  addRangeForces(x, v, t, f, 0, static_cast<int>(f.cols()), 0);
+  addRangeForces(x, v, t, f, 0, static_cast<int>(f.cols()));
 }
 
-void Gravity::addRangeForces(ConstPoints, ConstPoints, double, Points f, int begin, int end,
-                             int) const {
+void Gravity::addRangeForces(ConstPoints, ConstPoints, double, Points f, int begin, int end) const {
   // F_i = m_i g, in one pass over the particles.
   double* pf = f.data();
   const double* m = masses_.data();

@@ -112,20 +112,17 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
 void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f,
                                         double* dxdt, int threads, bool scale) const {
   const int n = static_cast<int>(x.cols());
-  for (const auto& effect : effects_)
-    if (effect->splitsByParticle()) effect->prepareRanges(n, threads);
   const double* w = inverseMass_.data();
   using Clock = std::chrono::steady_clock;
   // One thread's particles [begin, end), each phase on the same ones (they stay in its cache):
-  // dx/dt = v; F = the effects that split, in list order, in the thread's own slot of their
-  // scratch; a = M⁻¹F if `scale`. No thread waits for another until the end. Returns the
-  // seconds it worked.
-  auto range = [&](int begin, int end, int slot) {
+  // dx/dt = v; F = the effects that split, in list order; a = M⁻¹F if `scale`. No thread waits
+  // for another until the end. Returns the seconds it worked.
+  auto range = [&](int begin, int end) {
     const Clock::time_point t0 = Clock::now();
     if (dxdt) std::copy(v.data() + 3 * begin, v.data() + 3 * end, dxdt + 3 * begin);
     std::fill(f.data() + 3 * begin, f.data() + 3 * end, 0.0);
     for (const auto& effect : effects_)
-      if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end, slot);
+      if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end);
     if (scale) scaleByInverseMass(f.data(), w, begin, end);
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
@@ -142,7 +139,7 @@ void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, 
 #endif
     // Every range is evaluated even if the team is smaller than asked for.
     for (int k = part; k < threads; k += parts) {
-      const double seconds = range(cut[k], cut[k + 1], k);
+      const double seconds = range(cut[k], cut[k + 1]);
       if (parts == threads) rates_.record(k, threads, cut[k + 1] - cut[k], seconds);
     }
   }

@@ -9,6 +9,7 @@
 #include "a3/divergence.h"
 #include "a3/force_jacobian.h"
 #include "a3/kernel_clones.h"
+#include "thread_scratch.h"
 
 namespace a3 {
 
@@ -130,7 +131,12 @@ A3_KERNEL void sumSegment(double* __restrict fx, double* __restrict fy, double* 
   }
 }
 
-// Raw views of the plan and one slot's scratch, shared by the stages of one range's
+// The tags of Springs' two sets of thread scratch (thread_scratch.h): positions and forces
+// (sx, sy, sz, fx, fy, fz), and velocities (svx, svy, svz; only when some spring is damped).
+struct PositionsAndForces;
+struct Velocities;
+
+// Raw views of the plan and one thread's scratch, shared by the stages of one range's
 // evaluation: positions of particles [xBegin, …) at sx[p - xBegin], forces of particles
 // [fBegin, …) at fx[p - fBegin].
 struct Work {
@@ -219,12 +225,20 @@ int Springs::add(int i, int j, double restLength, double stiffness, SpringKind k
   c_.push_back(damping);
   kind_.push_back(kind);
   damped_ = damped_ || damping != 0;
-  planned_ = false;
+  planned_.store(false, std::memory_order_relaxed);  // no evaluation runs meanwhile
   return size() - 1;
 }
 
 int Springs::count(SpringKind kind) const {
   return static_cast<int>(std::count(kind_.begin(), kind_.end(), kind));
+}
+
+void Springs::ensurePlanned() const {
+  if (planned_.load(std::memory_order_acquire)) return;
+  const std::lock_guard<std::mutex> lock(planLock_);
+  if (planned_.load(std::memory_order_relaxed)) return;
+  plan();
+  planned_.store(true, std::memory_order_release);
 }
 
 void Springs::plan() const {
@@ -260,38 +274,24 @@ void Springs::plan() const {
     for (int q = run.spring + 1; q < run.spring + run.length && run.uniform; ++q)
       run.uniform = planRest_[q] == planRest_[run.spring] && planK_[q] == planK_[run.spring] &&
                     (!damped_ || planC_[q] == planC_[run.spring]);
-  planned_ = true;
 }
 
 void Springs::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
-  prepareRanges(static_cast<int>(x.cols()), 1);
-  addRangeForces(x, v, t, f, 0, static_cast<int>(x.cols()), 0);
+  addRangeForces(x, v, t, f, 0, static_cast<int>(x.cols()));
 }
 
-void Springs::prepareRanges(int particles, int slots) const {
-  if (!planned_) plan();
-  if (scratchParticles_ != particles) {
-    slots_.clear();
-    scratchParticles_ = particles;
-  }
-  while (static_cast<int>(slots_.size()) < slots) {
-    Scratch& s = slots_.emplace_back();
-    for (auto* a : {&s.sx, &s.sy, &s.sz, &s.fx, &s.fy, &s.fz}) a->resize(particles);
-    if (damped_)
-      for (auto* a : {&s.svx, &s.svy, &s.svz}) a->resize(particles);
-  }
-}
-
-void Springs::addRangeForces(ConstPoints x, ConstPoints v, double, Points f, int begin, int end,
-                             int slot) const {
+void Springs::addRangeForces(ConstPoints x, ConstPoints v, double, Points f, int begin,
+                             int end) const {
   if (begin >= end) return;
+  ensurePlanned();
   const int n = static_cast<int>(x.cols());
-  Scratch& scratch = slots_[slot];
+  // The thread's scratch, sized for every particle (whatever the range: a range that moves or
+  // grows from one evaluation to the next needs no new memory).
+  const auto [sx, sy, sz, fx, fy, fz] = threadScratch<PositionsAndForces, 6>(n);
   // The positions of [xBegin, xEnd): the range and the particles within reach of it, to
   // structure-of-arrays.
   const int xBegin = std::max(0, begin - reach_), xEnd = std::min(n, end + reach_);
   const double* px = x.data();
-  double *sx = scratch.sx.data(), *sy = scratch.sy.data(), *sz = scratch.sz.data();
   for (int p = xBegin; p < xEnd; ++p) {
     sx[p - xBegin] = px[3 * p];
     sy[p - xBegin] = px[3 * p + 1];
@@ -300,7 +300,8 @@ void Springs::addRangeForces(ConstPoints x, ConstPoints v, double, Points f, int
   double *svx = nullptr, *svy = nullptr, *svz = nullptr;
   if (damped_) {
     const double* pv = v.data();
-    svx = scratch.svx.data(), svy = scratch.svy.data(), svz = scratch.svz.data();
+    const std::array<double*, 3> sv = threadScratch<Velocities, 3>(n);
+    svx = sv[0], svy = sv[1], svz = sv[2];
     for (int p = xBegin; p < xEnd; ++p) {
       svx[p - xBegin] = pv[3 * p];
       svy[p - xBegin] = pv[3 * p + 1];
@@ -319,9 +320,9 @@ void Springs::addRangeForces(ConstPoints x, ConstPoints v, double, Points f, int
                svy,
                svz,
                xBegin,
-               scratch.fx.data(),
-               scratch.fy.data(),
-               scratch.fz.data(),
+               fx,
+               fy,
+               fz,
                begin};
   // F = the springs' forces on [begin, end), band by band (the same bits as one range: see
   // rangeForces).

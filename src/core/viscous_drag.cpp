@@ -5,11 +5,11 @@
 namespace a3 {
 
 void ViscousDrag::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
-  addRangeForces(x, v, t, f, 0, static_cast<int>(f.cols()), 0);
+  addRangeForces(x, v, t, f, 0, static_cast<int>(f.cols()));
 }
 
-void ViscousDrag::addRangeForces(ConstPoints, ConstPoints v, double, Points f, int begin, int end,
-                                 int) const {
+void ViscousDrag::addRangeForces(ConstPoints, ConstPoints v, double, Points f, int begin,
+                                 int end) const {
   // F_i = -k v_i
   f.middleCols(begin, end - begin) -= k_ * v.middleCols(begin, end - begin);
 }

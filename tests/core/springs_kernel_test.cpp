@@ -91,7 +91,7 @@ TEST(SpringKernel, SameBitsForEveryEvaluationAndThreadLimit) {
   EXPECT_TRUE(one == two) << "thread limits 1 and 2 differ";
 }
 
-// The forces by ranges cut at `cuts`, each range in its own slot.
+// The forces by ranges cut at `cuts`.
 Eigen::Matrix3Xd rangeForces(const Springs& springs, const Eigen::Matrix3Xd& x,
                              const std::vector<int>& cuts) {
   Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
@@ -102,10 +102,8 @@ Eigen::Matrix3Xd rangeForces(const Springs& springs, const Eigen::Matrix3Xd& x,
   ends.insert(ends.begin(), 0);
   ends.push_back(n);
   const int ranges = static_cast<int>(ends.size()) - 1;
-  springs.prepareRanges(n, ranges);
   // Backwards, so that no range relies on another's forces or scratch being there first.
-  for (int r = ranges; r > 0; --r)
-    springs.addRangeForces(cx, cx, 0.0, pf, ends[r - 1], ends[r], r - 1);
+  for (int r = ranges; r > 0; --r) springs.addRangeForces(cx, cx, 0.0, pf, ends[r - 1], ends[r]);
   return f;
 }
 
