@@ -24,7 +24,9 @@ struct StrainLimitParams {
 /// no spring is beyond the limit (to `tolerance` of it) or the sweeps run out; violation()
 /// tells how far beyond the worst one still is. The velocities then follow the positions: each
 /// particle's v gains Δx / h, its total correction over the step's length, as Provot does, so that
-/// a correction is not undone by the velocity that caused it.
+/// a correction is not undone by the velocity that caused it. Projections may run at once on
+/// any threads: the sweeps' scratch is the calling thread's own (no allocation once it has
+/// grown to the system).
 class StrainLimit final : public Constraint {
  public:
   /// Limits the structural (and shear) springs of `springs`; inverseMasses as the system's.
@@ -38,8 +40,6 @@ class StrainLimit final : public Constraint {
   double maxStrain(ConstPoints x) const;
   const StrainLimitParams& params() const { return p_; }
   int size() const { return static_cast<int>(i_.size()); }
-  /// Sweeps the last projection took.
-  int lastSweeps() const { return lastSweeps_; }
 
  private:
   StrainLimitParams p_;
@@ -47,10 +47,6 @@ class StrainLimit final : public Constraint {
   std::vector<double> limit_;  ///< (1 + max) r of each limited spring
   std::vector<double> rest_;
   std::vector<double> wi_, wj_;  ///< the ends' shares w_i / (w_i + w_j), w_j / (w_i + w_j)
-  // The projection's scratch (sized once).
-  mutable Eigen::Matrix3Xd start_, delta_;
-  mutable Eigen::VectorXd count_;
-  mutable int lastSweeps_ = 0;
 };
 
 }  // namespace a3

@@ -4,10 +4,16 @@
 #include <cmath>
 
 #include "a3/springs.h"
+#include "thread_scratch.h"
 
 namespace a3 {
 
-namespace {}  // namespace
+namespace {
+// The tags of the projection's two sets of thread scratch (thread_scratch.h): the positions
+// at the start and a sweep's summed corrections (3n each), and their summed weights (n).
+struct StartAndDelta;
+struct Count;
+}  // namespace
 
 StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseMasses,
                          const StrainLimitParams& p)
@@ -34,10 +40,11 @@ void StrainLimit::project(Points x, Points v, double, double h) const {
   const int m = size();
   const Eigen::Index n = x.cols();
   // x at the start, for the velocity correction; a sweep's Σ |p_k| p_k and Σ |p_k| of the
-  // corrections p_k proposed to each particle.
-  start_ = x;
-  delta_.resize(3, n);
-  count_.resize(n);
+  // corrections p_k proposed to each particle: the thread's scratch.
+  const auto [startData, deltaData] = threadScratch<StartAndDelta, 2>(3 * n);
+  Points start(startData, 3, n), delta(deltaData, 3, n);
+  Eigen::Map<Eigen::VectorXd> count(threadScratch<Count, 1>(n)[0], n);
+  start = x;
   // Jacobi sweeps: every spring beyond its limit proposes to move its ends (w_a/(w_a+w_b) and
   // w_b/(w_a+w_b) of its excess), all from the same positions, and each particle moves by
   // the mean of its proposals p_k weighted by their lengths, Σ |p_k| p_k / Σ |p_k| (over-relaxing
@@ -46,10 +53,9 @@ void StrainLimit::project(Points x, Points v, double, double h) const {
   // Gauss-Seidel sweep would not), and the weights make the move a continuous function of the
   // positions: a spring that just reaches its limit proposes nothing and weighs nothing (a plain
   // mean would jump when a proposal appears).
-  int sweep = 0;
-  for (; sweep < p_.iterations; ++sweep) {
-    delta_.setZero();
-    count_.setZero();
+  for (int sweep = 0; sweep < p_.iterations; ++sweep) {
+    delta.setZero();
+    count.setZero();
     bool beyond = false;
     for (int s = 0; s < m; ++s) {
       const int a = i_[s], b = j_[s];
@@ -60,20 +66,19 @@ void StrainLimit::project(Points x, Points v, double, double h) const {
       // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
       const Eigen::Vector3d excess = (len - limit_[s]) / len * d;
       const double pa = wi_[s] * excess.norm(), pb = wj_[s] * excess.norm();
-      delta_.col(a) -= pa * wi_[s] * excess;
-      delta_.col(b) += pb * wj_[s] * excess;
-      count_[a] += pa;
-      count_[b] += pb;
+      delta.col(a) -= pa * wi_[s] * excess;
+      delta.col(b) += pb * wj_[s] * excess;
+      count[a] += pa;
+      count[b] += pb;
       beyond = beyond || len > (1.0 + p_.tolerance) * limit_[s];
     }
     for (Eigen::Index i = 0; i < n; ++i)
-      if (count_[i] > 0) x.col(i) += delta_.col(i) / count_[i];
+      if (count[i] > 0) x.col(i) += delta.col(i) / count[i];
     if (!beyond) break;
   }
-  lastSweeps_ = sweep;
   // The velocities the corrected positions imply: v += Δx / h (Provot's inverse dynamics), so
   // that the velocity which carried a particle beyond the limit does not carry it there again.
-  if (h > 0) v += (x - start_) / h;
+  if (h > 0) v += (x - start) / h;
 }
 
 double StrainLimit::maxStrain(ConstPoints x) const {
