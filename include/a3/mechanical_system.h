@@ -85,7 +85,10 @@ class MechanicalSystem : public ParticleSystem {
 
   /// F(x, v, t): the sum of every effect's force. Effects that evaluate by particle range
   /// (effect.h) come first, the particles split over threads when there are enough of them;
-  /// the result is the same, bit for bit, for any thread count.
+  /// the result is the same, bit for bit, for any thread count. Like evalF, it may run on
+  /// several threads at once: each call that splits starts its own team of threads (OpenMP
+  /// gives every calling thread a team of its own), the effects keep their scratch per thread,
+  /// and the one thing calls share, the threads' rates, only moves the cuts (thread_rates.h).
   void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
   /// Adds every effect's ∂F/∂x and ∂F/∂v at (x, v, t) to J (effects without one add nothing).
   void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;

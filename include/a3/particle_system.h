@@ -18,12 +18,15 @@ class ParticleSystem {
   virtual std::string_view name() const = 0;
 
   /// f(X, t): the derivative at the *given* state. Pure: it must not read or write the stored
-  /// state (the trapezoidal rule and RK4 call it at states that are not the current one).
+  /// state (the trapezoidal rule and RK4 call it at states that are not the current one), and
+  /// it keeps nothing of the evaluation in the system, so several threads may call it at once
+  /// on one system, each with its own X and dXdt, and get the bits a lone call gets. A system
+  /// that needs scratch memory takes the calling thread's own (see MechanicalSystem).
   virtual void evalF(const State& X, double t, State& dXdt) const = 0;
 
   /// Hard constraints that are not forces (pins, collisions): maps X at time t back onto the
   /// constraint set. Called after each full step of size h (h = 0: after no step), never
-  /// inside a stepper's stages.
+  /// inside a stepper's stages. Like evalF, safe on several threads at once with different X.
   virtual void project(State& /*X*/, double /*t*/, double /*h*/) const {}
 
   /// Why X is not a sane state of this system (a3/divergence.h: a non-finite or huge entry; a
