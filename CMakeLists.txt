@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(A3_WERROR "Treat warnings as errors" OFF)
 option(A3_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(A3_TSAN "Build with ThreadSanitizer (make tsan: the library and the concurrency tests)" OFF)
 # What to build besides a3::core (which needs Eigen and nlohmann-json alone); each part finds
 # only the dependencies it uses.
 option(A3_BUILD_APPS "a3, a3-headless and a3::render (GLUT, OpenGL, OSMesa, CLI11, stb)" ON)
@@ -27,6 +28,13 @@ if(A3_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(A3_TSAN)
+  if(A3_SANITIZE)
+    message(FATAL_ERROR "A3_TSAN and A3_SANITIZE cannot be combined: one sanitizer per build")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
 endif()
 
 include(GNUInstallDirs)
@@ -63,6 +71,22 @@ target_compile_options(a3_core PRIVATE ${A3_CORE_FLAGS})
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(a3_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+# ThreadSanitizer does not see the synchronization inside the OpenMP runtime, which is not
+# instrumented, and would report the hand-over of work to a team as races. LLVM's libomp
+# tells it through the Archer tool, which it loads when OMP_TOOL_LIBRARIES names it; libgomp
+# (g++) has nothing of the kind. So a ThreadSanitizer build with OpenMP is clang++'s, and its
+# tests run with Archer (A3_TSAN_TEST_PROPERTIES) and tests/sanitizer/tsan_options.cpp.
+if(A3_TSAN AND OpenMP_CXX_FOUND)
+  if(OpenMP_omp_LIBRARY)
+    get_filename_component(A3_OMP_DIR "${OpenMP_omp_LIBRARY}" DIRECTORY)
+    find_library(A3_ARCHER archer HINTS ${A3_OMP_DIR})
+  endif()
+  if(NOT A3_ARCHER)
+    message(FATAL_ERROR "A3_TSAN with OpenMP needs LLVM's libomp and its Archer tool (clang++ and "
+                        "the package libomp-dev), or -DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON")
+  endif()
+  set(A3_TSAN_TEST_PROPERTIES ENVIRONMENT "OMP_TOOL_LIBRARIES=${A3_ARCHER}")
 endif()
 
 install(TARGETS a3_core EXPORT a3Targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

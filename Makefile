@@ -10,11 +10,11 @@ endif
 
 # Debian packages the build, the tests and the tools need.
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
-           nlohmann-json3-dev libbenchmark-dev clang clang-format libclang-rt-14-dev \
+           nlohmann-json3-dev libbenchmark-dev clang clang-format libclang-rt-14-dev libomp-dev \
            freeglut3-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev libstb-dev \
            xvfb xauth libboost-dev gnuplot-nox
 
-.PHONY: all deps build build-all test clang core-only format format-check run sanitize stability clean fuzz fuzz-build fuzz-seeds scenes bench bench-quick
+.PHONY: all deps build build-all test clang core-only format format-check run sanitize tsan stability clean fuzz fuzz-build fuzz-seeds scenes bench bench-quick
 
 all: build
 
@@ -113,13 +113,23 @@ sanitize: deps
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
+# ThreadSanitizer on the concurrency tests alone (several threads evaluating one system at
+# once): the library and that one test executable, with clang++, whose OpenMP runtime tells the
+# sanitizer about its own synchronization (CMakeLists.txt, A3_TSAN).
+TSAN_BUILD = build-tsan
+tsan: deps
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DA3_TSAN=ON -DA3_WERROR=ON -DA3_BUILD_APPS=OFF -DA3_BUILD_BENCH=OFF
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target a3_concurrency_tests
+	cd $(TSAN_BUILD) && ctest --output-on-failure -L concurrency
+
 # The largest stable step of every solver on the default and the stiff cloth (a few minutes).
 stability: deps
 	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/stability_limits
 
 clean:
-	rm -rf $(BUILD) $(ASAN) $(CLANG_BUILD) $(CORE_BUILD) $(FUZZ_BUILD) a3 a3-headless $(FRAMES)
+	rm -rf $(BUILD) $(ASAN) $(CLANG_BUILD) $(CORE_BUILD) $(FUZZ_BUILD) $(TSAN_BUILD) a3 a3-headless $(FRAMES)
 
 # Rewrites the shipped scene files from the built-in scenes.
 scenes: build

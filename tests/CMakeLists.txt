@@ -14,15 +14,19 @@ add_executable(a3_allocation_tests ${A3_ALLOC_TESTS})
 target_link_libraries(a3_allocation_tests PRIVATE a3_core GTest::gtest_main)
 gtest_discover_tests(a3_allocation_tests DISCOVERY_TIMEOUT 30)
 
-# Several threads evaluating one system at once (label "concurrency"): its own executable.
+# Several threads evaluating one system at once (label "concurrency"): its own executable,
+# the one `make tsan` builds and runs under ThreadSanitizer.
 find_package(Threads REQUIRED)
 file(GLOB A3_CONCURRENCY_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/concurrency/*_test.cpp)
 add_executable(a3_concurrency_tests ${A3_CONCURRENCY_TESTS})
 target_include_directories(a3_concurrency_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(a3_concurrency_tests PRIVATE a3_core GTest::gtest_main Threads::Threads)
+if(A3_TSAN)
+  target_sources(a3_concurrency_tests PRIVATE sanitizer/tsan_options.cpp)
+endif()
 gtest_discover_tests(a3_concurrency_tests DISCOVERY_TIMEOUT 30
-  PROPERTIES LABELS concurrency TIMEOUT 300)
+  PROPERTIES LABELS concurrency TIMEOUT 300 ${A3_TSAN_TEST_PROPERTIES})
 
 # The stability suite: hard cases for every stepper (stiff cloth, huge steps, degenerate
 # geometry, a long run, symmetry). Its own executable, label "stability"; the 100,000-step run
