@@ -7,6 +7,7 @@
 #include <new>
 
 #include "a3/cloth_system.h"
+#include "a3/parallel.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 
@@ -52,6 +53,24 @@ TEST_P(NoAllocation, InASimulationStepWithTheSwingOn) {
   const long before = gAllocations.load();
   sim.advance(20);
   EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
+}
+
+TEST_P(NoAllocation, InTakeStepSplitOverThreads) {
+  // 64 × 64: enough particles for the evaluation to split over two threads, each with its own
+  // scratch (sized in the first steps) and the cuts on the stack.
+  ClothParams p = ClothParams::classic();
+  p.n = 64;
+  ClothSystem cloth(p);
+  const int threads = threadCount();
+  setThreadCount(2);
+  auto stepper = findStepper(GetParam())->make();
+  const double h = 1e-4;
+  for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);
+  const long before = gAllocations.load();
+  for (int k = 0; k < 5; ++k) stepper->takeStep(cloth, h);
+  const long allocations = gAllocations.load() - before;
+  setThreadCount(threads);
+  EXPECT_EQ(allocations, 0) << "allocations in 5 steps";
 }
 
 std::vector<char> allLetters() {
