@@ -10,6 +10,7 @@
 #include "a3/effect.h"
 #include "a3/particle_system.h"
 #include "a3/swing.h"
+#include "a3/thread_rates.h"
 
 namespace a3 {
 
@@ -90,11 +91,14 @@ class MechanicalSystem : public ParticleSystem {
 
   /// F(x, v, t): the sum of every effect's force. Effects that evaluate by particle range
   /// (effect.h) come first, the particles split over threads when there are enough of them;
-  /// the result is the same, bit for bit, for any thread count.
+  /// the result is the same, bit for bit, for any thread count. Like evalF, it may run on
+  /// several threads at once: each call that splits starts its own team of threads (OpenMP
+  /// gives every calling thread a team of its own), the effects keep their scratch per thread,
+  /// and the one thing calls share, the threads' rates, only moves the cuts (thread_rates.h).
   void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
   /// The particle ranges the last forces or evalF call cut the effects that split into: 1 when
   /// it ran on one thread, else the threads it used (tests check that a split happened).
-  int lastRangeCount() const { return lastRanges_; }
+  int lastRangeCount() const { return rates_.ranges(); }
   /// Adds every effect's ∂F/∂x and ∂F/∂v at (x, v, t) to J (effects without one add nothing).
   void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;
 
@@ -160,12 +164,9 @@ class MechanicalSystem : public ParticleSystem {
   std::vector<Eigen::Vector3i> triangles_;
   Swing swing_;
   unsigned structureVersion_ = 0;
-  /// Particles per second of work of each thread of the split evaluation, smoothed: cores are
-  /// not always equally fast (another process, a shared core), so the particles are cut in
-  /// proportion (the forces are the same bits however they are cut).
-  mutable std::vector<double> threadRate_;
-  mutable std::vector<int> threadCut_;  ///< the ranges' first particles, and n
-  mutable int lastRanges_ = 1;
+  /// How fast each thread of a split evaluation works: where the particles are cut (never the
+  /// forces). Learned by const evaluations, and safe for several at once (thread_rates.h).
+  mutable ThreadRates rates_;
 };
 
 }  // namespace a3

@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <ostream>
 #include <random>
 #include <vector>
@@ -48,11 +49,12 @@ Eigen::Matrix3Xd springForces(const Springs& springs, const Eigen::Matrix3Xd& x,
 
 // Springs that are not a grid: runs whose rest lengths and stiffnesses vary (the kernels that
 // read them per spring), and random pairs; with dampers when `damped`.
-Springs irregularSprings(int n, bool damped) {
+std::unique_ptr<Springs> irregularSprings(int n, bool damped) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.5, 1.5);
   std::uniform_int_distribution<int> particle(0, n - 1);
-  Springs springs;
+  auto owned = std::make_unique<Springs>();  // Springs holds a lock: not movable
+  Springs& springs = *owned;
   const auto c = [&] { return damped ? 0.2 * u(rng) : 0.0; };
   for (int i = 0; i + 1 < n; ++i)
     springs.add(i, i + 1, 0.01 * u(rng), 30.0 * u(rng), SpringKind::kOther, c());
@@ -60,7 +62,7 @@ Springs irregularSprings(int n, bool damped) {
     const int a = particle(rng), b = particle(rng);
     if (a != b) springs.add(a, b, 0.3 * u(rng), 10.0 * u(rng), SpringKind::kOther, c());
   }
-  return springs;
+  return owned;
 }
 
 // x with every coordinate moved by up to ±amplitude (seeded).
@@ -92,7 +94,8 @@ Results compute() {
   }
   for (bool damped : {false, true}) {
     const int n = 1000;
-    const Springs springs = irregularSprings(n, damped);
+    const std::unique_ptr<Springs> owned = irregularSprings(n, damped);
+    const Springs& springs = *owned;
     const Eigen::Matrix3Xd x = jitter(Eigen::Matrix3Xd::Zero(3, n), 6, 1.0);
     const Eigen::Matrix3Xd v = jitter(Eigen::Matrix3Xd::Zero(3, n), 7, 1.0);
     r.forces.push_back(springForces(springs, x, v));
