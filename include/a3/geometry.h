@@ -30,6 +30,9 @@ struct Geometry {
   Eigen::Matrix3Xd normals;                ///< per-point unit normals when triangles exist
   std::vector<SphereShape> spheres;        ///< colliders to draw
   std::optional<double> floorHeight;       ///< y of the floor collider, when the scene has one
+  /// Lines that join no two particles (a bead's wire, a rod to a fixed point): line k runs
+  /// from guides[2k] to guides[2k + 1].
+  std::vector<Eigen::Vector3d> guides;
 };
 
 /// Area-weighted vertex normals of a triangle mesh: n_v = normalize(Σ_faces (b-a)×(c-a)).

@@ -24,6 +24,7 @@ void SimpleSystem::geometry(const State& X, Geometry& out) const {
   out.points = X.head<3>();
   out.pinned.assign(1, false);
   out.segments.clear();
+  out.guides.clear();
   out.triangles.clear();
   out.normals.resize(3, 0);
 }

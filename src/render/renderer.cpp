@@ -137,6 +137,7 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
   // The shaded cloth hides its springs, except those --show-springs asks for.
   if (!surface || options.highlight >= 0)
     drawSegments(g, !surface, options.highlight, options.springKinds);
+  drawGuides(g);
   drawCurves(options);
   drawPoints(g, surface, options.highlight);
   glDisable(GL_FOG);
@@ -361,6 +362,17 @@ void Renderer::drawCurves(const DrawOptions& options) {
   glLineWidth(1.0f);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
+}
+
+void Renderer::drawGuides(const Geometry& g) {
+  if (g.guides.empty()) return;
+  glDisable(GL_LIGHTING);
+  glColor3f(0.62f, 0.64f, 0.68f);
+  glLineWidth(1.5f * std::max(1.0f, pointScale_));
+  glBegin(GL_LINES);
+  for (const Eigen::Vector3d& p : g.guides) glVertex3d(p.x(), p.y(), p.z());
+  glEnd();
+  glLineWidth(1.0f);
 }
 
 void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {

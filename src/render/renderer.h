@@ -64,6 +64,8 @@ class Renderer {
   void drawSphere(const SphereShape& s);
   void drawSphereMesh();
   void drawCurves(const DrawOptions& options);
+  /// Geometry::guides (a bead's wire), as thin grey lines.
+  void drawGuides(const Geometry& g);
 
   // Scratch arrays reused from frame to frame.
   std::vector<float> lineVertices_, lineColours_;
