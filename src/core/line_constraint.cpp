@@ -1,0 +1,53 @@
+#include "a3/line_constraint.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace a3 {
+
+LineConstraint::LineConstraint(int i, const Eigen::Vector3d& point,
+                               const Eigen::Vector3d& direction, double drawn)
+    : i_(i), point_(point), direction_(direction), drawn_(drawn) {
+  if (i < 0) throw std::invalid_argument("a line constraint's particle index is negative");
+  if (!point.allFinite()) throw std::invalid_argument("a line's point must be finite");
+  const double length = direction.norm();
+  if (!(length > 0.0) || !std::isfinite(length))
+    throw std::invalid_argument("a line's direction must be a finite nonzero vector");
+  if (!(drawn > 0.0) || !std::isfinite(drawn))
+    throw std::invalid_argument("a line constraint's drawn length must be positive and finite");
+  direction_ = direction / length;
+  // e₁ = u × (the axis least parallel to u), normalized; e₂ = u × e₁.
+  Eigen::Index axis = 0;
+  direction_.cwiseAbs().minCoeff(&axis);
+  e1_ = direction_.cross(Eigen::Vector3d::Unit(axis)).normalized();
+  e2_ = direction_.cross(e1_);
+}
+
+void LineConstraint::evaluate(ConstPoints x, ConstPoints, ConstraintRow* out) const {
+  const Eigen::Vector3d d = x.col(i_) - point_;
+  // C_k = e_k·(x - p), ∂C_k/∂x = e_k, J̇_k q̇ = 0
+  for (int k = 0; k < 2; ++k) {
+    ConstraintRow& r = out[k];
+    const Eigen::Vector3d& e = k == 0 ? e1_ : e2_;
+    r.i = r.j = i_;
+    r.c = e.dot(d);
+    r.gi = e;
+    r.gj.setZero();
+    r.jdotv = 0.0;
+  }
+}
+
+std::string LineConstraint::describe() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "line of particle %d through (%g, %g, %g), along (%g, %g, %g)", i_,
+                point_.x(), point_.y(), point_.z(), direction_.x(), direction_.y(), direction_.z());
+  return buf;
+}
+
+void LineConstraint::draw(ConstPoints, Geometry& out) const {
+  out.guides.push_back(point_ - drawn_ * direction_);
+  out.guides.push_back(point_ + drawn_ * direction_);
+}
+
+}  // namespace a3

@@ -1,0 +1,39 @@
+#include "a3/plane_constraint.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace a3 {
+
+PlaneConstraint::PlaneConstraint(int i, const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
+                                 double scale)
+    : i_(i), point_(point), normal_(normal), scale_(scale) {
+  if (i < 0) throw std::invalid_argument("a plane constraint's particle index is negative");
+  if (!point.allFinite()) throw std::invalid_argument("a plane's point must be finite");
+  const double length = normal.norm();
+  if (!(length > 0.0) || !std::isfinite(length))
+    throw std::invalid_argument("a plane's normal must be a finite nonzero vector");
+  if (!(scale > 0.0) || !std::isfinite(scale))
+    throw std::invalid_argument("a plane constraint's scale must be positive and finite");
+  normal_ = normal / length;
+}
+
+void PlaneConstraint::evaluate(ConstPoints x, ConstPoints, ConstraintRow* out) const {
+  // C = n·(x - p), ∂C/∂x = n, J̇ q̇ = 0
+  ConstraintRow& r = *out;
+  r.i = r.j = i_;
+  r.c = normal_.dot(x.col(i_) - point_);
+  r.gi = normal_;
+  r.gj.setZero();
+  r.jdotv = 0.0;
+}
+
+std::string PlaneConstraint::describe() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "plane of particle %d through (%g, %g, %g), normal (%g, %g, %g)",
+                i_, point_.x(), point_.y(), point_.z(), normal_.x(), normal_.y(), normal_.z());
+  return buf;
+}
+
+}  // namespace a3

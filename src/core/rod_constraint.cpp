@@ -1,0 +1,71 @@
+#include "a3/rod_constraint.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace a3 {
+
+namespace {
+void checkLength(double length) {
+  if (!(length > 0.0) || !std::isfinite(length))
+    throw std::invalid_argument("a rod's length must be positive and finite");
+}
+}  // namespace
+
+RodConstraint::RodConstraint(int i, int j, double length)
+    : i_(i), j_(j), fixed_(false), point_(Eigen::Vector3d::Zero()), length_(length) {
+  if (i < 0 || j < 0) throw std::invalid_argument("a rod's particle index is negative");
+  if (i == j) throw std::invalid_argument("a rod joins two different particles");
+  checkLength(length);
+}
+
+RodConstraint::RodConstraint(int i, const Eigen::Vector3d& point, double length)
+    : i_(i), j_(i), fixed_(true), point_(point), length_(length) {
+  if (i < 0) throw std::invalid_argument("a rod's particle index is negative");
+  if (!point.allFinite()) throw std::invalid_argument("a rod's fixed point must be finite");
+  checkLength(length);
+}
+
+void RodConstraint::evaluate(ConstPoints x, ConstPoints v, ConstraintRow* out) const {
+  ConstraintRow& r = *out;
+  r.i = i_;
+  r.j = j_;
+  const double L = length_;
+  if (fixed_) {
+    // d = x_i - p: C = (d·d - L²)/(2L), ∂C/∂x_i = d/L, J̇ q̇ = v_i·v_i / L
+    const Eigen::Vector3d d = x.col(i_) - point_;
+    r.c = (d.squaredNorm() - L * L) / (2 * L);
+    r.gi = d / L;
+    r.gj.setZero();
+    r.jdotv = v.col(i_).squaredNorm() / L;
+    return;
+  }
+  // d = x_i - x_j: C = (d·d - L²)/(2L), ∂C/∂x_i = d/L = -∂C/∂x_j, J̇ q̇ = |v_i - v_j|² / L
+  const Eigen::Vector3d d = x.col(i_) - x.col(j_);
+  r.c = (d.squaredNorm() - L * L) / (2 * L);
+  r.gi = d / L;
+  r.gj = -r.gi;
+  r.jdotv = (v.col(i_) - v.col(j_)).squaredNorm() / L;
+}
+
+std::string RodConstraint::describe() const {
+  char buf[160];
+  if (fixed_)
+    std::snprintf(buf, sizeof buf, "rod from particle %d to the point (%g, %g, %g), length %g", i_,
+                  point_.x(), point_.y(), point_.z(), length_);
+  else
+    std::snprintf(buf, sizeof buf, "rod between particles %d and %d, length %g", i_, j_, length_);
+  return buf;
+}
+
+void RodConstraint::draw(ConstPoints x, Geometry& out) const {
+  if (!fixed_) {
+    out.segments.push_back({i_, j_, SpringKind::kOther});
+    return;
+  }
+  out.guides.push_back(x.col(i_));
+  out.guides.push_back(point_);
+}
+
+}  // namespace a3
