@@ -8,6 +8,7 @@
 #include "a3/constraint.h"
 #include "a3/effect.h"
 #include "a3/particle_system.h"
+#include "a3/rigid_constraints.h"
 #include "a3/swing.h"
 
 namespace a3 {
@@ -61,6 +62,18 @@ class MechanicalSystem : public ParticleSystem {
       if (auto* p = dynamic_cast<C*>(c.get())) return p;
     return nullptr;
   }
+  /// Adds a rigid constraint C(x) = 0 (a rod, a bead's wire), held by the force evalF adds
+  /// after every effect and the pins (a3/rigid_constraints.h); the system owns it. Throws
+  /// std::invalid_argument if it names a particle the system lacks.
+  template <class C>
+  C& addRigidConstraint(std::unique_ptr<C> constraint) {
+    C& ref = *constraint;
+    rigid_.add(std::move(constraint), particleCount());
+    return ref;
+  }
+  /// The rigid constraints, their feedback terms, solver settings and statistics.
+  RigidConstraints& rigidConstraints() { return rigid_; }
+  const RigidConstraints& rigidConstraints() const { return rigid_; }
   /// Removes (and destroys) an effect at run time, e.g. the mouse-drag spring; false if absent.
   bool removeEffect(const Effect* effect);
   /// Changes whenever the list of effects changes: steppers that cache a sparsity pattern
@@ -102,12 +115,13 @@ class MechanicalSystem : public ParticleSystem {
   const Swing& swing() const { return swing_; }
 
   // --- ParticleSystem ---
-  /// dx/dt = v, dv/dt = M⁻¹ F(x, v, t); pinned particles follow their prescribed trajectory.
+  /// dx/dt = v, dv/dt = M⁻¹ F(x, v, t); pinned particles follow their prescribed trajectory;
+  /// then the rigid constraints' force, if there are any.
   void evalF(const State& X, double t, State& dXdt) const override;
   /// Applies the constraints (colliders), then puts pinned particles exactly on their
   /// trajectory.
   void project(State& X, double t, double h) const override;
-  /// The state's entries, then every effect's own check.
+  /// The state's entries, then every effect's own check, then the rigid constraints'.
   std::optional<std::string> findDivergence(const State& X) const override;
   /// ½ Σ m v² + Σ effects' potential energies (pinned particles' kinetic energy excluded).
   double energy(const State& X, double t) const override;
@@ -130,6 +144,7 @@ class MechanicalSystem : public ParticleSystem {
   std::vector<Pin> pins_;
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
+  RigidConstraints rigid_;
   std::vector<Eigen::Vector3i> triangles_;
   Swing swing_;
   unsigned structureVersion_ = 0;

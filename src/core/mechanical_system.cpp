@@ -183,12 +183,16 @@ void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
   // dx/dt = v, dv/dt = M⁻¹ F(x, v, t); the forces are summed in place in the velocity block.
   evaluate(x, v, t, dv, dx.data());
   // Pinned particles (inverse mass 0) follow x_p(t) = anchor + d(t).
-  if (pins_.empty()) return;
-  const PinOffset o = swing_.at(t);
-  for (const Pin& p : pins_) {
-    dx.col(p.particle) = o.v;
-    dv.col(p.particle) = o.a;
+  if (!pins_.empty()) {
+    const PinOffset o = swing_.at(t);
+    for (const Pin& p : pins_) {
+      dx.col(p.particle) = o.v;
+      dv.col(p.particle) = o.a;
+    }
   }
+  // dv/dt += M⁻¹ Jᵀ λ, the force that holds the rigid constraints, last: it cancels what the
+  // accelerations above would do to C.
+  if (!rigid_.empty()) rigid_.addForces(x, v, inverseMass_, dv);
 }
 
 void MechanicalSystem::project(State& X, double t, double h) const {
@@ -208,6 +212,7 @@ std::optional<std::string> MechanicalSystem::findDivergence(const State& X) cons
   const ConstPoints x = positions(X);
   for (const auto& effect : effects_)
     if (auto why = effect->findDivergence(x)) return why;
+  if (!rigid_.empty()) return rigid_.findDivergence(x, inverseMass_);
   return std::nullopt;
 }
 
@@ -235,7 +240,9 @@ void MechanicalSystem::geometry(const State& X, Geometry& out) const {
   }
   out.spheres.clear();
   out.floorHeight.reset();
+  out.guides.clear();
   for (const auto& c : constraints_) c->describe(out);
+  rigid_.draw(positions(X), out);
   out.triangles = triangles_;
   if (triangles_.empty())
     out.normals.resize(3, 0);
