@@ -24,7 +24,8 @@ class MechanicalSystem;
 /// warm-started from the best combination of the last steps' Δv (setWarmStartHistory). Pinned
 /// particles are eliminated exactly: their Δv is the one their prescribed trajectory gives,
 /// their rows and columns become identity and move to the right-hand side. Works only on a
-/// MechanicalSystem; takeStep throws std::invalid_argument on any other system.
+/// MechanicalSystem; takeStep throws std::invalid_argument on any other system, and on one with
+/// rigid constraints (a3/rigid_constraints.h), whose force is not among those it linearizes.
 class ImplicitEuler final : public TimeStepper {
  public:
   void takeStep(ParticleSystem& system, double h) override;

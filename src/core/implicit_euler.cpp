@@ -219,6 +219,15 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
                                 "system (particles with masses and forces); system '" +
                                 std::string(system.name()) + "' is not one");
   MechanicalSystem& ms = *msp;
+  // Its step uses F and ∂F/∂x from MechanicalSystem::forces, which the rigid constraints'
+  // force is not part of (a3/rigid_constraints.h): it would step them as if they were absent.
+  if (!ms.rigidConstraints().empty())
+    throw std::invalid_argument("solver i (" + std::string(name()) +
+                                ") cannot step rigid constraints (it has no Jacobian of their "
+                                "force); system '" +
+                                std::string(system.name()) + "' has " +
+                                std::to_string(ms.rigidConstraints().list().size()) +
+                                ": use solver r, a, t, e or v");
   if (seen_ != &ms || seenVersion_ != ms.structureVersion() || seenParticles_ != ms.particleCount())
     rebuildPattern(ms);
 

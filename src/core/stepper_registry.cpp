@@ -18,14 +18,15 @@ std::unique_ptr<TimeStepper> make() {
 
 const std::vector<StepperInfo>& steppers() {
   static const std::vector<StepperInfo> table = {
-      {'e', "Euler", "forward (explicit) Euler, order 1", 1e-4, make<ForwardEuler>, false},
+      {'e', "Euler", "forward (explicit) Euler, order 1", 1e-4, make<ForwardEuler>, false, true},
       {'t', "Trapezoidal", "explicit trapezoidal rule (Heun), order 2", 0.002, make<Trapezoidal>,
-       false},
-      {'r', "RK4", "classic Runge-Kutta, order 4", 0.01, make<RK4>, false},
+       false, true},
+      {'r', "RK4", "classic Runge-Kutta, order 4", 0.01, make<RK4>, false, true},
       {'i', "ImplicitEuler", "linearized backward Euler, order 1", 1.0 / 30, make<ImplicitEuler>,
+       true, false},
+      {'a', "RK45", "adaptive Dormand-Prince 5(4), --tol", 0.01, make<RK45>, false, true},
+      {'v', "SymplecticEuler", "semi-implicit Euler, order 1", 0.002, make<SymplecticEuler>, true,
        true},
-      {'a', "RK45", "adaptive Dormand-Prince 5(4), --tol", 0.01, make<RK45>, false},
-      {'v', "SymplecticEuler", "semi-implicit Euler, order 1", 0.002, make<SymplecticEuler>, true},
   };
   return table;
 }
