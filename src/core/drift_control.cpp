@@ -1,0 +1,13 @@
+#include "a3/drift_control.h"
+
+#include "a3/rigid_projection.h"
+
+namespace a3 {
+
+void controlDrift(MechanicalSystem& system, const DriftControl& drift) {
+  system.rigidConstraints().setFeedback(drift.stiffness, drift.damping);
+  if (drift.project && !system.findConstraint<RigidProjection>())
+    system.addConstraint(std::make_unique<RigidProjection>(system));
+}
+
+}  // namespace a3
