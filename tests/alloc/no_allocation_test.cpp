@@ -7,6 +7,7 @@
 #include <new>
 
 #include "a3/cloth_system.h"
+#include "a3/constrained_systems.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 
@@ -52,6 +53,35 @@ TEST_P(NoAllocation, InASimulationStepWithTheSwingOn) {
   const long before = gAllocations.load();
   sim.advance(20);
   EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
+}
+
+// Every constrained system, with the projection and the feedback terms on, under every
+// stepper that steps rigid constraints.
+TEST_P(NoAllocation, InASimulationStepOfEveryConstrainedSystem) {
+  const StepperInfo& info = *findStepper(GetParam());
+  if (!info.rigidConstraints) GTEST_SKIP() << info.name << " refuses rigid constraints";
+  const DriftControl drift{50.0, 10.0, true};
+  BeadParams bead;
+  bead.drift = drift;
+  RodPendulumParams rod;
+  rod.drift = drift;
+  DoublePendulumParams pendulum;
+  pendulum.drift = drift;
+  RodChainParams rope = RodChainParams::rope();
+  rope.drift = drift;
+  std::vector<std::unique_ptr<MechanicalSystem>> systems;
+  systems.push_back(makeBead(bead));
+  systems.push_back(makeRodPendulum(rod));
+  systems.push_back(makeDoublePendulum(pendulum));
+  systems.push_back(makeRodChain(rope));
+  for (auto& system : systems) {
+    const std::string name(system->name());
+    Simulation sim(std::move(system), info.make(), 1e-3);
+    sim.advance(3);
+    const long before = gAllocations.load();
+    EXPECT_EQ(sim.advance(20), 20) << sim.divergence().value_or("");
+    EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps of " << name;
+  }
 }
 
 std::vector<char> allLetters() {
