@@ -6,6 +6,11 @@ find_package(Boost REQUIRED)  # Boost.Odeint: the reference solutions and the pe
 add_executable(a3-work-precision work_precision.cpp)
 target_link_libraries(a3-work-precision PRIVATE a3_core Boost::headers CLI11::CLI11)
 
+# The drift of the rigid constraints over 100 s, every solver, with and without drift control
+# (Markdown tables; the README's constraint table).
+add_executable(a3-constraint-drift constraint_drift.cpp)
+target_link_libraries(a3-constraint-drift PRIVATE a3_core CLI11::CLI11)
+
 # One executable per micro_*.cpp: a3-micro-<name>.
 file(GLOB A3_MICRO_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro_*.cpp)
 foreach(source ${A3_MICRO_BENCHMARKS})
