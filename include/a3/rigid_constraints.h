@@ -129,6 +129,12 @@ class RigidConstraints {
   void resetCounters() { solves_ = iterations_ = 0; }
   /// λ of the last force evaluation (and the next one's first guess).
   const Eigen::VectorXd& multipliers() const { return lambda_; }
+  /// Forgets the last λ: the next solve starts from λ = 0, as a fresh system's does (a reset
+  /// then repeats a fresh run bit for bit).
+  void restart() const {
+    lambda_.setZero();
+    last_ = RigidSolveStats{};
+  }
   /// f += Jᵀ λ: the constraint force of the last evaluation, provided no other evaluation
   /// (evaluate, violation, findDivergence) came in between.
   void addConstraintForces(Points f) const;

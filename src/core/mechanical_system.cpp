@@ -252,6 +252,7 @@ void MechanicalSystem::geometry(const State& X, Geometry& out) const {
 
 void MechanicalSystem::reset() {
   swing_.clear();
+  rigid_.restart();
   ParticleSystem::reset();
 }
 

@@ -203,6 +203,25 @@ TEST(RigidConstraints, ReportTheirIterations) {
   EXPECT_LE(rc.lastSolve().residual, rc.lastSolve().target);
 }
 
+// The warm start of the force's solve is forgotten by a reset: the run then repeats, bit for
+// bit, what a fresh system does.
+TEST(RigidConstraints, AResetRepeatsAFreshRunBitForBit) {
+  auto run = [](MechanicalSystem& s, TimeStepper& stepper) {
+    for (int k = 0; k < 200; ++k) {
+      stepper.takeStep(s, 0.01);
+      s.projectState(0.01);
+    }
+    return State(s.state());
+  };
+  auto fresh = makeRodChain(RodChainParams::rope());
+  const State expected = run(*fresh, *findStepper('r')->make());
+  auto used = makeRodChain(RodChainParams::rope());
+  auto stepper = findStepper('r')->make();
+  run(*used, *stepper);
+  used->reset();
+  EXPECT_TRUE(run(*used, *stepper) == expected);
+}
+
 TEST(RigidProjection, PutsAPerturbedStateBackOnCAndCdotWithoutMovingPins) {
   DoublePendulumParams p;
   p.drift = DriftControl{0.0, 0.0, true};
