@@ -27,3 +27,15 @@ if(A3_BUILD_TESTS)
            COMMAND a3-work-precision --smoke --check
                    --csv ${CMAKE_CURRENT_BINARY_DIR}/work-precision-smoke.csv)
 endif()
+
+# Bullet's soft-body cloth beside a3's (docs/work-precision/bullet.md). Bullet is a dependency
+# of this one tool (`make deps` installs Debian's libbullet-dev); without it the tool is skipped
+# and everything else builds.
+find_package(Bullet MODULE QUIET)
+if(BULLET_FOUND)
+  add_executable(a3-bullet-peer bullet_peer.cpp)
+  target_include_directories(a3-bullet-peer SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+  target_link_libraries(a3-bullet-peer PRIVATE a3_core CLI11::CLI11 ${BULLET_LIBRARIES})
+else()
+  message(STATUS "Bullet not found: a3-bullet-peer (the Bullet comparison) is not built")
+endif()
