@@ -12,7 +12,7 @@ endif
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
            nlohmann-json3-dev libbenchmark-dev clang clang-format libclang-rt-14-dev \
            freeglut3-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev libstb-dev \
-           xvfb xauth libboost-dev gnuplot-nox
+           xvfb xauth libboost-dev gnuplot-nox libbullet-dev
 
 .PHONY: all deps build build-all test clang core-only format format-check run sanitize stability clean fuzz fuzz-build fuzz-seeds scenes bench bench-quick
 
@@ -51,17 +51,25 @@ test: deps
 	else echo "clang++ not found: scene parser fuzzing skipped"; fi
 	$(MAKE) --no-print-directory bench-quick
 
-# Work-precision study: CSV, Markdown, one figure per system, the performance targets
-# (docs/work-precision/; under 10 minutes on 2 cores).
+# Work-precision study: CSV, Markdown, one figure per system, the performance targets, Bullet's
+# cloth beside a3's (docs/work-precision/; under 10 minutes on 2 cores).
+BULLET_PEER = $(BUILD)/bench/a3-bullet-peer
+NO_BULLET_PEER = echo "$(BULLET_PEER) not built (Bullet was not found when $(BUILD) was \
+  configured; after make deps, run cmake $(BUILD) to configure it again)"
 bench: deps
 	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/a3-work-precision --out docs/work-precision --plot-dir $(BUILD)/work-precision --png
 	$(BUILD)/bench/a3-targets --out docs/work-precision/targets.md
+	@if [ -x $(BULLET_PEER) ]; then \
+	  echo "$(BULLET_PEER) --out docs/work-precision/bullet.md"; \
+	  $(BULLET_PEER) --out docs/work-precision/bullet.md; \
+	else $(NO_BULLET_PEER); fi
 
 # A coarse sweep (about a minute) that checks the tool works; no timing is asserted.
 bench-quick: deps
 	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/a3-work-precision --quick --check --csv $(BUILD)/work-precision-quick.csv
+	@if [ -x $(BULLET_PEER) ]; then $(BULLET_PEER) --quick; else $(NO_BULLET_PEER); fi
 
 # With a display: the window. Without one: a few headless frames of the cloth.
 FRAMES ?= frames
