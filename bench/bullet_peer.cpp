@@ -237,7 +237,12 @@ double run(const Method& m, Result& r, bool look) {
   return seconds / (m.steps * m.h);
 }
 
-std::string number(double v) { return std::isfinite(v) ? fmt(v, v < 1 ? "%.3f" : "%.3g") : "-"; }
+// Three decimals below 1 in magnitude, else three significant digits.
+std::string number(double v) {
+  if (!std::isfinite(v)) return "-";
+  const double a = std::abs(v);
+  return fmt(v, a < 1 ? "%.3f" : a < 100 ? "%#.3g" : "%.3g");
+}
 
 bool exploded(const Result& r) { return !r.finite || r.farthest > kExploded; }
 bool torn(const Result& r) { return r.strain + 1 > a3::kTornStretch; }
@@ -262,7 +267,7 @@ int main(int argc, char** argv) {
       "writes a Markdown report"};
   std::string out;
   bool quick = false;
-  int rounds = 3;
+  int rounds = 5;
   app.add_option("--out", out, "Markdown file to write");
   app.add_flag("--quick", quick, "n = 15 and 32 over 1 s: a smoke check");
   app.add_option("--rounds", rounds, "timed runs of every simulator at most (the least counts)")
