@@ -84,6 +84,7 @@ class BulletCloth {
   }
 
   int links() const { return cloth_->m_links.size(); }
+  const btSoftBody& body() const { return *cloth_; }
 
  private:
   // Declared in the order the world needs them, so destroyed in the reverse one.

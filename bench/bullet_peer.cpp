@@ -254,9 +254,41 @@ std::string verdict(const Result& r) {
   return "held";
 }
 
+// Milliseconds: three significant digits, whole ones from 100 on.
+std::string milliseconds(double seconds) {
+  const double ms = 1e3 * seconds;
+  return fmt(ms, ms < 100 ? "%#.3g" : "%.0f");
+}
+
 // The largest strain and, when the cloth did not hold, what became of it.
 std::string strainAndState(const Result& r) {
   return number(r.strain) + (exploded(r) ? " (exploded)" : torn(r) ? " (torn)" : "");
+}
+
+// The settings the header text names, read from the objects that use them.
+std::string bulletSettings() {
+  const BulletCloth probe(2, 1);
+  const btSoftBody& b = probe.body();
+  const btSoftBody::Material& m = *b.m_materials[0];
+  const btSoftBody::Config& c = b.m_cfg;
+  return "material kLST = " + fmt(m.m_kLST, "%g") + " (kAST = " + fmt(m.m_kAST, "%g") +
+         ", kVST = " + fmt(m.m_kVST, "%g") + "), kDP = " + fmt(c.kDP, "%g") +
+         " (damping), kDG = " + fmt(c.kDG, "%g") + ", kLF = " + fmt(c.kLF, "%g") +
+         " (aerodynamics), viterations = " + std::to_string(c.viterations) +
+         ", diterations = " + std::to_string(c.diterations) +
+         ", collisions = " + std::to_string(c.collisions);
+}
+
+std::string a3Settings() {
+  const a3::ClothParams p;
+  return "springs k = " + fmt(p.kStructural, "%g") + ", " + fmt(p.kShear, "%g") + ", " +
+         fmt(p.kFlex, "%g") +
+         " (structural, shear, flex) with dampers c = " + fmt(p.damping, "%g") + " k, drag " +
+         fmt(p.drag, "%g") + " in total, " +
+         (p.strainLimit ? "Provot's " + fmt(100 * p.strainLimit->max, "%g") +
+                              "% strain limit on the structural and shear springs (at most " +
+                              std::to_string(p.strainLimit->iterations) + " Jacobi sweeps a step)"
+                        : std::string("no strain limit"));
 }
 
 }  // namespace
@@ -334,7 +366,7 @@ int main(int argc, char** argv) {
       const Method& m = methods[k];
       const Result& r = results[k];
       rows << "| " << n << " | " << m.name << " | " << fmt(m.h, "%.4g") << " | " << m.steps << " | "
-           << fmt(r.cost * 1e3) << " | " << fmt(r.cost / bullet, "%.2f") << " | "
+           << milliseconds(r.cost) << " | " << fmt(r.cost / bullet, "%.2f") << " | "
            << number(r.strain) << " | " << number(r.lowest) << " | " << number(r.farthest) << " | "
            << (r.finite ? "yes" : "**no**") << " | " << verdict(r) << " |\n";
     }
@@ -387,15 +419,15 @@ int main(int argc, char** argv) {
          "cloth from btSoftBodyHelpers::CreatePatch (links along the grid and one diagonal per "
          "cell) with generateBendingConstraints(2), setTotalMass(1) (1/n^2 per node, as a3's "
          "particles) and the two corners fixed (mass 0), stepped by stepSimulation(1/60, 0) "
-         "(one step of exactly 1/60 s per call). Bullet's defaults otherwise: material kLST = "
-         "1 (kAST = kVST = 1), kDP = 0 (no damping), kDG = kLF = 0 (no aerodynamics), "
-         "viterations = 0, diterations = 0, and piterations = 1 (*default*) or 10; collisions "
-         "off (m_cfg.collisions = 0; there is nothing to collide with, and a3's cloth does not "
-         "collide with itself).\n"
-         "- **a3**: the `cloth` scene's cloth (a3::ClothParams defaults, n = N): springs k = 8, "
-         "4, 2 (structural, shear, flex) with dampers c = 0.005 k, drag 4.5 in total, Provot's "
-         "5% strain limit on the structural and shear springs (at most 32 Jacobi sweeps a "
-         "step), on one thread (a3::setThreadCount(1)). Implicit Euler `i` at h = 1/60, and "
+         "(one step of exactly 1/60 s per call). Bullet's defaults otherwise: "
+      << bulletSettings()
+      << " (off: there is nothing to collide with, and a3's cloth does not collide with "
+         "itself), and piterations = 1 (*default*) or "
+      << kManyIterations
+      << ".\n"
+         "- **a3**: the `cloth` scene's cloth (a3::ClothParams defaults, n = N): "
+      << a3Settings()
+      << ", on one thread (a3::setThreadCount(1)). Implicit Euler `i` at h = 1/60, and "
          "the explicit solver of fewest evalF calls per simulated second at 0.9 times its "
          "largest stable step (`make stability`'s at n = 15, 32, 64; at 128 extrapolated along "
          "the trend from 32 to 64, where the steps shrink about 4 times; see the notes), with "
