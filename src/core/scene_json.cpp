@@ -22,8 +22,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 /// At most `limit` characters of j as compact JSON, then "...". Walks j with an explicit stack
 /// and stops as soon as the text is long enough: bounded work and no recursion, whatever the
 /// value holds.

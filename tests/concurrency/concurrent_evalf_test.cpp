@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "a3/cloth_system.h"
+#include "a3/constrained_systems.h"
 #include "a3/scene_registry.h"
 #include "a3/wind.h"
 #include "thread_limit.h"
@@ -63,7 +64,8 @@ struct Case {
   std::function<std::unique_ptr<ParticleSystem>()> make;
 };
 
-// Every built-in scene (small cloths), and the large cloth.
+// Every built-in scene (small cloths), the large cloth, and the systems with rigid constraints
+// (their force's solve takes turns).
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const SceneInfo& info : scenes()) {
@@ -75,6 +77,12 @@ std::vector<Case> cases() {
                    }});
   }
   out.push_back({"64x64 cloth in wind", windyCloth});
+  out.push_back({"bead", [] { return std::unique_ptr<ParticleSystem>(makeBead()); }});
+  out.push_back(
+      {"double pendulum", [] { return std::unique_ptr<ParticleSystem>(makeDoublePendulum()); }});
+  out.push_back({"rope", [] {
+                   return std::unique_ptr<ParticleSystem>(makeRodChain(RodChainParams::rope()));
+                 }});
   return out;
 }
 
@@ -154,6 +162,28 @@ TEST(ConcurrentProject, EveryCallerGetsTheSerialBits) {
     for (int r = 0; r < kRepeats; ++r) {
       State Y = X[k];
       cloth.project(Y, 0.1 * k, 0.01);
+      wrong[k] += !(Y == expected[k]);
+    }
+  });
+  for (int k = 0; k < kCallers; ++k) EXPECT_EQ(wrong[k], 0) << "caller " << k;
+}
+
+TEST(ConcurrentProject, RigidConstraintsGiveEveryCallerTheSerialBits) {
+  // The rope's projection onto its rods (Gauss-Newton, then the velocities) from states moved
+  // off them.
+  const std::unique_ptr<MechanicalSystem> rope = makeRodChain(RodChainParams::rope());
+  std::vector<State> X(kCallers), expected(kCallers);
+  for (int k = 0; k < kCallers; ++k) {
+    X[k] = perturbed(*rope, 7 + k);
+    expected[k] = X[k];
+    rope->project(expected[k], 0.1 * k, 0.01);
+  }
+  ASSERT_FALSE(expected[0] == X[0]) << "the projection moved nothing";
+  std::vector<int> wrong(kCallers, 0);
+  atOnce(kCallers, [&](int k) {
+    for (int r = 0; r < kRepeats; ++r) {
+      State Y = X[k];
+      rope->project(Y, 0.1 * k, 0.01);
       wrong[k] += !(Y == expected[k]);
     }
   });
