@@ -25,6 +25,16 @@ struct ConstraintRow {
 
   /// Ċ = J q̇ = gi·v_i + gj·v_j
   double rate(ConstPoints v) const { return gi.dot(v.col(i)) + gj.dot(v.col(j)); }
+
+  /// The row of a linear constraint on particle i: C = n·d (d = x_i - p), ∂C/∂x_i = n, J̇ q̇ = 0
+  /// (a plane, a line's two rows, a circle's plane).
+  void setLinear(int particle, const Eigen::Vector3d& n, const Eigen::Vector3d& d) {
+    i = j = particle;
+    c = n.dot(d);
+    gi = n;
+    gj.setZero();
+    jdotv = 0.0;
+  }
 };
 
 class BilateralConstraint {

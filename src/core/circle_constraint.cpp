@@ -30,12 +30,7 @@ void CircleConstraint::evaluate(ConstPoints x, ConstPoints v, ConstraintRow* out
   sphere.gj.setZero();
   sphere.jdotv = v.col(i_).squaredNorm() / R;
   // In the plane: C₂ = n·d, ∂C₂/∂x = n, J̇₂ q̇ = 0
-  ConstraintRow& plane = out[1];
-  plane.i = plane.j = i_;
-  plane.c = normal_.dot(d);
-  plane.gi = normal_;
-  plane.gj.setZero();
-  plane.jdotv = 0.0;
+  out[1].setLinear(i_, normal_, d);
 }
 
 std::string CircleConstraint::describe() const {

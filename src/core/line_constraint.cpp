@@ -27,15 +27,8 @@ LineConstraint::LineConstraint(int i, const Eigen::Vector3d& point,
 void LineConstraint::evaluate(ConstPoints x, ConstPoints, ConstraintRow* out) const {
   const Eigen::Vector3d d = x.col(i_) - point_;
   // C_k = e_k·(x - p), ∂C_k/∂x = e_k, J̇_k q̇ = 0
-  for (int k = 0; k < 2; ++k) {
-    ConstraintRow& r = out[k];
-    const Eigen::Vector3d& e = k == 0 ? e1_ : e2_;
-    r.i = r.j = i_;
-    r.c = e.dot(d);
-    r.gi = e;
-    r.gj.setZero();
-    r.jdotv = 0.0;
-  }
+  out[0].setLinear(i_, e1_, d);
+  out[1].setLinear(i_, e2_, d);
 }
 
 std::string LineConstraint::describe() const {

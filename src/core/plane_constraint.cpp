@@ -21,12 +21,7 @@ PlaneConstraint::PlaneConstraint(int i, const Eigen::Vector3d& point, const Eige
 
 void PlaneConstraint::evaluate(ConstPoints x, ConstPoints, ConstraintRow* out) const {
   // C = n·(x - p), ∂C/∂x = n, J̇ q̇ = 0
-  ConstraintRow& r = *out;
-  r.i = r.j = i_;
-  r.c = normal_.dot(x.col(i_) - point_);
-  r.gi = normal_;
-  r.gj.setZero();
-  r.jdotv = 0.0;
+  out->setLinear(i_, normal_, x.col(i_) - point_);
 }
 
 std::string PlaneConstraint::describe() const {
