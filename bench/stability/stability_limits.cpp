@@ -1,11 +1,14 @@
 // stability_limits: for every registered solver, the largest step h at which it keeps the
 // default cloth (at n = 15, 32 and 64), the first cloth of this project and the stiff cloth
 // (the first cloth's spring constants x100) stable for 20 simulated seconds, swinging from
-// t = 2 s to 10 s, found by bisection on log h. Prints Markdown tables.
+// t = 2 s to 10 s, found by bisection on log h; then the same for the built-in scenes with
+// rigid constraints (the rope, the chain of rods, the pendulums, the bead), every solver that
+// steps them. Prints Markdown tables.
 //
 // A run at h is *stable* when, for ceil(T / h) steps,
 //   1. the core's divergence check never fires (every state entry finite and below 1e6),
 //   2. the solver never reports an unconverged step (CG residual, RK45 tolerance), and
+//      (on a constrained scene: no rod or wire violated by more than a tenth of its length),
 //   3. no spring ever stretches beyond the strain limit (default 1: twice its rest length;
 //      an accurate run (RK45, tol 1e-6) of the default cloth peaks at 0.38, the stiff cloth
 //      at 0.01),
@@ -18,11 +21,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "a3/cloth_system.h"
+#include "a3/scene_registry.h"
 #include "a3/simulation.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"
@@ -56,8 +61,26 @@ ClothParams cloth(Cloth c) {
   return p;
 }
 
+/// Builds the system of one trial.
+using Maker = std::function<std::unique_ptr<MechanicalSystem>()>;
+
+Maker maker(Cloth c) {
+  return [c] { return std::make_unique<ClothSystem>(cloth(c)); };
+}
+
+/// The built-in scene `name`'s system.
+Maker maker(const char* name) {
+  return [name]() -> std::unique_ptr<MechanicalSystem> {
+    Scene scene = findScene(name)->make(SceneOptions{});
+    return std::unique_ptr<MechanicalSystem>(
+        dynamic_cast<MechanicalSystem*>(scene.system.release()));
+  };
+}
+
+/// The largest spring strain (0 without springs).
 double maxStrain(const MechanicalSystem& sys) {
   const Springs* s = sys.find<Springs>();
+  if (!s) return 0.0;
   const ConstPoints x = positions(sys.state());
   double worst = 0.0;
   for (int k = 0; k < s->size(); ++k) {
@@ -78,9 +101,9 @@ struct Trial {
   long rejections = 0;
 };
 
-Trial run(Cloth c, char letter, double h, const Settings& s) {
-  auto owned = std::make_unique<ClothSystem>(cloth(c));
-  ClothSystem& sys = *owned;
+Trial run(const Maker& make, char letter, double h, const Settings& s) {
+  std::unique_ptr<MechanicalSystem> owned = make();
+  MechanicalSystem& sys = *owned;
   Simulation sim(std::move(owned), findStepper(letter)->make(), h);
   const long steps = static_cast<long>(std::ceil(s.duration / h - 1e-9));
   Trial t;
@@ -120,7 +143,7 @@ struct Limit {
   bool aboveRange = false;  // the largest step tried was stable
 };
 
-Limit search(Cloth c, char letter, const Settings& s) {
+Limit search(const Maker& c, char letter, const Settings& s) {
   const double smallest = s.duration / static_cast<double>(s.maxSteps);
   double lo = 0, hi = 0;
   double h = std::clamp(findStepper(letter)->defaultStep, smallest, s.maxStep);
@@ -176,6 +199,28 @@ const char* sampleSolution(char letter) {
   }
 }
 
+/// The cloths' table: every solver, the default cloth at three sizes, the first and the stiff.
+void clothTable(const std::string& solvers, const Settings& s) {
+  std::printf(
+      "| solver | default cloth 15 x 15 | 32 x 32 | 64 x 64 | first cloth 15 x 15 | stiff "
+      "cloth 15 x 15 | sample solution, 15 x 15 |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (char c : solvers) {
+    const StepperInfo* info = findStepper(c);
+    std::printf("| %c %s |", c, std::string(info->name).c_str());
+    for (const Cloth cl :
+         {Cloth{Cloth::kDefault, 15}, Cloth{Cloth::kDefault, 32}, Cloth{Cloth::kDefault, 64},
+          Cloth{Cloth::kClassic, 15}, Cloth{Cloth::kStiff, 15}}) {
+      // The larger grids only for the solvers the assignment asks about.
+      const bool wanted = cl.n == 15 || std::string("etrv").find(c) != std::string::npos;
+      std::printf(" %s |", wanted ? format(search(maker(cl), c, s), s).c_str() : "-");
+      std::fflush(stdout);
+    }
+    std::printf(" %s |\n", sampleSolution(c));
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -193,6 +238,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-step", s.maxStep, "largest h tried")->capture_default_str();
   app.add_option("--bisections", s.bisections, "halvings of the bracket in log h")
       ->capture_default_str();
+  bool constrainedOnly = false;
+  app.add_flag("--constrained-only", constrainedOnly, "only the scenes with rigid constraints");
   CLI11_PARSE(app, argc, argv);
   for (char c : solvers)
     if (!findStepper(c)) {
@@ -206,26 +253,29 @@ int main(int argc, char** argv) {
       "Largest stable step h (s) over %g simulated seconds, swinging from 2 s to 10 s; stable = "
       "finite, no spring torn, every solve converged, strain <= %g.\n\n",
       s.duration, s.strainLimit);
-  std::printf(
-      "| solver | default cloth 15 x 15 | 32 x 32 | 64 x 64 | first cloth 15 x 15 | stiff "
-      "cloth 15 x 15 | sample solution, 15 x 15 |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  if (!constrainedOnly) clothTable(solvers, s);
+
+  // The scenes with rigid constraints, under every solver that steps them.
+  const char* constrained[] = {"rope", "rod-chain", "double-pendulum", "rod-pendulum", "bead"};
+  std::printf("\nThe same on the scenes with rigid constraints (their default drift control):\n\n");
+  std::printf("| solver |");
+  for (const char* name : constrained) std::printf(" %s |", name);
+  std::printf("\n|---|");
+  for (std::size_t k = 0; k < std::size(constrained); ++k) std::printf("---|");
+  std::printf("\n");
   for (char c : solvers) {
     const StepperInfo* info = findStepper(c);
+    if (!info->rigidConstraints) continue;
     std::printf("| %c %s |", c, std::string(info->name).c_str());
-    for (const Cloth cl :
-         {Cloth{Cloth::kDefault, 15}, Cloth{Cloth::kDefault, 32}, Cloth{Cloth::kDefault, 64},
-          Cloth{Cloth::kClassic, 15}, Cloth{Cloth::kStiff, 15}}) {
-      // The larger grids only for the solvers the assignment asks about.
-      const bool wanted = cl.n == 15 || std::string("etrv").find(c) != std::string::npos;
-      std::printf(" %s |", wanted ? format(search(cl, c, s), s).c_str() : "-");
+    for (const char* name : constrained) {
+      std::printf(" %s |", format(search(maker(name), c, s), s).c_str());
       std::fflush(stdout);
     }
-    std::printf(" %s |\n", sampleSolution(c));
-    std::fflush(stdout);
+    std::printf("\n");
   }
 
   // Inner work at the registered default step (and at a frame step for the stiff cloth).
+  if (constrainedOnly) return 0;
   std::printf("\nInner work per step (min / mean / max):\n\n");
   std::printf(
       "| run | steps | inner per step | rejections | max strain |\n|---|---|---|---|---|\n");
@@ -243,7 +293,7 @@ int main(int argc, char** argv) {
                         Case{stiff, 'a', findStepper('a')->defaultStep, "RK45 sub-steps"},
                         Case{stiff, 'a', frame, "RK45 sub-steps"}}) {
     if (solvers.find(k.letter) == std::string::npos) continue;
-    const Trial t = run(k.cloth, k.letter, k.h, s);
+    const Trial t = run(maker(k.cloth), k.letter, k.h, s);
     std::printf("| %c, %s cloth, h = %.4g | %ld%s | %s %d / %.1f / %d | %ld | %.4f |\n", k.letter,
                 k.cloth.kind == Cloth::kStiff ? "stiff" : "default", k.h, t.steps,
                 t.stable ? "" : " (unstable)", k.what, t.minInner,

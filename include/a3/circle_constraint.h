@@ -4,6 +4,16 @@
 
 namespace a3 {
 
+struct ConstraintType;
+
+/// A circular wire of a scene file's "constraints" list, holding `particle`.
+struct CircleParams {
+  int particle = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d(0, 1, 0);
+  double radius = 1.0;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
 /// Witkin's bead on a wire: particle i on the circle of centre c and radius R in the plane of
 /// unit normal n, as two scalar constraints, on the sphere and in the plane. With d = x_i - c:
 ///   C₁ = (d·d - R²) / (2R),  ∂C₁/∂x_i = d/R,  J̇₁ q̇ = v_i·v_i / R;
@@ -42,5 +52,8 @@ class CircleConstraint final : public BilateralConstraint {
   double radius_;
   Eigen::Vector3d normal_;
 };
+
+/// How a scene file lists it (a3/constraint_type.h).
+const ConstraintType& circleConstraintType();
 
 }  // namespace a3

@@ -10,6 +10,8 @@
 
 namespace a3 {
 
+struct SystemType;
+
 /// Gravity pulls along -y in every system here.
 
 struct BeadParams {
@@ -78,5 +80,12 @@ struct RodChainParams {
 /// The spring chain's rigid twin: particles 0 … links in a line from the anchor along +x,
 /// particle 0 pinned, rods between neighbours; it starts horizontal and falls.
 std::unique_ptr<MechanicalSystem> makeRodChain(const RodChainParams& p = {});
+
+/// How scene files spell them (a3/system_type.h): "bead", "rod-pendulum", "double-pendulum",
+/// "rod-chain".
+const SystemType& beadSystemType();
+const SystemType& rodPendulumSystemType();
+const SystemType& doublePendulumSystemType();
+const SystemType& rodChainSystemType();
 
 }  // namespace a3

@@ -13,7 +13,8 @@ struct DriftControl {
 };
 
 /// Sets the feedback terms of the system's rigid constraints and, with `project`, adds a
-/// RigidProjection among its constraints unless it has one. Throws std::invalid_argument on a
+/// RigidProjection among its constraints unless it has one (or the system has no rigid
+/// constraint). Throws std::invalid_argument on a
 /// negative or non-finite k_s or k_d.
 void controlDrift(MechanicalSystem& system, const DriftControl& drift);
 

@@ -4,6 +4,17 @@
 
 namespace a3 {
 
+struct ConstraintType;
+
+/// A straight wire of a scene file's "constraints" list, holding `particle`; `halfLength` is
+/// how far it is drawn either side of `point`.
+struct LineParams {
+  int particle = 0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  double halfLength = 1.0;
+};
+
 /// Particle i on the straight line through p along the unit direction u (a bead on a straight
 /// wire), as two planes containing the line, of unit normals e₁, e₂ ⟂ u and each other:
 ///   C_k = e_k·(x_i - p),  ∂C_k/∂x_i = e_k,  J̇_k q̇ = 0   (k = 1, 2).
@@ -31,5 +42,8 @@ class LineConstraint final : public BilateralConstraint {
   Eigen::Vector3d point_, direction_, e1_, e2_;
   double drawn_;
 };
+
+/// How a scene file lists it (a3/constraint_type.h).
+const ConstraintType& lineConstraintType();
 
 }  // namespace a3

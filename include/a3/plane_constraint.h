@@ -4,6 +4,15 @@
 
 namespace a3 {
 
+struct ConstraintType;
+
+/// A plane of a scene file's "constraints" list, holding `particle`.
+struct PlaneParams {
+  int particle = 0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitY();
+};
+
 /// Particle i on the plane through p of unit normal n (sliding on it both ways):
 ///   C = n·(x_i - p),  ∂C/∂x_i = n,  J̇ q̇ = 0.
 class PlaneConstraint final : public BilateralConstraint {
@@ -27,5 +36,8 @@ class PlaneConstraint final : public BilateralConstraint {
   Eigen::Vector3d point_, normal_;
   double scale_;
 };
+
+/// How a scene file lists it (a3/constraint_type.h).
+const ConstraintType& planeConstraintType();
 
 }  // namespace a3

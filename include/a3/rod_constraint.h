@@ -6,6 +6,17 @@
 
 namespace a3 {
 
+struct ConstraintType;
+
+/// A rod of a scene file's "constraints" list: from `particle` to the particle `other`, or
+/// (other < 0) to the fixed `point`; `length` 0 takes the distance at the start.
+struct RodParams {
+  int particle = 0;
+  int other = -1;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  double length = 0.0;
+};
+
 /// A rigid rod of length L between particles i and j, or between particle i and a fixed point
 /// p (then x_j is p and v_j = 0). With d = x_i - x_j, in Witkin's quadratic form (a length to
 /// first order: C ≈ |d| - L, and smooth even at d = 0):
@@ -38,5 +49,8 @@ class RodConstraint final : public BilateralConstraint {
   Eigen::Vector3d point_;
   double length_;
 };
+
+/// How a scene file lists it (a3/constraint_type.h).
+const ConstraintType& rodConstraintType();
 
 }  // namespace a3

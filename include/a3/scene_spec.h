@@ -1,5 +1,6 @@
 #pragma once
-// A scene as data: which system with which parameters, which effects, camera, solver.
+// A scene as data: which system with which parameters, which effects and constraints,
+// camera, solver.
 // Parsed from and printed to JSON (scene_json.h); built into a simulation (scene_builder.h).
 
 #include <map>
@@ -7,6 +8,8 @@
 #include <vector>
 
 #include "a3/camera.h"
+#include "a3/constraint_type.h"
+#include "a3/drift_control.h"
 #include "a3/effect_type.h"
 #include "a3/system_type.h"
 
@@ -21,6 +24,12 @@ struct SceneSpec {
   SystemParams system;
   /// The effects added to the system beyond its own (wind, colliders), in the order listed.
   std::vector<EffectSpec> effects;
+  /// The rigid constraints added to the system beyond its own (rods, wires), in the order
+  /// listed.
+  std::vector<ConstraintSpec> constraints;
+  /// Applied to every rigid constraint of the built system, its own and the listed ones
+  /// (nothing happens in a system without any).
+  DriftControl drift{0.0, 0.0, true};
   CameraSpec camera;
   char solver = 'r';
   double stepSize = 0.01;
@@ -28,6 +37,9 @@ struct SceneSpec {
   /// as measured (make stability); solvers not listed are not known to fail. The window leaves a
   /// solver that would explode here for the scene's own, and divergence messages quote it.
   std::map<char, double> stableSteps;
+
+  /// Whether the built system holds rigid constraints, its own or listed ones.
+  bool hasRigidConstraints() const { return system.type().rigid || !constraints.empty(); }
 
   /// The parameters of the scene's first effect of parameter type P (WindParams), or nullptr.
   template <class P>
@@ -40,6 +52,11 @@ struct SceneSpec {
   template <class P>
   void add(P params) {
     effects.push_back(EffectSpec::of(std::move(params)));
+  }
+  /// Adds a rigid constraint by its parameters (RodParams).
+  template <class P>
+  void addConstraint(P params) {
+    constraints.push_back(ConstraintSpec::of(std::move(params)));
   }
 };
 

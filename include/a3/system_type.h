@@ -42,6 +42,7 @@ struct SystemType {
   std::unique_ptr<ParticleSystem> (*build)(const std::any& params);
   long (*particles)(const std::any& params);  ///< how many particles it would make
   bool mechanical;  ///< builds a MechanicalSystem (masses and forces; takes effects)
+  bool rigid;       ///< builds rigid constraints of its own (a scene's drift control applies)
 };
 
 /// Every registered system type, in the order of help texts.

@@ -290,6 +290,9 @@ std::optional<std::string> unsuitable(char letter, double h, const SceneSpec& sp
   if (stepper->mechanicalOnly && !spec.system.type().mechanical)
     return "solver " + solver + " needs particles with masses and forces; " + spec.name +
            " has none";
+  if (!stepper->rigidConstraints && spec.hasRigidConstraints())
+    return "solver " + solver + " cannot step the rigid constraints of " + spec.name +
+           " (it has no Jacobian of their force)";
   const auto limit = spec.stableSteps.find(letter);
   if (limit != spec.stableSteps.end() && h > limit->second) {
     char buf[160];

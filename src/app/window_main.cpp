@@ -354,9 +354,10 @@ class Window {
   /// Keys 1-6: solver `letter` from the current state on (and for the scenes `t` reaches).
   void chooseSolver(char letter) {
     const a3::StepperInfo* info = a3::findStepper(letter);
-    if (info->mechanicalOnly && !mechanical()) {
-      notify("solver " + std::string(1, letter) + " (" + std::string(info->name) +
-             ") needs particles with masses and forces; this system has none");
+    const bool cannot = (info->mechanicalOnly && !mechanical()) ||
+                        (!info->rigidConstraints && opts_.spec.hasRigidConstraints());
+    if (cannot) {
+      notify(*a3::app::unsuitable(letter, opts_.h, opts_.spec));
       return;
     }
     chosenSolver_ = opts_.solver = letter;

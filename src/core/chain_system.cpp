@@ -52,6 +52,7 @@ const SystemType& chainSystemType() {
       },
       [](const std::any& a) { return long(paramsOf<ChainParams>(a).particles); },
       true,
+      false,
   };
   return type;
 }

@@ -1,8 +1,13 @@
 #include "a3/circle_constraint.h"
 
+#include <any>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
+
+#include "a3/constraint_type.h"
+#include "a3/mechanical_system.h"
 
 namespace a3 {
 
@@ -55,6 +60,29 @@ void CircleConstraint::draw(ConstPoints, Geometry& out) const {
     out.guides.push_back(pointAt(from, kTwoPi * k / kWireSegments));
     out.guides.push_back(pointAt(from, kTwoPi * (k + 1) / kWireSegments));
   }
+}
+
+const ConstraintType& circleConstraintType() {
+  static const ConstraintType type{
+      "circle",
+      "a particle on a circular wire (Witkin's bead)",
+      typeid(CircleParams),
+      [] { return std::any(CircleParams{}); },
+      [](SceneFields& f, std::any& a, long particles) {
+        auto& p = paramsOf<CircleParams>(a);
+        f.integer("particle", p.particle, 0, static_cast<int>(particles - 1));
+        f.vec3("centre", p.centre);
+        f.positive("radius", p.radius);
+        f.vec3("normal", p.normal);
+        if (f.reading() && p.normal.norm() == 0) f.fail("normal", "a non-zero normal");
+      },
+      [](MechanicalSystem& s, const std::any& a) {
+        const auto& p = paramsOf<CircleParams>(a);
+        s.addRigidConstraint(
+            std::make_unique<CircleConstraint>(p.particle, p.centre, p.radius, p.normal));
+      },
+  };
+  return type;
 }
 
 }  // namespace a3

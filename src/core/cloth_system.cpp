@@ -131,6 +131,7 @@ const SystemType& clothSystemType() {
         return long(p.n) * p.n;
       },
       true,
+      false,
   };
   return type;
 }

@@ -1,11 +1,13 @@
 #include "a3/constrained_systems.h"
 
+#include <any>
 #include <cmath>
 #include <stdexcept>
 
 #include "a3/circle_constraint.h"
 #include "a3/gravity.h"
 #include "a3/rod_constraint.h"
+#include "a3/system_type.h"
 #include "a3/viscous_drag.h"
 
 namespace a3 {
@@ -103,6 +105,127 @@ std::unique_ptr<MechanicalSystem> makeRodChain(const RodChainParams& p) {
   controlDrift(*s, p.drift);
   s->finalize();
   return s;
+}
+
+namespace {
+// The demonstrations' own effects: gravity and viscous drag (listed without "k": 0.1).
+std::vector<SystemEffect> gravityAndDrag(double& gravity, double& drag) {
+  return {gravityEffect(gravity), dragEffect(drag, 0.1)};
+}
+
+// Built without drift control: the scene's (SceneSpec::drift) applies to every rigid
+// constraint, the system's own and those the scene lists.
+template <class P, std::unique_ptr<MechanicalSystem> (*Make)(const P&)>
+std::unique_ptr<ParticleSystem> buildWithoutDrift(const std::any& a) {
+  P p = paramsOf<P>(a);
+  p.drift = DriftControl{};
+  return Make(p);
+}
+}  // namespace
+
+const SystemType& beadSystemType() {
+  static const SystemType type{
+      "bead",
+      "a particle on a circular wire (Witkin's bead)",
+      typeid(BeadParams),
+      [] { return std::any(BeadParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<BeadParams>(a);
+        f.positive("radius", p.radius);
+        f.vec3("centre", p.centre);
+        f.vec3("normal", p.normal);
+        if (f.reading() && p.normal.norm() == 0) f.fail("normal", "a non-zero normal");
+        f.number("startAngle", p.startAngle);
+        f.positive("mass", p.mass);
+      },
+      [](std::any& a) {
+        auto& p = paramsOf<BeadParams>(a);
+        return gravityAndDrag(p.gravity, p.drag);
+      },
+      buildWithoutDrift<BeadParams, makeBead>,
+      [](const std::any&) { return 1L; },
+      true,
+      true,
+  };
+  return type;
+}
+
+const SystemType& rodPendulumSystemType() {
+  static const SystemType type{
+      "rod-pendulum",
+      "a particle on a rigid rod from a fixed anchor",
+      typeid(RodPendulumParams),
+      [] { return std::any(RodPendulumParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<RodPendulumParams>(a);
+        f.vec3("anchor", p.anchor);
+        f.vec3("start", p.start);
+        if (f.reading() && p.start == p.anchor) f.fail("start", "a point other than the anchor");
+        f.positive("mass", p.mass);
+      },
+      [](std::any& a) {
+        auto& p = paramsOf<RodPendulumParams>(a);
+        return gravityAndDrag(p.gravity, p.drag);
+      },
+      buildWithoutDrift<RodPendulumParams, makeRodPendulum>,
+      [](const std::any&) { return 2L; },
+      true,
+      true,
+  };
+  return type;
+}
+
+const SystemType& doublePendulumSystemType() {
+  static const SystemType type{
+      "double-pendulum",
+      "two particles on two rigid rods (chaotic)",
+      typeid(DoublePendulumParams),
+      [] { return std::any(DoublePendulumParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<DoublePendulumParams>(a);
+        f.vec3("anchor", p.anchor);
+        f.positive("length1", p.length1);
+        f.positive("length2", p.length2);
+        f.positive("mass1", p.mass1);
+        f.positive("mass2", p.mass2);
+        f.number("angle1", p.angle1);
+        f.number("angle2", p.angle2);
+      },
+      [](std::any& a) {
+        auto& p = paramsOf<DoublePendulumParams>(a);
+        return gravityAndDrag(p.gravity, p.drag);
+      },
+      buildWithoutDrift<DoublePendulumParams, makeDoublePendulum>,
+      [](const std::any&) { return 3L; },
+      true,
+      true,
+  };
+  return type;
+}
+
+const SystemType& rodChainSystemType() {
+  static const SystemType type{
+      "rod-chain",
+      "particles joined in a line by rigid rods, one end fixed",
+      typeid(RodChainParams),
+      [] { return std::any(RodChainParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<RodChainParams>(a);
+        f.integer("links", p.links, 1, 10000);
+        f.positive("linkLength", p.linkLength);
+        f.positive("mass", p.mass);
+        f.vec3("anchor", p.anchor);
+      },
+      [](std::any& a) {
+        auto& p = paramsOf<RodChainParams>(a);
+        return gravityAndDrag(p.gravity, p.drag);
+      },
+      buildWithoutDrift<RodChainParams, makeRodChain>,
+      [](const std::any& a) { return long(paramsOf<RodChainParams>(a).links) + 1; },
+      true,
+      true,
+  };
+  return type;
 }
 
 }  // namespace a3

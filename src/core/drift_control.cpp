@@ -6,7 +6,8 @@ namespace a3 {
 
 void controlDrift(MechanicalSystem& system, const DriftControl& drift) {
   system.rigidConstraints().setFeedback(drift.stiffness, drift.damping);
-  if (drift.project && !system.findConstraint<RigidProjection>())
+  if (drift.project && !system.rigidConstraints().empty() &&
+      !system.findConstraint<RigidProjection>())
     system.addConstraint(std::make_unique<RigidProjection>(system));
 }
 

@@ -128,6 +128,7 @@ const SystemType& jellySystemType() {
         return long(p.a) * p.b * p.c;
       },
       true,
+      false,
   };
   return type;
 }

@@ -1,8 +1,13 @@
 #include "a3/line_constraint.h"
 
+#include <any>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
+
+#include "a3/constraint_type.h"
+#include "a3/mechanical_system.h"
 
 namespace a3 {
 
@@ -41,6 +46,29 @@ std::string LineConstraint::describe() const {
 void LineConstraint::draw(ConstPoints, Geometry& out) const {
   out.guides.push_back(point_ - drawn_ * direction_);
   out.guides.push_back(point_ + drawn_ * direction_);
+}
+
+const ConstraintType& lineConstraintType() {
+  static const ConstraintType type{
+      "line",
+      "a particle on a straight wire",
+      typeid(LineParams),
+      [] { return std::any(LineParams{}); },
+      [](SceneFields& f, std::any& a, long particles) {
+        auto& p = paramsOf<LineParams>(a);
+        f.integer("particle", p.particle, 0, static_cast<int>(particles - 1));
+        f.vec3("point", p.point);
+        f.vec3("direction", p.direction);
+        if (f.reading() && p.direction.norm() == 0) f.fail("direction", "a non-zero direction");
+        f.positive("halfLength", p.halfLength);
+      },
+      [](MechanicalSystem& s, const std::any& a) {
+        const auto& p = paramsOf<LineParams>(a);
+        s.addRigidConstraint(
+            std::make_unique<LineConstraint>(p.particle, p.point, p.direction, p.halfLength));
+      },
+  };
+  return type;
 }
 
 }  // namespace a3

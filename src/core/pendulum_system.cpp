@@ -49,6 +49,7 @@ const SystemType& pendulumSystemType() {
       },
       [](const std::any&) { return 2L; },
       true,
+      false,
   };
   return type;
 }

@@ -1,8 +1,13 @@
 #include "a3/plane_constraint.h"
 
+#include <any>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
+
+#include "a3/constraint_type.h"
+#include "a3/mechanical_system.h"
 
 namespace a3 {
 
@@ -29,6 +34,27 @@ std::string PlaneConstraint::describe() const {
   std::snprintf(buf, sizeof buf, "plane of particle %d through (%g, %g, %g), normal (%g, %g, %g)",
                 i_, point_.x(), point_.y(), point_.z(), normal_.x(), normal_.y(), normal_.z());
   return buf;
+}
+
+const ConstraintType& planeConstraintType() {
+  static const ConstraintType type{
+      "plane",
+      "a particle sliding on a plane",
+      typeid(PlaneParams),
+      [] { return std::any(PlaneParams{}); },
+      [](SceneFields& f, std::any& a, long particles) {
+        auto& p = paramsOf<PlaneParams>(a);
+        f.integer("particle", p.particle, 0, static_cast<int>(particles - 1));
+        f.vec3("point", p.point);
+        f.vec3("normal", p.normal);
+        if (f.reading() && p.normal.norm() == 0) f.fail("normal", "a non-zero normal");
+      },
+      [](MechanicalSystem& s, const std::any& a) {
+        const auto& p = paramsOf<PlaneParams>(a);
+        s.addRigidConstraint(std::make_unique<PlaneConstraint>(p.particle, p.point, p.normal));
+      },
+  };
+  return type;
 }
 
 }  // namespace a3

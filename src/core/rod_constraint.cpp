@@ -1,8 +1,13 @@
 #include "a3/rod_constraint.h"
 
+#include <any>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
+
+#include "a3/constraint_type.h"
+#include "a3/mechanical_system.h"
 
 namespace a3 {
 
@@ -66,6 +71,45 @@ void RodConstraint::draw(ConstPoints x, Geometry& out) const {
   }
   out.guides.push_back(x.col(i_));
   out.guides.push_back(point_);
+}
+
+const ConstraintType& rodConstraintType() {
+  static const ConstraintType type{
+      "rod",
+      "a rigid rod from a particle to another (\"other\") or to a fixed \"point\"",
+      typeid(RodParams),
+      [] { return std::any(RodParams{}); },
+      [](SceneFields& f, std::any& a, long particles) {
+        auto& p = paramsOf<RodParams>(a);
+        const long long last = particles - 1;
+        f.integer("particle", p.particle, 0, static_cast<int>(last));
+        const bool toParticle = f.reading() ? f.has("other") : p.other >= 0;
+        if (toParticle) {
+          f.integer("other", p.other, 0, static_cast<int>(last));
+          if (f.reading() && p.other == p.particle)
+            f.fail("other", "a particle other than \"particle\"");
+          if (f.reading() && f.has("point"))
+            f.fail("point", "no point: the rod joins two particles");
+        } else {
+          if (f.reading() && !f.has("point"))
+            f.fail("point", "the rod's fixed end [x, y, z] (or \"other\", a particle)");
+          f.vec3("point", p.point);
+        }
+        // 0 (not written): the distance at the start.
+        if (f.reading() ? f.has("length") : p.length > 0) f.positive("length", p.length);
+      },
+      [](MechanicalSystem& s, const std::any& a) {
+        const auto& p = paramsOf<RodParams>(a);
+        const Eigen::Vector3d end = p.other >= 0 ? s.initialPosition(p.other) : p.point;
+        double length = p.length;
+        if (length == 0) length = (s.initialPosition(p.particle) - end).norm();
+        if (p.other >= 0)
+          s.addRigidConstraint(std::make_unique<RodConstraint>(p.particle, p.other, length));
+        else
+          s.addRigidConstraint(std::make_unique<RodConstraint>(p.particle, p.point, length));
+      },
+  };
+  return type;
 }
 
 }  // namespace a3

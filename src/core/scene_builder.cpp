@@ -1,5 +1,6 @@
 #include "a3/scene_builder.h"
 
+#include "a3/drift_control.h"
 #include "a3/mechanical_system.h"
 #include "a3/sphere_collider.h"
 #include "a3/wind.h"
@@ -15,13 +16,16 @@ Scene buildScene(const SceneSpec& spec) {
   scene.spec = spec;
   auto* mech = dynamic_cast<MechanicalSystem*>(scene.system.get());
   if (!mech) {
-    if (!spec.effects.empty())
+    if (!spec.effects.empty() || !spec.constraints.empty())
       throw std::invalid_argument("the " + std::string(spec.system.typeName()) +
-                                  " system takes no effects");
+                                  " system takes no effects and no constraints");
     return scene;
   }
   if (!spec.name.empty()) mech->rename(spec.name);
   for (const EffectSpec& effect : spec.effects) effect.type->apply(*mech, effect.params);
+  // RigidConstraints::add refuses a particle the system does not have.
+  for (const ConstraintSpec& c : spec.constraints) c.type->apply(*mech, c.params);
+  controlDrift(*mech, spec.drift);
   // Start on the constraint set (a particle that begins inside the sphere is pushed out).
   scene.system->projectState();
   return scene;

@@ -384,15 +384,16 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
   std::vector<std::string> seen;
   for (std::size_t k = 0; k < list.size(); ++k) {
     JsonReader r(list[k], "effects[" + std::to_string(k) + "]", source);
-    const Json type_ = r.has("type") ? r.json().at("type") : Json(nullptr);
+    const Json typeField = r.has("type") ? r.json().at("type") : Json(nullptr);
     if (!type.mechanical)
-      r.failAt(r.at("type"), type_,
+      r.failAt(r.at("type"), typeField,
                "no effect: the " + std::string(type.name) + " system takes none");
-    if (!type_.is_string()) r.failAt(r.at("type"), type_, expected);
-    const std::string name = type_.get<std::string>();
+    if (!typeField.is_string()) r.failAt(r.at("type"), typeField, expected);
+    const std::string name = typeField.get<std::string>();
     for (const std::string& s : seen)
       if (s == name)
-        r.failAt(r.at("type"), type_, "each effect at most once (\"" + name + "\" appears twice)");
+        r.failAt(r.at("type"), typeField,
+                 "each effect at most once (\"" + name + "\" appears twice)");
     seen.push_back(name);
 
     bool found = false;
@@ -403,7 +404,7 @@ void readEffects(const Json& list, SceneSpec& spec, const std::string& source) {
     }
     if (!found) {
       const EffectType* t = findEffectType(name);
-      if (!t) r.failAt(r.at("type"), type_, expected);
+      if (!t) r.failAt(r.at("type"), typeField, expected);
       EffectSpec effect{t, t->defaults()};
       t->fields(r, effect.params);
       spec.effects.push_back(std::move(effect));
@@ -430,6 +431,62 @@ Json writeEffects(const SceneSpec& spec) {
     list.push_back(entry);
   }
   return list;
+}
+
+// --- constraints ---
+
+/// The "constraints" list: rigid constraints added to the system, in the order listed.
+void readConstraints(const Json& list, SceneSpec& spec, const std::string& source) {
+  const SystemType& type = spec.system.type();
+  spec.constraints.clear();
+  if (!list.is_array())
+    throw SceneError(source + ": constraints: found " + preview(list) +
+                     ", expected an array of constraint objects");
+  const long particles = type.particles(spec.system.value());
+  const std::string expected = "a constraint type: " + constraintTypeNames();
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    JsonReader r(list[k], "constraints[" + std::to_string(k) + "]", source);
+    const Json typeField = r.has("type") ? r.json().at("type") : Json(nullptr);
+    if (!type.mechanical)
+      r.failAt(r.at("type"), typeField,
+               "no constraint: the " + std::string(type.name) + " system takes none");
+    if (!typeField.is_string()) r.failAt(r.at("type"), typeField, expected);
+    const ConstraintType* t = findConstraintType(typeField.get<std::string>());
+    if (!t) r.failAt(r.at("type"), typeField, expected);
+    ConstraintSpec constraint{t, t->defaults()};
+    t->fields(r, constraint.params, particles);
+    spec.constraints.push_back(std::move(constraint));
+    r.allowOnlyAsked({"type"});
+  }
+}
+
+Json writeConstraints(const SceneSpec& spec) {
+  Json list = Json::array();
+  const long particles = spec.system.type().particles(spec.system.value());
+  for (const ConstraintSpec& c : spec.constraints) {
+    Json entry = {{"type", std::string(c.type->name)}};
+    JsonWriter w(entry);
+    std::any copy = c.params;
+    c.type->fields(w, copy, particles);
+    list.push_back(entry);
+  }
+  return list;
+}
+
+/// How far the rigid constraints may drift, read or written (a3/drift_control.h).
+void driftFields(SceneFields& f, DriftControl& d) {
+  f.nonNegative("stiffness", d.stiffness);
+  f.nonNegative("damping", d.damping);
+  f.boolean("project", d.project);
+}
+
+/// Whether a printed scene says how its rigid constraints drift: when it lists some, or its
+/// system has its own, or the control differs from the default.
+bool writesDrift(const SceneSpec& spec) {
+  const DriftControl d = spec.drift, standard = SceneSpec{}.drift;
+  const bool changed = d.stiffness != standard.stiffness || d.damping != standard.damping ||
+                       d.project != standard.project;
+  return changed || spec.hasRigidConstraints();
 }
 
 /// The camera, read or written.
@@ -462,7 +519,8 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
   SceneSpec spec;
   top.text("name", spec.name);
   top.text("description", spec.description);
-  for (const char* key : {"system", "effects", "camera", "solver"}) top.ask(key);
+  for (const char* key : {"system", "effects", "constraints", "drift", "camera", "solver"})
+    top.ask(key);
 
   const std::string types = "a system type: " + systemTypeNames();
   if (!top.has("system"))
@@ -480,6 +538,12 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
 
   // Without an "effects" list the system keeps its defaults (the simple system has none).
   if (top.has("effects")) readEffects(root.at("effects"), spec, source);
+  if (top.has("constraints")) readConstraints(root.at("constraints"), spec, source);
+  if (top.has("drift")) {
+    JsonReader drift(root.at("drift"), "drift", source);
+    driftFields(drift, spec.drift);
+    drift.allowOnlyAsked();
+  }
   if (top.has("camera")) {
     JsonReader camera(root.at("camera"), "camera", source);
     cameraFields(camera, spec.camera);
@@ -544,6 +608,14 @@ std::string sceneToJson(const SceneSpec& spec) {
   spec.system.type().fields(sys, params);
   root["system"] = system;
   root["effects"] = writeEffects(spec);
+  if (!spec.constraints.empty()) root["constraints"] = writeConstraints(spec);
+  if (writesDrift(spec)) {
+    Json drift = Json::object();
+    JsonWriter d(drift);
+    DriftControl copy = spec.drift;
+    driftFields(d, copy);
+    root["drift"] = drift;
+  }
   Json camera = Json::object();
   JsonWriter cam(camera);
   CameraSpec c = spec.camera;

@@ -2,9 +2,11 @@
 
 #include "a3/chain_system.h"
 #include "a3/cloth_system.h"
+#include "a3/constrained_systems.h"
 #include "a3/floor_collider.h"
 #include "a3/jelly_system.h"
 #include "a3/pendulum_system.h"
+#include "a3/rod_constraint.h"
 #include "a3/scene_builder.h"
 #include "a3/simple_system.h"
 #include "a3/sphere_collider.h"
@@ -134,6 +136,71 @@ SceneSpec stiffClothScene(const SceneOptions& o) {
   return s;
 }
 
+SceneSpec beadScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "bead";
+  s.description = "a bead on a circular wire under gravity (Witkin's constrained dynamics)";
+  s.system = BeadParams{};
+  s.camera = camera({0, 1, 0}, 4.0, 0.0, 10.0);
+  return s;
+}
+
+SceneSpec rodPendulumScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "rod-pendulum";
+  s.description = "a pendulum whose rod is a constraint, not a stiff spring";
+  s.system = RodPendulumParams{};
+  s.camera = camera({0, 0.5, 0}, 4.0, 0.0, 10.0);
+  return s;
+}
+
+SceneSpec doublePendulumScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "double-pendulum";
+  s.description = "two rigid rods, released level with the anchor: chaotic";
+  s.system = DoublePendulumParams{};
+  s.camera = camera({0, 0, 0}, 6.0, 0.0, 5.0);
+  return s;
+}
+
+SceneSpec rodChainScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "rod-chain";
+  s.description = "the assignment's four-particle chain with rigid rods instead of springs";
+  s.system = RodChainParams{};
+  s.camera = camera({0.5, 0, 0}, 5.0, 0.0, 10.0);
+  return s;
+}
+
+SceneSpec ropeScene(const SceneOptions&) {
+  SceneSpec s;
+  s.name = "rope";
+  s.description = "a chain of 30 rigid rods that falls and hangs like a rope";
+  s.system = RodChainParams::rope();
+  s.camera = camera({0.3, 0.2, 0}, 4.5, 0.0, 10.0);
+  s.stepSize = 0.005;
+  // Its light, short links whip fast (make stability, 20 s swinging from 2 s to 10 s: e
+  // 6.0e-5, t 1.8e-3, r 1.3e-2, v 5.5e-5). RK4 is quoted lower, at what holds 60 s with the
+  // swing and the wind switched on and off (RK4 at 0.01 breaks a rod at 18 s).
+  s.stableSteps = {{'e', 5.9e-5}, {'t', 1.7e-3}, {'r', 9.5e-3}, {'v', 5.4e-5}};
+  return s;
+}
+
+SceneSpec clothOnRodsScene(const SceneOptions& o) {
+  SceneSpec s;
+  s.name = "cloth-on-rods";
+  s.description = "the cloth hung by its two corners from rigid rods, a scene's constraints list";
+  ClothParams p;
+  p.n = clothSize(o);
+  p.pins = std::vector<std::array<int, 2>>{};
+  s.system = p;
+  // Row 0's corners, particles 0 and n - 1, 0.6 below the two fixed points.
+  s.addConstraint(RodParams{0, -1, p.origin + Eigen::Vector3d(0, 0.6, 0), 0.0});
+  s.addConstraint(RodParams{p.n - 1, -1, p.origin + Eigen::Vector3d(p.width, 0.6, 0), 0.0});
+  s.camera = camera({0, 0.3, 0}, 5.0, 30.0, 15.0);
+  return s;
+}
+
 template <SceneSpec (*Spec)(const SceneOptions&)>
 Scene make(const SceneOptions& o) {
   return buildScene(Spec(o));
@@ -152,6 +219,13 @@ const std::vector<SceneInfo>& scenes() {
       {"jelly", "a wobbly 3-D lattice on the floor", jellyScene, make<jellyScene>},
       {"stiff-cloth", "springs 100x stiffer (implicit Euler)", stiffClothScene,
        make<stiffClothScene>},
+      {"bead", "a bead on a circular wire", beadScene, make<beadScene>},
+      {"rod-pendulum", "a pendulum on a rigid rod", rodPendulumScene, make<rodPendulumScene>},
+      {"double-pendulum", "two rigid rods: chaotic", doublePendulumScene,
+       make<doublePendulumScene>},
+      {"rod-chain", "four particles on rigid rods", rodChainScene, make<rodChainScene>},
+      {"rope", "30 rigid rods hanging like a rope", ropeScene, make<ropeScene>},
+      {"cloth-on-rods", "the cloth hung from rigid rods", clothOnRodsScene, make<clothOnRodsScene>},
   };
   return table;
 }

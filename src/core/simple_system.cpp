@@ -50,6 +50,7 @@ const SystemType& simpleSystemType() {
       },
       [](const std::any&) { return 1L; },
       false,
+      false,
   };
   return type;
 }

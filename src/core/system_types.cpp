@@ -1,5 +1,6 @@
 #include "a3/chain_system.h"
 #include "a3/cloth_system.h"
+#include "a3/constrained_systems.h"
 #include "a3/jelly_system.h"
 #include "a3/pendulum_system.h"
 #include "a3/simple_system.h"
@@ -9,8 +10,9 @@ namespace a3 {
 
 const std::vector<const SystemType*>& systemTypes() {
   static const std::vector<const SystemType*> table = {
-      &simpleSystemType(), &pendulumSystemType(), &chainSystemType(),
-      &clothSystemType(),  &jellySystemType(),
+      &simpleSystemType(),      &pendulumSystemType(),       &chainSystemType(),
+      &clothSystemType(),       &jellySystemType(),          &beadSystemType(),
+      &rodPendulumSystemType(), &doublePendulumSystemType(), &rodChainSystemType(),
   };
   return table;
 }

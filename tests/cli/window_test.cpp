@@ -59,8 +59,11 @@ TEST(Window, EverySystemDrawsSomething) {
     std::string keys = "w ";
     for (int i = 0; i < k; ++i) keys += "t ";
     const std::string png = tmpPath("window-system-" + std::to_string(k) + ".png");
-    const test::Result r = runCommand(
-        underXvfb("r --size 320x240 --keys \"" + keys + "\" --quit-after 12 --screenshot " + png));
+    // One key a frame: the frames outlast the keys.
+    const std::string frames = std::to_string(k + 12);
+    const test::Result r =
+        runCommand(underXvfb("r --size 320x240 --keys \"" + keys + "\" --quit-after " + frames +
+                             " --screenshot " + png));
     ASSERT_EQ(r.status, 0) << r.out;
     const render::Image img = render::readPng(png);
     ASSERT_EQ(img.width, 320) << r.out;

@@ -26,6 +26,7 @@ struct Command {
 /// restated here because the stability suite links only the core).
 bool reached(const SceneSpec& spec, char letter, double h) {
   if (findStepper(letter)->mechanicalOnly && !spec.system.type().mechanical) return false;
+  if (!findStepper(letter)->rigidConstraints && spec.hasRigidConstraints()) return false;
   const auto limit = spec.stableSteps.find(letter);
   return limit == spec.stableSteps.end() || h <= limit->second;
 }

@@ -35,8 +35,11 @@ std::vector<Limit> quotedLimits() {
   return out;
 }
 
+/// The largest stretch of a structural or shear spring (0 without springs: a system of rods
+/// is lost when the divergence check finds a rod broken).
 double worstStretch(const MechanicalSystem& sys) {
   const Springs* s = sys.find<Springs>();
+  if (!s) return 0.0;
   const ConstPoints x = positions(sys.state());
   double worst = 0;
   for (int q = 0; q < s->size(); ++q)
@@ -69,8 +72,10 @@ TEST_P(QuotedStableStep, HoldsBelowAndFailsAbove) {
   if (l.h < 1e-4) GTEST_SKIP() << "a million steps: optimized, unsanitized builds only";
 #endif
   // The stiff cloth's limits were measured over 2 s (its fast modes explode within a
-  // fraction of that), the default cloth's over 10 s with the swing.
-  const double duration = l.scene == "stiff-cloth" ? 2.0 : 10.0;
+  // fraction of that), the default cloth's over 10 s with the swing, the scenes with rigid
+  // constraints (make stability's second table) over its 20 s.
+  const bool rigid = findScene(l.scene)->spec(SceneOptions{}).hasRigidConstraints();
+  const double duration = l.scene == "stiff-cloth" ? 2.0 : rigid ? 20.0 : 10.0;
   EXPECT_TRUE(keeps(l, 0.8 * l.h, duration)) << "unstable below the quoted step";
   EXPECT_FALSE(keeps(l, 1.5 * l.h, duration)) << "still stable well above the quoted step";
 }
