@@ -27,8 +27,7 @@ const ConstraintType* findConstraintType(std::string_view name) {
 const ConstraintType& constraintTypeOf(const std::type_info& params) {
   for (const ConstraintType* t : constraintTypes())
     if (t->params == params) return *t;
-  throw std::logic_error(std::string("no constraint type has parameters of type ") +
-                         params.name());
+  throw std::logic_error(std::string("no constraint type has parameters of type ") + params.name());
 }
 
 std::string constraintTypeNames() {

@@ -172,9 +172,9 @@ TEST(ConstraintRegistry, BadEntriesNameTheFileTheFieldAndWhatWasExpected) {
   EXPECT_NE(errorOf(cloth + R"([{"type": "rod", "particle": 1, "other": 2, "point": [0,0,0]}]})")
                 .find("constraints[0].point"),
             std::string::npos);
-  EXPECT_NE(errorOf(cloth + R"([{"type": "plane", "normal": [0, 0, 0]}]})")
-                .find("constraints[0].normal"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(cloth + R"([{"type": "plane", "normal": [0, 0, 0]}]})").find("constraints[0].normal"),
+      std::string::npos);
   EXPECT_NE(errorOf(cloth + R"([{"type": "circle", "radius": -1}]})").find("constraints[0].radius"),
             std::string::npos);
   EXPECT_NE(errorOf(cloth + R"([{"type": "line", "length": 2}]})").find("constraints[0].length"),
