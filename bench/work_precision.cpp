@@ -23,6 +23,7 @@
 
 #include "a3/chain_system.h"
 #include "a3/cloth_system.h"
+#include "a3/constrained_systems.h"
 #include "a3/divergence.h"
 #include "a3/parallel.h"
 #include "a3/pendulum_system.h"
@@ -45,7 +46,8 @@ struct Case {
   std::string name;         // CSV key and file stem
   std::string description;  // for the report
   std::function<std::unique_ptr<a3::ParticleSystem>()> make;
-  double T;  // simulated interval
+  double T;            // simulated interval
+  bool rigid = false;  // holds rigid constraints: the report adds their drift
 };
 
 std::vector<Case> allCases() {
@@ -62,6 +64,15 @@ std::vector<Case> allCases() {
       {"cloth15", "15 x 15 cloth (the assignment's), total mass 1, falling from flat", cloth(15),
        2.0},
       {"cloth64", "64 x 64 cloth, total mass 1, same springs, falling from flat", cloth(64), 1.0},
+      // The scenes of rigid constraints, with their default drift control (the projection
+      // after each step, which a3's steppers apply and the peers, stepping evalF alone, do
+      // not).
+      {"bead", "a bead on a circular wire of radius 1, released level with its centre",
+       [] { return a3::makeBead(); }, 5.0, true},
+      {"double-pendulum", "two rigid rods of length 1, released level with the anchor (chaotic)",
+       [] { return a3::makeDoublePendulum(); }, 2.0, true},
+      {"rope", "30 rigid rods of 0.05, released horizontal, falling from a fixed end",
+       [] { return a3::makeRodChain(a3::RodChainParams::rope()); }, 1.0, true},
   };
 }
 
@@ -116,6 +127,7 @@ struct Row {
   long steps = 0;
   unsigned long evaluations = 0;
   Errors error;
+  double drift = 0;  // largest |C| of the rigid constraints at the samples (0 without any)
   double secondsPerSimSecond = 0;
   bool diverged = false;
   bool skipped = false;
@@ -286,6 +298,21 @@ std::vector<double> toleranceLadder(int stride) {
   return out;
 }
 
+// The largest |C| of the system's rigid constraints at the sampled positions (0 without any):
+// how far a run has drifted off them.
+double constraintDrift(const a3::ParticleSystem& sys, const Trajectory& samples) {
+  const auto* mech = dynamic_cast<const a3::MechanicalSystem*>(&sys);
+  if (!mech || mech->rigidConstraints().empty()) return 0.0;
+  const a3::RigidConstraints& rigid = mech->rigidConstraints();
+  double worst = 0.0;
+  for (const Eigen::Matrix3Xd& x : samples) {
+    const Eigen::Matrix3Xd v = Eigen::Matrix3Xd::Zero(3, x.cols());
+    rigid.evaluate(a3::ConstPoints(x.data(), 3, x.cols()), a3::ConstPoints(v.data(), 3, v.cols()));
+    for (int k = 0; k < rigid.rows(); ++k) worst = std::max(worst, std::abs(rigid.row(k).c));
+  }
+  return worst;
+}
+
 Row measure(const Case& c, const Method& m, double setting, const Trajectory& ref,
             const Settings& s) {
   Row row;
@@ -316,7 +343,10 @@ Row measure(const Case& c, const Method& m, double setting, const Trajectory& re
     row.evaluations = out.evaluations;
     row.diverged = out.diverged;
     row.note = out.note;
-    if (!out.diverged) row.error = compare(out.samples, ref);
+    if (!out.diverged) {
+      row.error = compare(out.samples, ref);
+      row.drift = constraintDrift(*sys, out.samples);
+    }
     if (out.diverged || spent > s.repeatBudget) break;
   }
   row.secondsPerSimSecond = best / c.T;
@@ -449,16 +479,17 @@ std::string fmt(double v, const char* f = "%.3g") {
 void writeCsv(const std::string& path, const std::vector<Row>& rows) {
   std::ofstream out(path);
   out << "system,solver,param,value,steps,evalf_calls,error,rms_error,seconds_per_sim_second,"
-         "diverged,note\n";
+         "diverged,constraint_drift,note\n";
   for (const Row& r : rows) {
     out << r.system << ',' << r.solver << ',' << r.param << ',' << fmt(r.value, "%.6g") << ',';
     if (r.skipped) {
-      out << ",,,,,skipped," << '"' << r.note << '"' << '\n';
+      out << ",,,,,skipped,," << '"' << r.note << '"' << '\n';
       continue;
     }
     out << r.steps << ',' << r.evaluations << ',' << fmt(r.error.atT, "%.6e") << ','
         << fmt(r.error.rms, "%.6e") << ',' << fmt(r.secondsPerSimSecond, "%.6e") << ','
-        << (r.diverged ? 1 : 0) << ',' << '"' << r.note << '"' << '\n';
+        << (r.diverged ? 1 : 0) << ',' << fmt(r.drift, "%.6e") << ',' << '"' << r.note << '"'
+        << '\n';
   }
 }
 
@@ -533,19 +564,26 @@ void writeMarkdown(const std::string& path, const std::vector<Case>& cases,
     const Case& c = cases[i];
     out << "## " << c.name << "\n\n"
         << c.description << "; T = " << c.T << " s. Reference: " << refs[i].how << ".\n\n"
-        << "| solver | setting | steps | evalF | error at T | RMS error | s per sim s | "
-           "diverged |\n|---|---|---|---|---|---|---|---|\n";
+        << (c.rigid ? "The largest |C| is the rigid constraints' drift at the samples (a3's "
+                      "steppers project after each step; the peers step evalF alone).\n\n"
+                    : "")
+        << "| solver | setting | steps | evalF | error at T | RMS error |"
+        << (c.rigid ? " largest \\|C\\| |" : "")
+        << " s per sim s | diverged |\n|---|---|---|---|---|---|" << (c.rigid ? "---|" : "")
+        << "---|---|\n";
     for (const Row& r : rows) {
       if (r.system != c.name) continue;
       if (r.skipped) {
-        out << "| `" << r.solver << "` | | | | | | | " << r.note << " |\n";
+        out << "| `" << r.solver << "` | | | | | |" << (c.rigid ? " |" : "") << " | " << r.note
+            << " |\n";
         continue;
       }
       out << "| `" << r.solver << "` | " << setting(r) << " | " << r.steps << " | " << r.evaluations
           << " | " << (r.diverged ? "-" : fmt(r.error.atT, "%.2e")) << " | "
-          << (r.diverged ? "-" : fmt(r.error.rms, "%.2e")) << " | " << fmt(r.secondsPerSimSecond)
-          << " | " << (r.diverged ? "**diverged**" : "") << (r.note.empty() ? "" : " " + r.note)
-          << " |\n";
+          << (r.diverged ? "-" : fmt(r.error.rms, "%.2e")) << " | ";
+      if (c.rigid) out << (r.diverged ? "-" : fmt(r.drift, "%.1e")) << " | ";
+      out << fmt(r.secondsPerSimSecond) << " | " << (r.diverged ? "**diverged**" : "")
+          << (r.note.empty() ? "" : " " + r.note) << " |\n";
     }
     out << "\n";
   }
@@ -675,7 +713,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", outDir, "directory for the CSV, the Markdown report and the figures");
   app.add_option("--csv", csvPath, "CSV file (default: OUT/work_precision.csv)");
   app.add_option("--plot-dir", plotDir, "where gnuplot scripts and data go (default: OUT)");
-  app.add_option("--systems", only, "only these systems (simple pendulum chain cloth15 cloth64)");
+  app.add_option("--systems", only,
+                 "only these systems (simple pendulum chain cloth15 cloth64 bead double-pendulum "
+                 "rope)");
   app.add_flag("--png", png, "run gnuplot to draw OUT/<system>.png");
   app.add_flag("--check", check, "fail unless the observed orders on simple match the theory");
   try {
@@ -707,8 +747,8 @@ int main(int argc, char** argv) {
     cases.push_back(c);
   }
   if (cases.empty()) {
-    std::cerr << "a3-work-precision: no such system; expected simple, pendulum, chain, cloth15 "
-                 "or cloth64\n";
+    std::cerr << "a3-work-precision: no such system; expected simple, pendulum, chain, cloth15, "
+                 "cloth64, bead, double-pendulum or rope\n";
     return 2;
   }
   if (s.smoke)

@@ -353,6 +353,14 @@ Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
                                 ") needs a mechanical system (particles with masses and "
                                 "forces); system '" +
                                 std::string(made.system->name()) + "' is not one");
+  const auto* mech = dynamic_cast<const MechanicalSystem*>(made.system.get());
+  if (!stepper->rigidConstraints && mech && !mech->rigidConstraints().empty())
+    throw std::invalid_argument(
+        "solver " + std::string(1, stepper->letter) + " (" + std::string(stepper->name) +
+        ") cannot step rigid constraints (it has no Jacobian of their "
+        "force); system '" +
+        std::string(made.system->name()) + "' has " +
+        std::to_string(mech->rigidConstraints().list().size()) + ": use solver r, a, t, e or v");
   if (camera) *camera = made.camera;
   return Simulation(std::move(made.system), std::move(solver), opts.h);
 }

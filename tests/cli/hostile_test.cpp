@@ -515,6 +515,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"PngReason", "r --steps 1 --png /nonexistent-dir/x.png",
              "'/nonexistent-dir/x.png': No such file or directory"},
         Case{"SolverNeedsMechanical", "i --system simple --steps 1", "needs a mechanical system"},
+        Case{"SolverCannotStepRigidConstraints", "i --system rope --steps 1",
+             "solver i (ImplicitEuler) cannot step rigid constraints"},
         Case{"ControlCharactersInTheSolver", "\"$(printf 'r\\001')\" --steps 1",
              "unknown solver 'r\\x01'"}),
     caseName);

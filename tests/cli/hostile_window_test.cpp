@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "a3/scene_registry.h"
 #include "a3/stepper_registry.h"
 #include "image.h"
 #include "run_command.h"
@@ -50,15 +51,25 @@ TEST(HostileWindow, EverySolverOnASceneItCannotStepIsRefusedNotAborted) {
     } else {
       EXPECT_EQ(r.status, 0) << s.letter << ": " << r.out;
     }
+    // A scene of rigid constraints: a solver that cannot step them says so before the window.
+    const Result bead = window(std::string(1, s.letter) + " --system bead --quit-after 3");
+    if (s.rigidConstraints) {
+      EXPECT_EQ(bead.status, 0) << s.letter << ": " << bead.out;
+    } else {
+      EXPECT_EQ(bead.status, 2) << s.letter << ": " << bead.out;
+      EXPECT_TRUE(contains(bead.out, "cannot step rigid constraints")) << bead.out;
+    }
   }
 }
 
 TEST(HostileWindow, CyclingIntoASceneTheSolverCannotStepPassesOverIt) {
   // From the cloth, `t` reaches every scene, the simple one included.
   std::string keys;
-  for (int k = 0; k < 12; ++k) keys += "t ";
+  const int presses = static_cast<int>(scenes().size());
+  for (int k = 0; k < presses; ++k) keys += "t ";
   for (const char* solver : {"i", "v"}) {
-    const Result r = window(std::string(solver) + " --keys \"" + keys + "\" --quit-after 14");
+    const Result r = window(std::string(solver) + " --keys \"" + keys + "\" --quit-after " +
+                            std::to_string(presses + 2));
     EXPECT_EQ(r.status, 0) << solver << ": " << r.out;
   }
 }
