@@ -339,7 +339,15 @@ std::unique_ptr<TimeStepper> makeStepper(const Options& opts) {
   return solver;
 }
 
-Scene makeScene(const Options& opts) { return buildScene(opts.spec); }
+Scene makeScene(const Options& opts) {
+  try {
+    return buildScene(opts.spec);
+  } catch (const std::invalid_argument& e) {
+    // What the file asks for cannot be built (a rod of length 0): say which file.
+    if (opts.sceneFile.empty()) throw;
+    throw std::invalid_argument(printable(opts.sceneFile, 1024) + ": " + e.what());
+  }
+}
 
 Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
   const StepperInfo* stepper = findStepper(opts.solver);

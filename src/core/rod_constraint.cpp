@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "a3/constraint_type.h"
 #include "a3/mechanical_system.h"
@@ -103,6 +104,10 @@ const ConstraintType& rodConstraintType() {
         const Eigen::Vector3d end = p.other >= 0 ? s.initialPosition(p.other) : p.point;
         double length = p.length;
         if (length == 0) length = (s.initialPosition(p.particle) - end).norm();
+        if (length == 0)
+          throw std::invalid_argument(
+              "particle " + std::to_string(p.particle) +
+              " starts where the rod's other end is, so its length is 0; give a \"length\"");
         if (p.other >= 0)
           s.addRigidConstraint(std::make_unique<RodConstraint>(p.particle, p.other, length));
         else

@@ -1,5 +1,7 @@
 #include "a3/scene_builder.h"
 
+#include <string>
+
 #include "a3/drift_control.h"
 #include "a3/mechanical_system.h"
 #include "a3/sphere_collider.h"
@@ -23,8 +25,16 @@ Scene buildScene(const SceneSpec& spec) {
   }
   if (!spec.name.empty()) mech->rename(spec.name);
   for (const EffectSpec& effect : spec.effects) effect.type->apply(*mech, effect.params);
-  // RigidConstraints::add refuses a particle the system does not have.
-  for (const ConstraintSpec& c : spec.constraints) c.type->apply(*mech, c.params);
+  // A constraint refuses what it cannot hold (a rod of length 0); the message says which.
+  for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+    const ConstraintSpec& c = spec.constraints[k];
+    try {
+      c.type->apply(*mech, c.params);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("constraints[" + std::to_string(k) + "] (" +
+                                  std::string(c.type->name) + "): " + e.what());
+    }
+  }
   controlDrift(*mech, spec.drift);
   // Start on the constraint set (a particle that begins inside the sphere is pushed out).
   scene.system->projectState();

@@ -76,6 +76,16 @@ TEST(SceneCli, BadSceneFileExitsTwoNamingTheFileAndTheField) {
       << r.out;
 }
 
+TEST(SceneCli, AConstraintThatCannotBeBuiltExitsTwoNamingTheFileAndTheEntry) {
+  const std::string path = tempPath("bad-rod.json");
+  writeFile(path, R"({"system": {"type": "chain"},
+    "constraints": [{"type": "rod", "particle": 0, "point": [0, 1, 0]}]})");
+  const Result r = runHeadless("r --scene " + path + " --steps 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(path + ": constraints[0] (rod): particle 0 starts where"), std::string::npos)
+      << r.out;
+}
+
 TEST(SceneCli, SyntaxErrorGivesLineAndColumn) {
   const std::string path = tempPath("bad-syntax.json");
   writeFile(path, "{\n  \"system\": {\"type\": \"cloth\"\n}\n");

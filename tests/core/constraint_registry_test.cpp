@@ -189,6 +189,22 @@ TEST(ConstraintRegistry, BadEntriesNameTheFileTheFieldAndWhatWasExpected) {
             std::string::npos);
 }
 
+TEST(ConstraintRegistry, AConstraintTheBuilderRefusesIsNamedByItsPlaceInTheList) {
+  // Particle 0 of the chain starts at (0, 1, 0): a rod from there to there has no length.
+  const SceneSpec spec = parseScene(R"({"system": {"type": "chain"}, "constraints": [
+      {"type": "plane", "particle": 1},
+      {"type": "rod", "particle": 0, "point": [0, 1, 0]}]})",
+                                    "t.json");
+  try {
+    buildScene(spec);
+    FAIL() << "built";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("constraints[1] (rod): particle 0 starts where"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // The built-in scenes of the demonstrations step bit for bit like their make functions with
 // the same drift control.
 TEST(ConstraintRegistry, TheDemonstrationScenesAreTheirMakeFunctions) {
