@@ -11,6 +11,17 @@ namespace a3 {
 
 struct SystemType;
 
+/// Baraff and Witkin's triangle model of the cloth (a3/triangle_stretch_shear.h,
+/// a3/triangle_bend.h) in physical units, so that n changes the resolution only: the sheet's
+/// stretch and shear stiffness per unit area (N/m), its bending stiffness (N m) and the
+/// dampers' time constant (k_d = damping × k). A stiffness of 0 creates no term.
+struct ClothTriangleParams {
+  double stretch = 1000.0;
+  double shear = 100.0;
+  double bend = 0.002;
+  double damping = 0.01;
+};
+
 /// How the cloth starts: flat in the x–z plane (it falls and swings down) or hanging in x–y.
 enum class ClothPlane { kHorizontal, kVertical };
 
@@ -42,6 +53,8 @@ struct ClothParams {
   std::optional<std::vector<std::array<int, 2>>> pins;
   /// Provot's strain limiting on the structural and shear springs, when given.
   std::optional<StrainLimitParams> strainLimit = StrainLimitParams{};
+  /// The triangle model, when given (beside or instead of the springs).
+  std::optional<ClothTriangleParams> triangles;
 
   /// The first cloth of this project: springs 5 times stiffer (40, 20, 10), no dampers, no
   /// strain limit. Stable under the explicit solvers only at small steps (RK4 below 0.0135,

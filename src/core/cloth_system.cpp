@@ -2,10 +2,14 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "a3/gravity.h"
 #include "a3/springs.h"
 #include "a3/system_type.h"
+#include "a3/triangle_bend.h"
+#include "a3/triangle_stretch_shear.h"
 #include "a3/viscous_drag.h"
 #include "lattice_springs_effect.h"
 
@@ -84,6 +88,29 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
       triangles.emplace_back(indexOf(i, j), indexOf(i + 1, j), indexOf(i + 1, j + 1));
     }
   }
+  if (p.triangles) {
+    const ClothTriangleParams& t = *p.triangles;
+    for (const auto& [field, value] : {std::pair<const char*, double>{"stretch", t.stretch},
+                                       {"shear", t.shear},
+                                       {"bend", t.bend},
+                                       {"damping", t.damping}})
+      if (!(value >= 0.0) || !std::isfinite(value))
+        throw std::invalid_argument(std::string("cloth triangles: ") + field + ": found " +
+                                    std::to_string(value) + ", expected a finite number >= 0");
+    // The rest (u, v) of particle (i, j) is (j, i) × spacing: the grid as it was woven (not
+    // scaled by restLengthScale, which belongs to the springs).
+    Eigen::Matrix2Xd uv(2, n * n);
+    Eigen::Matrix3Xd rest(3, n * n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        uv.col(indexOf(i, j)) = Eigen::Vector2d(j * spacing, i * spacing);
+        rest.col(indexOf(i, j)) = initialPosition(indexOf(i, j));
+      }
+    if (t.stretch != 0 || t.shear != 0)
+      addEffect(
+          std::make_unique<TriangleStretchShear>(triangles, uv, t.stretch, t.shear, t.damping));
+    if (t.bend != 0) addEffect(std::make_unique<TriangleBend>(triangles, rest, t.bend, t.damping));
+  }
   setSurface(std::move(triangles));
   finalize();
 }
@@ -121,6 +148,14 @@ const SystemType& clothSystemType() {
                f.positive("max", p.strainLimit->max);
                f.integer("iterations", p.strainLimit->iterations, 1, 1000);
                f.boolean("shear", p.strainLimit->shear);
+             }},
+            {"triangles", p.triangles.has_value(), [&p] { p.triangles.reset(); },
+             [&p](SceneFields& f) {
+               if (f.reading()) p.triangles = ClothTriangleParams{};
+               f.nonNegative("stretch", p.triangles->stretch);
+               f.nonNegative("shear", p.triangles->shear);
+               f.nonNegative("bend", p.triangles->bend);
+               f.nonNegative("damping", p.triangles->damping);
              }}};
       },
       [](const std::any& a) -> std::unique_ptr<ParticleSystem> {

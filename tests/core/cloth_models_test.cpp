@@ -1,0 +1,139 @@
+// The cloth built on Baraff and Witkin's triangles: the scene's effects, stability of a stiff
+// sheet under implicit Euler at a large step, and its hanging shape converging with the grid.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "a3/cloth_system.h"
+#include "a3/implicit_euler.h"
+#include "a3/simulation.h"
+#include "a3/springs.h"
+#include "a3/triangle_bend.h"
+#include "a3/triangle_stretch_shear.h"
+
+namespace a3 {
+namespace {
+
+ClothParams triangleCloth(int n, const ClothTriangleParams& t = {}) {
+  ClothParams p;
+  p.n = n;
+  p.kStructural = p.kShear = p.kFlex = p.damping = 0;
+  p.strainLimit.reset();
+  p.triangles = t;
+  return p;
+}
+
+// The largest strain along u or v of the cloth's triangles.
+double largestStrain(const ClothSystem& c) {
+  const TriangleStretchShear* t = c.find<TriangleStretchShear>();
+  double worst = 0.0;
+  const ConstPoints x = positions(c.state());
+  for (int k = 0; k < t->size(); ++k) {
+    const Eigen::Vector3d s = t->strains(x, k);
+    worst = std::max({worst, s[0], s[1]});
+  }
+  return worst;
+}
+
+TEST(ClothModels, TheTrianglesAreEffectsOnlyWhenAsked) {
+  const ClothSystem springs{ClothParams{}};
+  EXPECT_EQ(springs.find<TriangleStretchShear>(), nullptr);
+  EXPECT_EQ(springs.find<TriangleBend>(), nullptr);
+  const ClothSystem triangles(triangleCloth(10));
+  EXPECT_EQ(triangles.find<Springs>(), nullptr);
+  ASSERT_NE(triangles.find<TriangleStretchShear>(), nullptr);
+  EXPECT_EQ(triangles.find<TriangleStretchShear>()->size(), 2 * 9 * 9);
+  ASSERT_NE(triangles.find<TriangleBend>(), nullptr);
+  // Interior edges: 9 × 9 diagonals, 2 × 9 × 8 between cells.
+  EXPECT_EQ(triangles.find<TriangleBend>()->size(), 81 + 144);
+  ClothParams both = triangleCloth(10, {500, 50, 0, 0});
+  both.kStructural = 8;
+  const ClothSystem mixed(both);
+  EXPECT_NE(mixed.find<Springs>(), nullptr);
+  EXPECT_NE(mixed.find<TriangleStretchShear>(), nullptr);
+  EXPECT_EQ(mixed.find<TriangleBend>(), nullptr);  // bend 0: not created
+}
+
+TEST(ClothModels, RefusesNegativeTriangleParametersNamingTheField) {
+  for (const char* field : {"stretch", "shear", "bend", "damping"}) {
+    ClothTriangleParams t;
+    if (std::string(field) == "stretch") t.stretch = -1;
+    if (std::string(field) == "shear") t.shear = -1;
+    if (std::string(field) == "bend") t.bend = -1;
+    if (std::string(field) == "damping") t.damping = -1;
+    try {
+      ClothSystem c(triangleCloth(5, t));
+      ADD_FAILURE() << field << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(field) + ": found -1"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// A stiff sheet (10,000 N/m: strain under its own weight below 1%) falling from horizontal
+// under implicit Euler at h = 1/30: 20 s without divergence, the energy never above the start.
+TEST(ClothModels, StiffStretchIsStableUnderImplicitEulerAtLargeSteps) {
+  const double h = 1.0 / 30.0;
+  Simulation sim(std::make_unique<ClothSystem>(triangleCloth(15, {10000, 1000, 0.002, 0.01})),
+                 std::make_unique<ImplicitEuler>(), h);
+  const ClothSystem& cloth = static_cast<const ClothSystem&>(sim.system());
+  const double start = cloth.energy(cloth.state(), cloth.time());
+  for (int k = 0; k < 600; ++k) {
+    ASSERT_EQ(sim.advance(1), 1) << "step " << k;
+    ASSERT_FALSE(cloth.findDivergence(cloth.state())) << "step " << k;
+    ASSERT_LE(cloth.energy(cloth.state(), cloth.time()), start + 1e-9) << "step " << k;
+  }
+  EXPECT_LT(largestStrain(cloth), 0.01);
+  // It has fallen and hangs: its centre is far below the pins.
+  EXPECT_LT(positions(cloth.state())(1, cloth.indexOf(7, 7)), 0.5);
+}
+
+// Pinned along 0.25 of row 0 at each corner (a clip of fixed physical size: a single pinned
+// particle is a point load, under which a continuous sheet's strain, and so its sag, grows
+// without bound as the grid is refined).
+ClothParams clipped(ClothParams p) {
+  const double spacing = p.width / (p.n - 1);
+  std::vector<std::array<int, 2>> pins;
+  for (int j = 0; j < p.n; ++j)
+    if (j * spacing <= 0.25 + 1e-9 || (p.n - 1 - j) * spacing <= 0.25 + 1e-9)
+      pins.push_back({0, j});
+  p.pins = pins;
+  return p;
+}
+
+// The centre particle's sag below the pins after the cloth has come to rest: implicit Euler
+// at h = 1/30, 6 s (the sag then changes by less than 1e-5).
+double restingSag(const ClothParams& p) {
+  Simulation sim(std::make_unique<ClothSystem>(p), std::make_unique<ImplicitEuler>(), 1.0 / 30.0);
+  sim.advance(180);
+  const ClothSystem& cloth = static_cast<const ClothSystem&>(sim.system());
+  return p.origin.y() - positions(cloth.state())(1, cloth.indexOf(p.n / 2, p.n / 2));
+}
+
+// The same sheet at n = 9, 17, 33 (spacings 1/4, 1/8, 1/16): the triangle model's
+// parameters are physical, so the resting sag converges; measured, each difference is about
+// 0.6 times the one before (1.0138, 1.0155, 1.0166 below the pins: the ends of the clips
+// concentrate the strain as r^(-1/2), which slows the convergence below linear). The spring cloth's
+// sag (with its strain limit) moves further at each refinement instead.
+TEST(ClothModels, HangingShapeConvergesWithTheGridForTrianglesNotForSprings) {
+  double tri[3], spr[3];
+  for (int k = 0; k < 3; ++k) {
+    const int n = (8 << k) + 1;
+    tri[k] = restingSag(clipped(triangleCloth(n)));
+    ClothParams springs;
+    springs.n = n;
+    spr[k] = restingSag(clipped(springs));
+  }
+  const double d1 = tri[1] - tri[0], d2 = tri[2] - tri[1];
+  EXPECT_LE(std::abs(d2), 0.7 * std::abs(d1)) << tri[0] << " " << tri[1] << " " << tri[2];
+  EXPECT_GT(std::abs(spr[2] - spr[1]), std::abs(spr[1] - spr[0]))
+      << spr[0] << " " << spr[1] << " " << spr[2];
+}
+
+}  // namespace
+}  // namespace a3
