@@ -35,6 +35,9 @@ class ForceJacobian {
   void addPairDx(int i, int j, const Eigen::Matrix3d& K);
   /// The same for ∂F/∂v of a pair force F_i = g(v_i - v_j), F_j = -F_i (a damper).
   void addPairDv(int i, int j, const Eigen::Matrix3d& D);
+  /// For an effect whose Jacobians are symmetric, both blocks of a pair with one look-up:
+  /// ∂F_i/∂x_j += K and, for j != i, ∂F_j/∂x_i += Kᵀ; with D, the same for ∂F/∂v.
+  void addSymmetric(int i, int j, const Eigen::Matrix3d& K, const Eigen::Matrix3d* D = nullptr);
 
   int particles() const { return n_; }
   /// Blocks of row i are rowBegin(i) … rowEnd(i)-1; column(k) is the particle j of block k.

@@ -113,4 +113,22 @@ void ForceJacobian::addPairDv(int i, int j, const Eigen::Matrix3d& D) {
   addDv(j, i, -D);
 }
 
+void ForceJacobian::addSymmetric(int i, int j, const Eigen::Matrix3d& K, const Eigen::Matrix3d* D) {
+  if (recording_) {
+    recorded_.push_back({i, j, D != nullptr});
+    if (i != j) recorded_.push_back({j, i, D != nullptr});
+    return;
+  }
+  const int ij = slot(i, j);
+  const int ji = i == j ? ij : mirror_[ij] >= 0 ? mirror_[ij] : slot(j, i);
+  dx_[ij] += K;
+  if (i != j) dx_[ji] += K.transpose();
+  if (!D) return;
+  if (dvSlot_[ij] < 0 || dvSlot_[ji] < 0)
+    throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " + std::to_string(j) +
+                           ") has no recorded velocity part");
+  dv_[dvSlot_[ij]] += *D;
+  if (i != j) dv_[dvSlot_[ji]] += D->transpose();
+}
+
 }  // namespace a3

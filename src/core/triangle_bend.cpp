@@ -159,21 +159,20 @@ double TriangleBend::potentialEnergy(ConstPoints x, double) const {
 void TriangleBend::addJacobians(ConstPoints x, ConstPoints, double, ForceJacobian& J) const {
   const bool damped = damping_ != 0;
   if (J.recording()) {
+    const Eigen::Matrix3d zero = Eigen::Matrix3d::Zero();
     for (const Hinge& h : hinge_)
       for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-          J.addDx(h.p[i], h.p[j], Eigen::Matrix3d::Zero());
-          if (damped) J.addDv(h.p[i], h.p[j], Eigen::Matrix3d::Zero());
-        }
+        for (int j = i; j < 4; ++j) J.addSymmetric(h.p[i], h.p[j], zero, damped ? &zero : nullptr);
     return;
   }
+  // Blocks (i, j), j >= i; (j, i) is the transpose.
   for (const Hinge& h : hinge_) {
     const Angle A = angleOf(h.p, x);
     for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        const Eigen::Matrix3d gg = A.g[i] * A.g[j].transpose();
-        J.addDx(h.p[i], h.p[j], -h.k * gg);
-        if (damped) J.addDv(h.p[i], h.p[j], -damping_ * h.k * gg);
+      for (int j = i; j < 4; ++j) {
+        const Eigen::Matrix3d K = -h.k * (A.g[i] * A.g[j].transpose());
+        const Eigen::Matrix3d D = damping_ * K;
+        J.addSymmetric(h.p[i], h.p[j], K, damped ? &D : nullptr);
       }
   }
 }

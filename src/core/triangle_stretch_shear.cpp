@@ -136,12 +136,10 @@ void TriangleStretchShear::addJacobians(ConstPoints x, ConstPoints, double,
                                         ForceJacobian& J) const {
   const bool damped = damping_ != 0;
   if (J.recording()) {
+    const Eigen::Matrix3d zero = Eigen::Matrix3d::Zero();
     for (const Triangle& T : tri_)
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          J.addDx(T.p[i], T.p[j], Eigen::Matrix3d::Zero());
-          if (damped) J.addDv(T.p[i], T.p[j], Eigen::Matrix3d::Zero());
-        }
+        for (int j = i; j < 3; ++j) J.addSymmetric(T.p[i], T.p[j], zero, damped ? &zero : nullptr);
     return;
   }
   const bool exact = jacobian_ == TriangleJacobian::kExact;
@@ -164,15 +162,15 @@ void TriangleStretchShear::addJacobians(ConstPoints x, ConstPoints, double,
     const double shearC = kShear_ * a * F.wu.dot(F.wv);  // k_s C_s
     Eigen::Vector3d g[3];
     for (int c = 0; c < 3; ++c) g[c] = a * (T.du[c] * F.wv + T.dv[c] * F.wu);
+    // Blocks (i, j), j >= i; (j, i) is the transpose.
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
+      for (int j = i; j < 3; ++j) {
         const Eigen::Matrix3d gg = kh * g[i] * g[j].transpose();
         Eigen::Matrix3d K = T.du[i] * T.du[j] * Mu + T.dv[i] * T.dv[j] * Mv + gg;
         if (exact) K += shearC * (T.du[i] * T.dv[j] + T.dv[i] * T.du[j]) * I;
-        J.addDx(T.p[i], T.p[j], -K);
-        if (damped)
-          J.addDv(T.p[i], T.p[j],
-                  -damping_ * (T.du[i] * T.du[j] * Du + T.dv[i] * T.dv[j] * Dv + gg));
+        const Eigen::Matrix3d D =
+            -damping_ * (T.du[i] * T.du[j] * Du + T.dv[i] * T.dv[j] * Dv + gg);
+        J.addSymmetric(T.p[i], T.p[j], -K, damped ? &D : nullptr);
       }
   }
 }

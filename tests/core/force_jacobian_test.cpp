@@ -140,5 +140,32 @@ TEST(ForceJacobian, VelocityPartOnlyWhereRecorded) {
   EXPECT_EQ(J.dx(k01), Eigen::Matrix3d::Zero());
 }
 
+// addSymmetric writes a block and its mirror (the transpose) with one look-up, and the velocity
+// parts only when given.
+TEST(ForceJacobian, SymmetricPairsWriteBothBlocks) {
+  ForceJacobian J;
+  J.beginPattern(3);
+  J.addSymmetric(0, 2, Eigen::Matrix3d::Zero());
+  const Eigen::Matrix3d zero = Eigen::Matrix3d::Zero();
+  J.addSymmetric(1, 2, zero, &zero);
+  J.addSymmetric(1, 1, zero, &zero);
+  J.endPattern();
+  EXPECT_EQ(J.find(0, 1), -1);
+  Eigen::Matrix3d K;
+  K << 1, 2, 3, 4, 5, 6, 7, 8, 9;
+  J.addSymmetric(0, 2, K);
+  J.addSymmetric(1, 2, K, &K);
+  J.addSymmetric(1, 1, K, &K);
+  EXPECT_EQ(J.dx(J.find(0, 2)), K);
+  EXPECT_EQ(J.dx(J.find(2, 0)), K.transpose());
+  EXPECT_FALSE(J.hasDv(J.find(0, 2)));
+  EXPECT_EQ(J.dv(J.find(1, 2)), K);
+  EXPECT_EQ(J.dv(J.find(2, 1)), K.transpose());
+  EXPECT_EQ(J.dx(J.find(1, 1)), K);  // a diagonal block once, not with its transpose
+  EXPECT_EQ(J.dv(J.find(1, 1)), K);
+  EXPECT_THROW(J.addSymmetric(0, 2, K, &K), std::logic_error);
+  EXPECT_THROW(J.addSymmetric(0, 1, K), std::logic_error);
+}
+
 }  // namespace
 }  // namespace a3
