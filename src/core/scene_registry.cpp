@@ -134,6 +134,27 @@ SceneSpec stiffClothScene(const SceneOptions& o) {
   return s;
 }
 
+SceneSpec clothBwScene(const SceneOptions& o) {
+  SceneSpec s = clothScene(o);
+  s.name = "cloth-bw";
+  s.description =
+      "the cloth as Baraff and Witkin's triangles (stretch, shear, bend) instead of springs";
+  ClothParams p;
+  p.n = clothSize(o);
+  p.kStructural = p.kShear = p.kFlex = p.damping = 0;
+  p.strainLimit.reset();
+  p.triangles = ClothTriangleParams{};
+  s.system = p;
+  s.solver = 'i';
+  s.stepSize = 1.0 / 60.0;
+  // Measured at n = 15 over 10 s with the swing on, by the bisection make stability uses (the
+  // stability suite checks each against runs at 0.8 and 1.5 times it). The dampers' fastest
+  // decay rate sets them all: 2 / |λ| for e, t and v, 2.785 / |λ| for RK4.
+  s.stableSteps.clear();
+  if (p.n == 15) s.stableSteps = {{'e', 1.85e-4}, {'t', 1.85e-4}, {'r', 2.55e-4}, {'v', 1.85e-4}};
+  return s;
+}
+
 template <SceneSpec (*Spec)(const SceneOptions&)>
 Scene make(const SceneOptions& o) {
   return buildScene(Spec(o));
@@ -152,6 +173,8 @@ const std::vector<SceneInfo>& scenes() {
       {"jelly", "a wobbly 3-D lattice on the floor", jellyScene, make<jellyScene>},
       {"stiff-cloth", "springs 100x stiffer (implicit Euler)", stiffClothScene,
        make<stiffClothScene>},
+      {"cloth-bw", "triangles instead of springs (implicit Euler)", clothBwScene,
+       make<clothBwScene>},
   };
   return table;
 }

@@ -58,6 +58,21 @@ TEST_P(NoAllocation, InASimulationStepWithTheSwingOn) {
   EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
 }
 
+// The cloth of Baraff and Witkin's triangles (stretch, shear and bend with their dampers).
+TEST_P(NoAllocation, InTakeStepOnTheTriangleCloth) {
+  ClothParams p;
+  p.kStructural = p.kShear = p.kFlex = p.damping = 0;
+  p.strainLimit.reset();
+  p.triangles = ClothTriangleParams{};
+  ClothSystem cloth(p);
+  auto stepper = findStepper(GetParam())->make();
+  const double h = 1e-4;
+  for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);  // sizes the scratch buffers
+  const long before = gAllocations.load();
+  for (int k = 0; k < 20; ++k) stepper->takeStep(cloth, h);
+  EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
+}
+
 // A step whose linear solve gives up records why without allocating; the message is written
 // when asked, after the step.
 TEST(NoAllocation, WhenTheImplicitSolveStopsShort) {

@@ -43,6 +43,7 @@ const GoldenCase kCases[] = {
     {"drape", 300, false, "drape.png"},
     {"jelly", 200, false, "jelly.png"},
     {"stiff-cloth", 30, false, "stiff-cloth.png"},
+    {"cloth-bw", 200, false, "cloth-bw.png"},
 };
 
 std::string goldenPath(const char* file) { return std::string(A3_GOLDEN_DIR) + "/" + file; }

@@ -1,10 +1,12 @@
 // The stable steps the built-in scenes quote (SceneSpec::stableSteps, from make stability) are
 // true: at 0.8 times the quoted step each solver keeps its scene, at 1.5 times it loses it.
-// Lost means the divergence check fires or a structural or shear spring stretches beyond twice
-// its rest length, the criterion the measurement used; the cloth swings from t = 2 s to 10 s.
+// Lost means the divergence check fires or a structural or shear spring (or a triangle, along u
+// or v) stretches beyond twice its rest length, the criterion the measurement used; the cloth
+// swings from t = 2 s to 10 s.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "a3/simulation.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"
+#include "a3/triangle_stretch_shear.h"
 
 namespace a3 {
 namespace {
@@ -39,6 +42,14 @@ double worstStretch(const MechanicalSystem& sys) {
   const Springs* s = sys.find<Springs>();
   const ConstPoints x = positions(sys.state());
   double worst = 0;
+  if (!s) {  // a cloth of triangles: their strain along u and v
+    const TriangleStretchShear* t = sys.find<TriangleStretchShear>();
+    for (int k = 0; k < t->size(); ++k) {
+      const Eigen::Vector3d strain = t->strains(x, k);
+      worst = std::max({worst, strain[0], strain[1]});
+    }
+    return worst;
+  }
   for (int q = 0; q < s->size(); ++q)
     if (s->kind(q) != SpringKind::kFlex)
       worst =
