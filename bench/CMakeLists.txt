@@ -11,6 +11,10 @@ target_link_libraries(a3-work-precision PRIVATE a3_core Boost::headers CLI11::CL
 add_executable(a3-constraint-drift constraint_drift.cpp)
 target_link_libraries(a3-constraint-drift PRIVATE a3_core CLI11::CLI11)
 
+# The cloth models side by side: springs, springs + strain limit, triangles (docs/cloth-models.md).
+add_executable(a3-cloth-models cloth_models.cpp)
+target_link_libraries(a3-cloth-models PRIVATE a3_core CLI11::CLI11)
+
 # One executable per micro_*.cpp: a3-micro-<name>.
 file(GLOB A3_MICRO_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro_*.cpp)
 foreach(source ${A3_MICRO_BENCHMARKS})
