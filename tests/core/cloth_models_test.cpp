@@ -106,31 +106,48 @@ ClothParams clipped(ClothParams p) {
   return p;
 }
 
-// The centre particle's sag below the pins after the cloth has come to rest: implicit Euler
-// at h = 1/30, 6 s (the sag then changes by less than 1e-5).
-double restingSag(const ClothParams& p) {
+// The centre particle's sag below the pins after the cloth has come to rest (implicit Euler at
+// h = 1/30, 6 s: the sag then changes by less than 1e-5), and the triangles' mean strain along
+// u and v then (0 without triangles).
+struct Rest {
+  double sag, meanStrain;
+};
+Rest atRest(const ClothParams& p) {
   Simulation sim(std::make_unique<ClothSystem>(p), std::make_unique<ImplicitEuler>(), 1.0 / 30.0);
   sim.advance(180);
   const ClothSystem& cloth = static_cast<const ClothSystem&>(sim.system());
-  return p.origin.y() - positions(cloth.state())(1, cloth.indexOf(p.n / 2, p.n / 2));
+  const ConstPoints x = positions(cloth.state());
+  double mean = 0.0;
+  if (const TriangleStretchShear* t = cloth.find<TriangleStretchShear>()) {
+    for (int k = 0; k < t->size(); ++k) mean += t->strains(x, k).head<2>().sum();
+    mean /= 2 * t->size();
+  }
+  return {p.origin.y() - x(1, cloth.indexOf(p.n / 2, p.n / 2)), mean};
 }
 
 // The same sheet at n = 9, 17, 33 (spacings 1/4, 1/8, 1/16): the triangle model's
-// parameters are physical, so the resting sag converges; measured, each difference is about
-// 0.6 times the one before (1.0138, 1.0155, 1.0166 below the pins: the ends of the clips
-// concentrate the strain as r^(-1/2), which slows the convergence below linear). The spring cloth's
-// sag (with its strain limit) moves further at each refinement instead.
+// parameters are physical, so the mean strain is the same at every n and the resting sag
+// converges; measured, each difference of the sag is about 0.6 times the one before (1.0138,
+// 1.0155, 1.0166 below the pins: the ends of the clips concentrate the strain as r^(-1/2),
+// which slows the convergence below linear). The spring cloth's sag (with its strain limit)
+// moves further at each refinement instead.
 TEST(ClothModels, HangingShapeConvergesWithTheGridForTrianglesNotForSprings) {
-  double tri[3], spr[3];
+  Rest tri[3];
+  double spr[3];
   for (int k = 0; k < 3; ++k) {
     const int n = (8 << k) + 1;
-    tri[k] = restingSag(clipped(triangleCloth(n)));
+    tri[k] = atRest(clipped(triangleCloth(n)));
     ClothParams springs;
     springs.n = n;
-    spr[k] = restingSag(clipped(springs));
+    spr[k] = atRest(clipped(springs)).sag;
   }
-  const double d1 = tri[1] - tri[0], d2 = tri[2] - tri[1];
-  EXPECT_LE(std::abs(d2), 0.7 * std::abs(d1)) << tri[0] << " " << tri[1] << " " << tri[2];
+  const double d1 = tri[1].sag - tri[0].sag, d2 = tri[2].sag - tri[1].sag;
+  EXPECT_LE(std::abs(d2), 0.7 * std::abs(d1))
+      << tri[0].sag << " " << tri[1].sag << " " << tri[2].sag;
+  EXPECT_GT(tri[0].meanStrain, 1e-4);
+  for (int k = 1; k < 3; ++k)
+    EXPECT_NEAR(tri[k].meanStrain, tri[0].meanStrain, 0.05 * tri[0].meanStrain)
+        << "n = " << (8 << k) + 1;
   EXPECT_GT(std::abs(spr[2] - spr[1]), std::abs(spr[1] - spr[0]))
       << spr[0] << " " << spr[1] << " " << spr[2];
 }
