@@ -78,6 +78,9 @@ TEST(ClothModels, RefusesNegativeTriangleParametersNamingTheField) {
 // A stiff sheet (10,000 N/m: strain under its own weight below 1%) falling from horizontal
 // under implicit Euler at h = 1/30: 20 s without divergence, the energy never above the start.
 TEST(ClothModels, StiffStretchIsStableUnderImplicitEulerAtLargeSteps) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "600 implicit steps of a stiff cloth: optimized, unsanitized builds";
+#endif
   const double h = 1.0 / 30.0;
   Simulation sim(std::make_unique<ClothSystem>(triangleCloth(15, {10000, 1000, 0.002, 0.01})),
                  std::make_unique<ImplicitEuler>(), h);
@@ -132,6 +135,9 @@ Rest atRest(const ClothParams& p) {
 // which slows the convergence below linear). The spring cloth's sag (with its strain limit)
 // moves further at each refinement instead.
 TEST(ClothModels, HangingShapeConvergesWithTheGridForTrianglesNotForSprings) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "six cloths up to 33 x 33 brought to rest: optimized, unsanitized builds";
+#endif
   Rest tri[3];
   double spr[3];
   for (int k = 0; k < 3; ++k) {

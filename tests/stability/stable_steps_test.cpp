@@ -76,12 +76,15 @@ class QuotedStableStep : public ::testing::TestWithParam<Limit> {};
 
 TEST_P(QuotedStableStep, HoldsBelowAndFailsAbove) {
   const Limit& l = GetParam();
-#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
-  if (l.h < 1e-4) GTEST_SKIP() << "a million steps: optimized, unsanitized builds only";
-#endif
   // The stiff cloth's limits were measured over 2 s (its fast modes explode within a
   // fraction of that), the default cloth's over 10 s with the swing.
   const double duration = l.scene == "stiff-cloth" ? 2.0 : 10.0;
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  if (l.h < 1e-4) GTEST_SKIP() << "a million steps: optimized, unsanitized builds only";
+  // The triangle cloth's limits (tens of thousands of steps of its serial effects).
+  if (duration / (0.8 * l.h) > 20000)
+    GTEST_SKIP() << "over 20,000 steps: optimized, unsanitized builds only";
+#endif
   EXPECT_TRUE(keeps(l, 0.8 * l.h, duration)) << "unstable below the quoted step";
   EXPECT_FALSE(keeps(l, 1.5 * l.h, duration)) << "still stable well above the quoted step";
 }
