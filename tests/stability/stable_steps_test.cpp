@@ -1,10 +1,12 @@
 // The stable steps the built-in scenes quote (SceneSpec::stableSteps, from make stability) are
 // true: at 0.8 times the quoted step each solver keeps its scene, at 1.5 times it loses it.
-// Lost means the divergence check fires or a structural or shear spring stretches beyond twice
-// its rest length, the criterion the measurement used; the cloth swings from t = 2 s to 10 s.
+// Lost means the divergence check fires or a structural or shear spring (or a triangle, along u
+// or v) stretches beyond twice its rest length, the criterion the measurement used; the cloth
+// swings from t = 2 s to 10 s.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "a3/simulation.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"
+#include "a3/triangle_stretch_shear.h"
 
 namespace a3 {
 namespace {
@@ -35,13 +38,21 @@ std::vector<Limit> quotedLimits() {
   return out;
 }
 
-/// The largest stretch of a structural or shear spring (0 without springs: a system of rods
-/// is lost when the divergence check finds a rod broken).
+/// The largest stretch of a structural or shear spring, or of a triangle along u or v (0
+/// without either: a system of rods is lost when the divergence check finds a rod broken).
 double worstStretch(const MechanicalSystem& sys) {
   const Springs* s = sys.find<Springs>();
-  if (!s) return 0.0;
   const ConstPoints x = positions(sys.state());
   double worst = 0;
+  if (!s) {  // a cloth of triangles: their strain along u and v
+    const TriangleStretchShear* t = sys.find<TriangleStretchShear>();
+    if (!t) return 0.0;
+    for (int k = 0; k < t->size(); ++k) {
+      const Eigen::Vector3d strain = t->strains(x, k);
+      worst = std::max({worst, strain[0], strain[1]});
+    }
+    return worst;
+  }
   for (int q = 0; q < s->size(); ++q)
     if (s->kind(q) != SpringKind::kFlex)
       worst =
@@ -68,14 +79,17 @@ class QuotedStableStep : public ::testing::TestWithParam<Limit> {};
 
 TEST_P(QuotedStableStep, HoldsBelowAndFailsAbove) {
   const Limit& l = GetParam();
-#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
-  if (l.h < 1e-4) GTEST_SKIP() << "a million steps: optimized, unsanitized builds only";
-#endif
   // The stiff cloth's limits were measured over 2 s (its fast modes explode within a
   // fraction of that), the default cloth's over 10 s with the swing, the scenes with rigid
   // constraints (make stability's second table) over its 20 s.
   const bool rigid = findScene(l.scene)->spec(SceneOptions{}).hasRigidConstraints();
   const double duration = l.scene == "stiff-cloth" ? 2.0 : rigid ? 20.0 : 10.0;
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  if (l.h < 1e-4) GTEST_SKIP() << "a million steps: optimized, unsanitized builds only";
+  // The triangle cloth's limits (tens of thousands of steps of its serial effects).
+  if (duration / (0.8 * l.h) > 20000)
+    GTEST_SKIP() << "over 20,000 steps: optimized, unsanitized builds only";
+#endif
   EXPECT_TRUE(keeps(l, 0.8 * l.h, duration)) << "unstable below the quoted step";
   EXPECT_FALSE(keeps(l, 1.5 * l.h, duration)) << "still stable well above the quoted step";
 }
