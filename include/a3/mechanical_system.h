@@ -103,11 +103,12 @@ class MechanicalSystem : public ParticleSystem {
   PinOffset pinMotion(double t) const { return swing_.at(t); }
 
   /// F(x, v, t): the sum of every effect's force. Effects that evaluate by particle range
-  /// (effect.h) come first, the particles split over threads when there are enough of them;
-  /// the result is the same, bit for bit, for any thread count. Like evalF, it may run on
-  /// several threads at once: each call that splits starts its own team of threads (OpenMP
-  /// gives every calling thread a team of its own), the effects keep their scratch per thread,
-  /// and the one thing calls share, the threads' rates, only moves the cuts (thread_rates.h).
+  /// (effect.h) come first, the particles split over threads when there are enough of them
+  /// and splitting is measured to pay (ThreadRates::choose); the result is the same, bit for
+  /// bit, for any thread count. Like evalF, it may run on several threads at once: one call
+  /// at a time shares its ranges with the process's helper threads, the others evaluate
+  /// their ranges alone; the effects keep their scratch per thread, and the one thing calls
+  /// share, the threads' rates and the choice, only moves the cuts (thread_rates.h).
   void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
   /// The particle ranges the last forces or evalF call cut the effects that split into: 1 when
   /// it ran on one thread, else the threads it used (tests check that a split happened).
@@ -146,10 +147,11 @@ class MechanicalSystem : public ParticleSystem {
   /// f = F(x, v, t) (forces); with dxdt, evalF but the pins in the same passes over the
   /// particles: dxdt = v and f = M⁻¹F.
   void evaluate(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt) const;
-  /// The effects that split, over `threads` threads; with dxdt, dxdt = v too, and with
-  /// `scale`, f = M⁻¹F.
+  /// The effects that split, in `threads` particle ranges taken by the calling thread and the
+  /// helper threads; with dxdt, dxdt = v too, and with `scale`, f = M⁻¹F; `cold`: each thread
+  /// takes one range (the first split, which sizes every helper's scratch).
   void splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt, int threads,
-                        bool scale) const;
+                        bool scale, bool cold) const;
 
   /// Drawn from a process-wide counter on construction, and for both sides of a move.
   class Id {

@@ -14,6 +14,12 @@ int threadCount();
 /// Sets the limit (clamped to [1, kMaxThreads]); 1 makes every kernel serial.
 void setThreadCount(int n);
 
+/// Whether an evaluation splits whenever threadsFor allows (true), or only when splitting is
+/// measured to pay (false, the default: see ThreadRates::choose). Tests of the split itself
+/// set it. Safe to read and set from any thread.
+bool alwaysSplit();
+void setAlwaysSplit(bool always);
+
 /// Threads worth using for `work` items when one thread should get at least `minPerThread`
 /// of them (threads cost a few microseconds to wake): 1 for small systems.
 int threadsFor(long work, long minPerThread);

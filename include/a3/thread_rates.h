@@ -1,6 +1,6 @@
 #pragma once
-// How fast each thread of a split evaluation works, learned over the evaluations, and the cut
-// of the particles that follows from it.
+// How fast each thread of a split evaluation works, learned over the evaluations, the cut of
+// the particles that follows from it, and whether splitting pays at all.
 
 #include <array>
 #include <atomic>
@@ -23,8 +23,32 @@ class ThreadRates {
   ThreadRates& operator=(ThreadRates&&) noexcept {
     threads_.store(0, std::memory_order_relaxed);
     ranges_.store(1, std::memory_order_relaxed);
+    choiceThreads_.store(0, std::memory_order_relaxed);
     return *this;
   }
+
+  /// Whether one evaluation runs split, and whether (and how) its wall time is to be recorded.
+  struct Choice {
+    bool split = false;
+    bool measure = false;  ///< record its time (the first of each kind is cold: not timed)
+    bool probe = false;    ///< a sample of the kind not in use
+    bool cold = false;     ///< the first split: every helper takes a range (sizes its scratch)
+  };
+  /// Whether the next evaluation over `threads` (> 1) threads should split or run on the
+  /// calling thread alone. A split waits for the ranges its helpers took: on a machine whose
+  /// cores are busy with other programs a helper can lose its core in the middle of one for a
+  /// scheduler slice (milliseconds), many times an evaluation. So both kinds are timed (wall
+  /// clock): the first four evaluations try each twice; while splitting, every split one
+  /// (judged by the mean of 16) and one serial in 64; while not, every serial one and a burst
+  /// of 4 split ones after 16, 32, … up to 1024 evaluations, the interval doubling every time
+  /// the burst loses. Splitting stops when it is slower than the serial estimate and starts
+  /// again when a burst takes less than 0.9 of it. With alwaysSplit() (parallel.h), every
+  /// evaluation splits. Either kind gives the same bits.
+  Choice choose(int threads);
+  /// The evaluation `choose` answered `c` took `seconds` (wall clock).
+  void record(Choice c, double seconds);
+  /// Whether evaluations currently split (tests and benchmarks read it).
+  bool splitting() const { return splitting_.load(std::memory_order_relaxed); }
 
   /// Cuts [0, n) into `threads` (<= kMaxThreads) ranges [cut_k, cut_{k+1}), cut_0 = 0 and
   /// cut_threads = n, in proportion to the threads' rates (equal shares until each is measured;
@@ -40,6 +64,18 @@ class ThreadRates {
   std::atomic<int> threads_{0};  ///< the team size the rates were measured for
   std::array<std::atomic<double>, kMaxThreads> rate_{};
   std::atomic<int> ranges_{1};
+
+  // The split-or-not choice: relaxed atomics like the rates (an update lost to a concurrent
+  // evaluation only delays a switch).
+  std::atomic<int> choiceThreads_{0};  ///< the team size the estimates below were measured for
+  std::atomic<long> evaluations_{0};   ///< evaluations chosen for since then
+  std::atomic<bool> splitting_{true};
+  std::atomic<long> nextProbe_{0};          ///< the evaluation that samples the other kind
+  std::atomic<long> probeInterval_{0};      ///< evaluations between split samples, not splitting
+  std::atomic<double> serialSeconds_{0.0};  ///< smoothed wall time, 0 until measured
+  std::atomic<double> splitSeconds_{0.0};   ///< the mean of the last window or burst
+  std::atomic<double> windowSeconds_{0.0};  ///< split times summed in the current one
+  std::atomic<int> windowCount_{0};
 };
 
 }  // namespace a3

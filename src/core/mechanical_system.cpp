@@ -6,13 +6,10 @@
 #include <chrono>
 #include <stdexcept>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "a3/force_jacobian.h"
 #include "a3/parallel.h"
 #include "a3/springs.h"
+#include "helper_threads.h"
 
 namespace a3 {
 
@@ -97,11 +94,16 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
   bool allSplit = true;
   for (const auto& effect : effects_) allSplit = allSplit && effect->splitsByParticle();
   const int threads = threadsFor(n, kMinParticlesPerThread);
-  rates_.setRanges(threads);
+  // Split only where it is measured to pay (ThreadRates::choose): on a busy machine the other
+  // cores may not come when called.
+  const ThreadRates::Choice choice = threads > 1 ? rates_.choose(threads) : ThreadRates::Choice{};
+  rates_.setRanges(choice.split ? threads : 1);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = choice.measure ? Clock::now() : Clock::time_point{};
   bool scaled = false;
-  if (threads > 1) {
+  if (choice.split) {
     scaled = dxdt && allSplit;
-    splitOverThreads(x, v, t, f, dxdt, threads, scaled);
+    splitOverThreads(x, v, t, f, dxdt, threads, scaled, choice.cold);
   } else {
     // One thread: each effect over every particle (Springs gathers the positions right before
     // its kernel, while they are in the cache); the same bits as any cut into ranges.
@@ -114,10 +116,12 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
   for (const auto& effect : effects_)
     if (!effect->splitsByParticle()) effect->addForces(x, v, t, f);
   if (dxdt && !scaled) scaleByInverseMass(f.data(), inverseMass_.data(), 0, n);
+  if (choice.measure)
+    rates_.record(choice, std::chrono::duration<double>(Clock::now() - t0).count());
 }
 
 void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f,
-                                        double* dxdt, int threads, bool scale) const {
+                                        double* dxdt, int threads, bool scale, bool cold) const {
   const int n = static_cast<int>(x.cols());
   const double* w = inverseMass_.data();
   using Clock = std::chrono::steady_clock;
@@ -137,19 +141,22 @@ void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, 
   // fixed before the threads start, in this evaluation's own array.
   std::array<int, kMaxThreads + 1> cut;
   rates_.cut(n, threads, cut.data());
-#pragma omp parallel num_threads(threads)
-  {
-#ifdef _OPENMP
-    const int part = omp_get_thread_num(), parts = omp_get_num_threads();
-#else
-    const int part = 0, parts = 1;
-#endif
-    // Every range is evaluated even if the team is smaller than asked for.
-    for (int k = part; k < threads; k += parts) {
-      const double seconds = range(cut[k], cut[k + 1]);
-      if (parts == threads) rates_.record(k, threads, cut[k + 1] - cut[k], seconds);
+  // The calling thread and the helpers take the ranges in turn (helper_threads.h): a helper
+  // that comes late finds them done. If another evaluation holds the helpers, this thread
+  // evaluates every range itself (the same bits).
+  struct Job {
+    const decltype(range)& evaluate;
+    const int* cut;
+    int threads;
+    ThreadRates& rates;
+    static void run(void* context, int k) {
+      const Job& job = *static_cast<const Job*>(context);
+      const double seconds = job.evaluate(job.cut[k], job.cut[k + 1]);
+      job.rates.record(k, job.threads, job.cut[k + 1] - job.cut[k], seconds);
     }
-  }
+  } job{range, cut.data(), threads, rates_};
+  if (!runOnHelpers(threads, threads, &Job::run, &job, cold))
+    for (int k = 0; k < threads; ++k) range(cut[k], cut[k + 1]);
 }
 
 void MechanicalSystem::addForceJacobians(ConstPoints x, ConstPoints v, double t,

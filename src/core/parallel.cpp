@@ -31,7 +31,12 @@ std::atomic<int>& limit() {
   static std::atomic<int> n{initialThreads()};
   return n;
 }
+std::atomic<bool> gAlwaysSplit{false};
 }  // namespace
+
+bool alwaysSplit() { return gAlwaysSplit.load(std::memory_order_relaxed); }
+
+void setAlwaysSplit(bool always) { gAlwaysSplit.store(always, std::memory_order_relaxed); }
 
 int threadCount() { return limit().load(std::memory_order_relaxed); }
 

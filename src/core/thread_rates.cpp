@@ -6,7 +6,94 @@ namespace a3 {
 
 namespace {
 constexpr auto kRelaxed = std::memory_order_relaxed;
+// While splitting, one serial evaluation in kSerialProbe; while not, a burst of kBurst split
+// ones after kMinSplitProbe evaluations, then twice as many each time they lose, up to
+// kMaxSplitProbe.
+constexpr long kSerialProbe = 64;
+constexpr long kMinSplitProbe = 16;
+constexpr long kMaxSplitProbe = 1024;
+constexpr int kBurst = 4;
+// Splitting is judged on the mean of this many split evaluations: a busy machine makes some
+// of them wait a scheduler slice for a core, and only the mean says whether splitting pays.
+constexpr int kWindow = 16;
+// The first four evaluations: serial and split, each kind once cold (the plan built, the
+// helpers' scratch sized: not timed) and once timed.
+constexpr long kWarmUp = 4;
+// A split must take less than this share of the serial time to be taken up again: a split
+// that only just wins is not worth the risk of a busy machine.
+constexpr double kSplitGain = 0.9;
 }  // namespace
+
+ThreadRates::Choice ThreadRates::choose(int threads) {
+  if (choiceThreads_.load(kRelaxed) != threads) {
+    serialSeconds_.store(0.0, kRelaxed);
+    splitSeconds_.store(0.0, kRelaxed);
+    windowSeconds_.store(0.0, kRelaxed);
+    windowCount_.store(0, kRelaxed);
+    splitting_.store(true, kRelaxed);
+    probeInterval_.store(kMinSplitProbe, kRelaxed);
+    nextProbe_.store(kWarmUp + kSerialProbe, kRelaxed);
+    evaluations_.store(0, kRelaxed);
+    choiceThreads_.store(threads, kRelaxed);
+  }
+  const long e = evaluations_.fetch_add(1, kRelaxed);
+  // The first split is cold: every helper takes a range (and sizes its scratch).
+  if (alwaysSplit()) return {true, false, false, e == 0};
+  // 0 serial, 1 split (cold), 2 serial, 3 split (timed)
+  if (e < kWarmUp) return {e % 2 == 1, e >= 2, true, e == 1};
+  const bool splitting = splitting_.load(kRelaxed);
+  const long next = nextProbe_.load(kRelaxed);
+  if (splitting && e >= next) {
+    nextProbe_.store(e + kSerialProbe, kRelaxed);
+    return {false, true, true, false};
+  }
+  if (!splitting && e >= next) return {true, true, true, false};  // a burst: ends in record
+  return {splitting, true, false, false};
+}
+
+void ThreadRates::record(Choice c, double seconds) {
+  if (!c.measure || !(seconds > 0.0)) return;
+  // The evaluation just recorded (exactly, when one thread evaluates at a time).
+  const long now = evaluations_.load(kRelaxed) - 1;
+  const bool splitting = splitting_.load(kRelaxed);
+  if (!c.split) {
+    // T_serial ← a sample, smoothed over about 8 (a serial sample while splitting replaces it).
+    const double old = serialSeconds_.load(kRelaxed);
+    serialSeconds_.store(c.probe || !(old > 0.0) ? seconds : old + (seconds - old) / 8, kRelaxed);
+    return;
+  }
+  if (now < kWarmUp) {
+    splitSeconds_.store(seconds, kRelaxed);
+  } else {
+    // Split evaluations are judged by the window (or the burst): the mean of its times.
+    const int count = windowCount_.load(kRelaxed) + 1;
+    const double sum = windowSeconds_.load(kRelaxed) + seconds;
+    if (count < (splitting ? kWindow : kBurst)) {
+      windowCount_.store(count, kRelaxed);
+      windowSeconds_.store(sum, kRelaxed);
+      return;
+    }
+    windowCount_.store(0, kRelaxed);
+    windowSeconds_.store(0.0, kRelaxed);
+    splitSeconds_.store(sum / count, kRelaxed);
+  }
+  const double split = splitSeconds_.load(kRelaxed), serial = serialSeconds_.load(kRelaxed);
+  if (!(serial > 0.0)) return;
+  const long interval = probeInterval_.load(kRelaxed);
+  if (splitting ? split > serial : !(split < kSplitGain * serial)) {
+    // Splitting does not pay: stop (or stay stopped), and sample it later than last time.
+    const long longer =
+        splitting && now < kWarmUp ? kMinSplitProbe : std::min(2 * interval, kMaxSplitProbe);
+    probeInterval_.store(longer, kRelaxed);
+    nextProbe_.store(now + longer, kRelaxed);
+    splitting_.store(false, kRelaxed);
+  } else if (!splitting) {
+    // The burst won: split again.
+    probeInterval_.store(std::max(interval / 2, kMinSplitProbe), kRelaxed);
+    nextProbe_.store(now + kSerialProbe, kRelaxed);
+    splitting_.store(true, kRelaxed);
+  }
+}
 
 void ThreadRates::cut(int n, int threads, int* cut) {
   if (threads_.load(kRelaxed) != threads) {

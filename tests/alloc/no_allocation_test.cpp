@@ -86,6 +86,7 @@ TEST_P(NoAllocation, InTakeStepSplitOverThreads) {
   ClothSystem cloth(p);
   const int threads = threadCount();
   setThreadCount(2);
+  setAlwaysSplit(true);
   auto stepper = findStepper(GetParam())->make();
   const double h = 1e-4;
   for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);
@@ -93,7 +94,26 @@ TEST_P(NoAllocation, InTakeStepSplitOverThreads) {
   for (int k = 0; k < 5; ++k) stepper->takeStep(cloth, h);
   const long allocations = gAllocations.load() - before;
   setThreadCount(threads);
+  setAlwaysSplit(false);
   EXPECT_EQ(allocations, 0) << "allocations in 5 steps";
+}
+
+TEST_P(NoAllocation, InTakeStepChoosingWhetherToSplit) {
+  // The default: evaluations split or not as measured (ThreadRates::choose); the first ones try
+  // both, so the scratch of both kinds is sized in the first steps.
+  ClothParams p = ClothParams::classic();
+  p.n = 64;
+  ClothSystem cloth(p);
+  const int threads = threadCount();
+  setThreadCount(2);
+  auto stepper = findStepper(GetParam())->make();
+  const double h = 1e-4;
+  for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);
+  const long before = gAllocations.load();
+  for (int k = 0; k < 50; ++k) stepper->takeStep(cloth, h);
+  const long allocations = gAllocations.load() - before;
+  setThreadCount(threads);
+  EXPECT_EQ(allocations, 0) << "allocations in 50 steps";
 }
 
 // Every constrained system, with the projection and the feedback terms on, under every

@@ -1,5 +1,6 @@
 #pragma once
-// Sets the thread limit for one scope and restores it after.
+// Sets the thread limit (and whether evaluations split whenever it allows) for one scope and
+// restores it after.
 
 #include "a3/parallel.h"
 
@@ -14,6 +15,19 @@ class ThreadLimit {
 
  private:
   int before_;
+};
+
+/// Every evaluation splits when the limit allows, whatever splitting is measured to cost (tests
+/// of the split itself).
+class AlwaysSplit {
+ public:
+  AlwaysSplit() : before_(alwaysSplit()) { setAlwaysSplit(true); }
+  ~AlwaysSplit() { setAlwaysSplit(before_); }
+  AlwaysSplit(const AlwaysSplit&) = delete;
+  AlwaysSplit& operator=(const AlwaysSplit&) = delete;
+
+ private:
+  bool before_;
 };
 
 }  // namespace a3

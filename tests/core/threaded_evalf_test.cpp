@@ -48,6 +48,7 @@ struct Fixture {
 // The first evaluation after a change of limit cuts in equal shares, the later ones where the
 // threads' measured speeds put the cuts; every one gives the serial bits.
 TEST(ThreadedEvalF, SameBitsForOneTwoAndThreeThreads) {
+  const AlwaysSplit split;
   for (bool wind : {false, true}) {
     const Fixture fx(wind);
     const State one = fx.evalF(1);
@@ -64,6 +65,7 @@ TEST(ThreadedEvalF, SameBitsForOneTwoAndThreeThreads) {
 }
 
 TEST(ThreadedEvalF, ForcesAreTheSumOfTheEffects) {
+  const AlwaysSplit split;
   for (bool wind : {false, true}) {
     const Fixture fx(wind);
     const ConstPoints x = positions(fx.X), v = velocities(fx.X);
@@ -82,6 +84,25 @@ TEST(ThreadedEvalF, ForcesAreTheSumOfTheEffects) {
       EXPECT_TRUE(dx.col(i) == v.col(i)) << "particle " << i;
       EXPECT_TRUE(dv.col(i) == f.col(i) * w[i]) << "particle " << i;
     }
+  }
+}
+
+// By default an evaluation splits only when splitting is measured to pay, and otherwise runs on
+// the calling thread (ThreadRates::choose): the first evaluations try both kinds, later ones
+// sample the other kind now and then. Whichever ran, the serial bits.
+TEST(ThreadedEvalF, SameBitsWhetherTheChoiceSplitsOrNot) {
+  for (bool wind : {false, true}) {
+    const Fixture fx(wind);
+    const State one = fx.evalF(1);
+    const Eigen::Matrix3Xd f = fx.forces(1);
+    bool seen[2] = {false, false};
+    for (int k = 0; k < 80; ++k) {
+      EXPECT_TRUE(one == fx.evalF(2)) << "evaluation " << k << ", wind " << wind;
+      seen[fx.cloth.lastRangeCount() == 2] = true;
+      EXPECT_TRUE(f == fx.forces(2)) << "evaluation " << k << ", wind " << wind;
+      seen[fx.cloth.lastRangeCount() == 2] = true;
+    }
+    EXPECT_TRUE(seen[0] && seen[1]) << "serial and split evaluations, wind " << wind;
   }
 }
 

@@ -1,0 +1,20 @@
+#pragma once
+// The process's helper threads, which share a split evaluation's ranges with the thread that
+// calls it. Unlike a fork-join team, the caller never waits for a helper that has not started:
+// it takes the ranges itself, one at a time, and waits only for ranges a helper already took.
+// On a machine whose other cores are busy a helper may come milliseconds late; then the caller
+// has done all the work, as if alone.
+
+namespace a3 {
+
+/// Runs work(context, k) once for every k in [0, ranges) (ranges <= 65,535), on the calling
+/// thread and on up to `threads` - 1 helper threads (started on first use, kept for the
+/// process), each taking the next range not yet taken; returns once every range is done, their
+/// writes visible to the caller. False, and nothing run, if another call holds the helpers (the
+/// caller then runs the ranges itself). Allocates only when it starts helpers. With
+/// `oneEach`, every thread takes at most one range and the caller waits for the helpers to
+/// come (a first evaluation: each helper sizes its scratch, so later ones allocate nothing).
+bool runOnHelpers(int ranges, int threads, void (*work)(void* context, int k), void* context,
+                  bool oneEach = false);
+
+}  // namespace a3

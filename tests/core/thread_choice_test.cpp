@@ -1,0 +1,119 @@
+// ThreadRates::choose: whether an evaluation splits over threads, from wall times that these
+// tests make up (no clock is read), so the rules themselves are checked: both kinds tried
+// first, splitting dropped when it is slower than one thread and sampled again at growing
+// intervals, taken up again when it pays; the first split is cold (every helper takes a
+// range).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "a3/thread_rates.h"
+#include "thread_limit.h"
+
+namespace a3 {
+namespace {
+
+// Runs `count` evaluations on `rates`, each taking split or serial seconds; returns the
+// indices (from 0 on this object) of the split ones.
+std::vector<long> run(ThreadRates& rates, long count, double split, double serial, long& index) {
+  std::vector<long> splits;
+  for (long k = 0; k < count; ++k, ++index) {
+    const ThreadRates::Choice c = rates.choose(2);
+    if (c.split) splits.push_back(index);
+    rates.record(c, c.split ? split : serial);
+  }
+  return splits;
+}
+
+TEST(ThreadChoice, TriesBothKindsFirstAndTimesEachOnceWarm) {
+  ThreadRates rates;
+  const bool split[] = {false, true, false, true};
+  const bool measure[] = {false, false, true, true};
+  for (int k = 0; k < 4; ++k) {
+    const ThreadRates::Choice c = rates.choose(2);
+    EXPECT_EQ(c.split, split[k]) << k;
+    EXPECT_EQ(c.measure, measure[k]) << k;
+    EXPECT_EQ(c.cold, k == 1) << k;
+    rates.record(c, 1e-3);
+  }
+}
+
+TEST(ThreadChoice, KeepsSplittingWhenItPaysAndTimesOneThreadEvery64) {
+  // A split that pays on the mean, though one in 16 waits for a core.
+  ThreadRates bursty;
+  long at = 0;
+  for (long k = 0; k < 1000; ++k, ++at) {
+    const ThreadRates::Choice c = bursty.choose(2);
+    bursty.record(c, c.split ? (at % 16 == 7 ? 4e-3 : 0.3e-3) : 1e-3);
+  }
+  EXPECT_TRUE(bursty.splitting());
+
+  ThreadRates rates;
+  long index = 0;
+  const std::vector<long> splits = run(rates, 1000, 0.55e-3, 1e-3, index);
+  EXPECT_TRUE(rates.splitting());
+  // After the warm-up (evaluations 0-3), all split but one in 64.
+  long serial = 0;
+  for (long k = 4; k < 1000; ++k)
+    serial += !std::binary_search(splits.begin(), splits.end(), k);
+  EXPECT_EQ(serial, (1000 - 4) / 64);
+}
+
+TEST(ThreadChoice, StopsSplittingWhenItIsSlowerAndSamplesItAtGrowingIntervals) {
+  ThreadRates rates;
+  long index = 0;
+  // A busy machine: a split evaluation waits for a core.
+  const std::vector<long> splits = run(rates, 5000, 3e-3, 1e-3, index);
+  EXPECT_FALSE(rates.splitting());
+  ASSERT_GE(splits.size(), 6u);
+  EXPECT_EQ(splits[0], 1);
+  EXPECT_EQ(splits[1], 3);
+  // Then bursts of 4 split evaluations, 16, 32, … evaluations after the last split one, at most
+  // 1024.
+  long gap = 8, last = 3;
+  for (size_t k = 2; k < splits.size(); k += 4) {
+    gap = std::min(2 * gap, 1024L);
+    EXPECT_EQ(splits[k] - last, gap) << k;
+    ASSERT_LE(k + 4, splits.size());
+    EXPECT_EQ(splits[k + 3], splits[k] + 3) << k;
+    last = splits[k + 3];
+  }
+  EXPECT_LE(splits.size(), 2u + 4 * 11);
+}
+
+TEST(ThreadChoice, SplitsAgainWhenTheMachineIsFree) {
+  ThreadRates rates;
+  long index = 0;
+  run(rates, 200, 3e-3, 1e-3, index);
+  ASSERT_FALSE(rates.splitting());
+  // The other program ends: the next split sample is fast, and splitting resumes.
+  run(rates, 1100, 0.55e-3, 1e-3, index);
+  EXPECT_TRUE(rates.splitting());
+  // A split that only just wins (above 0.9 of the serial time) is not taken up again.
+  ThreadRates close;
+  index = 0;
+  run(close, 200, 3e-3, 1e-3, index);
+  run(close, 2000, 0.95e-3, 1e-3, index);
+  EXPECT_FALSE(close.splitting());
+}
+
+TEST(ThreadChoice, AlwaysSplitSplitsEveryEvaluation) {
+  const AlwaysSplit always;
+  ThreadRates rates;
+  long index = 0;
+  EXPECT_EQ(run(rates, 100, 3e-3, 1e-3, index).size(), 100u);
+}
+
+TEST(ThreadChoice, ANewThreadCountStartsAfresh) {
+  ThreadRates rates;
+  long index = 0;
+  run(rates, 200, 3e-3, 1e-3, index);
+  ASSERT_FALSE(rates.splitting());
+  EXPECT_FALSE(rates.choose(3).split);  // the warm-up again: serial, then split
+  EXPECT_TRUE(rates.choose(3).split);
+}
+
+}  // namespace
+}  // namespace a3
