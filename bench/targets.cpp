@@ -1,14 +1,21 @@
 // The performance targets, measured in one run and reported as ratios: spring kernel speed,
 // threads, our RK4 against Boost.Odeint's, how the step cost grows with the particle count,
-// the 15 × 15 cloth's steps per second, the implicit step at 60 Hz on 81 × 81. One-thread
-// figures are measured on each core in turn (cores.h).
+// the 15 × 15 cloth's steps per second, the implicit step at 60 Hz on 81 × 81, and the default
+// thread count against one thread while busy loops load the cores. One-thread figures are
+// measured on each core in turn (cores.h).
+
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -18,11 +25,13 @@
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "a3/cloth_system.h"
 #include "a3/parallel.h"
+#include "a3/simulation.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"
 #include "a3/tolerance_control.h"
@@ -104,6 +113,50 @@ struct Stepping {
   }
 };
 
+// Another program keeping `processes` cores busy: child processes spinning in a loop, pinned
+// nowhere (the scheduler puts them where it likes), for the object's lifetime.
+class BusyLoad {
+ public:
+  explicit BusyLoad(int processes) {
+    for (int k = 0; k < processes; ++k) {
+      const pid_t pid = fork();
+      if (pid == 0) {
+        // The child only spins (async-signal-safe), and dies with its parent or after 15 min.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        alarm(900);
+        volatile unsigned long spin = 0;
+        for (;;) spin = spin + 1;
+      }
+      if (pid > 0) pids_.push_back(pid);
+    }
+    if (processes > 0) usleep(50000);  // let the scheduler place them
+  }
+  ~BusyLoad() {
+    for (pid_t pid : pids_) kill(pid, SIGKILL);
+    for (pid_t pid : pids_) waitpid(pid, nullptr, 0);
+  }
+  BusyLoad(const BusyLoad&) = delete;
+  BusyLoad& operator=(const BusyLoad&) = delete;
+
+ private:
+  std::vector<pid_t> pids_;
+};
+
+// Wall seconds of `steps` steps of a fresh simulation (a fresh system learns afresh whether its
+// evaluations should split), as a3-headless runs them: the stepper, the projection and the
+// divergence check; back to the start every 200 steps (120 for implicit Euler at 1/60).
+double simulationSeconds(char solver, int n, double h, long steps, int threads) {
+  a3::setThreadCount(threads);
+  a3::Simulation sim(unitCloth(n), a3::findStepper(solver)->make(), h);
+  const long cycle = solver == 'i' ? 120 : 200;
+  const double t0 = wallSeconds();
+  for (long k = 0; k < steps; ++k) {
+    if (!sim.step()) throw std::runtime_error(std::string("diverged: ") + solver);
+    if ((k + 1) % cycle == 0) sim.reset();
+  }
+  return wallSeconds() - t0;
+}
+
 std::string fmt(double v, const char* f = "%.3g") {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
@@ -151,14 +204,22 @@ int main(int argc, char** argv) {
   CLI::App app{"Measures the performance targets in one run; prints and writes a Markdown table"};
   std::string out;
   app.add_option("--out", out, "Markdown file to write");
+  std::vector<std::string> only;
+  app.add_option("--only", only,
+                 "measure only these: kernel threads odeint exponent small implicit load");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  auto want = [&](const char* what) {
+    return only.empty() || std::find(only.begin(), only.end(), what) != only.end();
+  };
   const int threads = a3::threadCount();
   const std::vector<int> cores = a3::bench::allowedCores();
   Report r;
+  std::string loadTable;
   r.md << "| target | measured (one run) | goal | |\n|---|---|---|---|\n";
   // OpenMP's second thread starts now, before any pinning, so that it may run on every core.
   {
@@ -170,7 +231,7 @@ int main(int argc, char** argv) {
 
   // --- 1. the spring kernel: evalF of the 128 × 128 cloth on one thread -----------------------
   a3::setThreadCount(1);
-  {
+  if (want("kernel")) {
     auto c = unitCloth(128);
     const a3::State X = crumpled(*c);
     a3::State f(X.size());
@@ -207,137 +268,146 @@ int main(int argc, char** argv) {
   // split gives each core particles in proportion to its speed: the two threads then take
   // 1 / Σ 1/T_c, half the harmonic mean of the cores' one-thread times T_c. The speedup is
   // taken against that mean; with equally fast cores it is the plain one-thread time.
-  for (int n : {128, 256}) {
-    auto c = unitCloth(n);
-    const a3::State X = crumpled(*c);
-    a3::State f(X.size());
-    auto work = [&] { c->evalF(X, 0.0, f); };
-    a3::setThreadCount(1);
-    const std::vector<double> oneFastest = onEachCore(cores, [&] { return fastestCall(work); });
-    const std::vector<double> one = onEachCore(cores, [&] { return perCall(work, true); });
-    a3::setThreadCount(2);
-    const double twoFastest = fastestCall(work), two = perCall(work, true);
-    a3::setThreadCount(1);
-    auto harmonicMean = [](const std::vector<double>& t) {
-      double sum = 0;
-      for (double v : t) sum += 1 / v;
-      return t.size() / sum;
-    };
-    const double speedup = harmonicMean(oneFastest) / twoFastest;
-    std::vector<std::string> each;
-    for (double t : oneFastest) each.push_back(fmt(t * 1e6, "%.0f") + " us");
-    r.target("evalF " + std::to_string(n) + " x " + std::to_string(n) + ", 2 threads vs 1 (wall)",
-             fmt(speedup, "%.2f") + " x, fastest call against fastest call: one thread " +
-                 eachCore(cores, each) + ", two threads " + fmt(twoFastest * 1e6, "%.0f") +
-                 " us (" + fmt(100 * speedup / 2, "%.0f") +
-                 "% of the ideal split); against the fastest core alone " +
-                 fmt(oneFastest[fastest(oneFastest)] / twoFastest, "%.2f") +
-                 " x; over blocks of calls " + fmt(harmonicMean(one) / two, "%.2f") + " x",
-             ">= 1.7 x", speedup >= 1.7);
-  }
+  if (want("threads"))
+    for (int n : {128, 256}) {
+      auto c = unitCloth(n);
+      const a3::State X = crumpled(*c);
+      a3::State f(X.size());
+      auto work = [&] { c->evalF(X, 0.0, f); };
+      a3::setThreadCount(1);
+      const std::vector<double> oneFastest = onEachCore(cores, [&] { return fastestCall(work); });
+      const std::vector<double> one = onEachCore(cores, [&] { return perCall(work, true); });
+      a3::setThreadCount(2);
+      const double twoFastest = fastestCall(work), two = perCall(work, true);
+      // The same with every call split, whatever the choice would be (on a busy machine the
+      // default runs many calls on one thread).
+      a3::setAlwaysSplit(true);
+      const double twoAlways = perCall(work, true);
+      a3::setAlwaysSplit(false);
+      a3::setThreadCount(1);
+      auto harmonicMean = [](const std::vector<double>& t) {
+        double sum = 0;
+        for (double v : t) sum += 1 / v;
+        return t.size() / sum;
+      };
+      const double speedup = harmonicMean(oneFastest) / twoFastest;
+      std::vector<std::string> each;
+      for (double t : oneFastest) each.push_back(fmt(t * 1e6, "%.0f") + " us");
+      r.target("evalF " + std::to_string(n) + " x " + std::to_string(n) + ", 2 threads vs 1 (wall)",
+               fmt(speedup, "%.2f") + " x, fastest call against fastest call: one thread " +
+                   eachCore(cores, each) + ", two threads " + fmt(twoFastest * 1e6, "%.0f") +
+                   " us (" + fmt(100 * speedup / 2, "%.0f") +
+                   "% of the ideal split); against the fastest core alone " +
+                   fmt(oneFastest[fastest(oneFastest)] / twoFastest, "%.2f") +
+                   " x; over blocks of calls " + fmt(harmonicMean(one) / two, "%.2f") +
+                   " x (every call split: " + fmt(harmonicMean(one) / twoAlways, "%.2f") + " x)",
+               ">= 1.7 x", speedup >= 1.7);
+    }
 
   // --- 3. our RK4 step against Boost.Odeint's runge_kutta4 on the same system ----------------
-  for (int n : {15, 64, 128}) {
-    struct Pair {
-      double ours, peer;
-    };
-    const std::vector<Pair> pairs = onEachCore(cores, [&] {
-      Stepping ours{unitCloth(n), a3::findStepper('r')->make(), 1e-5};
-      // odeint steps its own state through the very same system object (evalF is pure), so
-      // that both use the same scratch memory and only the steppers differ.
-      const a3::ClothSystem& sys = *ours.sys;
-      using RK4 =
-          odeint::runge_kutta4<a3::State, double, a3::State, double, odeint::vector_space_algebra>;
-      RK4 rk4;
-      const a3::State x0 = sys.state();
-      a3::State x = x0;
-      double t = 0;
-      long steps = 0;
-      auto rhs = [&](const a3::State& X, a3::State& dXdt, double time) {
-        sys.evalF(X, time, dXdt);
+  if (want("odeint"))
+    for (int n : {15, 64, 128}) {
+      struct Pair {
+        double ours, peer;
       };
-      // The same work as `ours` around the step: the pins put on their trajectory.
-      auto peer = [&] {
-        rk4.do_step(rhs, x, t, 1e-5);
-        t += 1e-5;
-        sys.project(x, t, 1e-5);
-        if (++steps % 200 == 0) x = x0;
-      };
-      // Interleaved, so that both see the same machine.
-      Pair p{1e300, 1e300};
-      for (int k = 0; k < 5; ++k) {
-        p.ours = std::min(p.ours, perCall(std::ref(ours), false, 3));
-        p.peer = std::min(p.peer, perCall(peer, false, 3));
+      const std::vector<Pair> pairs = onEachCore(cores, [&] {
+        Stepping ours{unitCloth(n), a3::findStepper('r')->make(), 1e-5};
+        // odeint steps its own state through the very same system object (evalF is pure), so
+        // that both use the same scratch memory and only the steppers differ.
+        const a3::ClothSystem& sys = *ours.sys;
+        using RK4 = odeint::runge_kutta4<a3::State, double, a3::State, double,
+                                         odeint::vector_space_algebra>;
+        RK4 rk4;
+        const a3::State x0 = sys.state();
+        a3::State x = x0;
+        double t = 0;
+        long steps = 0;
+        auto rhs = [&](const a3::State& X, a3::State& dXdt, double time) {
+          sys.evalF(X, time, dXdt);
+        };
+        // The same work as `ours` around the step: the pins put on their trajectory.
+        auto peer = [&] {
+          rk4.do_step(rhs, x, t, 1e-5);
+          t += 1e-5;
+          sys.project(x, t, 1e-5);
+          if (++steps % 200 == 0) x = x0;
+        };
+        // Interleaved, so that both see the same machine.
+        Pair p{1e300, 1e300};
+        for (int k = 0; k < 5; ++k) {
+          p.ours = std::min(p.ours, perCall(std::ref(ours), false, 3));
+          p.peer = std::min(p.peer, perCall(peer, false, 3));
+        }
+        return p;
+      });
+      // Judged on the core where the pair ran fastest (a core slowed by the host is noisy too).
+      std::vector<double> pairSeconds;
+      std::vector<std::string> each;
+      for (const Pair& p : pairs) {
+        pairSeconds.push_back(p.ours + p.peer);
+        each.push_back(fmt(p.ours / p.peer, "%.3f") + " (" + fmt(p.ours * 1e6, "%.1f") + " vs " +
+                       fmt(p.peer * 1e6, "%.1f") + " us)");
       }
-      return p;
-    });
-    // Judged on the core where the pair ran fastest (a core slowed by the host is noisy too).
-    std::vector<double> pairSeconds;
-    std::vector<std::string> each;
-    for (const Pair& p : pairs) {
-      pairSeconds.push_back(p.ours + p.peer);
-      each.push_back(fmt(p.ours / p.peer, "%.3f") + " (" + fmt(p.ours * 1e6, "%.1f") + " vs " +
-                     fmt(p.peer * 1e6, "%.1f") + " us)");
+      const Pair& best = pairs[fastest(pairSeconds)];
+      r.target(
+          "RK4 step / odeint runge_kutta4 step, " + std::to_string(n) + " x " + std::to_string(n),
+          fmt(best.ours / best.peer, "%.3f") + " on the fastest core; " + eachCore(cores, each),
+          "<= 1.05", best.ours / best.peer <= 1.05);
     }
-    const Pair& best = pairs[fastest(pairSeconds)];
-    r.target(
-        "RK4 step / odeint runge_kutta4 step, " + std::to_string(n) + " x " + std::to_string(n),
-        fmt(best.ours / best.peer, "%.3f") + " on the fastest core; " + eachCore(cores, each),
-        "<= 1.05", best.ours / best.peer <= 1.05);
-  }
 
   // --- 4. cost per step against the number of particles, explicit steppers -------------------
-  for (const a3::StepperInfo& info : a3::steppers()) {
-    auto probe = info.make();
-    if (dynamic_cast<a3::ToleranceControl*>(probe.get())) continue;  // adaptive: cost varies
-    // The least-squares slope of log(time per step) against log(particles) on one core, and
-    // the sweep's seconds per step summed (slope -1 if the stepper is implicit, whose cost
-    // depends on its solver's iterations, or fails).
-    struct Fit {
-      double slope, seconds;
-    };
-    const std::vector<Fit> fits = onEachCore(cores, [&] {
-      std::vector<double> logN, logT;
-      double seconds = 0;
-      for (int n : {32, 64, 128, 256}) {
-        Stepping s{unitCloth(n), info.make(), 1e-5};
-        try {
-          s();
-        } catch (const std::exception&) {
-          return Fit{-1.0, 0.0};
+  if (want("exponent"))
+    for (const a3::StepperInfo& info : a3::steppers()) {
+      auto probe = info.make();
+      if (dynamic_cast<a3::ToleranceControl*>(probe.get())) continue;  // adaptive: cost varies
+      // The least-squares slope of log(time per step) against log(particles) on one core, and
+      // the sweep's seconds per step summed (slope -1 if the stepper is implicit, whose cost
+      // depends on its solver's iterations, or fails).
+      struct Fit {
+        double slope, seconds;
+      };
+      const std::vector<Fit> fits = onEachCore(cores, [&] {
+        std::vector<double> logN, logT;
+        double seconds = 0;
+        for (int n : {32, 64, 128, 256}) {
+          Stepping s{unitCloth(n), info.make(), 1e-5};
+          try {
+            s();
+          } catch (const std::exception&) {
+            return Fit{-1.0, 0.0};
+          }
+          if (s.stepper->lastStep().linearIterations > 0) return Fit{-1.0, 0.0};
+          const double t = perCall(std::ref(s), false, 5, 0.03);
+          seconds += t;
+          logN.push_back(std::log(static_cast<double>(n) * n));
+          logT.push_back(std::log(t));
         }
-        if (s.stepper->lastStep().linearIterations > 0) return Fit{-1.0, 0.0};
-        const double t = perCall(std::ref(s), false, 5, 0.03);
-        seconds += t;
-        logN.push_back(std::log(static_cast<double>(n) * n));
-        logT.push_back(std::log(t));
+        const double mx = std::accumulate(logN.begin(), logN.end(), 0.0) / logN.size();
+        const double my = std::accumulate(logT.begin(), logT.end(), 0.0) / logT.size();
+        double sxy = 0, sxx = 0;
+        for (size_t k = 0; k < logN.size(); ++k) {
+          sxy += (logN[k] - mx) * (logT[k] - my);
+          sxx += (logN[k] - mx) * (logN[k] - mx);
+        }
+        return Fit{sxy / sxx, seconds};
+      });
+      if (fits.front().slope < 0) continue;
+      // Judged on the core where the sweep ran fastest.
+      std::vector<double> sweepSeconds;
+      std::vector<std::string> each;
+      for (const Fit& f : fits) {
+        sweepSeconds.push_back(f.seconds);
+        each.push_back(fmt(f.slope, "%.3f"));
       }
-      const double mx = std::accumulate(logN.begin(), logN.end(), 0.0) / logN.size();
-      const double my = std::accumulate(logT.begin(), logT.end(), 0.0) / logT.size();
-      double sxy = 0, sxx = 0;
-      for (size_t k = 0; k < logN.size(); ++k) {
-        sxy += (logN[k] - mx) * (logT[k] - my);
-        sxx += (logN[k] - mx) * (logN[k] - mx);
-      }
-      return Fit{sxy / sxx, seconds};
-    });
-    if (fits.front().slope < 0) continue;
-    // Judged on the core where the sweep ran fastest.
-    std::vector<double> sweepSeconds;
-    std::vector<std::string> each;
-    for (const Fit& f : fits) {
-      sweepSeconds.push_back(f.seconds);
-      each.push_back(fmt(f.slope, "%.3f"));
+      const double slope = fits[fastest(sweepSeconds)].slope;
+      r.target(std::string("step cost exponent, ") + std::string(info.name) +
+                   ", n = 32 ... 256 (1 thread)",
+               fmt(slope, "%.3f") + " on the fastest core; " + eachCore(cores, each),
+               "1.00 +- 0.05", std::abs(slope - 1.0) <= 0.05);
     }
-    const double slope = fits[fastest(sweepSeconds)].slope;
-    r.target(std::string("step cost exponent, ") + std::string(info.name) +
-                 ", n = 32 ... 256 (1 thread)",
-             fmt(slope, "%.3f") + " on the fastest core; " + eachCore(cores, each), "1.00 +- 0.05",
-             std::abs(slope - 1.0) <= 0.05);
-  }
 
   // --- 5. the 15 × 15 cloth with RK4 -------------------------------------------------------
-  {
+  if (want("small")) {
     const std::vector<double> step = onEachCore(cores, [&] {
       Stepping s{unitCloth(15), a3::findStepper('r')->make(), 1e-3};
       return perCall(std::ref(s));
@@ -352,7 +422,9 @@ int main(int argc, char** argv) {
   }
 
   // --- 6. implicit Euler, 81 × 81 at h = 1/60 ---------------------------------------------------
-  if (const a3::StepperInfo* info = a3::findStepper('i')) {
+  if (!want("implicit")) {
+    // skipped
+  } else if (const a3::StepperInfo* info = a3::findStepper('i')) {
     // Two simulated seconds from the start, again and again: the fall, the swing back and
     // the first settling, whose linear solves differ (1 to 60 iterations).
     constexpr long kCycle = 120;
@@ -388,6 +460,76 @@ int main(int argc, char** argv) {
   } else {
     r.md << "| implicit Euler step, 81 x 81, h = 1/60 | no stepper `i` registered | <= 10 ms | |\n";
   }
+
+  // --- 7. threads on a busy machine: the default thread count against one thread ------------
+  // Busy loops in 0, 1 and 2 child processes; for each solver and size the same number of steps
+  // of a fresh simulation with the default thread count and with one thread, taking turns, 5
+  // rounds; the ratio of their summed wall times. The steps are as many as take about 0.1 s on
+  // one thread on a quiet machine.
+  if (want("load")) {
+    struct Case {
+      char solver;
+      int n;
+      double h;
+    };
+    std::vector<Case> cases;
+    for (char solver : {'e', 't', 'r', 'i'})
+      for (int n : {15, 64, 128}) cases.push_back({solver, n, solver == 'i' ? 1.0 / 60 : 1e-5});
+    std::vector<long> steps;
+    for (const Case& c : cases) {
+      const double once = simulationSeconds(c.solver, c.n, c.h, 5, 1) / 5;
+      steps.push_back(std::clamp(static_cast<long>(0.1 / once), 5L, 20000L));
+    }
+    constexpr int kRounds = 5;
+    const int loads[] = {0, 1, 2};
+    // ratio[case][load], and one thread's ms per step beside it
+    std::vector<std::array<double, 3>> ratio(cases.size()), oneMs(cases.size());
+    double worst = 0, quiet128 = 0;
+    for (int l = 0; l < 3; ++l) {
+      const BusyLoad load(loads[l]);
+      for (size_t k = 0; k < cases.size(); ++k) {
+        const Case& c = cases[k];
+        double one = 0, dflt = 0;
+        for (int round = 0; round < kRounds; ++round) {
+          one += simulationSeconds(c.solver, c.n, c.h, steps[k], 1);
+          dflt += simulationSeconds(c.solver, c.n, c.h, steps[k], threads);
+        }
+        ratio[k][l] = dflt / one;
+        oneMs[k][l] = 1e3 * one / (kRounds * steps[k]);
+        if (l > 0) worst = std::max(worst, ratio[k][l]);
+        if (l == 0 && c.n == 128) quiet128 = std::max(quiet128, ratio[k][l]);
+        std::cout << "  load " << loads[l] << ", " << c.solver << " " << c.n << ": "
+                  << fmt(ratio[k][l], "%.3f") << " (" << fmt(oneMs[k][l], "%.3g")
+                  << " ms per step on one thread)\n"
+                  << std::flush;
+      }
+    }
+    r.target("default threads (" + std::to_string(threads) +
+                 ") / one thread, wall time, busy loops on 1 and 2 cores, solvers e t r i, "
+                 "n = 15 64 128",
+             "worst " + fmt(worst, "%.3f") + " under load; quiet machine, 128 x 128: at most " +
+                 fmt(quiet128, "%.3f") + " (table below)",
+             "<= 1.10 under load", worst <= 1.10);
+    std::ostringstream table;
+    table << "\n### The default thread count (" << threads
+          << ") against one thread, with other programs running\n\n"
+             "Wall time of the same steps of a fresh simulation (Simulation::step, as a3-headless "
+             "runs it) with the default thread count over that with one thread, the two taking "
+             "turns, "
+          << kRounds
+          << " rounds; the load is 0, 1 or 2 child processes spinning in a loop, started by "
+             "a3-targets and pinned nowhere. In brackets: one thread's ms per step beside it. "
+             "Explicit solvers at h = 1e-5, implicit Euler at h = 1/60.\n\n"
+             "| solver | n | steps | no load | one core busy | both cores busy |\n"
+             "|---|---|---|---|---|---|\n";
+    for (size_t k = 0; k < cases.size(); ++k) {
+      table << "| " << cases[k].solver << " | " << cases[k].n << " | " << steps[k] << " |";
+      for (int l = 0; l < 3; ++l)
+        table << " " << fmt(ratio[k][l], "%.3f") << " (" << fmt(oneMs[k][l], "%.3g") << ") |";
+      table << "\n";
+    }
+    loadTable = table.str();
+  }
   a3::setThreadCount(threads);
 
   if (!out.empty()) {
@@ -401,7 +543,7 @@ int main(int argc, char** argv) {
          "judged on the core where that measurement ran fastest (a slowed core is also a noisy "
          "one), and the two-thread speedup against the harmonic mean of the cores' one-thread "
          "times (what the ideal split of the particles between these cores would halve).\n\n"
-      << r.md.str();
+      << r.md.str() << loadTable;
     std::cout << "wrote " << out << "\n";
   }
   return 0;
