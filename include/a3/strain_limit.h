@@ -44,7 +44,8 @@ class StrainLimit final : public Constraint {
  private:
   StrainLimitParams p_;
   std::vector<int> i_, j_;
-  std::vector<double> limit_;  ///< (1 + max) r of each limited spring
+  std::vector<double> limit_;   ///< (1 + max) r of each limited spring
+  std::vector<double> limit2_;  ///< its square
   std::vector<double> rest_;
   std::vector<double> wi_, wj_;  ///< the ends' shares w_i / (w_i + w_j), w_j / (w_i + w_j)
 };

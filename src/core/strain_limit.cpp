@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "a3/springs.h"
 #include "thread_scratch.h"
@@ -31,6 +32,7 @@ StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseM
     j_.push_back(b);
     rest_.push_back(springs.restLength(s));
     limit_.push_back((1.0 + p.max) * springs.restLength(s));
+    limit2_.push_back(limit_.back() * limit_.back());
     wi_.push_back(wa / (wa + wb));
     wj_.push_back(wb / (wa + wb));
   }
@@ -39,12 +41,16 @@ StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseM
 void StrainLimit::project(Points x, Points v, double, double h) const {
   const int m = size();
   const Eigen::Index n = x.cols();
-  // x at the start, for the velocity correction; a sweep's Σ |p_k| p_k and Σ |p_k| of the
-  // corrections p_k proposed to each particle: the thread's scratch.
+  // x at the start, for the velocity correction (after a step); a sweep's Σ |p_k| p_k and Σ |p_k|
+  // of the corrections p_k proposed to each particle: the thread's scratch.
   const auto [startData, deltaData] = threadScratch<StartAndDelta, 2>(3 * n);
   Points start(startData, 3, n), delta(deltaData, 3, n);
   Eigen::Map<Eigen::VectorXd> count(threadScratch<Count, 1>(n)[0], n);
-  start = x;
+  if (h > 0) start = x;
+  // The springs beyond their limit in this sweep: the calling thread's own list.
+  thread_local std::vector<int> beyondLimit;
+  if (static_cast<int>(beyondLimit.size()) < m) beyondLimit.resize(m);
+  int* over = beyondLimit.data();
   // Jacobi sweeps: every spring beyond its limit proposes to move its ends (w_a/(w_a+w_b) and
   // w_b/(w_a+w_b) of its excess), all from the same positions, and each particle moves by
   // the mean of its proposals p_k weighted by their lengths, Σ |p_k| p_k / Σ |p_k| (over-relaxing
@@ -54,18 +60,26 @@ void StrainLimit::project(Points x, Points v, double, double h) const {
   // positions: a spring that just reaches its limit proposes nothing and weighs nothing (a plain
   // mean would jump when a proposal appears).
   for (int sweep = 0; sweep < p_.iterations; ++sweep) {
+    // First the springs beyond their limit, |d|² > L², in a branch-free pass (most are not):
+    // a sweep that finds none changes nothing and ends the projection.
+    int overCount = 0;
+    for (int s = 0; s < m; ++s) {
+      over[overCount] = s;
+      overCount += !((x.col(i_[s]) - x.col(j_[s])).squaredNorm() <= limit2_[s]);
+    }
+    if (overCount == 0) break;
     delta.setZero();
     count.setZero();
     bool beyond = false;
-    for (int s = 0; s < m; ++s) {
+    for (int k = 0; k < overCount; ++k) {
+      const int s = over[k];
       const int a = i_[s], b = j_[s];
       const Eigen::Vector3d d = x.col(a) - x.col(b);
-      const double len2 = d.squaredNorm();
-      if (len2 <= limit_[s] * limit_[s]) continue;
-      const double len = std::sqrt(len2);
+      const double len = std::sqrt(d.squaredNorm());
       // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
       const Eigen::Vector3d excess = (len - limit_[s]) / len * d;
-      const double pa = wi_[s] * excess.norm(), pb = wj_[s] * excess.norm();
+      const double e = excess.norm();
+      const double pa = wi_[s] * e, pb = wj_[s] * e;
       delta.col(a) -= pa * wi_[s] * excess;
       delta.col(b) += pb * wj_[s] * excess;
       count[a] += pa;

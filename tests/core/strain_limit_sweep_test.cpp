@@ -1,0 +1,86 @@
+// StrainLimit::project finds the springs beyond their limit in a pass of its own and sweeps
+// only those: the same positions and velocities, bit for bit, as the plain Jacobi sweep over
+// every spring, written out below as the reference.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "a3/cloth_system.h"
+#include "a3/springs.h"
+#include "a3/stepper_registry.h"
+#include "a3/strain_limit.h"
+
+namespace a3 {
+namespace {
+
+// The sweep over every limited spring, as StrainLimit documents it.
+void referenceProject(const Springs& springs, const Eigen::VectorXd& w, const StrainLimitParams& p,
+                      Points x, Points v, double h) {
+  std::vector<int> is, js;
+  std::vector<double> limit, wi, wj;
+  for (int s = 0; s < springs.size(); ++s) {
+    const SpringKind kind = springs.kind(s);
+    if (kind != SpringKind::kStructural && !(p.shear && kind == SpringKind::kShear)) continue;
+    const int a = springs.first(s), b = springs.second(s);
+    if (w[a] + w[b] == 0 || !(springs.restLength(s) > 0)) continue;
+    is.push_back(a);
+    js.push_back(b);
+    limit.push_back((1.0 + p.max) * springs.restLength(s));
+    wi.push_back(w[a] / (w[a] + w[b]));
+    wj.push_back(w[b] / (w[a] + w[b]));
+  }
+  const Eigen::Matrix3Xd start = x;
+  Eigen::Matrix3Xd delta(3, x.cols());
+  Eigen::VectorXd count(x.cols());
+  for (int sweep = 0; sweep < p.iterations; ++sweep) {
+    delta.setZero();
+    count.setZero();
+    bool beyond = false;
+    for (size_t s = 0; s < is.size(); ++s) {
+      const Eigen::Vector3d d = x.col(is[s]) - x.col(js[s]);
+      const double len2 = d.squaredNorm();
+      if (len2 <= limit[s] * limit[s]) continue;
+      const double len = std::sqrt(len2);
+      const Eigen::Vector3d excess = (len - limit[s]) / len * d;
+      const double pa = wi[s] * excess.norm(), pb = wj[s] * excess.norm();
+      delta.col(is[s]) -= pa * wi[s] * excess;
+      delta.col(js[s]) += pb * wj[s] * excess;
+      count[is[s]] += pa;
+      count[js[s]] += pb;
+      beyond = beyond || len > (1.0 + p.tolerance) * limit[s];
+    }
+    for (Eigen::Index i = 0; i < x.cols(); ++i)
+      if (count[i] > 0) x.col(i) += delta.col(i) / count[i];
+    if (!beyond) break;
+  }
+  if (h > 0) v += (x - start) / h;
+}
+
+TEST(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
+  const ClothParams params;  // the default cloth: 15 x 15, limited to 5% strain
+  ClothSystem cloth(params);
+  const StrainLimit* limit = cloth.findConstraint<StrainLimit>();
+  ASSERT_NE(limit, nullptr);
+  const Springs& springs = *cloth.find<Springs>();
+  auto stepper = findStepper('r')->make();
+  int projected = 0;
+  // A falling cloth stretched beyond its limit by large unprojected steps, at many states.
+  for (int step = 0; step < 60; ++step) {
+    stepper->takeStep(cloth, 0.01);
+    for (double h : {0.0, 0.01}) {
+      State ours = cloth.state(), reference = cloth.state();
+      limit->project(positions(ours), velocities(ours), cloth.time(), h);
+      referenceProject(springs, cloth.inverseMasses(), *params.strainLimit, positions(reference),
+                       velocities(reference), h);
+      ASSERT_TRUE(ours == reference) << "step " << step << ", h " << h;
+      projected += !(ours == cloth.state());
+    }
+    if (step % 3 == 0) cloth.projectState(0.01);
+  }
+  EXPECT_GT(projected, 20) << "states the limit changed";
+}
+
+}  // namespace
+}  // namespace a3
