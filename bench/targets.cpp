@@ -220,6 +220,7 @@ int main(int argc, char** argv) {
   const std::vector<int> cores = a3::bench::allowedCores();
   Report r;
   std::string loadTable;
+  double kernelRate = 0;  // springs per second of evalF at 128 x 128, one thread, fastest core
   r.md << "| target | measured (one run) | goal | |\n|---|---|---|---|\n";
   // OpenMP's second thread starts now, before any pinning, so that it may run on every core.
   {
@@ -254,6 +255,7 @@ int main(int argc, char** argv) {
     }
     const Kernel& best = k[fastest(seconds)];
     const double rate = springs.size() / best.evalF;
+    kernelRate = rate;
     r.target("evalF of 128 x 128 cloth, 1 thread",
              fmt(rate / 1e6, "%.0f") + " M springs/s on the fastest core (" +
                  fmt(rate / 300e6, "%.2f") + " x the goal; " +
@@ -415,10 +417,20 @@ int main(int argc, char** argv) {
     const double best = step[fastest(step)];
     std::vector<std::string> each;
     for (double t : step) each.push_back(fmt(1 / t, "%.0f"));
+    // Springs per second over the step (4 evaluations of every spring), against the kernel's
+    // rate at 128 x 128 measured above: what the fixed costs of a small step take.
+    const double springsPerStep = 4.0 * unitCloth(15)->find<a3::Springs>()->size();
+    const std::string against = kernelRate > 0
+                                    ? ", " + fmt(springsPerStep / best / 1e6, "%.0f") +
+                                          " M springs/s over the step, " +
+                                          fmt(springsPerStep / best / kernelRate, "%.2f") +
+                                          " x the 128 x 128 evalF rate measured above"
+                                    : "";
     r.target("15 x 15 cloth, RK4 steps per second (1 thread)",
              fmt(1 / best, "%.0f") + " on the fastest core (" + fmt(1 / best / 50000, "%.2f") +
-                 " x the goal); each core: " + eachCore(cores, each),
-             ">= 50,000", 1 / best >= 50000);
+                 " x the goal of 50,000, " + fmt(1 / best / 100000, "%.2f") +
+                 " x the goal of 100,000" + against + "); each core: " + eachCore(cores, each),
+             ">= 100,000", 1 / best >= 100000);
   }
 
   // --- 6. implicit Euler, 81 × 81 at h = 1/60 ---------------------------------------------------
@@ -463,9 +475,9 @@ int main(int argc, char** argv) {
 
   // --- 7. threads on a busy machine: the default thread count against one thread ------------
   // Busy loops in 0, 1 and 2 child processes; for each solver and size the same number of steps
-  // of a fresh simulation with the default thread count and with one thread, taking turns, 5
-  // rounds; the ratio of their summed wall times. The steps are as many as take about 0.1 s on
-  // one thread on a quiet machine.
+  // of a fresh simulation with the default thread count and with one thread, taking turns
+  // (which goes first alternates), 9 rounds; the median of the rounds' ratios of wall times.
+  // The steps are as many as take about 0.05 s on one thread.
   if (want("load")) {
     struct Case {
       char solver;
@@ -478,9 +490,9 @@ int main(int argc, char** argv) {
     std::vector<long> steps;
     for (const Case& c : cases) {
       const double once = simulationSeconds(c.solver, c.n, c.h, 5, 1) / 5;
-      steps.push_back(std::clamp(static_cast<long>(0.1 / once), 5L, 20000L));
+      steps.push_back(std::clamp(static_cast<long>(0.05 / once), 3L, 20000L));
     }
-    constexpr int kRounds = 5;
+    constexpr int kRounds = 9;
     const int loads[] = {0, 1, 2};
     // ratio[case][load], and one thread's ms per step beside it
     std::vector<std::array<double, 3>> ratio(cases.size()), oneMs(cases.size());
@@ -489,13 +501,21 @@ int main(int argc, char** argv) {
       const BusyLoad load(loads[l]);
       for (size_t k = 0; k < cases.size(); ++k) {
         const Case& c = cases[k];
-        double one = 0, dflt = 0;
+        // The median of the rounds' ratios: another program's bursts land on one run or the
+        // other (the 15 x 15 rows, whose evaluations never split, show that noise).
+        std::vector<double> ratios, ones;
         for (int round = 0; round < kRounds; ++round) {
-          one += simulationSeconds(c.solver, c.n, c.h, steps[k], 1);
-          dflt += simulationSeconds(c.solver, c.n, c.h, steps[k], threads);
+          const bool oneFirst = round % 2 == 0;
+          const double a = simulationSeconds(c.solver, c.n, c.h, steps[k], oneFirst ? 1 : threads);
+          const double b = simulationSeconds(c.solver, c.n, c.h, steps[k], oneFirst ? threads : 1);
+          const double one = oneFirst ? a : b, dflt = oneFirst ? b : a;
+          ratios.push_back(dflt / one);
+          ones.push_back(one);
         }
-        ratio[k][l] = dflt / one;
-        oneMs[k][l] = 1e3 * one / (kRounds * steps[k]);
+        std::sort(ratios.begin(), ratios.end());
+        std::sort(ones.begin(), ones.end());
+        ratio[k][l] = ratios[kRounds / 2];
+        oneMs[k][l] = 1e3 * ones[kRounds / 2] / steps[k];
         if (l > 0) worst = std::max(worst, ratio[k][l]);
         if (l == 0 && c.n == 128) quiet128 = std::max(quiet128, ratio[k][l]);
         std::cout << "  load " << loads[l] << ", " << c.solver << " " << c.n << ": "
@@ -515,11 +535,13 @@ int main(int argc, char** argv) {
           << ") against one thread, with other programs running\n\n"
              "Wall time of the same steps of a fresh simulation (Simulation::step, as a3-headless "
              "runs it) with the default thread count over that with one thread, the two taking "
-             "turns, "
+             "turns: the median ratio of "
           << kRounds
           << " rounds; the load is 0, 1 or 2 child processes spinning in a loop, started by "
              "a3-targets and pinned nowhere. In brackets: one thread's ms per step beside it. "
-             "Explicit solvers at h = 1e-5, implicit Euler at h = 1/60.\n\n"
+             "Explicit solvers at h = 1e-5, implicit Euler at h = 1/60. At 15 x 15 no evaluation "
+             "splits (too few particles): those rows are the same code on both sides, and show "
+             "how far the machine's noise alone moves a ratio.\n\n"
              "| solver | n | steps | no load | one core busy | both cores busy |\n"
              "|---|---|---|---|---|---|\n";
     for (size_t k = 0; k < cases.size(); ++k) {
