@@ -477,7 +477,7 @@ int main(int argc, char** argv) {
   // Busy loops in 0, 1 and 2 child processes; for each solver and size the same number of steps
   // of a fresh simulation with the default thread count and with one thread, taking turns
   // (which goes first alternates), 9 rounds; the median of the rounds' ratios of wall times.
-  // The steps are as many as take about 0.05 s on one thread.
+  // The steps are as many as take about 0.05 s on one thread (explicit: at least 64).
   if (want("load")) {
     struct Case {
       char solver;
@@ -488,9 +488,12 @@ int main(int argc, char** argv) {
     for (char solver : {'e', 't', 'r', 'i'})
       for (int n : {15, 64, 128}) cases.push_back({solver, n, solver == 'i' ? 1.0 / 60 : 1e-5});
     std::vector<long> steps;
+    // Explicit runs of at least 64 steps, so that the choice is made within a run many times
+    // over (a run of a few steps would measure the first evaluations' trials alone).
     for (const Case& c : cases) {
-      const double once = simulationSeconds(c.solver, c.n, c.h, 5, 1) / 5;
-      steps.push_back(std::clamp(static_cast<long>(0.05 / once), 3L, 20000L));
+      const double once = simulationSeconds(c.solver, c.n, c.h, 10, 1) / 10;
+      const long least = c.solver == 'i' ? 3 : 64;
+      steps.push_back(std::clamp(static_cast<long>(0.05 / once), least, 20000L));
     }
     constexpr int kRounds = 9;
     const int loads[] = {0, 1, 2};

@@ -40,7 +40,7 @@ class ThreadRates {
   /// scheduler slice (milliseconds), many times an evaluation. So both kinds are timed (wall
   /// clock): the first four evaluations try each twice; while splitting, every split one
   /// (judged by the mean of 16) and one serial in 64; while not, every serial one and a burst
-  /// of 4 split ones after 16, 32, … up to 1024 evaluations, the interval doubling every time
+  /// of 16 split ones after 16, 32, … up to 1024 evaluations, the interval doubling every time
   /// the burst loses. Splitting stops when it is slower than the serial estimate and starts
   /// again when a burst takes less than 0.9 of it. With alwaysSplit() (parallel.h), every
   /// evaluation splits. Either kind gives the same bits.

@@ -123,8 +123,8 @@ class Helpers {
     }
   }
 
-  std::atomic<bool> busy_{false};   ///< a caller holds the helpers
-  std::uint32_t generation_ = 0;    ///< the holder's last job (written only while held)
+  std::atomic<bool> busy_{false};  ///< a caller holds the helpers
+  std::uint32_t generation_ = 0;   ///< the holder's last job (written only while held)
   std::atomic<std::uint64_t> job_{0};
   void (*work_)(void*, int) = nullptr;  ///< the job's: written before job_ is published
   void* context_ = nullptr;
@@ -144,8 +144,7 @@ Helpers& helpers() {
 
 }  // namespace
 
-bool runOnHelpers(int ranges, int threads, void (*work)(void*, int), void* context,
-                  bool oneEach) {
+bool runOnHelpers(int ranges, int threads, void (*work)(void*, int), void* context, bool oneEach) {
   return helpers().run(ranges, threads, work, context, oneEach);
 }
 

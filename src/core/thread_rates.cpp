@@ -8,11 +8,12 @@ namespace {
 constexpr auto kRelaxed = std::memory_order_relaxed;
 // While splitting, one serial evaluation in kSerialProbe; while not, a burst of kBurst split
 // ones after kMinSplitProbe evaluations, then twice as many each time they lose, up to
-// kMaxSplitProbe.
+// kMaxSplitProbe. A burst as long as a window: on a busy machine one split evaluation in a few
+// waits for a core, and a short burst would judge by that one.
 constexpr long kSerialProbe = 64;
 constexpr long kMinSplitProbe = 16;
 constexpr long kMaxSplitProbe = 1024;
-constexpr int kBurst = 4;
+constexpr int kBurst = 16;
 // Splitting is judged on the mean of this many split evaluations: a busy machine makes some
 // of them wait a scheduler slice for a core, and only the mean says whether splitting pays.
 constexpr int kWindow = 16;

@@ -56,8 +56,7 @@ TEST(ThreadChoice, KeepsSplittingWhenItPaysAndTimesOneThreadEvery64) {
   EXPECT_TRUE(rates.splitting());
   // After the warm-up (evaluations 0-3), all split but one in 64.
   long serial = 0;
-  for (long k = 4; k < 1000; ++k)
-    serial += !std::binary_search(splits.begin(), splits.end(), k);
+  for (long k = 4; k < 1000; ++k) serial += !std::binary_search(splits.begin(), splits.end(), k);
   EXPECT_EQ(serial, (1000 - 4) / 64);
 }
 
@@ -70,17 +69,17 @@ TEST(ThreadChoice, StopsSplittingWhenItIsSlowerAndSamplesItAtGrowingIntervals) {
   ASSERT_GE(splits.size(), 6u);
   EXPECT_EQ(splits[0], 1);
   EXPECT_EQ(splits[1], 3);
-  // Then bursts of 4 split evaluations, 16, 32, … evaluations after the last split one, at most
-  // 1024.
+  // Then bursts of 16 split evaluations, 16, 32, … evaluations after the last split one, at
+  // most 1024.
   long gap = 8, last = 3;
-  for (size_t k = 2; k < splits.size(); k += 4) {
+  for (size_t k = 2; k < splits.size(); k += 16) {
     gap = std::min(2 * gap, 1024L);
     EXPECT_EQ(splits[k] - last, gap) << k;
-    ASSERT_LE(k + 4, splits.size());
-    EXPECT_EQ(splits[k + 3], splits[k] + 3) << k;
-    last = splits[k + 3];
+    ASSERT_LE(k + 16, splits.size());
+    EXPECT_EQ(splits[k + 15], splits[k] + 15) << k;
+    last = splits[k + 15];
   }
-  EXPECT_LE(splits.size(), 2u + 4 * 11);
+  EXPECT_LE(splits.size(), 2u + 16 * 9);
 }
 
 TEST(ThreadChoice, SplitsAgainWhenTheMachineIsFree) {
