@@ -4,6 +4,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -55,11 +56,15 @@ class Helpers {
 
   bool run(int ranges, int threads, void (*work)(void*, int), void* context, bool oneEach) {
     if (busy_.exchange(true, std::memory_order_acquire)) return false;
-    while (static_cast<int>(threads_.size()) < threads - 1)
-      threads_.emplace_back([this, seen = generation_] { helperLoop(seen); });
+    try {
+      while (static_cast<int>(threads_.size()) < threads - 1)
+        threads_.emplace_back([this, seen = generation_] { helperLoop(seen); });
+    } catch (const std::exception&) {
+      // No more threads to be had: the helpers there are (the caller takes what they leave).
+    }
     work_ = work;
     context_ = context;
-    oneEach_ = oneEach;
+    oneEach_ = oneEach && static_cast<int>(threads_.size()) >= ranges - 1;
     done_.store(0, std::memory_order_relaxed);
     // Publishes the job (work_, context_ before it); a helper about to sleep either sees it or
     // is counted in sleepers_ (both sequentially consistent) and is woken.
