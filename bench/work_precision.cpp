@@ -743,7 +743,7 @@ int main(int argc, char** argv) {
   std::vector<Case> cases;
   for (const Case& c : allCases()) {
     if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
-    if (s.smoke && c.name == "cloth64") continue;
+    if (s.smoke && (c.name == "cloth64" || c.name == "rope")) continue;
     cases.push_back(c);
   }
   if (cases.empty()) {

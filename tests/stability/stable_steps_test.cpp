@@ -89,6 +89,8 @@ TEST_P(QuotedStableStep, HoldsBelowAndFailsAbove) {
   // The triangle cloth's limits (tens of thousands of steps of its serial effects).
   if (duration / (0.8 * l.h) > 20000)
     GTEST_SKIP() << "over 20,000 steps: optimized, unsanitized builds only";
+  // The rope's 20 s runs (a constraint solve in every evaluation).
+  if (rigid) GTEST_SKIP() << "20 s of rigid constraints: optimized, unsanitized builds only";
 #endif
   EXPECT_TRUE(keeps(l, 0.8 * l.h, duration)) << "unstable below the quoted step";
   EXPECT_FALSE(keeps(l, 1.5 * l.h, duration)) << "still stable well above the quoted step";
