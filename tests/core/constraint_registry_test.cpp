@@ -18,18 +18,12 @@
 #include "a3/scene_json.h"
 #include "a3/scene_registry.h"
 #include "a3/simulation.h"
+#include "scene_error.h"
 
 namespace a3 {
 namespace {
 
-std::string errorOf(const std::string& text) {
-  try {
-    parseScene(text, "t.json");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::string& text) { return test::sceneErrorOf(text); }
 
 MechanicalSystem& mechanical(Scene& scene) {
   return dynamic_cast<MechanicalSystem&>(*scene.system);

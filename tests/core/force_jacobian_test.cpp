@@ -9,44 +9,14 @@
 
 #include "a3/springs.h"
 #include "a3/viscous_drag.h"
-#include "dense_jacobian.h"
+#include "effect_derivatives.h"
 
 namespace a3 {
 namespace {
 
 using test::dense;
-
-// Central differences of F(x, v) with respect to x (or v).
-Eigen::MatrixXd numeric(const Effect& e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
-                        bool positionPart) {
-  const Eigen::Index n = x.cols();
-  Eigen::MatrixXd out(3 * n, 3 * n);
-  const double eps = 1e-6;
-  for (Eigen::Index c = 0; c < 3 * n; ++c) {
-    Eigen::Matrix3Xd xp = x, xm = x, vp = v, vm = v;
-    (positionPart ? xp : vp)(c % 3, c / 3) += eps;
-    (positionPart ? xm : vm)(c % 3, c / 3) -= eps;
-    Eigen::Matrix3Xd fp = Eigen::Matrix3Xd::Zero(3, n), fm = fp;
-    e.addForces(ConstPoints(xp.data(), 3, n), ConstPoints(vp.data(), 3, n), 0,
-                Points(fp.data(), 3, n));
-    e.addForces(ConstPoints(xm.data(), 3, n), ConstPoints(vm.data(), 3, n), 0,
-                Points(fm.data(), 3, n));
-    const Eigen::Matrix3Xd df = (fp - fm) / (2 * eps);
-    out.col(c) = Eigen::Map<const Eigen::VectorXd>(df.data(), 3 * n);
-  }
-  return out;
-}
-
-ForceJacobian jacobianOf(const Effect& e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v) {
-  ForceJacobian J;
-  const ConstPoints cx(x.data(), 3, x.cols()), cv(v.data(), 3, v.cols());
-  J.beginPattern(static_cast<int>(x.cols()));
-  e.addJacobians(cx, cv, 0, J);
-  J.endPattern();
-  J.setZero();
-  e.addJacobians(cx, cv, 0, J);
-  return J;
-}
+using test::jacobianOf;
+using test::numericJacobian;
 
 TEST(ForceJacobian, StretchedSpringsMatchCentralDifferences) {
   Eigen::Matrix3Xd x(3, 4), v = Eigen::Matrix3Xd::Zero(3, 4);
@@ -59,7 +29,7 @@ TEST(ForceJacobian, StretchedSpringsMatchCentralDifferences) {
   s.add(1, 3, 0.5, 10, SpringKind::kFlex);
   s.add(2, 3, 0.0, 5, SpringKind::kOther);  // zero rest length: linear
   const ForceJacobian J = jacobianOf(s, x, v);
-  EXPECT_LT((dense(J, true) - numeric(s, x, v, true)).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT((dense(J, true) - numericJacobian(s, x, v, true)).cwiseAbs().maxCoeff(), 1e-7);
   EXPECT_EQ(dense(J, false).cwiseAbs().maxCoeff(), 0.0);
   // Newton's third law: every column of ∂F/∂x sums to zero over the particles.
   const Eigen::MatrixXd D = dense(J, true);
@@ -100,7 +70,7 @@ TEST(ForceJacobian, ZeroLengthSpringIsFiniteAndDragIsMinusKIdentity) {
   ViscousDrag drag(0.3);
   const ForceJacobian J = jacobianOf(drag, x, v);
   EXPECT_LT((dense(J, false) + 0.3 * Eigen::MatrixXd::Identity(6, 6)).norm(), 1e-15);
-  EXPECT_LT((dense(J, false) - numeric(drag, x, v, false)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((dense(J, false) - numericJacobian(drag, x, v, false)).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(ForceJacobian, ABlockOutsideThePatternIsAnError) {

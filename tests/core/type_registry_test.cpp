@@ -10,18 +10,12 @@
 #include "a3/scene_json.h"
 #include "a3/system_type.h"
 #include "a3/wind.h"
+#include "scene_error.h"
 
 namespace a3 {
 namespace {
 
-std::string errorOf(const std::string& text) {
-  try {
-    parseScene(text, "t.json");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::string& text) { return test::sceneErrorOf(text); }
 
 TEST(SystemRegistry, EveryTypeIsFoundByNameAndByItsParameters) {
   ASSERT_GE(systemTypes().size(), 5u);
