@@ -331,7 +331,7 @@ int main(int argc, char** argv) {
         auto peer = [&] {
           rk4.do_step(rhs, x, t, 1e-5);
           t += 1e-5;
-          sys.project(x, t, 1e-5);
+          sys.project(x, {}, t, 1e-5);
           if (++steps % 200 == 0) x = x0;
         };
         // Interleaved, so that both see the same machine.

@@ -14,8 +14,9 @@ class Constraint {
   virtual std::string_view name() const = 0;
   /// Maps positions x and velocities v at time t back onto the allowed set; h is the step just
   /// taken (0 when the projection follows no step, as at the start), for constraints whose
-  /// velocity correction follows from their position correction (v += Δx / h).
-  virtual void project(Points x, Points v, double t, double h) const = 0;
+  /// velocity correction follows from their position correction (v += Δx / h). start holds
+  /// the positions the step began from, or no columns when they are not known.
+  virtual void project(Points x, Points v, ConstPoints start, double t, double h) const = 0;
   /// How far particle positions x violate the constraint (0 when satisfied).
   virtual double violation(ConstPoints x) const = 0;
   /// Adds what should be drawn for it (a sphere, a floor).

@@ -16,7 +16,7 @@ class FloorCollider final : public Constraint {
  public:
   explicit FloorCollider(double height) : height_(height) {}
   std::string_view name() const override { return "floor"; }
-  void project(Points x, Points v, double t, double h) const override;
+  void project(Points x, Points v, ConstPoints start, double t, double h) const override;
   double violation(ConstPoints x) const override;
   void describe(Geometry& out) const override { out.floorHeight = height_; }
   double height() const { return height_; }

@@ -134,7 +134,7 @@ class MechanicalSystem : public ParticleSystem {
   void evalF(const State& X, double t, State& dXdt) const override;
   /// Applies the constraints (colliders), then puts pinned particles exactly on their
   /// trajectory.
-  void project(State& X, double t, double h) const override;
+  void project(State& X, const State& start, double t, double h) const override;
   /// The state's entries, then every effect's own check, then the rigid constraints'.
   std::optional<std::string> findDivergence(const State& X) const override;
   /// ½ Σ m v² + Σ effects' potential energies (pinned particles' kinetic energy excluded).

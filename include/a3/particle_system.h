@@ -26,8 +26,10 @@ class ParticleSystem {
 
   /// Hard constraints that are not forces (pins, collisions): maps X at time t back onto the
   /// constraint set. Called after each full step of size h (h = 0: after no step), never
-  /// inside a stepper's stages. Like evalF, safe on several threads at once with different X.
-  virtual void project(State& /*X*/, double /*t*/, double /*h*/) const {}
+  /// inside a stepper's stages; start is the state the step began from, or empty when the
+  /// caller has none (friction then corrects velocities only). Like evalF, safe on several
+  /// threads at once with different X.
+  virtual void project(State& /*X*/, const State& /*start*/, double /*t*/, double /*h*/) const {}
 
   /// Why X is not a sane state of this system (a3/divergence.h: a non-finite or huge entry; a
   /// mechanical system adds its effects' own checks, such as a torn spring), or nothing.
@@ -59,8 +61,11 @@ class ParticleSystem {
     time_ = t;
   }
 
-  /// Applies project() to the stored state, after a step of size h (0: after none).
-  void projectState(double h = 0.0) { project(state_, time_, h); }
+  /// Applies project() to the stored state, after a step of size h (0: after none) whose
+  /// starting state is not known.
+  void projectState(double h = 0.0) { project(state_, State(), time_, h); }
+  /// Applies project() to the stored state after a step of size h that began at start.
+  void projectStep(const State& start, double h) { project(state_, start, time_, h); }
 
   /// Back to the initial state (the `r` key).
   virtual void reset() { setState(initialState_, initialTime_); }

@@ -40,7 +40,7 @@ class RigidProjection final : public Constraint {
   explicit RigidProjection(const MechanicalSystem& system, double tolerance = 1e-13,
                            int iterations = 10);
   std::string_view name() const override { return "rigid projection"; }
-  void project(Points x, Points v, double t, double h) const override;
+  void project(Points x, Points v, ConstPoints start, double t, double h) const override;
   /// max_k |C_k(x)|.
   double violation(ConstPoints x) const override { return set_.violation(x); }
   const RigidProjectionStats& lastProjection() const { return stats_; }

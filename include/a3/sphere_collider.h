@@ -19,7 +19,7 @@ class SphereCollider final : public Constraint {
  public:
   SphereCollider(const Eigen::Vector3d& center, double radius, double thickness);
   std::string_view name() const override { return "sphere"; }
-  void project(Points x, Points v, double t, double h) const override;
+  void project(Points x, Points v, ConstPoints start, double t, double h) const override;
   double violation(ConstPoints x) const override;
   void describe(Geometry& out) const override;
 

@@ -33,7 +33,7 @@ class StrainLimit final : public Constraint {
   StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseMasses,
               const StrainLimitParams& p);
   std::string_view name() const override { return "strain limit"; }
-  void project(Points x, Points v, double t, double h) const override;
+  void project(Points x, Points v, ConstPoints start, double t, double h) const override;
   /// The largest stretch beyond the limit, max(0, (|d| - r)/r - max), over the limited springs.
   double violation(ConstPoints x) const override;
   /// The largest stretch (|d| - r)/r of a limited spring.

@@ -7,7 +7,7 @@
 
 namespace a3 {
 
-void FloorCollider::project(Points x, Points v, double, double) const {
+void FloorCollider::project(Points x, Points v, ConstPoints, double, double) const {
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     if (x(1, i) > height_) continue;  // on the floor counts: its downward velocity goes
     x(1, i) = height_;

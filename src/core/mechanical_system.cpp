@@ -185,10 +185,11 @@ void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
   if (!rigid_.empty()) rigid_.addForces(x, v, inverseMass_, dv);
 }
 
-void MechanicalSystem::project(State& X, double t, double h) const {
+void MechanicalSystem::project(State& X, const State& start, double t, double h) const {
   Points x = positions(X);
   Points v = velocities(X);
-  for (const auto& c : constraints_) c->project(x, v, t, h);
+  const ConstPoints x0 = start.size() == X.size() ? positions(start) : ConstPoints(nullptr, 3, 0);
+  for (const auto& c : constraints_) c->project(x, v, x0, t, h);
   if (pins_.empty()) return;
   const PinOffset o = swing_.at(t);
   for (const Pin& p : pins_) {

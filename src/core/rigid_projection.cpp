@@ -18,7 +18,7 @@ RigidProjection::RigidProjection(const MechanicalSystem& system, double toleranc
   if (iterations < 1) throw std::invalid_argument("the projection needs at least one iteration");
 }
 
-void RigidProjection::project(Points x, Points v, double t, double) const {
+void RigidProjection::project(Points x, Points v, ConstPoints, double t, double) const {
   const int m = set_.rows();
   if (m == 0) return;
   const auto guard = set_.lockScratch();  // the set's rows, and rhs_, y_, stats_

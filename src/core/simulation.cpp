@@ -15,7 +15,7 @@ bool Simulation::step() {
   saved_ = system_->state();
   const double t0 = system_->time();
   stepper_->takeStep(*system_, h_);
-  system_->projectState(h_);
+  system_->projectStep(saved_, h_);
 
   const StepStats& stats = stepper_->lastStep();
   if (!stats.converged) {

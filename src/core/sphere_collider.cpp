@@ -11,7 +11,7 @@ namespace a3 {
 SphereCollider::SphereCollider(const Eigen::Vector3d& center, double radius, double thickness)
     : center_(center), radius_(radius), thickness_(thickness) {}
 
-void SphereCollider::project(Points x, Points v, double, double) const {
+void SphereCollider::project(Points x, Points v, ConstPoints, double, double) const {
   const double reach = radius_ + thickness_;
   // A particle on the surface (up to round-off of the last projection) is in contact too:
   // its inward velocity goes, so that one at rest stays at rest.

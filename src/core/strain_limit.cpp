@@ -38,7 +38,7 @@ StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseM
   }
 }
 
-void StrainLimit::project(Points x, Points v, double, double h) const {
+void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) const {
   const int m = size();
   const Eigen::Index n = x.cols();
   // x at the start, for the velocity correction (after a step); a sweep's Σ |p_k| p_k and Σ |p_k|

@@ -12,6 +12,7 @@
 #include "a3/stepper_registry.h"
 #include "image.h"
 #include "run_command.h"
+#include "virtual_display.h"
 
 namespace a3 {
 namespace {
@@ -20,10 +21,9 @@ using test::Result;
 
 /// As in window_test.cpp: a virtual X server, leak checking off for the GL driver's sake.
 Result window(const std::string& args) {
-  return test::runCommand(
-      "ASAN_OPTIONS=detect_leaks=0 timeout -k 5 60 xvfb-run -a -s "
-      "'-screen 0 1024x768x24' " +
-      std::string(A3_WINDOW) + " " + args);
+  return test::runCommand(test::VirtualDisplay::assignment() +
+                          " ASAN_OPTIONS=detect_leaks=0 timeout -k 5 60 " + std::string(A3_WINDOW) +
+                          " " + args);
 }
 
 bool contains(const std::string& out, const std::string& what) {

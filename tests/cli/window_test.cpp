@@ -8,6 +8,7 @@
 #include "a3/scene_registry.h"
 #include "image.h"
 #include "run_command.h"
+#include "virtual_display.h"
 
 namespace a3 {
 namespace {
@@ -23,7 +24,7 @@ const int kSystems = static_cast<int>(scenes().size());
 /// is unloaded before the leak check runs, so its never-freed allocations cannot be told from
 /// ours (address and undefined-behaviour checks stay on).
 std::string underXvfb(const std::string& args) {
-  return "ASAN_OPTIONS=detect_leaks=0 timeout -k 5 90 xvfb-run -a -s '-screen 0 1024x768x24' " +
+  return test::VirtualDisplay::assignment() + " ASAN_OPTIONS=detect_leaks=0 timeout -k 5 90 " +
          std::string(A3_WINDOW) + " " + args;
 }
 

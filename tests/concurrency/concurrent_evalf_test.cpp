@@ -154,14 +154,14 @@ TEST(ConcurrentProject, EveryCallerGetsTheSerialBits) {
     X[k] = perturbed(cloth, 7 + k);
     positions(X[k]) *= 1.3;
     expected[k] = X[k];
-    cloth.project(expected[k], 0.1 * k, 0.01);
+    cloth.project(expected[k], {}, 0.1 * k, 0.01);
   }
   ASSERT_FALSE(expected[0] == X[0]) << "the projection moved nothing";
   std::vector<int> wrong(kCallers, 0);
   atOnce(kCallers, [&](int k) {
     for (int r = 0; r < kRepeats; ++r) {
       State Y = X[k];
-      cloth.project(Y, 0.1 * k, 0.01);
+      cloth.project(Y, {}, 0.1 * k, 0.01);
       wrong[k] += !(Y == expected[k]);
     }
   });
@@ -176,14 +176,14 @@ TEST(ConcurrentProject, RigidConstraintsGiveEveryCallerTheSerialBits) {
   for (int k = 0; k < kCallers; ++k) {
     X[k] = perturbed(*rope, 7 + k);
     expected[k] = X[k];
-    rope->project(expected[k], 0.1 * k, 0.01);
+    rope->project(expected[k], {}, 0.1 * k, 0.01);
   }
   ASSERT_FALSE(expected[0] == X[0]) << "the projection moved nothing";
   std::vector<int> wrong(kCallers, 0);
   atOnce(kCallers, [&](int k) {
     for (int r = 0; r < kRepeats; ++r) {
       State Y = X[k];
-      rope->project(Y, 0.1 * k, 0.01);
+      rope->project(Y, {}, 0.1 * k, 0.01);
       wrong[k] += !(Y == expected[k]);
     }
   });
