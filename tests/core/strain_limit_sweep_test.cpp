@@ -71,7 +71,8 @@ TEST(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
     stepper->takeStep(cloth, 0.01);
     for (double h : {0.0, 0.01}) {
       State ours = cloth.state(), reference = cloth.state();
-      limit->project(positions(ours), velocities(ours), ConstPoints(nullptr, 3, 0), cloth.time(), h);
+      limit->project(positions(ours), velocities(ours), ConstPoints(nullptr, 3, 0), cloth.time(),
+                     h);
       referenceProject(springs, cloth.inverseMasses(), *params.strainLimit, positions(reference),
                        velocities(reference), h);
       ASSERT_TRUE(ours == reference) << "step " << step << ", h " << h;
