@@ -48,6 +48,9 @@ struct ClothParams {
   /// Top-left corner of the grid (row 0, column 0).
   Eigen::Vector3d origin = Eigen::Vector3d(-1, 1, 0);
   ClothPlane plane = ClothPlane::kHorizontal;
+  /// Degrees a vertical cloth leans from upright towards +z: its rows run along
+  /// (0, -cos θ, sin θ) (0: hanging straight down; ignored for a horizontal cloth).
+  double tilt = 0.0;
   double restLengthScale = 1.0;  ///< rest length = scale × initial length (< 1: taut)
   /// Pinned particles as (row, column); nothing given means the two corners of row 0.
   std::optional<std::vector<std::array<int, 2>>> pins;

@@ -36,10 +36,13 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
   const double spacing = p.width / (n - 1);
   const double particles = double(n) * n;
   // Column j runs along +x; row i along +z (horizontal: the cloth starts flat at height
-  // origin.y) or along -y (vertical: it starts hanging).
-  const Eigen::Vector3d rowStep = p.plane == ClothPlane::kHorizontal
-                                      ? Eigen::Vector3d(0, 0, spacing)
-                                      : Eigen::Vector3d(0, -spacing, 0);
+  // origin.y)
+  // or along (0, -cos θ, sin θ) (vertical: it starts hanging, leaning by the tilt θ).
+  const double tilt = p.tilt * EIGEN_PI / 180.0;
+  const Eigen::Vector3d rowStep =
+      p.plane == ClothPlane::kHorizontal
+          ? Eigen::Vector3d(0, 0, spacing)
+          : Eigen::Vector3d(0, -spacing * std::cos(tilt), spacing * std::sin(tilt));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, 0) + i * rowStep, p.mass / particles);
@@ -129,6 +132,8 @@ const SystemType& clothSystemType() {
         f.vec3("origin", p.origin);
         f.choice("plane", p.plane,
                  {{"horizontal", ClothPlane::kHorizontal}, {"vertical", ClothPlane::kVertical}});
+        // Written only when set, so that the scene files of upright cloths do not change.
+        if (f.reading() || p.tilt != 0) f.number("tilt", p.tilt, -90, 90);
         std::vector<std::array<int, 2>> pins = p.effectivePins();
         const std::string grid = std::to_string(p.n) + " x " + std::to_string(p.n);
         f.pairs(

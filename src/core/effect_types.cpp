@@ -2,6 +2,7 @@
 
 #include "a3/effect_type.h"
 #include "a3/floor_collider.h"
+#include "a3/self_collision.h"
 #include "a3/sphere_collider.h"
 #include "a3/wind.h"
 
@@ -12,6 +13,7 @@ const std::vector<const EffectType*>& effectTypes() {
       &windEffectType(),
       &sphereEffectType(),
       &floorEffectType(),
+      &selfCollisionEffectType(),
   };
   return table;
 }

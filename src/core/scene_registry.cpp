@@ -8,6 +8,7 @@
 #include "a3/pendulum_system.h"
 #include "a3/rod_constraint.h"
 #include "a3/scene_builder.h"
+#include "a3/self_collision.h"
 #include "a3/simple_system.h"
 #include "a3/sphere_collider.h"
 #include "a3/wind.h"
@@ -104,6 +105,28 @@ SceneSpec drapeScene(const SceneOptions& o) {
   s.add(SphereParams{Eigen::Vector3d(0, 0, 0), 0.5, 0.03});
   s.add(FloorParams{-0.5});
   s.camera = camera({0, 0, 0}, 4.5, 30.0, 25.0);
+  return s;
+}
+
+SceneSpec heapScene(const SceneOptions& o) {
+  SceneSpec s;
+  s.name = "heap";
+  s.description = "a cloth dropped edge-on onto the floor, folding onto itself";
+  ClothParams p;
+  p.n = clothSize(o);
+  // Upright, leaning 2 degrees, its lower edge 2 m above the floor: it lands on that edge and
+  // the rest, still falling, buckles and folds onto itself.
+  p.plane = ClothPlane::kVertical;
+  p.tilt = 2.0;
+  p.origin = Eigen::Vector3d(-1, 3.5, 0);
+  p.pins = std::vector<std::array<int, 2>>{};
+  s.system = p;
+  s.add(FloorParams{-0.5});
+  // Last, so that nothing after it moves the cloth within a step.
+  s.add(SelfCollisionParams{});
+  s.camera = camera({0, -0.2, 0}, 4.5, 30.0, 25.0);
+  s.solver = 'r';
+  s.stepSize = 0.01;
   return s;
 }
 
@@ -237,6 +260,7 @@ const std::vector<SceneInfo>& scenes() {
       {"cloth", "a cloth pinned at two corners", clothScene, make<clothScene>},
       {"flag", "a cloth on a pole in the wind", flagScene, make<flagScene>},
       {"drape", "a cloth falling on a sphere", drapeScene, make<drapeScene>},
+      {"heap", "a cloth folding onto itself on the floor", heapScene, make<heapScene>},
       {"jelly", "a wobbly 3-D lattice on the floor", jellyScene, make<jellyScene>},
       {"stiff-cloth", "springs 100x stiffer (implicit Euler)", stiffClothScene,
        make<stiffClothScene>},

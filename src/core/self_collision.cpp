@@ -1,0 +1,337 @@
+#include "a3/self_collision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "a3/collision_geometry.h"
+#include "a3/effect_type.h"
+#include "a3/mechanical_system.h"
+
+namespace a3 {
+
+// The method (after Bridson, Fedkiw and Anderson 2002, "Robust treatment of collisions,
+// contact and friction for cloth animation", simplified):
+//
+// Every contact is a pair of four particles k with weights w_k, Σ w_k = 0: a vertex and the
+// closest point of a triangle, (1, -β_a, -β_b, -β_c) with barycentrics β, or the closest points
+// of two edges, (1 - s, s, -(1 - t), -t). Their separation is d = Σ w_k x_k. Moving each
+// particle by Δx_k = λ w_k m_k⁻¹ n changes d·n by λ Σ w_k² m_k⁻¹ = λ W, so λ = Δ / W gives the
+// change Δ asked for, and the momentum changes by Σ m_k Δx_k = λ n Σ w_k = 0 (pinned particles,
+// m⁻¹ = 0, do not move and take no share). The same weights carry velocity impulses.
+
+namespace {
+
+/// The four particles of a pair and their weights.
+struct Pair {
+  int k[4];
+  Eigen::Vector4d w;
+};
+
+/// W = Σ w_k² m_k⁻¹: the pair's inverse mass along its normal.
+double pairInverseMass(const Pair& p, const Eigen::VectorXd& inv) {
+  double W = 0;
+  for (int q = 0; q < 4; ++q) W += p.w[q] * p.w[q] * inv[p.k[q]];
+  return W;
+}
+
+/// Moves the pair's particles so that d·n grows by `delta`: x_k += (Δ / W) w_k m_k⁻¹ n.
+void separate(Points x, const Pair& p, const Eigen::Vector3d& n, double delta, double W,
+              const Eigen::VectorXd& inv) {
+  const double lambda = delta / W;
+  for (int q = 0; q < 4; ++q) x.col(p.k[q]) += lambda * p.w[q] * inv[p.k[q]] * n;
+}
+
+/// An inelastic impulse along n: if the relative normal velocity u = Σ w_k v_k · n approaches
+/// (u < 0), v_k += (-u / W) w_k m_k⁻¹ n makes it 0.
+void stopApproach(Points v, const Pair& p, const Eigen::Vector3d& n, double W,
+                  const Eigen::VectorXd& inv) {
+  double u = 0;
+  for (int q = 0; q < 4; ++q) u += p.w[q] * v.col(p.k[q]).dot(n);
+  if (u >= 0) return;
+  const double j = -u / W;
+  for (int q = 0; q < 4; ++q) v.col(p.k[q]) += j * p.w[q] * inv[p.k[q]] * n;
+}
+
+bool sharesVertex(const std::array<int, 2>& e, const std::array<int, 2>& f) {
+  return e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1];
+}
+
+bool hasVertex(const Eigen::Vector3i& t, int i) { return t[0] == i || t[1] == i || t[2] == i; }
+
+/// How far an impact's end positions are moved apart along its normal: a tenth of the
+/// thickness (the proximity pass of the next step restores the rest).
+constexpr double kImpactGap = 0.1;
+
+}  // namespace
+
+SelfCollision::SelfCollision(const std::vector<Eigen::Vector3i>& triangles,
+                             const Eigen::VectorXd& inverseMasses, const SelfCollisionParams& p)
+    : p_(p),
+      triangles_(triangles),
+      w_(inverseMasses),
+      triangleHash_(static_cast<int>(triangles.size())),
+      edgeHash_(1) {
+  if (!(p.thickness > 0) || !std::isfinite(p.thickness))
+    throw std::invalid_argument("selfCollision: thickness: found " + std::to_string(p.thickness) +
+                                ", expected a finite number > 0");
+  if (p.passes < 1) throw std::invalid_argument("selfCollision: passes: expected at least 1");
+  const int n = static_cast<int>(inverseMasses.size());
+  for (const Eigen::Vector3i& t : triangles)
+    for (int q = 0; q < 3; ++q)
+      if (t[q] < 0 || t[q] >= n)
+        throw std::invalid_argument("selfCollision: a triangle names a particle the system lacks");
+  // The mesh's edges, each once (i < j).
+  for (const Eigen::Vector3i& t : triangles)
+    for (int q = 0; q < 3; ++q) {
+      const int a = t[q], b = t[(q + 1) % 3];
+      edges_.push_back({std::min(a, b), std::max(a, b)});
+    }
+  std::sort(edges_.begin(), edges_.end());
+  edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+  edgeHash_ = SpatialHash(static_cast<int>(edges_.size()));
+  vertexBoxes_.resize(n);
+  edgeBoxes_.resize(edges_.size());
+  triangleBoxes_.resize(triangles_.size());
+  frozen_.assign(n, 0);
+}
+
+SelfCollision::Stats SelfCollision::lastStats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+double SelfCollision::makeBoxes(ConstPoints a, ConstPoints b, double pad) const {
+  const Eigen::Vector3d grow = Eigen::Vector3d::Constant(pad);
+  double extent = 0;
+  for (Eigen::Index i = 0; i < a.cols(); ++i) {
+    SpatialHash::Box& box = vertexBoxes_[i];
+    box.min() = a.col(i).cwiseMin(b.col(i)) - grow;
+    box.max() = a.col(i).cwiseMax(b.col(i)) + grow;
+  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    SpatialHash::Box& box = edgeBoxes_[e];
+    box = vertexBoxes_[edges_[e][0]];
+    box.extend(vertexBoxes_[edges_[e][1]]);
+    extent = std::max(extent, box.sizes().maxCoeff());
+  }
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    SpatialHash::Box& box = triangleBoxes_[t];
+    box = vertexBoxes_[triangles_[t][0]];
+    box.extend(vertexBoxes_[triangles_[t][1]]);
+    box.extend(vertexBoxes_[triangles_[t][2]]);
+    extent = std::max(extent, box.sizes().maxCoeff());
+  }
+  // Slightly more than the largest box, so that none spans more than two cells on an axis.
+  return 1.001 * extent + 1e-12;
+}
+
+void SelfCollision::proximityPass(Points x, Points v, ConstPoints start) const {
+  const double thick = p_.thickness;
+  const bool haveStart = start.cols() == x.cols();
+  // Boxes of the end positions grown by half the thickness: pairs closer than it overlap.
+  const double cell = makeBoxes(ConstPoints(x.data(), 3, x.cols()),
+                                ConstPoints(x.data(), 3, x.cols()), 0.5 * thick);
+  triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
+  edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
+
+  // The normal of a pair in contact (d = 0): `fallback`, oriented by the side the pair had at
+  // the start when that is known.
+  auto normalOf = [&](const Eigen::Vector3d& d, Eigen::Vector3d fallback, const Pair& pair) {
+    const double len = d.norm();
+    if (len > 1e-12 * thick) return Eigen::Vector3d(d / len);
+    if (haveStart) {
+      Eigen::Vector3d d0 = Eigen::Vector3d::Zero();
+      for (int q = 0; q < 4; ++q) d0 += pair.w[q] * start.col(pair.k[q]);
+      if (d0.dot(fallback) < 0) fallback = -fallback;
+    }
+    return fallback;
+  };
+
+  // Vertex–triangle: p = x_i, q = Σ β x_abc its closest point; |p - q| < thickness is pushed
+  // to the thickness along n = (p - q)/|p - q|.
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    triangleHash_.query(vertexBoxes_[i], [&](int t) {
+      const Eigen::Vector3i& tri = triangles_[t];
+      if (hasVertex(tri, static_cast<int>(i))) return;
+      const Eigen::Vector3d beta =
+          closestOnTriangle(x.col(i), x.col(tri[0]), x.col(tri[1]), x.col(tri[2]));
+      const Eigen::Vector3d d =
+          x.col(i) - (beta[0] * x.col(tri[0]) + beta[1] * x.col(tri[1]) + beta[2] * x.col(tri[2]));
+      const double dist = d.norm();
+      if (dist >= thick) return;
+      const Pair pair{{static_cast<int>(i), tri[0], tri[1], tri[2]},
+                      Eigen::Vector4d(1, -beta[0], -beta[1], -beta[2])};
+      const double W = pairInverseMass(pair, w_);
+      if (!(W > 0)) return;
+      const Eigen::Vector3d face =
+          (x.col(tri[1]) - x.col(tri[0])).cross(x.col(tri[2]) - x.col(tri[0])).normalized();
+      if (dist <= 1e-12 * thick && !(face.norm() > 0)) return;
+      const Eigen::Vector3d n = normalOf(d, face, pair);
+      separate(x, pair, n, thick - dist, W, w_);
+      stopApproach(v, pair, n, W, w_);
+      ++stats_.proximity;
+    });
+  }
+  // Edge–edge: the closest points p = x_a + s (x_b - x_a), q = x_c + t (x_d - x_c).
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    edgeHash_.query(edgeBoxes_[e], [&](int f) {
+      if (static_cast<std::size_t>(f) <= e || sharesVertex(edges_[e], edges_[f])) return;
+      const int a = edges_[e][0], b = edges_[e][1], c = edges_[f][0], dd = edges_[f][1];
+      const Eigen::Vector2d st = closestOnSegments(x.col(a), x.col(b), x.col(c), x.col(dd));
+      const Pair pair{{a, b, c, dd}, Eigen::Vector4d(1 - st[0], st[0], -(1 - st[1]), -st[1])};
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      for (int q = 0; q < 4; ++q) d += pair.w[q] * x.col(pair.k[q]);
+      const double dist = d.norm();
+      if (dist >= thick) return;
+      const double W = pairInverseMass(pair, w_);
+      if (!(W > 0)) return;
+      const Eigen::Vector3d cross = (x.col(b) - x.col(a)).cross(x.col(dd) - x.col(c));
+      if (dist <= 1e-12 * thick && !(cross.norm() > 0)) return;
+      const Eigen::Vector3d n = normalOf(d, cross.normalized(), pair);
+      separate(x, pair, n, thick - dist, W, w_);
+      stopApproach(v, pair, n, W, w_);
+      ++stats_.proximity;
+    });
+  }
+}
+
+int SelfCollision::impactPass(Points x, Points v, ConstPoints start, bool respond) const {
+  // Boxes swept over the step, grown by the contact tolerance.
+  const double eps = 1e-4 * p_.thickness;
+  const double cell = makeBoxes(start, ConstPoints(x.data(), 3, x.cols()), eps);
+  triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
+  edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
+  int found = 0;
+  // An impact: answered (the end separation along n made kImpactGap × thickness, the approach
+  // stopped) or, in the fallback, its particles frozen at their start.
+  auto answer = [&](const Pair& pair, const Impact& hit) {
+    ++found;
+    if (!respond) {
+      for (int q = 0; q < 4; ++q) {
+        const int k = pair.k[q];
+        if (w_[k] == 0 || frozen_[k]) continue;
+        x.col(k) = start.col(k);
+        frozen_[k] = 1;
+        ++stats_.frozen;
+      }
+      return;
+    }
+    const double W = pairInverseMass(pair, w_);
+    if (!(W > 0)) return;
+    double s1 = 0;  // the end separation along n, (Σ w_k x_k) · n
+    for (int q = 0; q < 4; ++q) s1 += pair.w[q] * x.col(pair.k[q]).dot(hit.n);
+    const double gap = kImpactGap * p_.thickness;
+    if (s1 < gap) separate(x, pair, hit.n, gap - s1, W, w_);
+    stopApproach(v, pair, hit.n, W, w_);
+    ++stats_.impacts;
+  };
+  Eigen::Vector3d x0[4], x1[4];
+  auto load = [&](const Pair& pair) {
+    for (int q = 0; q < 4; ++q) {
+      x0[q] = start.col(pair.k[q]);
+      x1[q] = x.col(pair.k[q]);
+    }
+  };
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    triangleHash_.query(vertexBoxes_[i], [&](int t) {
+      const Eigen::Vector3i& tri = triangles_[t];
+      if (hasVertex(tri, static_cast<int>(i))) return;
+      Pair pair{{static_cast<int>(i), tri[0], tri[1], tri[2]}, Eigen::Vector4d::Zero()};
+      load(pair);
+      if (auto hit = vertexTriangleImpact(x0, x1, eps)) {
+        pair.w = hit->w;
+        answer(pair, *hit);
+      }
+    });
+  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    edgeHash_.query(edgeBoxes_[e], [&](int f) {
+      if (static_cast<std::size_t>(f) <= e || sharesVertex(edges_[e], edges_[f])) return;
+      Pair pair{{edges_[e][0], edges_[e][1], edges_[f][0], edges_[f][1]}, Eigen::Vector4d::Zero()};
+      load(pair);
+      if (auto hit = edgeEdgeImpact(x0, x1, eps)) {
+        pair.w = hit->w;
+        answer(pair, *hit);
+      }
+    });
+  }
+  return found;
+}
+
+void SelfCollision::project(Points x, Points v, ConstPoints start, double, double) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stats_ = Stats{};
+  if (x.cols() != static_cast<Eigen::Index>(frozen_.size()) || !x.allFinite()) return;
+  const bool haveStart = start.cols() == x.cols() && start.allFinite();
+  const ConstPoints none(nullptr, 3, 0);
+  proximityPass(x, v, haveStart ? start : none);
+  if (!haveStart) return;
+  for (int pass = 0; pass < p_.passes; ++pass)
+    if (impactPass(x, v, start, true) == 0) return;
+  // The fallback: freeze the particles of every pair that still crosses and look again (a
+  // frozen particle does not move over the step, so each round that finds a crossing freezes
+  // at least one more particle, or finds only pairs it cannot change, and stops).
+  std::fill(frozen_.begin(), frozen_.end(), 0);
+  int before = -1;
+  while (stats_.frozen != before) {
+    before = stats_.frozen;
+    if (impactPass(x, v, start, false) == 0) break;
+  }
+  if (stats_.frozen == 0) return;
+  // The frozen particles move on together with their mean velocity v̄ = Σ m v / Σ m (m = 1 / m⁻¹),
+  // which keeps their momentum.
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
+  double mass = 0;
+  for (Eigen::Index k = 0; k < x.cols(); ++k)
+    if (frozen_[k]) {
+      momentum += v.col(k) / w_[k];
+      mass += 1 / w_[k];
+    }
+  const Eigen::Vector3d mean = momentum / mass;
+  for (Eigen::Index k = 0; k < x.cols(); ++k)
+    if (frozen_[k]) v.col(k) = mean;
+}
+
+double SelfCollision::violation(ConstPoints x) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (x.cols() != static_cast<Eigen::Index>(frozen_.size()) || !x.allFinite()) return 0.0;
+  const double cell = makeBoxes(x, x, 0.5 * p_.thickness);
+  triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
+  double worst = 0;
+  for (Eigen::Index i = 0; i < x.cols(); ++i)
+    triangleHash_.query(vertexBoxes_[i], [&](int t) {
+      const Eigen::Vector3i& tri = triangles_[t];
+      if (hasVertex(tri, static_cast<int>(i))) return;
+      const Eigen::Vector3d beta =
+          closestOnTriangle(x.col(i), x.col(tri[0]), x.col(tri[1]), x.col(tri[2]));
+      const double dist =
+          (x.col(i) - (beta[0] * x.col(tri[0]) + beta[1] * x.col(tri[1]) + beta[2] * x.col(tri[2])))
+              .norm();
+      worst = std::max(worst, p_.thickness - dist);
+    });
+  return worst;
+}
+
+const EffectType& selfCollisionEffectType() {
+  static const EffectType type{
+      "selfCollision",
+      typeid(SelfCollisionParams),
+      [] { return std::any(SelfCollisionParams{}); },
+      [](SceneFields& f, std::any& a) {
+        auto& p = paramsOf<SelfCollisionParams>(a);
+        f.positive("thickness", p.thickness);
+        f.integer("passes", p.passes, 1, 100);
+      },
+      [](MechanicalSystem& s, const std::any& a) {
+        if (s.surface().empty())
+          throw std::invalid_argument("selfCollision needs a system with a surface (a cloth)");
+        s.addConstraint(std::make_unique<SelfCollision>(s.surface(), s.inverseMasses(),
+                                                        paramsOf<SelfCollisionParams>(a)));
+      },
+  };
+  return type;
+}
+
+}  // namespace a3

@@ -1,0 +1,340 @@
+// Self-collision (a3/self_collision.h): the broad phase against all pairs, the collision
+// primitives against exact cases, momentum kept by the response, and the heap scene free of
+// intersections after every step (and not without the effect).
+
+#include "a3/self_collision.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "a3/cloth_system.h"
+#include "a3/collision_geometry.h"
+#include "a3/scene_builder.h"
+#include "a3/scene_registry.h"
+#include "a3/simulation.h"
+#include "a3/spatial_hash.h"
+#include "a3/stepper_registry.h"
+#include "triangle_intersection.h"
+
+namespace a3 {
+namespace {
+
+using Eigen::Vector3d;
+
+TEST(SpatialHash, FindsTheSamePairsAsAllPairsOnRandomBoxes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> where(-1.0, 1.0), size(0.0, 0.2);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int count = 50 + 40 * trial;
+    std::vector<SpatialHash::Box> boxes(count);
+    double largest = 0;
+    for (auto& b : boxes) {
+      const Vector3d lo(where(rng), where(rng), where(rng));
+      b = SpatialHash::Box(lo, lo + Vector3d(size(rng), size(rng), size(rng)));
+      largest = std::max(largest, b.sizes().maxCoeff());
+    }
+    SpatialHash hash(count);
+    hash.build(boxes.data(), count, 1.001 * largest);
+    std::multiset<std::pair<int, int>> found;
+    for (int i = 0; i < count; ++i)
+      hash.query(boxes[i], [&](int j) {
+        if (j > i) found.insert({i, j});
+      });
+    std::multiset<std::pair<int, int>> all;
+    for (int i = 0; i < count; ++i)
+      for (int j = i + 1; j < count; ++j)
+        if (boxes[i].intersects(boxes[j])) all.insert({i, j});
+    EXPECT_EQ(found, all) << "trial " << trial;  // each pair once, none missed, none extra
+  }
+}
+
+TEST(CollisionGeometry, ClosestPointOnATriangleInEachRegion) {
+  const Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_TRUE(closestOnTriangle(Vector3d(0.2, 0.3, 5), a, b, c).isApprox(Vector3d(0.5, 0.2, 0.3)));
+  EXPECT_TRUE(closestOnTriangle(Vector3d(-1, -1, 1), a, b, c).isApprox(Vector3d(1, 0, 0)));
+  EXPECT_TRUE(closestOnTriangle(Vector3d(0.25, -2, 0), a, b, c).isApprox(Vector3d(0.75, 0.25, 0)));
+  // Beyond the hypotenuse: the foot at (0.5, 0.5), halfway from b to c.
+  EXPECT_TRUE(closestOnTriangle(Vector3d(1, 1, 0), a, b, c).isApprox(Vector3d(0, 0.5, 0.5)));
+}
+
+TEST(CollisionGeometry, ClosestPointsOfCrossingAndParallelSegments) {
+  const Eigen::Vector2d st = closestOnSegments(Vector3d(-1, 0, 0), Vector3d(1, 0, 0),
+                                               Vector3d(0.5, -1, 1), Vector3d(0.5, 3, 1));
+  EXPECT_NEAR(st[0], 0.75, 1e-15);
+  EXPECT_NEAR(st[1], 0.25, 1e-15);
+  // Parallel, overlapping on x in [0.5, 1]: any closest pair is 1 apart.
+  const Vector3d p1(0, 0, 0), q1(1, 0, 0), p2(0.5, 1, 0), q2(2, 1, 0);
+  const Eigen::Vector2d u = closestOnSegments(p1, q1, p2, q2);
+  EXPECT_NEAR(((p1 + u[0] * (q1 - p1)) - (p2 + u[1] * (q2 - p2))).norm(), 1.0, 1e-15);
+}
+
+TEST(CollisionGeometry, AVertexThroughATriangleAtAKnownTime) {
+  // The vertex falls from z = 1 to z = -3 through the resting triangle at (0.2, 0.2): it meets
+  // it at t = 1/4, barycentrics (0.6, 0.2, 0.2), normal +z (the side it came from).
+  const Vector3d x0[4] = {{0.2, 0.2, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const Vector3d x1[4] = {{0.2, 0.2, -3}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const auto hit = vertexTriangleImpact(x0, x1, 1e-9);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->t, 0.25, 1e-14);
+  EXPECT_TRUE(hit->w.isApprox(Eigen::Vector4d(1, -0.6, -0.2, -0.2), 1e-12));
+  EXPECT_TRUE(hit->n.isApprox(Vector3d(0, 0, 1), 1e-12));
+  // The triangle rising to meet a resting vertex: z_tri(t) = -1 + 2t meets z = 0.5 at 3/4.
+  const Vector3d y0[4] = {{0.1, 0.1, 0.5}, {0, 0, -1}, {1, 0, -1}, {0, 1, -1}};
+  const Vector3d y1[4] = {{0.1, 0.1, 0.5}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  const auto rise = vertexTriangleImpact(y0, y1, 1e-9);
+  ASSERT_TRUE(rise.has_value());
+  EXPECT_NEAR(rise->t, 0.75, 1e-14);
+  EXPECT_TRUE(rise->n.isApprox(Vector3d(0, 0, 1), 1e-12));
+}
+
+TEST(CollisionGeometry, AVertexPassingBesideATriangleMisses) {
+  const Vector3d x0[4] = {{0.8, 0.8, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const Vector3d x1[4] = {{0.8, 0.8, -1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  EXPECT_FALSE(vertexTriangleImpact(x0, x1, 1e-9).has_value());  // crosses the plane outside
+  const Vector3d y1[4] = {{0.2, 0.2, 0.1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const Vector3d y0[4] = {{0.2, 0.2, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  EXPECT_FALSE(vertexTriangleImpact(y0, y1, 1e-9).has_value());  // stops short of it
+}
+
+TEST(CollisionGeometry, CrossingEdgesMeetAtAKnownTimeAndPlace) {
+  // Edge along x at z = 1 - 2t; edge along y at rest in z = 0: they meet at t = 1/2, at
+  // x = 0.3 (s = 0.65 of the first) and y = 0.5 (t = 0.75 of the second).
+  const Vector3d x0[4] = {{-1, 0.5, 1}, {1, 0.5, 1}, {0.3, -1, 0}, {0.3, 1, 0}};
+  const Vector3d x1[4] = {{-1, 0.5, -1}, {1, 0.5, -1}, {0.3, -1, 0}, {0.3, 1, 0}};
+  const auto hit = edgeEdgeImpact(x0, x1, 1e-9);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->t, 0.5, 1e-14);
+  EXPECT_TRUE(hit->w.isApprox(Eigen::Vector4d(0.35, 0.65, -0.25, -0.75), 1e-12));
+  EXPECT_NEAR(std::abs(hit->n.z()), 1.0, 1e-12);
+  EXPECT_GT(hit->n.z(), 0);  // the first edge started above
+  // Shifted along x past the second edge's end: the lines cross, the segments do not.
+  const Vector3d y0[4] = {{-1, 2.5, 1}, {1, 2.5, 1}, {0.3, -1, 0}, {0.3, 1, 0}};
+  const Vector3d y1[4] = {{-1, 2.5, -1}, {1, 2.5, -1}, {0.3, -1, 0}, {0.3, 1, 0}};
+  EXPECT_FALSE(edgeEdgeImpact(y0, y1, 1e-9).has_value());
+}
+
+TEST(CollisionGeometry, ParallelEdgesMeetOnlyWhenTheyTouch) {
+  // Two parallel edges stay coplanar (f ≡ 0): the first moves from y = 1 to y = -1 through the
+  // second at y = 0, overlapping it on x in [0.5, 1]; they meet at t = 1/2.
+  const Vector3d x0[4] = {{0, 1, 0}, {1, 1, 0}, {0.5, 0, 0}, {2, 0, 0}};
+  const Vector3d x1[4] = {{0, -1, 0}, {1, -1, 0}, {0.5, 0, 0}, {2, 0, 0}};
+  double times[3];
+  EXPECT_EQ(coplanarTimes(x0, x1, times), -1);
+  const auto hit = edgeEdgeImpact(x0, x1, 1e-9);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->t, 0.5, 1e-14);
+  EXPECT_TRUE(hit->n.isApprox(Vector3d(0, 1, 0), 1e-12));
+  // Not overlapping along x (the first ends at x = 1, the second starts at 1.5): a miss.
+  const Vector3d y0[4] = {{0, 1, 0}, {1, 1, 0}, {1.5, 0, 0}, {2, 0, 0}};
+  const Vector3d y1[4] = {{0, -1, 0}, {1, -1, 0}, {1.5, 0, 0}, {2, 0, 0}};
+  EXPECT_FALSE(edgeEdgeImpact(y0, y1, 1e-9).has_value());
+}
+
+TEST(CollisionGeometry, TheCoplanarityCubicHasItsThreeRoots) {
+  // x_3 moves along z from -1 to 1 while the others rest: f(t) ∝ z(t) = -1 + 2t, one root at
+  // 1/2. Then random motions: at each root found f vanishes, and no sign change of f on a fine
+  // grid is missed.
+  const Vector3d x0[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, -1}};
+  const Vector3d x1[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1}};
+  double times[3];
+  ASSERT_EQ(coplanarTimes(x0, x1, times), 1);
+  EXPECT_NEAR(times[0], 0.5, 1e-15);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int rootsSeen = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Vector3d a[4], b[4];
+    for (int k = 0; k < 4; ++k) {
+      a[k] = Vector3d(u(rng), u(rng), u(rng));
+      b[k] = Vector3d(u(rng), u(rng), u(rng));
+    }
+    const int m = coplanarTimes(a, b, times);
+    ASSERT_GE(m, 0);
+    for (int r = 0; r < m; ++r) {
+      Vector3d x[4];
+      for (int k = 0; k < 4; ++k) x[k] = a[k] + times[r] * (b[k] - a[k]);
+      // At a root the volume vanishes to round-off.
+      EXPECT_LT(std::abs((x[1] - x[0]).cross(x[2] - x[0]).dot(x[3] - x[0])), 1e-12);
+      if (r > 0) {
+        EXPECT_LT(times[r - 1], times[r]);
+      }
+    }
+    // Sign changes of f on a fine grid are each bracketed by a root found.
+    auto f = [&](double t) {
+      Vector3d x[4];
+      for (int k = 0; k < 4; ++k) x[k] = a[k] + t * (b[k] - a[k]);
+      return (x[1] - x[0]).cross(x[2] - x[0]).dot(x[3] - x[0]);
+    };
+    int changes = 0;
+    for (int g = 0; g < 1000; ++g) changes += (f(g / 1000.0) < 0) != (f((g + 1) / 1000.0) < 0);
+    EXPECT_GE(m, changes) << "trial " << trial;
+    rootsSeen += m;
+  }
+  EXPECT_GT(rootsSeen, 50);
+}
+
+/// Σ m v over the particles.
+Vector3d momentum(const MechanicalSystem& s) {
+  const ConstPoints v = velocities(s.state());
+  Vector3d p = Vector3d::Zero();
+  for (int i = 0; i < s.particleCount(); ++i) p += s.masses()[i] * v.col(i);
+  return p;
+}
+
+TEST(SelfCollision, KeepsLinearMomentumOfAFoldedSheetThrownOntoItself) {
+  // A sheet folded in two (layers 0.1 apart, along y), its halves thrown at each other at
+  // 3 m/s with a common drift; no gravity, no drag, no floor: only internal forces and the
+  // self-collision act, so Σ m v stays what it was to round-off. (No strain limit: its averaged
+  // corrections do not keep the momentum.)
+  ClothParams p;
+  p.n = 12;
+  p.gravity = 0;
+  p.drag = 0;
+  p.strainLimit.reset();
+  p.pins = std::vector<std::array<int, 2>>{};
+  auto cloth = std::make_unique<ClothSystem>(p);
+  State X = cloth->state();
+  Points x = positions(X), v = velocities(X);
+  const double spacing = p.width / (p.n - 1);
+  for (int i = 0; i < p.n; ++i)
+    for (int j = 0; j < p.n; ++j) {
+      const int k = cloth->indexOf(i, j);
+      const bool upper = i >= p.n / 2;
+      // Row i of the lower half at z = i·spacing; the upper half folded back over it.
+      const double z = upper ? (p.n - 1 - i) * spacing : i * spacing;
+      x.col(k) = Vector3d(j * spacing, upper ? 0.1 : 0.0, z);
+      v.col(k) = Vector3d(0.4, upper ? -3.0 : 3.0, -0.2);
+    }
+  cloth->setState(X, 0);
+  const SelfCollision& sc = cloth->addConstraint(std::make_unique<SelfCollision>(
+      cloth->surface(), cloth->inverseMasses(), SelfCollisionParams{}));
+  const Vector3d p0 = momentum(*cloth);
+  Simulation sim(std::move(cloth), findStepper('r')->make(), 0.005);
+  const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
+  int active = 0;
+  for (int step = 0; step < 100; ++step) {
+    ASSERT_TRUE(sim.step()) << sim.divergence().value_or("");
+    const SelfCollision::Stats s = sc.lastStats();
+    active += s.proximity + s.impacts + s.frozen;
+    EXPECT_LT((momentum(sys) - p0).norm(), 1e-12 * (1 + p0.norm())) << "step " << step;
+  }
+  EXPECT_GT(active, 0);  // the response did act
+}
+
+/// Triangles of the surface that share a vertex.
+bool adjacent(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j]) return true;
+  return false;
+}
+
+/// The number of pairs of triangles sharing no vertex that intersect, each pair tested (boxes
+/// first only to save time: disjoint boxes cannot intersect).
+int intersectingPairs(const MechanicalSystem& s) {
+  const ConstPoints x = positions(s.state());
+  const auto& tris = s.surface();
+  int count = 0;
+  for (std::size_t a = 0; a < tris.size(); ++a) {
+    Vector3d p[3];
+    Eigen::AlignedBox3d pa;
+    for (int k = 0; k < 3; ++k) pa.extend(p[k] = x.col(tris[a][k]));
+    for (std::size_t b = a + 1; b < tris.size(); ++b) {
+      if (adjacent(tris[a], tris[b])) continue;
+      Vector3d q[3];
+      Eigen::AlignedBox3d qb;
+      for (int k = 0; k < 3; ++k) qb.extend(q[k] = x.col(tris[b][k]));
+      if (!pa.intersects(qb)) continue;
+      count += test::trianglesIntersect(p, q);
+    }
+  }
+  return count;
+}
+
+/// The smallest distance of a vertex to a triangle it is not a corner of, over all of them.
+double closestApproach(const MechanicalSystem& s) {
+  const ConstPoints x = positions(s.state());
+  double best = INFINITY;
+  for (const Eigen::Vector3i& t : s.surface())
+    for (int i = 0; i < x.cols(); ++i) {
+      if (t[0] == i || t[1] == i || t[2] == i) continue;
+      const Vector3d b = closestOnTriangle(x.col(i), x.col(t[0]), x.col(t[1]), x.col(t[2]));
+      best = std::min(
+          best, (x.col(i) - b[0] * x.col(t[0]) - b[1] * x.col(t[1]) - b[2] * x.col(t[2])).norm());
+    }
+  return best;
+}
+
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+constexpr int kCheckEvery = 25;  // sanitized or unoptimized builds: every 25th step
+#else
+constexpr int kCheckEvery = 1;
+#endif
+
+TEST(SelfCollision, TheHeapNeverIntersectsItselfOverTenSeconds) {
+  const SceneSpec spec = findScene("heap")->spec({});
+  const auto* params = spec.find<SelfCollisionParams>();
+  ASSERT_NE(params, nullptr);
+  Scene scene = buildScene(spec);
+  Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
+  const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
+  const long steps = std::lround(10.0 / scene.stepSize);
+  double closest = INFINITY;
+  for (long k = 1; k <= steps; ++k) {
+    ASSERT_TRUE(sim.step()) << sim.divergence().value_or("");
+    if (k % kCheckEvery) continue;
+    ASSERT_EQ(intersectingPairs(sys), 0) << "step " << k;
+    if (k % 10 == 0) closest = std::min(closest, closestApproach(sys));
+  }
+  // Every vertex ends each step at least a tenth of the thickness from any triangle it is not
+  // a corner of (the proximity pass restores the full thickness; an impact answered in a step
+  // leaves a tenth of it).
+  EXPECT_GE(closest, 0.1 * params->thickness * (1 - 1e-9));
+}
+
+TEST(SelfCollision, WithoutItTheHeapPassesThroughItself) {
+  SceneSpec spec = findScene("heap")->spec({});
+  spec.effects.erase(std::remove_if(spec.effects.begin(), spec.effects.end(),
+                                    [](const EffectSpec& e) {
+                                      return e.get_if<SelfCollisionParams>() != nullptr;
+                                    }),
+                     spec.effects.end());
+  Scene scene = buildScene(spec);
+  Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
+  const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
+  int worst = 0;
+  for (long k = 1; k <= std::lround(10.0 / scene.stepSize) && worst == 0; ++k) {
+    ASSERT_TRUE(sim.step()) << sim.divergence().value_or("");
+    if (k % kCheckEvery == 0) worst = intersectingPairs(sys);
+  }
+  EXPECT_GT(worst, 0);
+}
+
+TEST(SelfCollision, PinnedParticlesNeverMove) {
+  // Two vertices of a tiny mesh, one pinned, closer than the thickness to each other's
+  // triangles: only the free side moves.
+  std::vector<Eigen::Vector3i> tris = {{0, 1, 2}, {3, 4, 5}};
+  Eigen::VectorXd w(6);
+  w << 0, 0, 0, 1, 1, 1;  // the lower triangle is pinned
+  SelfCollision sc(tris, w, SelfCollisionParams{0.1, 4});
+  Eigen::Matrix3Xd x(3, 6), v = Eigen::Matrix3Xd::Zero(3, 6), start(3, 6);
+  x << 0, 1, 0, 0.2, 1.2, 0.2,  //
+      0, 0, 1, 0.2, 0.2, 1.2,   //
+      0, 0, 0, -0.05, -0.05, 0.05;
+  start = x;
+  start.row(2).rightCols(3).array() += 0.5;  // the upper triangle came down from above
+  const Eigen::Matrix3Xd before = x;
+  sc.project(Points(x.data(), 3, 6), Points(v.data(), 3, 6), ConstPoints(start.data(), 3, 6), 0,
+             0.01);
+  EXPECT_EQ(x.leftCols(3), before.leftCols(3));
+  EXPECT_GT((x.rightCols(3) - before.rightCols(3)).norm(), 0);
+}
+
+}  // namespace
+}  // namespace a3
