@@ -3,7 +3,8 @@
 // (the first cloth's spring constants x100) stable for 20 simulated seconds, swinging from
 // t = 2 s to 10 s, found by bisection on log h; then the same for the built-in scenes with
 // rigid constraints (the rope, the chain of rods, the pendulums, the bead), every solver that
-// steps them. Prints Markdown tables.
+// steps them, and the scenes of cloth in contact with itself (the heap, over 10 s), the
+// explicit solvers. Prints Markdown tables.
 //
 // A run at h is *stable* when, for ceil(T / h) steps,
 //   1. the core's divergence check never fires (every state entry finite and below 1e6),
@@ -240,6 +241,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool constrainedOnly = false;
   app.add_flag("--constrained-only", constrainedOnly, "only the scenes with rigid constraints");
+  bool contactOnly = false;
+  app.add_flag("--contact-only", contactOnly, "only the scenes of cloth in contact (the heap)");
   CLI11_PARSE(app, argc, argv);
   for (char c : solvers)
     if (!findStepper(c)) {
@@ -253,7 +256,31 @@ int main(int argc, char** argv) {
       "Largest stable step h (s) over %g simulated seconds, swinging from 2 s to 10 s; stable = "
       "finite, no spring torn, every solve converged, strain <= %g.\n\n",
       s.duration, s.strainLimit);
-  if (!constrainedOnly) clothTable(solvers, s);
+  if (!constrainedOnly && !contactOnly) clothTable(solvers, s);
+
+  // The scenes of cloth in contact with itself, over 10 s (the stable-step test's duration for
+  // scenes without rigid constraints), the explicit solvers.
+  if (!constrainedOnly) {
+    Settings contact = s;
+    contact.duration = 10.0;
+    const char* scenes[] = {"heap"};
+    std::printf("\nThe scenes of cloth in contact with itself, over %g s:\n\n| solver |",
+                contact.duration);
+    for (const char* name : scenes) std::printf(" %s |", name);
+    std::printf("\n|---|");
+    for (std::size_t k = 0; k < std::size(scenes); ++k) std::printf("---|");
+    std::printf("\n");
+    for (char c : solvers) {
+      if (std::string("etrv").find(c) == std::string::npos) continue;
+      std::printf("| %c %s |", c, std::string(findStepper(c)->name).c_str());
+      for (const char* name : scenes) {
+        std::printf(" %s |", format(search(maker(name), c, contact), contact).c_str());
+        std::fflush(stdout);
+      }
+      std::printf("\n");
+    }
+    if (contactOnly) return 0;
+  }
 
   // The scenes with rigid constraints, under every solver that steps them.
   const char* constrained[] = {"rope", "rod-chain", "double-pendulum", "rod-pendulum", "bead"};

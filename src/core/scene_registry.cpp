@@ -122,8 +122,12 @@ SceneSpec heapScene(const SceneOptions& o) {
   p.pins = std::vector<std::array<int, 2>>{};
   s.system = p;
   s.add(FloorParams{-0.5});
-  // Last, so that nothing after it moves the cloth within a step.
-  s.add(SelfCollisionParams{});
+  // Last, so that nothing after it moves the cloth within a step. The thickness is a seventh
+  // of the grid spacing (0.02 at n = 15): below the spacing / sqrt 2 of a vertex from the
+  // nearest triangle it is no corner of, so that the flat cloth is not in contact with itself.
+  SelfCollisionParams collision;
+  collision.thickness = 0.14 * p.width / (p.n - 1);
+  s.add(collision);
   s.camera = camera({0, -0.2, 0}, 4.5, 30.0, 25.0);
   s.solver = 'r';
   s.stepSize = 0.01;

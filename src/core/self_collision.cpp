@@ -234,12 +234,39 @@ int SelfCollision::impactPass(Points x, Points v, ConstPoints start, bool respon
       x1[q] = x.col(pair.k[q]);
     }
   };
+  // The largest displacement over the step of the pair's points first .. last relative to the
+  // first point's, max_k |Δx_k - Δx_0|.
+  auto spread = [&](int first, int last) {
+    const Eigen::Vector3d ref = x1[first] - x0[first];
+    double m = 0;
+    for (int q = first + 1; q <= last; ++q) m = std::max(m, ((x1[q] - x0[q]) - ref).squaredNorm());
+    return std::sqrt(m);
+  };
+  // A conservative filter: seen from the vertex, every point of the triangle moves by at most
+  // the spread of its corners' displacements, so dist(p(t), T(t)) >= dist(p(0), T(0)) - spread;
+  // a pair that starts farther apart than eps + spread cannot meet.
+  auto vertexTriangleApart = [&]() {
+    const double m = spread(0, 3);
+    const Eigen::Vector3d b = closestOnTriangle(x0[0], x0[1], x0[2], x0[3]);
+    const double d0 = (x0[0] - (b[0] * x0[1] + b[1] * x0[2] + b[2] * x0[3])).norm();
+    return d0 > eps + m;
+  };
+  // The same for two edges, each moving by at most the spread of its ends relative to one
+  // common point: dist(t) >= dist(0) - spread(e) - spread(f), measured against x_0's motion.
+  auto edgesApart = [&]() {
+    const double m = spread(0, 3);
+    const Eigen::Vector2d st = closestOnSegments(x0[0], x0[1], x0[2], x0[3]);
+    const double d0 =
+        ((x0[0] + st[0] * (x0[1] - x0[0])) - (x0[2] + st[1] * (x0[3] - x0[2]))).norm();
+    return d0 > eps + 2 * m;
+  };
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     triangleHash_.query(vertexBoxes_[i], [&](int t) {
       const Eigen::Vector3i& tri = triangles_[t];
       if (hasVertex(tri, static_cast<int>(i))) return;
       Pair pair{{static_cast<int>(i), tri[0], tri[1], tri[2]}, Eigen::Vector4d::Zero()};
       load(pair);
+      if (vertexTriangleApart()) return;
       if (auto hit = vertexTriangleImpact(x0, x1, eps)) {
         pair.w = hit->w;
         answer(pair, *hit);
@@ -251,6 +278,7 @@ int SelfCollision::impactPass(Points x, Points v, ConstPoints start, bool respon
       if (static_cast<std::size_t>(f) <= e || sharesVertex(edges_[e], edges_[f])) return;
       Pair pair{{edges_[e][0], edges_[e][1], edges_[f][0], edges_[f][1]}, Eigen::Vector4d::Zero()};
       load(pair);
+      if (edgesApart()) return;
       if (auto hit = edgeEdgeImpact(x0, x1, eps)) {
         pair.w = hit->w;
         answer(pair, *hit);

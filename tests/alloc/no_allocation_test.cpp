@@ -11,6 +11,8 @@
 #include "a3/constrained_systems.h"
 #include "a3/implicit_euler.h"
 #include "a3/parallel.h"
+#include "a3/scene_registry.h"
+#include "a3/self_collision.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 
@@ -158,6 +160,25 @@ TEST_P(NoAllocation, InASimulationStepOfEveryConstrainedSystem) {
     EXPECT_EQ(sim.advance(20), 20) << sim.divergence().value_or("");
     EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps of " << name;
   }
+}
+
+TEST(NoAllocation, InASimulationStepOfTheHeapWhileItCollidesWithItself) {
+  Scene scene = findScene("heap")->make(SceneOptions{});
+  auto& sys = dynamic_cast<MechanicalSystem&>(*scene.system);
+  const SelfCollision* sc = sys.findConstraint<SelfCollision>();
+  ASSERT_NE(sc, nullptr);
+  Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
+  // Until it lands and folds (its lower edge reaches the floor after about 0.6 s).
+  ASSERT_EQ(sim.advance(150), 150);
+  int contacts = 0;
+  const long before = gAllocations.load();
+  for (int k = 0; k < 100; ++k) {
+    ASSERT_TRUE(sim.step());
+    const SelfCollision::Stats s = sc->lastStats();
+    contacts += s.proximity + s.impacts;
+  }
+  EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 100 steps";
+  EXPECT_GT(contacts, 0) << "no self-collision in those steps";
 }
 
 std::vector<char> allLetters() {
