@@ -128,9 +128,12 @@ SceneSpec heapScene(const SceneOptions& o) {
   SelfCollisionParams collision;
   collision.thickness = 0.14 * p.width / (p.n - 1);
   s.add(collision);
-  s.camera = camera({0, -0.2, 0}, 4.5, 30.0, 25.0);
+  s.camera = camera({0, -0.3, 0.3}, 3.5, 30.0, 30.0);
   s.solver = 'r';
   s.stepSize = 0.01;
+  // Measured at n = 15 over 10 s (make stability's table of scenes in contact); the stability
+  // suite checks each against runs at 0.8 and 1.5 times it. Forward Euler was not measured.
+  if (p.n == 15) s.stableSteps = {{'t', 0.0199}, {'r', 0.0344}, {'v', 0.064}};
   return s;
 }
 

@@ -272,19 +272,23 @@ double closestApproach(const MechanicalSystem& s) {
 }
 
 #if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
-constexpr int kCheckEvery = 25;  // sanitized or unoptimized builds: every 25th step
+// Sanitized or unoptimized builds: the first 3 s (the fall, the landing and the first folds),
+// every 5th step.
+constexpr int kCheckEvery = 5;
+constexpr double kHeapSeconds = 3.0;
 #else
 constexpr int kCheckEvery = 1;
+constexpr double kHeapSeconds = 10.0;
 #endif
 
-TEST(SelfCollision, TheHeapNeverIntersectsItselfOverTenSeconds) {
+TEST(SelfCollision, TheHeapNeverIntersectsItselfOverTenSeconds) {  // 3 s when sanitized
   const SceneSpec spec = findScene("heap")->spec({});
   const auto* params = spec.find<SelfCollisionParams>();
   ASSERT_NE(params, nullptr);
   Scene scene = buildScene(spec);
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
   const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
-  const long steps = std::lround(10.0 / scene.stepSize);
+  const long steps = std::lround(kHeapSeconds / scene.stepSize);
   double closest = INFINITY;
   for (long k = 1; k <= steps; ++k) {
     ASSERT_TRUE(sim.step()) << sim.divergence().value_or("");
@@ -309,7 +313,7 @@ TEST(SelfCollision, WithoutItTheHeapPassesThroughItself) {
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
   const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
   int worst = 0;
-  for (long k = 1; k <= std::lround(10.0 / scene.stepSize) && worst == 0; ++k) {
+  for (long k = 1; k <= std::lround(kHeapSeconds / scene.stepSize) && worst == 0; ++k) {
     ASSERT_TRUE(sim.step()) << sim.divergence().value_or("");
     if (k % kCheckEvery == 0) worst = intersectingPairs(sys);
   }
