@@ -13,6 +13,7 @@
 
 #include "a3/mechanical_system.h"
 #include "a3/scene_registry.h"
+#include "a3/self_collision.h"
 #include "a3/simulation.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"
@@ -91,6 +92,9 @@ TEST_P(QuotedStableStep, HoldsBelowAndFailsAbove) {
     GTEST_SKIP() << "over 20,000 steps: optimized, unsanitized builds only";
   // The rope's 20 s runs (a constraint solve in every evaluation).
   if (rigid) GTEST_SKIP() << "20 s of rigid constraints: optimized, unsanitized builds only";
+  // The heap's 10 s runs (a self-collision projection after every step).
+  if (findScene(l.scene)->spec(SceneOptions{}).find<SelfCollisionParams>())
+    GTEST_SKIP() << "10 s of self-collision: optimized, unsanitized builds only";
 #endif
   EXPECT_TRUE(keeps(l, 0.8 * l.h, duration)) << "unstable below the quoted step";
   EXPECT_FALSE(keeps(l, 1.5 * l.h, duration)) << "still stable well above the quoted step";
