@@ -237,9 +237,7 @@ bool adjacent(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
 
 /// The number of pairs of triangles sharing no vertex that intersect, each pair tested (boxes
 /// first only to save time: disjoint boxes cannot intersect).
-int intersectingPairs(const MechanicalSystem& s) {
-  const ConstPoints x = positions(s.state());
-  const auto& tris = s.surface();
+int intersectingPairs(const Eigen::Matrix3Xd& x, const std::vector<Eigen::Vector3i>& tris) {
   int count = 0;
   for (std::size_t a = 0; a < tris.size(); ++a) {
     Vector3d p[3];
@@ -255,6 +253,10 @@ int intersectingPairs(const MechanicalSystem& s) {
     }
   }
   return count;
+}
+
+int intersectingPairs(const MechanicalSystem& s) {
+  return intersectingPairs(positions(s.state()), s.surface());
 }
 
 /// The smallest distance of a vertex to a triangle it is not a corner of, over all of them.
@@ -318,6 +320,40 @@ TEST(SelfCollision, WithoutItTheHeapPassesThroughItself) {
     if (k % kCheckEvery == 0) worst = intersectingPairs(sys);
   }
   EXPECT_GT(worst, 0);
+}
+
+TEST(SelfCollision, AnyStepFromAFlatSheetEndsFreeOfIntersectionsWithMomentumKept) {
+  // The flat 6 x 6 sheet moved in one step by random displacements as large as its spacing:
+  // many pairs cross. With one round of response the fallback has to act; whatever it does,
+  // the end has no intersecting pair of triangles, and Σ m v is what it was.
+  ClothParams p;
+  p.n = 6;
+  p.pins = std::vector<std::array<int, 2>>{};
+  const ClothSystem cloth(p);
+  const double spacing = p.width / (p.n - 1);
+  const SelfCollisionParams params{0.1 * spacing, 1};
+  SelfCollision sc(cloth.surface(), cloth.inverseMasses(), params);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-spacing, spacing);
+  const Eigen::Matrix3Xd start = positions(cloth.state());
+  int frozen = 0, tangled = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix3Xd x = start, v(3, start.cols());
+    for (Eigen::Index i = 0; i < x.cols(); ++i) {
+      const Vector3d d(u(rng), 2 * u(rng), u(rng));
+      x.col(i) += d;
+      v.col(i) = d / 0.01;
+    }
+    const Vector3d before = v * cloth.masses();
+    tangled += intersectingPairs(x, cloth.surface()) > 0;
+    sc.project(Points(x.data(), 3, x.cols()), Points(v.data(), 3, v.cols()),
+               ConstPoints(start.data(), 3, start.cols()), 0, 0.01);
+    frozen += sc.lastStats().frozen;
+    ASSERT_EQ(intersectingPairs(x, cloth.surface()), 0) << "trial " << trial;
+    EXPECT_LT((v * cloth.masses() - before).norm(), 1e-12 * (1 + before.norm())) << trial;
+  }
+  EXPECT_GT(tangled, 0);  // some of the unprojected ends intersect
+  EXPECT_GT(frozen, 0);   // the fallback was reached
 }
 
 TEST(SelfCollision, PinnedParticlesNeverMove) {
