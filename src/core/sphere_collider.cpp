@@ -3,19 +3,22 @@
 #include <algorithm>
 #include <cmath>
 
+#include "a3/coulomb_friction.h"
 #include "a3/effect_type.h"
 #include "a3/mechanical_system.h"
 
 namespace a3 {
 
-SphereCollider::SphereCollider(const Eigen::Vector3d& center, double radius, double thickness)
-    : center_(center), radius_(radius), thickness_(thickness) {}
+SphereCollider::SphereCollider(const Eigen::Vector3d& center, double radius, double thickness,
+                               double friction)
+    : center_(center), radius_(radius), thickness_(thickness), friction_(friction) {}
 
-void SphereCollider::project(Points x, Points v, ConstPoints, double, double) const {
+void SphereCollider::project(Points x, Points v, ConstPoints start, double, double) const {
   const double reach = radius_ + thickness_;
   // A particle on the surface (up to round-off of the last projection) is in contact too:
   // its inward velocity goes, so that one at rest stays at rest.
   const double contact = reach * (1 + 1e-12);
+  const bool started = start.cols() == x.cols();
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     const Eigen::Vector3d d = x.col(i) - center_;
     const double dist2 = d.squaredNorm();
@@ -26,6 +29,19 @@ void SphereCollider::project(Points x, Points v, ConstPoints, double, double) co
     if (dist < reach) x.col(i) = center_ + reach * n;
     const double vn = v.col(i).dot(n);
     v.col(i) -= std::min(vn, 0.0) * n;
+    if (friction_ == 0) continue;
+    Eigen::Vector3d vi = v.col(i);
+    const bool stuck = applyCoulombFriction(vi, n, friction_, std::max(-vn, 0.0));
+    v.col(i) = vi;
+    // Static friction held it for the whole step: it is where it began, projected onto the
+    // surface, x ← c + (r + δ) (x_start - c)/|x_start - c|, so that a particle at rest on a
+    // slope gentler than μ stays at rest whatever the stepper moved it by. (A sliding one
+    // keeps the step's position: an error of μ Δv_n h / 2 a step, first order.)
+    if (stuck && started) {
+      const Eigen::Vector3d s = start.col(i) - center_;
+      const double sd = s.norm();
+      if (sd > 0) x.col(i) = center_ + (reach / sd) * s;
+    }
   }
 }
 
@@ -49,10 +65,12 @@ const EffectType& sphereEffectType() {
         f.vec3("center", s.center);
         f.positive("radius", s.radius);
         f.nonNegative("thickness", s.thickness);
+        f.nonNegative("friction", s.friction);
       },
       [](MechanicalSystem& s, const std::any& a) {
         const auto& p = paramsOf<SphereParams>(a);
-        s.addConstraint(std::make_unique<SphereCollider>(p.center, p.radius, p.thickness));
+        s.addConstraint(
+            std::make_unique<SphereCollider>(p.center, p.radius, p.thickness, p.friction));
       },
   };
   return type;

@@ -9,9 +9,13 @@
 
 #include "a3/cloth_system.h"
 #include "a3/constrained_systems.h"
+#include "a3/floor_collider.h"
 #include "a3/implicit_euler.h"
 #include "a3/parallel.h"
+#include "a3/scene_builder.h"
+#include "a3/scene_registry.h"
 #include "a3/simulation.h"
+#include "a3/sphere_collider.h"
 #include "a3/stepper_registry.h"
 
 namespace {
@@ -53,6 +57,21 @@ TEST_P(NoAllocation, InASimulationStepWithTheSwingOn) {
   cloth->swing().start(0.0);
   Simulation sim(std::move(cloth), findStepper(GetParam())->make(), 1e-3);
   sim.advance(3);
+  const long before = gAllocations.load();
+  sim.advance(20);
+  EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
+}
+
+// The cloth falling onto the sphere and the floor, both with friction, in contact.
+TEST_P(NoAllocation, InASimulationStepOfTheDrapeWithFriction) {
+  SceneSpec spec = findScene("drape")->spec({});
+  for (EffectSpec& e : spec.effects) {
+    if (auto* sphere = std::any_cast<SphereParams>(&e.params)) sphere->friction = 0.5;
+    if (auto* floor = std::any_cast<FloorParams>(&e.params)) floor->friction = 0.5;
+  }
+  const double h = GetParam() == 'e' ? 1e-4 : 2e-3;
+  Simulation sim(buildScene(spec).system, findStepper(GetParam())->make(), h);
+  sim.advance(static_cast<long>(0.45 / h));  // onto the sphere
   const long before = gAllocations.load();
   sim.advance(20);
   EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
