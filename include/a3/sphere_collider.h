@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "a3/constraint.h"
 
 namespace a3 {
@@ -17,7 +19,9 @@ struct SphereParams {
 /// is moved radially to its surface, x ← c + (r + δ) (x - c)/|x - c|, and its inward normal
 /// velocity is removed, v ← v - min(v·n, 0) n; with friction μ > 0, Coulomb friction then
 /// slows its tangential velocity (a3/coulomb_friction.h), and one that friction stops goes
-/// back to where it began the step, projected onto the surface.
+/// back to where it began the step, projected onto the surface. With a surface (keepOut), the
+/// surface's triangles are then pushed out of r + δ/2 (sphere_collider.cpp), so that no point
+/// of the drawn surface is inside the sphere.
 class SphereCollider final : public Constraint {
  public:
   SphereCollider(const Eigen::Vector3d& center, double radius, double thickness,
@@ -27,6 +31,12 @@ class SphereCollider final : public Constraint {
   double violation(ConstPoints x) const override;
   void describe(Geometry& out) const override;
 
+  /// Keeps the triangles (over the particles, of inverse masses w) out of the sphere too.
+  void keepOut(std::vector<Eigen::Vector3i> triangles, Eigen::VectorXd inverseMasses);
+  const std::vector<Eigen::Vector3i>& keptOut() const { return triangles_; }
+  /// The distance r + δ/2 from the centre that the triangles are kept beyond.
+  double surfaceClearance() const { return radius_ + 0.5 * thickness_; }
+
   const Eigen::Vector3d& center() const { return center_; }
   /// Moves the sphere (the arrow keys); particles are pushed out at the next projection.
   void setCenter(const Eigen::Vector3d& c) { center_ = c; }
@@ -35,10 +45,15 @@ class SphereCollider final : public Constraint {
   double friction() const { return friction_; }
 
  private:
+  /// The triangles' pass (sphere_collider.cpp).
+  void pushTrianglesOut(Points x, Points v) const;
+
   Eigen::Vector3d center_;
   double radius_;
   double thickness_;
   double friction_;
+  std::vector<Eigen::Vector3i> triangles_;
+  Eigen::VectorXd inverseMass_;
 };
 
 /// The sphere as scene files spell it ({"type": "sphere", "radius": 0.5, …}).

@@ -3,15 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "a3/closest_point_on_triangle.h"
 #include "a3/coulomb_friction.h"
 #include "a3/effect_type.h"
 #include "a3/mechanical_system.h"
 
 namespace a3 {
 
+namespace {
+// Sweeps of the triangles' pass at most per projection: a push moves the neighbours'
+// triangles too, so a few Gauss-Seidel sweeps settle a patch that straddles the sphere.
+constexpr int kTriangleSweeps = 4;
+}  // namespace
+
 SphereCollider::SphereCollider(const Eigen::Vector3d& center, double radius, double thickness,
                                double friction)
     : center_(center), radius_(radius), thickness_(thickness), friction_(friction) {}
+
+void SphereCollider::keepOut(std::vector<Eigen::Vector3i> triangles,
+                             Eigen::VectorXd inverseMasses) {
+  triangles_ = std::move(triangles);
+  inverseMass_ = std::move(inverseMasses);
+}
 
 void SphereCollider::project(Points x, Points v, ConstPoints start, double, double) const {
   const double reach = radius_ + thickness_;
@@ -43,6 +56,61 @@ void SphereCollider::project(Points x, Points v, ConstPoints start, double, doub
       if (sd > 0) x.col(i) = center_ + (reach / sd) * s;
     }
   }
+  if (triangles_.empty()) return;
+  // The triangles lie in the particles' bounding box: none reaches the sphere when the box
+  // is farther than r + δ/2 from its centre (one cheap pass when the cloth is away from it).
+  const Eigen::Vector3d lo = x.rowwise().minCoeff(), hi = x.rowwise().maxCoeff();
+  const double clear = surfaceClearance();
+  if ((center_.cwiseMax(lo).cwiseMin(hi) - center_).squaredNorm() < clear * clear)
+    pushTrianglesOut(x, v);
+}
+
+// Each triangle whose nearest point p = Σ β_k x_k to the centre is closer than R = r + δ/2
+// moves its vertices along n = (p - c)/|p - c| by Δx_k = λ w_k β_k n, with
+// λ = (R - |p - c|) / Σ β_j² w_j, so that the point at β moves out by exactly R - |p - c|
+// and the vertices share the push by their weights in p and their inverse masses (pins do not
+// move). The normal velocity of p, v_p·n with v_p = Σ β_k v_k, is removed the same way when
+// it points inward. R leaves the particles, kept at r + δ, δ/2 for the triangles' sag between
+// them (ρ²/2r for a triangle of circumradius ρ on the sphere): a cloth lying on the sphere is
+// left alone, and the pass acts where a triangle straddles the sphere between its vertices.
+void SphereCollider::pushTrianglesOut(Points x, Points v) const {
+  const double clear = surfaceClearance();
+  for (int sweep = 0; sweep < kTriangleSweeps; ++sweep) {
+    bool moved = false;
+    for (const Eigen::Vector3i& t : triangles_) {
+      const Eigen::Vector3d a = x.col(t[0]), b = x.col(t[1]), c = x.col(t[2]);
+      // The triangle lies within ρ = max_k |x_k - g| of its centroid g: far ones go first.
+      const Eigen::Vector3d g = (a + b + c) / 3.0;
+      const double rho2 =
+          std::max({(a - g).squaredNorm(), (b - g).squaredNorm(), (c - g).squaredNorm()});
+      const double reachG = clear + std::sqrt(rho2);
+      if ((g - center_).squaredNorm() >= reachG * reachG) continue;
+      const Eigen::Vector3d beta = closestPointOnTriangle(center_, a, b, c);
+      const Eigen::Vector3d d = beta[0] * a + beta[1] * b + beta[2] * c - center_;
+      const double dist = d.norm();
+      if (dist >= clear) continue;
+      const Eigen::Vector3d w(inverseMass_[t[0]], inverseMass_[t[1]], inverseMass_[t[2]]);
+      const double share = (beta.array().square() * w.array()).sum();
+      if (!(share > 0)) continue;  // every vertex it moves is pinned
+      Eigen::Vector3d n;
+      if (dist > 0) {
+        n = d / dist;
+      } else {  // the centre on the triangle: out along its normal
+        n = (b - a).cross(c - a);
+        n = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitY();
+      }
+      const double lambda = (clear - dist) / share;
+      const double vn = beta[0] * v.col(t[0]).dot(n) + beta[1] * v.col(t[1]).dot(n) +
+                        beta[2] * v.col(t[2]).dot(n);
+      const double mu = std::max(-vn, 0.0) / share;
+      for (int k = 0; k < 3; ++k) {
+        x.col(t[k]) += (lambda * w[k] * beta[k]) * n;
+        v.col(t[k]) += (mu * w[k] * beta[k]) * n;
+      }
+      moved = true;
+    }
+    if (!moved) break;
+  }
 }
 
 double SphereCollider::violation(ConstPoints x) const {
@@ -69,8 +137,9 @@ const EffectType& sphereEffectType() {
       },
       [](MechanicalSystem& s, const std::any& a) {
         const auto& p = paramsOf<SphereParams>(a);
-        s.addConstraint(
+        auto& sphere = s.addConstraint(
             std::make_unique<SphereCollider>(p.center, p.radius, p.thickness, p.friction));
+        if (!s.surface().empty()) sphere.keepOut(s.surface(), s.inverseMasses());
       },
   };
   return type;

@@ -1,11 +1,13 @@
 // Coulomb friction on the floor and the sphere, against the theory of a particle sliding on a
-// plane and resting on a slope.
+// plane and resting on a slope; and the cloth's triangles kept out of the sphere.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "a3/closest_point_on_triangle.h"
+#include "a3/cloth_system.h"
 #include "a3/floor_collider.h"
 #include "a3/gravity.h"
 #include "a3/scene_builder.h"
@@ -208,6 +210,91 @@ TEST(Friction, IsAFieldOfBothCollidersInSceneFiles) {
     EXPECT_NE(error.find("effects[0].friction: found -0.5, expected a finite number >= 0"),
               std::string::npos)
         << error;
+  }
+}
+
+// --- the triangles against the sphere ---
+
+// The point of triangle (a, b, c) at barycentric (i, j, k) / m.
+Eigen::Vector3d sample(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                       int i, int j, int m) {
+  return (double(m - i - j) * a + double(i) * b + double(j) * c) / m;
+}
+
+// The smallest distance from the centre to the points of a 10 x 10 barycentric grid over each
+// triangle of the surface, minus the radius (< 0: a point inside the sphere).
+double deepestSample(ConstPoints x, const std::vector<Eigen::Vector3i>& triangles,
+                     const SphereCollider& sphere) {
+  constexpr int m = 10;
+  double worst = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3i& t : triangles)
+    for (int i = 0; i <= m; ++i)
+      for (int j = 0; i + j <= m; ++j)
+        worst = std::min(
+            worst,
+            (sample(x.col(t[0]), x.col(t[1]), x.col(t[2]), i, j, m) - sphere.center()).norm() -
+                sphere.radius());
+  return worst;
+}
+
+TEST(TrianglesAndTheSphere, TheClosestPointOnATriangleIsNoFartherThanAnyOfItsPoints) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  constexpr int m = 40;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)),
+        c(u(rng), u(rng), u(rng)), p = 2 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d beta = closestPointOnTriangle(p, a, b, c);
+    ASSERT_GE(beta.minCoeff(), 0.0);
+    ASSERT_NEAR(beta.sum(), 1.0, 1e-12);
+    const double best = (beta[0] * a + beta[1] * b + beta[2] * c - p).norm();
+    double grid = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= m; ++i)
+      for (int j = 0; i + j <= m; ++j) grid = std::min(grid, (sample(a, b, c, i, j, m) - p).norm());
+    // No point of the triangle is nearer, and the grid's nearest is within its spacing.
+    const double spacing = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()}) / m;
+    EXPECT_LE(best, grid + 1e-12) << trial;
+    EXPECT_GE(best, grid - spacing) << trial;
+  }
+}
+
+// A large triangle falling flat onto the sphere, its three corners beyond the sphere's
+// outline (none ever touches it): only the triangles' pass stops it.
+double deepestOfAFallingTriangle(bool keepOut) {
+  auto sys = std::make_unique<MechanicalSystem>("sheet");
+  const Eigen::Vector3d corners[] = {{-1.2, 1, -1}, {1.2, 1, -1}, {0, 1, 1.5}};
+  for (const auto& x : corners) sys->addParticle(x, 1.0);
+  sys->addEffect(std::make_unique<Gravity>(sys->masses(), Eigen::Vector3d(0, -kG, 0)));
+  const std::vector<Eigen::Vector3i> triangles = {{0, 1, 2}};
+  sys->setSurface(triangles);
+  auto& sphere =
+      sys->addConstraint(std::make_unique<SphereCollider>(Eigen::Vector3d::Zero(), 0.5, 0.03, 0.0));
+  sys->finalize();
+  if (keepOut) sphere.keepOut(triangles, sys->inverseMasses());
+  Simulation sim(std::move(sys), findStepper('r')->make(), 0.01);
+  double worst = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 100; ++k) {
+    EXPECT_TRUE(sim.step());
+    worst = std::min(worst, deepestSample(positions(sim.system().state()), triangles, sphere));
+  }
+  return worst;
+}
+
+TEST(TrianglesAndTheSphere, AFallingTriangleCutsThroughTheSphereUnlessItsTrianglesAreKeptOut) {
+  EXPECT_LT(deepestOfAFallingTriangle(false), -0.2) << "the check can fail";
+  EXPECT_GE(deepestOfAFallingTriangle(true), 0.0);
+}
+
+TEST(TrianglesAndTheSphere, NoPointOfTheDrapedClothIsInsideTheSphere) {
+  Scene drape = findScene("drape")->make({});
+  auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
+  const SphereCollider& sphere = *cloth.findConstraint<SphereCollider>();
+  ASSERT_EQ(sphere.keptOut().size(), cloth.surface().size());
+  Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
+  for (int k = 0; k * drape.stepSize < 10.0; ++k) {
+    ASSERT_TRUE(sim.step()) << *sim.divergence();
+    ASSERT_GE(deepestSample(positions(cloth.state()), cloth.surface(), sphere), 0.0)
+        << "step " << k;
   }
 }
 
