@@ -101,8 +101,10 @@ SceneSpec drapeScene(const SceneOptions& o) {
   p.origin = Eigen::Vector3d(-1, 1, -1);
   p.pins = std::vector<std::array<int, 2>>{};
   s.system = p;
-  s.add(SphereParams{Eigen::Vector3d(0, 0, 0), 0.5, 0.03});
-  s.add(FloorParams{-0.5});
+  // Friction μ = 0.5 holds the cloth where it lands: without it, any asymmetry (round-off
+  // after ~20 s, a cloth dropped off-centre, the sphere moved) lets it slide off.
+  s.add(SphereParams{Eigen::Vector3d(0, 0, 0), 0.5, 0.03, 0.5});
+  s.add(FloorParams{-0.5, 0.5});
   s.camera = camera({0, 0, 0}, 4.5, 30.0, 25.0);
   return s;
 }

@@ -36,6 +36,33 @@ TEST(Colliders, DrapeNeverLeavesAParticleInsideTheSphereOrBelowTheFloor) {
               sphere->radius() + sphere->thickness(), 1e-3);
 }
 
+// The drape dropped off-centre (the sphere 0.25 to the side): frictionless, the cloth slides off
+// the sphere to the floor (y = -0.5) within 6 s; with the scene's friction it stays on, hanging
+// around the sphere with its mean height near the centre's (y = 0), far above the floor.
+TEST(Colliders, TheDrapesFrictionHoldsAClothDroppedOffCentreOnTheSphere) {
+  for (bool friction : {false, true}) {
+    SceneSpec spec = findScene("drape")->spec({});
+    for (EffectSpec& e : spec.effects) {
+      if (auto* sphere = std::any_cast<SphereParams>(&e.params)) {
+        EXPECT_GT(sphere->friction, 0.0);
+        sphere->center = Eigen::Vector3d(0.25, 0, 0.1);
+        if (!friction) sphere->friction = 0;
+      }
+      if (auto* floor = std::any_cast<FloorParams>(&e.params); floor && !friction)
+        floor->friction = 0;
+    }
+    Scene drape = buildScene(spec);
+    auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
+    Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
+    ASSERT_EQ(sim.advance(600), 600);
+    const double meanHeight = positions(cloth.state()).row(1).mean();
+    if (friction)
+      EXPECT_GT(meanHeight, -0.2) << "it stays on the sphere";
+    else
+      EXPECT_LT(meanHeight, -0.3) << "it slides off to the floor at -0.5";
+  }
+}
+
 TEST(Colliders, ParticlesRestingOnTheSphereAndTheFloorGainNoEnergy) {
   for (char letter : {'e', 't', 'r'}) {
     MechanicalSystem sys("beads");
