@@ -285,6 +285,29 @@ TEST(TrianglesAndTheSphere, AFallingTriangleCutsThroughTheSphereUnlessItsTriangl
   EXPECT_GE(deepestOfAFallingTriangle(true), 0.0);
 }
 
+// The drape at 4 x 4: its triangles (2/3 wide) sag between the particles lying on the
+// sphere by about ρ²/2r ≈ 0.2 (ρ = 0.47, the circumradius), far more than the thickness hides.
+double deepestOfTheCoarseDrape(bool keepOut) {
+  SceneOptions o;
+  o.clothSize = 4;
+  Scene drape = findScene("drape")->make(o);
+  auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
+  SphereCollider& sphere = *cloth.findConstraint<SphereCollider>();
+  if (!keepOut) sphere.keepOut({}, {});
+  Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
+  double worst = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 300; ++k) {
+    EXPECT_TRUE(sim.step());
+    worst = std::min(worst, deepestSample(positions(cloth.state()), cloth.surface(), sphere));
+  }
+  return worst;
+}
+
+TEST(TrianglesAndTheSphere, ACoarseDrapeCutsIntoTheSphereUnlessItsTrianglesAreKeptOut) {
+  EXPECT_LT(deepestOfTheCoarseDrape(false), -0.1) << "the check can fail";
+  EXPECT_GE(deepestOfTheCoarseDrape(true), 0.0);
+}
+
 TEST(TrianglesAndTheSphere, NoPointOfTheDrapedClothIsInsideTheSphere) {
   Scene drape = findScene("drape")->make({});
   auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
