@@ -31,7 +31,7 @@ class FloorCollider final : public Constraint {
   double friction_;
 };
 
-/// The floor as scene files spell it ({"type": "floor", "height": -1.5}).
+/// The floor as scene files spell it ({"type": "floor", "height": -1.5, "friction": 0.5}).
 const EffectType& floorEffectType();
 
 }  // namespace a3

@@ -31,7 +31,8 @@ class SphereCollider final : public Constraint {
   double violation(ConstPoints x) const override;
   void describe(Geometry& out) const override;
 
-  /// Keeps the triangles (over the particles, of inverse masses w) out of the sphere too.
+  /// Keeps the triangles (over the particles, of inverse masses w) out of the sphere too; no
+  /// triangles: only the particles are kept out.
   void keepOut(std::vector<Eigen::Vector3i> triangles, Eigen::VectorXd inverseMasses);
   const std::vector<Eigen::Vector3i>& keptOut() const { return triangles_; }
   /// The distance r + δ/2 from the centre that the triangles are kept beyond.
@@ -56,7 +57,7 @@ class SphereCollider final : public Constraint {
   Eigen::VectorXd inverseMass_;
 };
 
-/// The sphere as scene files spell it ({"type": "sphere", "radius": 0.5, …}).
+/// The sphere as scene files spell it ({"type": "sphere", "radius": 0.5, "friction": 0.5, …}).
 const EffectType& sphereEffectType();
 
 }  // namespace a3
