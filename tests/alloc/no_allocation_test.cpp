@@ -69,9 +69,10 @@ TEST_P(NoAllocation, InASimulationStepOfTheDrapeWithFriction) {
     if (auto* sphere = std::any_cast<SphereParams>(&e.params)) sphere->friction = 0.5;
     if (auto* floor = std::any_cast<FloorParams>(&e.params)) floor->friction = 0.5;
   }
+  spec.system.get_if<ClothParams>()->origin.y() = 0.6;  // just above the sphere's top, 0.53
   const double h = GetParam() == 'e' ? 1e-4 : 2e-3;
   Simulation sim(buildScene(spec).system, findStepper(GetParam())->make(), h);
-  sim.advance(static_cast<long>(0.45 / h));  // onto the sphere
+  sim.advance(static_cast<long>(0.2 / h));  // onto the sphere
   const long before = gAllocations.load();
   sim.advance(20);
   EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";

@@ -40,6 +40,9 @@ TEST(Colliders, DrapeNeverLeavesAParticleInsideTheSphereOrBelowTheFloor) {
 // the sphere to the floor (y = -0.5) within 6 s; with the scene's friction it stays on, hanging
 // around the sphere with its mean height near the centre's (y = 0), far above the floor.
 TEST(Colliders, TheDrapesFrictionHoldsAClothDroppedOffCentreOnTheSphere) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "two 6 s drapes: optimized, unsanitized builds";
+#endif
   for (bool friction : {false, true}) {
     SceneSpec spec = findScene("drape")->spec({});
     for (EffectSpec& e : spec.effects) {

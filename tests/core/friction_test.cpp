@@ -309,12 +309,19 @@ TEST(TrianglesAndTheSphere, ACoarseDrapeCutsIntoTheSphereUnlessItsTrianglesAreKe
 }
 
 TEST(TrianglesAndTheSphere, NoPointOfTheDrapedClothIsInsideTheSphere) {
+  // 10 s: it lands, drapes and settles. Unoptimized and sanitized builds (several minutes for
+  // that) check the landing and the first second of draping.
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  const double duration = 1.5;
+#else
+  const double duration = 10.0;
+#endif
   Scene drape = findScene("drape")->make({});
   auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
   const SphereCollider& sphere = *cloth.findConstraint<SphereCollider>();
   ASSERT_EQ(sphere.keptOut().size(), cloth.surface().size());
   Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
-  for (int k = 0; k * drape.stepSize < 10.0; ++k) {
+  for (int k = 0; k * drape.stepSize < duration; ++k) {
     ASSERT_TRUE(sim.step()) << *sim.divergence();
     ASSERT_GE(deepestSample(positions(cloth.state()), cloth.surface(), sphere), 0.0)
         << "step " << k;
