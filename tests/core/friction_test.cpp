@@ -226,15 +226,19 @@ Eigen::Vector3d sample(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const
 double deepestSample(ConstPoints x, const std::vector<Eigen::Vector3i>& triangles,
                      const SphereCollider& sphere) {
   constexpr int m = 10;
-  double worst = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3i& t : triangles)
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3i& t : triangles) {
+    // Relative to the centre: a sample is x_0 - centre + (i (x_1 - x_0) + j (x_2 - x_0)) / m.
+    const Eigen::Vector3d a = x.col(t[0]) - sphere.center();
+    const Eigen::Vector3d e = (x.col(t[1]) - x.col(t[0])) / m, f = (x.col(t[2]) - x.col(t[0])) / m;
     for (int i = 0; i <= m; ++i)
-      for (int j = 0; i + j <= m; ++j)
-        worst = std::min(
-            worst,
-            (sample(x.col(t[0]), x.col(t[1]), x.col(t[2]), i, j, m) - sphere.center()).norm() -
-                sphere.radius());
-  return worst;
+      for (int j = 0; i + j <= m; ++j) {
+        const double px = a.x() + i * e.x() + j * f.x(), py = a.y() + i * e.y() + j * f.y(),
+                     pz = a.z() + i * e.z() + j * f.z();
+        nearest2 = std::min(nearest2, px * px + py * py + pz * pz);
+      }
+  }
+  return std::sqrt(nearest2) - sphere.radius();
 }
 
 TEST(TrianglesAndTheSphere, TheClosestPointOnATriangleIsNoFartherThanAnyOfItsPoints) {
