@@ -115,8 +115,12 @@ core-only:
 	  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON
 	cmake --build $(CORE_BUILD) -j $(JOBS)
 
+# Debug (assertions on, Eigen's bounds checks included) at -O1, as the sanitizers' manuals
+# advise: at -O0 Eigen's expression templates are not inlined and the suite runs several
+# times slower, with nothing more found.
 sanitize: deps
-	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DA3_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" \
+	  -DA3_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(ASAN) -j $(JOBS)
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
