@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "a3/collision_geometry.h"
 #include "a3/cloth_system.h"
+#include "a3/collision_geometry.h"
 #include "a3/floor_collider.h"
 #include "a3/gravity.h"
 #include "a3/scene_builder.h"
