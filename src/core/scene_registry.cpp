@@ -106,6 +106,11 @@ SceneSpec drapeScene(const SceneOptions& o) {
   // after ~20 s, a cloth dropped off-centre, the sphere moved) lets it slide off.
   s.add(SphereParams{Eigen::Vector3d(0, 0, 0), 0.5, 0.03, 0.5});
   s.add(FloorParams{-0.5, 0.5});
+  // Its corners fold onto themselves as they fall past the sphere: without self-collision up
+  // to 20 pairs of its triangles intersect in the first 10 s. Last, with the heap's thickness.
+  SelfCollisionParams collision;
+  collision.thickness = 0.14 * p.width / (p.n - 1);
+  s.add(collision);
   s.camera = camera({0, 0, 0}, 4.5, 30.0, 25.0);
   return s;
 }

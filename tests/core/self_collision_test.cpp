@@ -283,29 +283,31 @@ constexpr int kCheckEvery = 1;
 constexpr double kHeapSeconds = 10.0;
 #endif
 
-TEST(SelfCollision, TheHeapNeverIntersectsItselfOverTenSeconds) {  // 3 s when sanitized
-  const SceneSpec spec = findScene("heap")->spec({});
+/// After every step of scene `name`'s first kHeapSeconds (with its own solver and step): no two
+/// of its triangles sharing no vertex intersect, and every vertex ends each step at least a
+/// tenth of the thickness from any triangle it is not a corner of (the proximity pass restores
+/// the full thickness; an impact answered in a step leaves a tenth of it).
+void expectNoSelfIntersection(const std::string& name) {
+  const SceneSpec spec = findScene(name)->spec({});
   const auto* params = spec.find<SelfCollisionParams>();
-  ASSERT_NE(params, nullptr);
+  ASSERT_NE(params, nullptr) << name;
   Scene scene = buildScene(spec);
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
   const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
   const long steps = std::lround(kHeapSeconds / scene.stepSize);
   double closest = INFINITY;
   for (long k = 1; k <= steps; ++k) {
-    ASSERT_TRUE(sim.step()) << sim.divergence().value_or("");
+    ASSERT_TRUE(sim.step()) << name << ": " << sim.divergence().value_or("");
     if (k % kCheckEvery) continue;
-    ASSERT_EQ(intersectingPairs(sys), 0) << "step " << k;
+    ASSERT_EQ(intersectingPairs(sys), 0) << name << ", step " << k;
     if (k % 10 == 0) closest = std::min(closest, closestApproach(sys));
   }
-  // Every vertex ends each step at least a tenth of the thickness from any triangle it is not
-  // a corner of (the proximity pass restores the full thickness; an impact answered in a step
-  // leaves a tenth of it).
-  EXPECT_GE(closest, 0.1 * params->thickness * (1 - 1e-9));
+  EXPECT_GE(closest, 0.1 * params->thickness * (1 - 1e-9)) << name;
 }
 
-TEST(SelfCollision, WithoutItTheHeapPassesThroughItself) {
-  SceneSpec spec = findScene("heap")->spec({});
+/// The same scene without its selfCollision effect: some pair of triangles intersects.
+void expectSelfIntersectionWithout(const std::string& name) {
+  SceneSpec spec = findScene(name)->spec({});
   spec.effects.erase(std::remove_if(spec.effects.begin(), spec.effects.end(),
                                     [](const EffectSpec& e) {
                                       return e.get_if<SelfCollisionParams>() != nullptr;
@@ -316,10 +318,23 @@ TEST(SelfCollision, WithoutItTheHeapPassesThroughItself) {
   const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
   int worst = 0;
   for (long k = 1; k <= std::lround(kHeapSeconds / scene.stepSize) && worst == 0; ++k) {
-    ASSERT_TRUE(sim.step()) << sim.divergence().value_or("");
+    ASSERT_TRUE(sim.step()) << name << ": " << sim.divergence().value_or("");
     if (k % kCheckEvery == 0) worst = intersectingPairs(sys);
   }
-  EXPECT_GT(worst, 0);
+  EXPECT_GT(worst, 0) << name;
+}
+
+TEST(SelfCollision, TheHeapNeverIntersectsItselfOverTenSeconds) {  // 3 s when sanitized
+  expectNoSelfIntersection("heap");
+}
+
+TEST(SelfCollision, TheDrapeNeverIntersectsItselfOverTenSeconds) {  // 3 s when sanitized
+  expectNoSelfIntersection("drape");
+}
+
+TEST(SelfCollision, WithoutItTheHeapAndTheDrapePassThroughThemselves) {
+  expectSelfIntersectionWithout("heap");
+  expectSelfIntersectionWithout("drape");
 }
 
 TEST(SelfCollision, AnyStepFromAFlatSheetEndsFreeOfIntersectionsWithMomentumKept) {
