@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -342,6 +344,31 @@ double SelfCollision::violation(ConstPoints x) const {
   return worst;
 }
 
+namespace {
+
+/// The least distance, at positions x, of a vertex from a triangle it is not a corner of
+/// (infinity when there is no such pair). First an upper bound U from the first triangle
+/// alone, O(n); then the pairs closer than U, through the hash with boxes grown by U / 2, so
+/// that the search stays local: U − violation at thickness U.
+double leastApproach(const std::vector<Eigen::Vector3i>& triangles, const Eigen::VectorXd& w,
+                     ConstPoints x) {
+  const Eigen::Vector3i& t0 = triangles.front();
+  double bound = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    if (hasVertex(t0, static_cast<int>(i))) continue;
+    const Eigen::Vector3d b = closestOnTriangle(x.col(i), x.col(t0[0]), x.col(t0[1]), x.col(t0[2]));
+    bound = std::min(
+        bound,
+        (x.col(i) - (b[0] * x.col(t0[0]) + b[1] * x.col(t0[1]) + b[2] * x.col(t0[2]))).norm());
+  }
+  if (!(bound > 0) || !std::isfinite(bound)) return bound;
+  SelfCollisionParams probe;
+  probe.thickness = bound;
+  return bound - SelfCollision(triangles, w, probe).violation(x);
+}
+
+}  // namespace
+
 const EffectType& selfCollisionEffectType() {
   static const EffectType type{
       "selfCollision",
@@ -355,8 +382,20 @@ const EffectType& selfCollisionEffectType() {
       [](MechanicalSystem& s, const std::any& a) {
         if (s.surface().empty())
           throw std::invalid_argument("selfCollision needs a system with a surface (a cloth)");
-        s.addConstraint(std::make_unique<SelfCollision>(s.surface(), s.inverseMasses(),
-                                                        paramsOf<SelfCollisionParams>(a)));
+        const auto& p = paramsOf<SelfCollisionParams>(a);
+        // A layer as thick as the gap between a vertex and a triangle of the starting cloth
+        // would push the cloth apart in its own plane (and make every pair a contact).
+        const double least = leastApproach(s.surface(), s.inverseMasses(), positions(s.state()));
+        if (!(p.thickness < least)) {
+          char buf[320];
+          std::snprintf(buf, sizeof buf,
+                        "selfCollision: thickness: found %g, expected less than %g, the least "
+                        "distance between a vertex and a triangle it is not a corner of in the "
+                        "starting cloth",
+                        p.thickness, least);
+          throw std::invalid_argument(buf);
+        }
+        s.addConstraint(std::make_unique<SelfCollision>(s.surface(), s.inverseMasses(), p));
       },
   };
   return type;

@@ -371,6 +371,32 @@ TEST(SelfCollision, AnyStepFromAFlatSheetEndsFreeOfIntersectionsWithMomentumKept
   EXPECT_GT(frozen, 0);   // the fallback was reached
 }
 
+TEST(SelfCollision, AThicknessBeyondTheStartingClothsGapsIsRefused) {
+  // The heap's flat 15 x 15 cloth: a vertex is nearest to the triangles of the next cells, at
+  // spacing / sqrt 2 (the diagonal's midpoint); a layer that thick would push it apart.
+  SceneSpec spec = findScene("heap")->spec({});
+  const double spacing = 2.0 / 14;
+  for (double thickness : {5.02, spacing / std::sqrt(2.0) * (1 + 1e-9)}) {
+    for (EffectSpec& e : spec.effects)
+      if (auto* p = std::any_cast<SelfCollisionParams>(&e.params)) p->thickness = thickness;
+    try {
+      buildScene(spec);
+      ADD_FAILURE() << "thickness " << thickness << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      const std::string head = "selfCollision: thickness: found ";
+      ASSERT_EQ(what.find(head), 0u) << what;
+      const std::size_t at = what.find("expected less than ");
+      ASSERT_NE(at, std::string::npos) << what;
+      EXPECT_NEAR(std::stod(what.substr(at + 19)), spacing / std::sqrt(2.0), 1e-5) << what;
+    }
+  }
+  for (EffectSpec& e : spec.effects)
+    if (auto* p = std::any_cast<SelfCollisionParams>(&e.params))
+      p->thickness = 0.99 * spacing / std::sqrt(2.0);
+  EXPECT_NO_THROW(buildScene(spec));
+}
+
 TEST(SelfCollision, PinnedParticlesNeverMove) {
   // Two vertices of a tiny mesh, one pinned, closer than the thickness to each other's
   // triangles: only the free side moves.
