@@ -28,6 +28,11 @@ if(A3_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's -Wmaybe-uninitialized is not reliable with the sanitizers' instrumentation (at -O1 it
+  # flags the copy of an engaged std::optional<std::vector>); the optimized builds keep it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(A3_TSAN)
   if(A3_SANITIZE)
