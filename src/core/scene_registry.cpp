@@ -19,6 +19,16 @@ namespace {
 
 int clothSize(const SceneOptions& o) { return o.clothSize.value_or(15); }
 
+/// Self-collision for cloth p, listed last so that nothing after it moves the cloth within a
+/// step. The thickness is a seventh of the grid spacing (0.02 at n = 15): below the
+/// spacing / sqrt 2 of a vertex from the nearest triangle it is no corner of, so that the flat
+/// cloth is not in contact with itself.
+SelfCollisionParams selfCollisionFor(const ClothParams& p) {
+  SelfCollisionParams collision;
+  collision.thickness = 0.14 * p.width / (p.n - 1);
+  return collision;
+}
+
 CameraSpec camera(const Eigen::Vector3d& target, double distance, double yaw, double pitch) {
   CameraSpec c;
   c.target = target;
@@ -107,10 +117,8 @@ SceneSpec drapeScene(const SceneOptions& o) {
   s.add(SphereParams{Eigen::Vector3d(0, 0, 0), 0.5, 0.03, 0.5});
   s.add(FloorParams{-0.5, 0.5});
   // Its corners fold onto themselves as they fall past the sphere: without self-collision up
-  // to 20 pairs of its triangles intersect in the first 10 s. Last, with the heap's thickness.
-  SelfCollisionParams collision;
-  collision.thickness = 0.14 * p.width / (p.n - 1);
-  s.add(collision);
+  // to 20 pairs of its triangles intersect in the first 10 s.
+  s.add(selfCollisionFor(p));
   s.camera = camera({0, 0, 0}, 4.5, 30.0, 25.0);
   return s;
 }
@@ -129,12 +137,7 @@ SceneSpec heapScene(const SceneOptions& o) {
   p.pins = std::vector<std::array<int, 2>>{};
   s.system = p;
   s.add(FloorParams{-0.5});
-  // Last, so that nothing after it moves the cloth within a step. The thickness is a seventh
-  // of the grid spacing (0.02 at n = 15): below the spacing / sqrt 2 of a vertex from the
-  // nearest triangle it is no corner of, so that the flat cloth is not in contact with itself.
-  SelfCollisionParams collision;
-  collision.thickness = 0.14 * p.width / (p.n - 1);
-  s.add(collision);
+  s.add(selfCollisionFor(p));
   s.camera = camera({0, -0.3, 0.3}, 3.5, 30.0, 30.0);
   s.solver = 'r';
   s.stepSize = 0.01;
