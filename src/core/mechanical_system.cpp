@@ -189,13 +189,19 @@ void MechanicalSystem::project(State& X, const State& start, double t, double h)
   Points x = positions(X);
   Points v = velocities(X);
   const ConstPoints x0 = start.size() == X.size() ? positions(start) : ConstPoints(nullptr, 3, 0);
-  for (const auto& c : constraints_) c->project(x, v, x0, t, h);
-  if (pins_.empty()) return;
+  // The pins on their prescribed path first, so that the constraints measure from where they
+  // are (a strain-limited spring to a pin, a rod to it), and again after them, for any
+  // constraint that moved a pinned particle.
   const PinOffset o = swing_.at(t);
-  for (const Pin& p : pins_) {
-    x.col(p.particle) = p.anchor + o.d;
-    v.col(p.particle) = o.v;
-  }
+  auto placePins = [&] {
+    for (const Pin& p : pins_) {
+      x.col(p.particle) = p.anchor + o.d;
+      v.col(p.particle) = o.v;
+    }
+  };
+  placePins();
+  for (const auto& c : constraints_) c->project(x, v, x0, t, h);
+  placePins();
 }
 
 std::optional<std::string> MechanicalSystem::findDivergence(const State& X) const {
