@@ -16,13 +16,18 @@ struct StrainLimitParams {
   int iterations = 32;      ///< sweeps over the springs at most per step
   bool shear = true;        ///< limit the shear springs as well as the structural ones
   double tolerance = 1e-3;  ///< sweeps stop when no spring is beyond (1 + tolerance) its limit
+  /// After the sweeps, hold every spring still beyond its limit at it exactly (to round-off),
+  /// by Gauss-Newton on the springs found (strain_limit.cpp); false: the sweeps alone.
+  bool exact = true;
 };
 
 /// After each step, every limited spring with |d| > (1 + max) r is shortened back to (1 + max) r
 /// by moving its ends along d, in proportion to their inverse masses (pinned ends, of inverse
 /// mass 0, never move; the momentum is kept). Jacobi sweeps (see strain_limit.cpp) repeat until
-/// no spring is beyond the limit (to `tolerance` of it) or the sweeps run out; violation()
-/// tells how far beyond the worst one still is. The velocities then follow the positions: each
+/// no spring is beyond the limit (to `tolerance` of it) or the sweeps run out; then, when
+/// `exact`, Gauss-Newton holds the springs still beyond it at their limit to round-off.
+/// violation() tells how far beyond the worst one still is. The velocities then follow the
+/// positions: each
 /// particle's v gains Δx / h, its total correction over the step's length, as Provot does, so that
 /// a correction is not undone by the velocity that caused it. Projections may run at once on
 /// any threads: the sweeps' scratch is the calling thread's own (no allocation once it has
@@ -41,13 +46,38 @@ class StrainLimit final : public Constraint {
   const StrainLimitParams& params() const { return p_; }
   int size() const { return static_cast<int>(i_.size()); }
 
+  /// What the last projection on this thread did.
+  struct Stats {
+    int sweeps = 0;            ///< Jacobi sweeps made
+    int newtonIterations = 0;  ///< Gauss-Newton corrections of the exact stage
+    int held = 0;              ///< springs the exact stage held at their limit
+    int linearIterations = 0;  ///< conjugate-gradient iterations of those corrections
+    double excess = 0.0;       ///< the exact stage's worst (|d| - L) / L left, when it ran
+  };
+  static const Stats& lastStats();
+
+  /// Gauss-Newton stops when no spring is beyond its limit L by more than kExactTolerance L.
+  static constexpr double kExactTolerance = 1e-13;
+  /// At most this many Gauss-Newton corrections,
+  static constexpr int kNewtonIterations = 20;
+  /// and at most this many CG iterations times rows per limited spring (the default cloth
+  /// needs about 200 when it swings under RK4 at h = 0.01).
+  static constexpr int kExactWork = 1000;
+  /// The exact stage starts only from sweeps that left every spring within this much of its
+  /// limit, (|d| - L) / L.
+  static constexpr double kExactReach = 0.05;
+
  private:
+  /// The exact stage: x ← x + W Jᵀ δ, (J W Jᵀ + ε D) δ = -C on the springs beyond their limit.
+  void holdExactly(Points x, Stats& stats) const;
+
   StrainLimitParams p_;
   std::vector<int> i_, j_;
   std::vector<double> limit_;   ///< (1 + max) r of each limited spring
   std::vector<double> limit2_;  ///< its square
   std::vector<double> rest_;
   std::vector<double> wi_, wj_;  ///< the ends' shares w_i / (w_i + w_j), w_j / (w_i + w_j)
+  std::vector<double> wa_, wb_;  ///< the ends' inverse masses w_i, w_j
 };
 
 }  // namespace a3

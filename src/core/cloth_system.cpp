@@ -153,6 +153,7 @@ const SystemType& clothSystemType() {
                f.positive("max", p.strainLimit->max);
                f.integer("iterations", p.strainLimit->iterations, 1, 1000);
                f.boolean("shear", p.strainLimit->shear);
+               f.boolean("exact", p.strainLimit->exact);
              }},
             {"triangles", p.triangles.has_value(), [&p] { p.triangles.reset(); },
              [&p](SceneFields& f) {

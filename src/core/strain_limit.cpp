@@ -1,7 +1,9 @@
 #include "a3/strain_limit.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "a3/springs.h"
@@ -14,7 +16,38 @@ namespace {
 // at the start and a sweep's summed corrections (3n each), and their summed weights (n).
 struct StartAndDelta;
 struct Count;
+struct ExactParticles;
+struct ExactRows;
+
+// The relative compliance of the exact stage's solve, J W Jᵀ + ε D: the springs held at their
+// limit can be redundant (a quad of four structural and two shear springs is rigid), and
+// their lengths consistent, so ε only keeps the matrix definite.
+constexpr double kCompliance = 1e-12;
+
+thread_local StrainLimit::Stats lastOnThisThread;
+
+// The exact stage's scratch on the calling thread, grown to m springs and n particles: the
+// held springs and a flag per spring; Jᵀ p and the best positions (3n each); per held spring
+// its direction (3), C, δ and CG's r, z, p, q.
+struct ExactScratch {
+  int* held;
+  char* isHeld;
+  std::array<double*, 2> particles;
+  std::array<double*, 7> rows;
+};
+ExactScratch exactScratch(int m, Eigen::Index n) {
+  thread_local std::vector<int> held;
+  thread_local std::vector<char> isHeld;
+  if (static_cast<int>(held.size()) < m) {
+    held.resize(m);
+    isHeld.resize(m);
+  }
+  return {held.data(), isHeld.data(), threadScratch<ExactParticles, 2>(3 * n),
+          threadScratch<ExactRows, 7>(3 * m)};
+}
 }  // namespace
+
+const StrainLimit::Stats& StrainLimit::lastStats() { return lastOnThisThread; }
 
 StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseMasses,
                          const StrainLimitParams& p)
@@ -35,6 +68,8 @@ StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseM
     limit2_.push_back(limit_.back() * limit_.back());
     wi_.push_back(wa / (wa + wb));
     wj_.push_back(wb / (wa + wb));
+    wa_.push_back(wa);
+    wb_.push_back(wb);
   }
 }
 
@@ -47,6 +82,8 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   Points start(startData, 3, n), delta(deltaData, 3, n);
   Eigen::Map<Eigen::VectorXd> count(threadScratch<Count, 1>(n)[0], n);
   if (h > 0) start = x;
+  // The exact stage's scratch grown now, before the first step that needs it: none later.
+  if (p_.exact) exactScratch(m, n);
   // The springs beyond their limit in this sweep: the calling thread's own list.
   thread_local std::vector<int> beyondLimit;
   if (static_cast<int>(beyondLimit.size()) < m) beyondLimit.resize(m);
@@ -59,7 +96,10 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   // Gauss-Seidel sweep would not), and the weights make the move a continuous function of the
   // positions: a spring that just reaches its limit proposes nothing and weighs nothing (a plain
   // mean would jump when a proposal appears).
+  Stats stats;
+  bool clear = false;  // a sweep found no spring beyond its limit
   for (int sweep = 0; sweep < p_.iterations; ++sweep) {
+    ++stats.sweeps;
     // First the springs beyond their limit, |d|² > L², in a branch-free pass (most are not):
     // a sweep that finds none changes nothing and ends the projection.
     int overCount = 0;
@@ -67,7 +107,10 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
       over[overCount] = s;
       overCount += !((x.col(i_[s]) - x.col(j_[s])).squaredNorm() <= limit2_[s]);
     }
-    if (overCount == 0) break;
+    if (overCount == 0) {
+      clear = true;
+      break;
+    }
     delta.setZero();
     count.setZero();
     bool beyond = false;
@@ -90,9 +133,145 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
       if (count[i] > 0) x.col(i) += delta.col(i) / count[i];
     if (!beyond) break;
   }
+  if (p_.exact && !clear) holdExactly(x, stats);
+  lastOnThisThread = stats;
   // The velocities the corrected positions imply: v += Δx / h (Provot's inverse dynamics), so
   // that the velocity which carried a particle beyond the limit does not carry it there again.
   if (h > 0) v += (x - start) / h;
+}
+
+// Gauss-Newton on C_k(x) = |d_k| - L_k = 0 for the springs k at or beyond their limit:
+//   x ← x + W Jᵀ δ,  (J W Jᵀ + ε D) δ = -C,  J_k = (n_k at x_a, -n_k at x_b), n_k = d_k/|d_k|,
+// the smallest correction in the mass norm, so that pinned ends (w = 0) never move and the
+// momentum is kept. Before each correction the set takes in every spring beyond its limit; a
+// spring once in it stays (held at its limit, as a taut thread: letting go of the springs a
+// correction left short makes the set flicker and Newton stall). J W Jᵀ is never formed:
+// (J W Jᵀ p)_k = n_k · (w_a u_a - w_b u_b) with u = Jᵀ p; conjugate gradients preconditioned by
+// D_k = w_a + w_b (symmetric Gauss-Seidel halved the iterations but not the time). It stops when no
+// spring is beyond its limit by more than kExactTolerance; if it cannot get there within
+// kNewtonIterations corrections and kExactWork (a set no positions satisfy, or too large a cloth
+// stretched too far in one step), it keeps the positions it found with the least excess, never
+// worse than the sweeps'.
+void StrainLimit::holdExactly(Points x, Stats& stats) const {
+  const int m = size();
+  const Eigen::Index n = x.cols();
+  const ExactScratch scratch = exactScratch(m, n);
+  int* const held = scratch.held;
+  char* const isHeld = scratch.isHeld;
+  std::fill(isHeld, isHeld + m, char(0));
+  double* const u = scratch.particles[0];
+  Points best(scratch.particles[1], 3, n);  // the positions with the least excess so far
+  double* const dir = scratch.rows[0];
+  double *const c = scratch.rows[1], *const delta = scratch.rows[2], *const r = scratch.rows[3],
+                *const z = scratch.rows[4], *const p = scratch.rows[5], *const q = scratch.rows[6];
+  int count = 0;
+  auto particle = [&](int i) { return Eigen::Map<Eigen::Vector3d>(u + 3 * i); };
+  auto normal = [&](int k) { return Eigen::Map<Eigen::Vector3d>(dir + 3 * k); };
+  auto diagonal = [&](int k) { return (1.0 + kCompliance) * (wa_[held[k]] + wb_[held[k]]); };
+  // q = (J W Jᵀ + ε D) p over the held springs.
+  auto multiply = [&](const double* in, double* out) {
+    for (int k = 0; k < count; ++k) {
+      particle(i_[held[k]]).setZero();
+      particle(j_[held[k]]).setZero();
+    }
+    for (int k = 0; k < count; ++k) {
+      particle(i_[held[k]]) += in[k] * normal(k);
+      particle(j_[held[k]]) -= in[k] * normal(k);
+    }
+    for (int k = 0; k < count; ++k) {
+      const int s = held[k];
+      out[k] = normal(k).dot(wa_[s] * particle(i_[s]) - wb_[s] * particle(j_[s])) +
+               kCompliance * (wa_[s] + wb_[s]) * in[k];
+    }
+  };
+  double leastExcess = std::numeric_limits<double>::infinity();
+  // The work allowed, in rows times CG iterations: kExactWork per limited spring.
+  const long budget = long(kExactWork) * m;
+  long work = 0;
+  double previous = 0.0;  // the excess and the size of the set before the last correction
+  int previousCount = 0;
+  for (int it = 0;; ++it) {
+    // The set, and the worst excess (|d| - L) / L over every spring.
+    double excess = 0.0;
+    count = 0;
+    for (int s = 0; s < m; ++s) {
+      const double len2 = (x.col(i_[s]) - x.col(j_[s])).squaredNorm();
+      const bool beyond = !(len2 <= limit2_[s]);
+      if (beyond) excess = std::max(excess, std::sqrt(len2) / limit_[s] - 1.0);
+      isHeld[s] = isHeld[s] || beyond;
+      if (isHeld[s]) held[count++] = s;
+    }
+    if (!std::isfinite(excess)) excess = std::numeric_limits<double>::infinity();
+    if (excess < leastExcess) {
+      leastExcess = excess;
+      best = x;
+    }
+    // Outside Newton's basin it stops: an excess beyond kExactReach (where the sweeps are far
+    // from converged, on a large cloth at a large step, a linearization is no guide and its
+    // solve the dearest), or a correction that reduced it no further without taking in more
+    // springs (while the set grows, the springs its corrections stretch raise the excess).
+    const bool grew = count > previousCount;
+    const bool hopeless = excess > kExactReach || (it > 0 && excess >= previous && !grew);
+    previous = excess;
+    previousCount = count;
+    if (excess <= kExactTolerance || hopeless || it == kNewtonIterations || work >= budget) {
+      if (excess > leastExcess) x = best;
+      break;
+    }
+    ++stats.newtonIterations;
+    double rhs2 = 0.0;
+    for (int k = 0; k < count; ++k) {
+      const int s = held[k];
+      const Eigen::Vector3d d = x.col(i_[s]) - x.col(j_[s]);
+      const double len = d.norm();
+      normal(k) = d / len;
+      c[k] = len - limit_[s];
+      rhs2 += c[k] * c[k];
+    }
+    // CG on (J W Jᵀ + ε D) δ = -C from δ = 0.
+    for (int k = 0; k < count; ++k) {
+      delta[k] = 0.0;
+      r[k] = -c[k];
+      z[k] = r[k] / diagonal(k);
+      p[k] = z[k];
+    }
+    double rz = 0.0;
+    for (int k = 0; k < count; ++k) rz += r[k] * z[k];
+    // The residual asked of CG, a share η of |C|: loose (0.1) while the set still grows, as the
+    // next correction starts over with more springs; then η = excess for Newton's quadratic
+    // convergence, but no tighter than the last correction needs (η excess <= tolerance).
+    const double eta = grew ? 0.1 : std::min(0.1, std::max(excess, 0.3 * kExactTolerance / excess));
+    const double target2 = eta * eta * rhs2;
+    for (int cg = 0; cg < 10 * count + 20 && work < budget; ++cg, work += count) {
+      double r2 = 0.0;
+      for (int k = 0; k < count; ++k) r2 += r[k] * r[k];
+      if (r2 <= target2) break;
+      multiply(p, q);
+      double pq = 0.0;
+      for (int k = 0; k < count; ++k) pq += p[k] * q[k];
+      if (!(pq > 0.0)) break;
+      const double alpha = rz / pq;
+      for (int k = 0; k < count; ++k) {
+        delta[k] += alpha * p[k];
+        r[k] -= alpha * q[k];
+        z[k] = r[k] / diagonal(k);
+      }
+      double rzNext = 0.0;
+      for (int k = 0; k < count; ++k) rzNext += r[k] * z[k];
+      const double beta = rzNext / rz;
+      rz = rzNext;
+      for (int k = 0; k < count; ++k) p[k] = z[k] + beta * p[k];
+      ++stats.linearIterations;
+    }
+    // x ← x + W Jᵀ δ.
+    for (int k = 0; k < count; ++k) {
+      const int s = held[k];
+      x.col(i_[s]) += wa_[s] * delta[k] * normal(k);
+      x.col(j_[s]) -= wb_[s] * delta[k] * normal(k);
+    }
+  }
+  stats.held = count;
+  stats.excess = leastExcess;
 }
 
 double StrainLimit::maxStrain(ConstPoints x) const {

@@ -59,7 +59,8 @@ void referenceProject(const Springs& springs, const Eigen::VectorXd& w, const St
 }
 
 TEST(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
-  const ClothParams params;  // the default cloth: 15 x 15, limited to 5% strain
+  ClothParams params;  // the default cloth: 15 x 15, limited to 5% strain, by the sweeps alone
+  params.strainLimit->exact = false;
   ClothSystem cloth(params);
   const StrainLimit* limit = cloth.findConstraint<StrainLimit>();
   ASSERT_NE(limit, nullptr);
