@@ -1,14 +1,21 @@
-// The cost of self-collision: one step of the heap scene's 64 x 64 cloth (RK4 at h = 0.0025,
-// below its stable step of about 0.003 at this size; one thread) with and without its selfCollision
-// effect, from the same folded state (the heap after 2 s), side by side. The goal: with it,
-// at most twice the step without.
+// The cost of self-collision: one step of a 64 x 64 cloth (RK4 at h = 0.0025, below its stable
+// step of about 0.003 at this size; one thread) with and without a selfCollision effect, in two
+// situations, each timed side by side (the two simulations step in turn within one benchmark,
+// on the thread's CPU clock):
+//  - cloth: the default cloth scene (pinned at two corners, swinging) with the effect the heap
+//    and the drape use (a seventh of the grid spacing) added; after 1 s, not folded onto itself.
+//    The goal: with it, at most twice the step without.
+//  - heap: the heap scene from its folded state (after 2 s): the dense worst case.
+// Counters: with_ms and without_ms a step, ratio = with / without, contacts a step.
 
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "a3/cloth_system.h"
 #include "a3/parallel.h"
 #include "a3/scene_builder.h"
 #include "a3/scene_registry.h"
@@ -20,60 +27,95 @@ namespace {
 
 constexpr int kN = 64;
 constexpr double kStep = 0.0025;
-// Back to the folded state every kResetEvery steps (outside the timing), so that every run
-// times the same stretch of the heap.
+// Back to the starting state every kResetEvery steps (outside the timing), so that every run
+// times the same stretch of the motion.
 constexpr int kResetEvery = 50;
 
-/// The heap at n = 64 after 2 s (with self-collision), computed once.
-const a3::State& foldedState() {
-  static const a3::State folded = [] {
-    a3::SceneOptions o;
-    o.clothSize = kN;
-    a3::Scene scene = a3::findScene("heap")->make(o);
-    a3::Simulation sim(std::move(scene.system), a3::findStepper('r')->make(), kStep);
-    sim.advance(std::lround(2.0 / kStep));
-    return sim.system().state();
-  }();
-  return folded;
+double threadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-// range(0) = 1 with self-collision, 0 without.
-void BM_HeapStep(benchmark::State& state) {
-  a3::setThreadCount(1);
-  const bool with = state.range(0) != 0;
+/// The scene at n = 64, with its selfCollision effect or without; the cloth scene gets the
+/// heap's (a seventh of the grid spacing).
+a3::SceneSpec specOf(bool heap, bool with) {
   a3::SceneOptions o;
   o.clothSize = kN;
-  a3::SceneSpec spec = a3::findScene("heap")->spec(o);
-  if (!with)
-    spec.effects.erase(std::remove_if(spec.effects.begin(), spec.effects.end(),
-                                      [](const a3::EffectSpec& e) {
-                                        return e.get_if<a3::SelfCollisionParams>() != nullptr;
-                                      }),
-                       spec.effects.end());
-  a3::Scene scene = a3::buildScene(spec);
-  const double h = kStep;
-  const a3::State& folded = foldedState();
-  scene.system->setState(folded, 2.0);
-  a3::Simulation sim(std::move(scene.system), a3::findStepper('r')->make(), h);
-  const auto& sys = static_cast<const a3::MechanicalSystem&>(sim.system());
-  const a3::SelfCollision* sc =
-      const_cast<a3::MechanicalSystem&>(sys).findConstraint<a3::SelfCollision>();
+  a3::SceneSpec spec = a3::findScene(heap ? "heap" : "cloth")->spec(o);
+  spec.effects.erase(std::remove_if(spec.effects.begin(), spec.effects.end(),
+                                    [](const a3::EffectSpec& e) {
+                                      return e.get_if<a3::SelfCollisionParams>() != nullptr;
+                                    }),
+                     spec.effects.end());
+  if (with) {
+    const a3::ClothParams* cloth = spec.system.get_if<a3::ClothParams>();
+    a3::SelfCollisionParams p;
+    p.thickness = 0.14 * cloth->width / (cloth->n - 1);
+    spec.add(p);
+  }
+  return spec;
+}
+
+/// The state of the scene (with self-collision) after `seconds`, computed once per scene.
+const a3::State& startState(bool heap) {
+  static const auto make = [](bool h) {
+    a3::Scene scene = a3::buildScene(specOf(h, true));
+    a3::Simulation sim(std::move(scene.system), a3::findStepper('r')->make(), kStep);
+    sim.advance(std::lround((h ? 2.0 : 1.0) / kStep));
+    return sim.system().state();
+  };
+  static const a3::State cloth = make(false), folded = make(true);
+  return heap ? folded : cloth;
+}
+
+struct Run {
+  explicit Run(bool heap, bool with)
+      : scene(a3::buildScene(specOf(heap, with))),
+        time(heap ? 2.0 : 1.0),
+        sim(std::move(scene.system), a3::findStepper('r')->make(), kStep) {
+    sim.system().setState(startState(heap), time);
+    auto& sys = static_cast<a3::MechanicalSystem&>(sim.system());
+    collision = sys.findConstraint<a3::SelfCollision>();
+  }
+  a3::Scene scene;
+  double time;
+  a3::Simulation sim;
+  const a3::SelfCollision* collision = nullptr;
+};
+
+// range(0) = 1: the folded heap; 0: the swinging cloth.
+void BM_SelfCollisionCost(benchmark::State& state) {
+  a3::setThreadCount(1);
+  const bool heap = state.range(0) != 0;
+  const a3::State& start = startState(heap);
+  Run with(heap, true), without(heap, false);
+  double tWith = 0, tWithout = 0;
   long steps = 0, contacts = 0;
   for (auto _ : state) {
-    if (!sim.step()) state.SkipWithError("the heap diverged");
-    if (sc) contacts += sc->lastStats().proximity + sc->lastStats().impacts;
+    const double t0 = threadSeconds();
+    if (!with.sim.step()) state.SkipWithError("diverged with self-collision");
+    const double t1 = threadSeconds();
+    if (!without.sim.step()) state.SkipWithError("diverged without self-collision");
+    const double t2 = threadSeconds();
+    tWith += t1 - t0;
+    tWithout += t2 - t1;
+    contacts += with.collision->lastStats().proximity + with.collision->lastStats().impacts;
     if (++steps % kResetEvery == 0) {
       state.PauseTiming();
-      sim.system().setState(folded, 2.0);
+      with.sim.system().setState(start, with.time);
+      without.sim.system().setState(start, without.time);
       state.ResumeTiming();
     }
   }
-  state.SetLabel(with ? "with self-collision" : "without");
-  state.counters["particles"] = sys.particleCount();
-  state.counters["contacts/step"] = static_cast<double>(contacts) / std::max(steps, 1L);
+  state.SetLabel(heap ? "heap, folded (2 s)" : "cloth, swinging (1 s)");
+  state.counters["with_ms"] = 1e3 * tWith / std::max(steps, 1L);
+  state.counters["without_ms"] = 1e3 * tWithout / std::max(steps, 1L);
+  state.counters["ratio"] = tWith / std::max(tWithout, 1e-300);
+  state.counters["contacts"] = static_cast<double>(contacts) / std::max(steps, 1L);
 }
 
-BENCHMARK(BM_HeapStep)->Arg(0)->Arg(1)->ArgName("self")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SelfCollisionCost)->Arg(0)->Arg(1)->ArgName("heap")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
