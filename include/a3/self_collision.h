@@ -60,10 +60,12 @@ class SelfCollision final : public Constraint {
   /// Boxes of each vertex, edge and triangle over the positions a and b (their union), grown
   /// by `pad` on each side; returns the cell side for the hashes (the largest extent).
   double makeBoxes(ConstPoints a, ConstPoints b, double pad) const;
-  void proximityPass(Points x, Points v, ConstPoints start) const;
-  /// One round of continuous detection over start → x; answers each impact when `respond`, else
-  /// freezes its vertices. Returns the pairs found.
-  int impactPass(Points x, Points v, ConstPoints start, bool respond) const;
+  /// kProximity: pushes the pairs closer than the thickness at the end apart and, given a
+  /// start, looks for impacts over start → x among the same candidates; kImpact: one round of
+  /// continuous detection, answering each impact; kFreeze: the same, freezing its vertices
+  /// instead. Returns the impacts found.
+  enum class Mode { kProximity, kImpact, kFreeze };
+  int pass(Points x, Points v, ConstPoints start, Mode mode) const;
 
   SelfCollisionParams p_;
   std::vector<Eigen::Vector3i> triangles_;
@@ -73,6 +75,8 @@ class SelfCollision final : public Constraint {
   mutable std::mutex mutex_;
   mutable SpatialHash triangleHash_, edgeHash_;
   mutable std::vector<SpatialHash::Box> vertexBoxes_, edgeBoxes_, triangleBoxes_;
+  mutable std::vector<Eigen::Vector3d>
+      startNormals_;  ///< unit normals of the triangles at the start
   mutable std::vector<char> frozen_;
   mutable Stats stats_;
 };

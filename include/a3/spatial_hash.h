@@ -27,6 +27,11 @@ class SpatialHash {
   /// larger of the two boxes' lowest cells on each axis, so that no pair comes twice.
   template <class Visit>
   void query(const Box& box, Visit&& visit) const {
+    query(box, 0, visit);
+  }
+  /// The same for the stored boxes k >= first only (each pair of one set once: first = own + 1).
+  template <class Visit>
+  void query(const Box& box, int first, Visit&& visit) const {
     const Cell lo = cellOf(box.min()), hi = cellOf(box.max());
     Cell c;
     for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
@@ -35,6 +40,7 @@ class SpatialHash {
           const std::uint32_t b = bucketOf(c);
           for (int e = start_[b]; e < start_[b + 1]; ++e) {
             const int k = entries_[e];
+            if (k < first) continue;
             const Cell& klo = low_[k];
             if (c[0] != std::max(lo[0], klo[0]) || c[1] != std::max(lo[1], klo[1]) ||
                 c[2] != std::max(lo[2], klo[2]))

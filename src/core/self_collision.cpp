@@ -66,6 +66,15 @@ bool hasVertex(const Eigen::Vector3i& t, int i) { return t[0] == i || t[1] == i 
 /// thickness (the proximity pass of the next step restores the rest).
 constexpr double kImpactGap = 0.1;
 
+/// The largest displacement over the step of points first .. last relative to the first one's,
+/// max_k |Δx_k - Δx_first|.
+double spreadOf(const Eigen::Vector3d x0[4], const Eigen::Vector3d x1[4], int first, int last) {
+  const Eigen::Vector3d ref = x1[first] - x0[first];
+  double m = 0;
+  for (int q = first + 1; q <= last; ++q) m = std::max(m, ((x1[q] - x0[q]) - ref).squaredNorm());
+  return std::sqrt(m);
+}
+
 }  // namespace
 
 SelfCollision::SelfCollision(const std::vector<Eigen::Vector3i>& triangles,
@@ -96,6 +105,7 @@ SelfCollision::SelfCollision(const std::vector<Eigen::Vector3i>& triangles,
   vertexBoxes_.resize(n);
   edgeBoxes_.resize(edges_.size());
   triangleBoxes_.resize(triangles_.size());
+  startNormals_.resize(triangles_.size());
   frozen_.assign(n, 0);
 }
 
@@ -129,14 +139,20 @@ double SelfCollision::makeBoxes(ConstPoints a, ConstPoints b, double pad) const 
   return 1.001 * extent + 1e-12;
 }
 
-void SelfCollision::proximityPass(Points x, Points v, ConstPoints start) const {
-  const double thick = p_.thickness;
+int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const {
+  const double thick = p_.thickness, eps = 1e-4 * p_.thickness;
   const bool haveStart = start.cols() == x.cols();
-  // Boxes of the end positions grown by half the thickness: pairs closer than it overlap.
-  const double cell = makeBoxes(ConstPoints(x.data(), 3, x.cols()),
-                                ConstPoints(x.data(), 3, x.cols()), 0.5 * thick);
+  const bool proximity = mode == Mode::kProximity;
+  const bool continuous = haveStart;  // every pass with a start looks for impacts too
+  const bool respond = mode != Mode::kFreeze;
+  const ConstPoints end(x.data(), 3, x.cols());
+  // The boxes: over the step (start ∪ end) when looking for impacts, grown by half the
+  // thickness when looking for proximity (pairs closer than it at the end overlap), else by
+  // the contact tolerance.
+  const double cell = makeBoxes(haveStart ? start : end, end, proximity ? 0.5 * thick : eps);
   triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
   edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
+  int found = 0;
 
   // The normal of a pair in contact (d = 0): `fallback`, oriented by the side the pair had at
   // the start when that is known.
@@ -150,62 +166,20 @@ void SelfCollision::proximityPass(Points x, Points v, ConstPoints start) const {
     }
     return fallback;
   };
-
-  // Vertex–triangle: p = x_i, q = Σ β x_abc its closest point; |p - q| < thickness is pushed
-  // to the thickness along n = (p - q)/|p - q|.
-  for (Eigen::Index i = 0; i < x.cols(); ++i) {
-    triangleHash_.query(vertexBoxes_[i], [&](int t) {
-      const Eigen::Vector3i& tri = triangles_[t];
-      if (hasVertex(tri, static_cast<int>(i))) return;
-      const Eigen::Vector3d beta =
-          closestOnTriangle(x.col(i), x.col(tri[0]), x.col(tri[1]), x.col(tri[2]));
-      const Eigen::Vector3d d =
-          x.col(i) - (beta[0] * x.col(tri[0]) + beta[1] * x.col(tri[1]) + beta[2] * x.col(tri[2]));
-      const double dist = d.norm();
-      if (dist >= thick) return;
-      const Pair pair{{static_cast<int>(i), tri[0], tri[1], tri[2]},
-                      Eigen::Vector4d(1, -beta[0], -beta[1], -beta[2])};
-      const double W = pairInverseMass(pair, w_);
-      if (!(W > 0)) return;
-      const Eigen::Vector3d face =
-          (x.col(tri[1]) - x.col(tri[0])).cross(x.col(tri[2]) - x.col(tri[0])).normalized();
-      if (dist <= 1e-12 * thick && !(face.norm() > 0)) return;
-      const Eigen::Vector3d n = normalOf(d, face, pair);
-      separate(x, pair, n, thick - dist, W, w_);
-      stopApproach(v, pair, n, W, w_);
-      ++stats_.proximity;
-    });
-  }
-  // Edge–edge: the closest points p = x_a + s (x_b - x_a), q = x_c + t (x_d - x_c).
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
-    edgeHash_.query(edgeBoxes_[e], [&](int f) {
-      if (static_cast<std::size_t>(f) <= e || sharesVertex(edges_[e], edges_[f])) return;
-      const int a = edges_[e][0], b = edges_[e][1], c = edges_[f][0], dd = edges_[f][1];
-      const Eigen::Vector2d st = closestOnSegments(x.col(a), x.col(b), x.col(c), x.col(dd));
-      const Pair pair{{a, b, c, dd}, Eigen::Vector4d(1 - st[0], st[0], -(1 - st[1]), -st[1])};
-      Eigen::Vector3d d = Eigen::Vector3d::Zero();
-      for (int q = 0; q < 4; ++q) d += pair.w[q] * x.col(pair.k[q]);
-      const double dist = d.norm();
-      if (dist >= thick) return;
-      const double W = pairInverseMass(pair, w_);
-      if (!(W > 0)) return;
-      const Eigen::Vector3d cross = (x.col(b) - x.col(a)).cross(x.col(dd) - x.col(c));
-      if (dist <= 1e-12 * thick && !(cross.norm() > 0)) return;
-      const Eigen::Vector3d n = normalOf(d, cross.normalized(), pair);
-      separate(x, pair, n, thick - dist, W, w_);
-      stopApproach(v, pair, n, W, w_);
-      ++stats_.proximity;
-    });
-  }
-}
-
-int SelfCollision::impactPass(Points x, Points v, ConstPoints start, bool respond) const {
-  // Boxes swept over the step, grown by the contact tolerance.
-  const double eps = 1e-4 * p_.thickness;
-  const double cell = makeBoxes(start, ConstPoints(x.data(), 3, x.cols()), eps);
-  triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
-  edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
-  int found = 0;
+  // Proximity: a pair closer than the thickness at its separation d = Σ w_k x_k is pushed to
+  // the thickness along n = d / |d| (`face` when d = 0) and its approach stopped. Returns
+  // whether it was.
+  auto push = [&](const Pair& pair, const Eigen::Vector3d& d, double dist,
+                  const Eigen::Vector3d& face) {
+    const double W = pairInverseMass(pair, w_);
+    if (!(W > 0)) return false;
+    if (dist <= 1e-12 * thick && !(face.norm() > 0)) return false;
+    const Eigen::Vector3d n = normalOf(d, face, pair);
+    separate(x, pair, n, thick - dist, W, w_);
+    stopApproach(v, pair, n, W, w_);
+    ++stats_.proximity;
+    return true;
+  };
   // An impact: answered (the end separation along n made kImpactGap × thickness, the approach
   // stopped) or, in the fallback, its particles frozen at their start.
   auto answer = [&](const Pair& pair, const Impact& hit) {
@@ -236,51 +210,86 @@ int SelfCollision::impactPass(Points x, Points v, ConstPoints start, bool respon
       x1[q] = x.col(pair.k[q]);
     }
   };
-  // The largest displacement over the step of the pair's points first .. last relative to the
-  // first point's, max_k |Δx_k - Δx_0|.
-  auto spread = [&](int first, int last) {
-    const Eigen::Vector3d ref = x1[first] - x0[first];
-    double m = 0;
-    for (int q = first + 1; q <= last; ++q) m = std::max(m, ((x1[q] - x0[q]) - ref).squaredNorm());
-    return std::sqrt(m);
-  };
-  // A conservative filter: seen from the vertex, every point of the triangle moves by at most
-  // the spread of its corners' displacements, so dist(p(t), T(t)) >= dist(p(0), T(0)) - spread;
-  // a pair that starts farther apart than eps + spread cannot meet.
-  auto vertexTriangleApart = [&]() {
-    const double m = spread(0, 3);
+  // Conservative filters: seen from the vertex, every point of the triangle moves by at most
+  // the spread m of its corners' displacements, so dist(p(t), T(t)) >= dist(p(0), T(0)) - m
+  // and >= dist(p(1), T(1)) - m; a pair farther apart than eps + m at the start or at the end
+  // cannot meet. The distance to the plane of a triangle is at most that to the triangle: its
+  // start plane is tried first. `endDist` is the end distance when known (else negative).
+  auto vertexTriangleApart = [&](int t, double endDist) {
+    const double m = spreadOf(x0, x1, 0, 3);
+    if (endDist > eps + m) return true;
+    const Eigen::Vector3d& n0 = startNormals_[t];
+    if (std::abs(n0.dot(x0[0] - x0[1])) > (eps + m) * (1 + 1e-12)) return true;
     const Eigen::Vector3d b = closestOnTriangle(x0[0], x0[1], x0[2], x0[3]);
     const double d0 = (x0[0] - (b[0] * x0[1] + b[1] * x0[2] + b[2] * x0[3])).norm();
     return d0 > eps + m;
   };
   // The same for two edges, each moving by at most the spread of its ends relative to one
-  // common point: dist(t) >= dist(0) - spread(e) - spread(f), measured against x_0's motion.
-  auto edgesApart = [&]() {
-    const double m = spread(0, 3);
+  // common point: dist(t) >= dist(0) - 2 m and >= dist(1) - 2 m. The distance of their lines,
+  // |r · (u × w)| / |u × w| (u, w their directions, r between their first ends), is at most
+  // that of the segments: it is tried first.
+  auto edgesApart = [&](double endDist) {
+    const double m = 2 * spreadOf(x0, x1, 0, 3);
+    if (endDist > eps + m) return true;
+    const Eigen::Vector3d c = (x0[1] - x0[0]).cross(x0[3] - x0[2]);
+    const double r = (x0[2] - x0[0]).dot(c), lim = (eps + m) * (1 + 1e-12);
+    if (r * r > lim * lim * c.squaredNorm()) return true;
     const Eigen::Vector2d st = closestOnSegments(x0[0], x0[1], x0[2], x0[3]);
     const double d0 =
         ((x0[0] + st[0] * (x0[1] - x0[0])) - (x0[2] + st[1] * (x0[3] - x0[2]))).norm();
-    return d0 > eps + 2 * m;
+    return d0 > eps + m;
   };
+
+  // Vertex–triangle: p = x_i, q = Σ β x_abc its closest point.
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     triangleHash_.query(vertexBoxes_[i], [&](int t) {
       const Eigen::Vector3i& tri = triangles_[t];
       if (hasVertex(tri, static_cast<int>(i))) return;
       Pair pair{{static_cast<int>(i), tri[0], tri[1], tri[2]}, Eigen::Vector4d::Zero()};
+      double endDist = -1;
+      if (proximity) {
+        const Eigen::Vector3d beta =
+            closestOnTriangle(x.col(i), x.col(tri[0]), x.col(tri[1]), x.col(tri[2]));
+        const Eigen::Vector3d d = x.col(i) - (beta[0] * x.col(tri[0]) + beta[1] * x.col(tri[1]) +
+                                              beta[2] * x.col(tri[2]));
+        endDist = d.norm();
+        if (endDist < thick) {
+          pair.w = Eigen::Vector4d(1, -beta[0], -beta[1], -beta[2]);
+          const Eigen::Vector3d face =
+              (x.col(tri[1]) - x.col(tri[0])).cross(x.col(tri[2]) - x.col(tri[0])).normalized();
+          if (push(pair, d, endDist, face)) return;
+        }
+      }
+      if (!continuous) return;
       load(pair);
-      if (vertexTriangleApart()) return;
+      if (vertexTriangleApart(t, endDist)) return;
       if (auto hit = vertexTriangleImpact(x0, x1, eps)) {
         pair.w = hit->w;
         answer(pair, *hit);
       }
     });
   }
+  // Edge–edge: the closest points p = x_a + s (x_b - x_a), q = x_c + t (x_d - x_c).
   for (std::size_t e = 0; e < edges_.size(); ++e) {
-    edgeHash_.query(edgeBoxes_[e], [&](int f) {
-      if (static_cast<std::size_t>(f) <= e || sharesVertex(edges_[e], edges_[f])) return;
-      Pair pair{{edges_[e][0], edges_[e][1], edges_[f][0], edges_[f][1]}, Eigen::Vector4d::Zero()};
+    edgeHash_.query(edgeBoxes_[e], static_cast<int>(e) + 1, [&](int f) {
+      if (sharesVertex(edges_[e], edges_[f])) return;
+      const int a = edges_[e][0], b = edges_[e][1], c = edges_[f][0], dd = edges_[f][1];
+      Pair pair{{a, b, c, dd}, Eigen::Vector4d::Zero()};
+      double endDist = -1;
+      if (proximity) {
+        const Eigen::Vector2d st = closestOnSegments(x.col(a), x.col(b), x.col(c), x.col(dd));
+        pair.w = Eigen::Vector4d(1 - st[0], st[0], -(1 - st[1]), -st[1]);
+        Eigen::Vector3d d = Eigen::Vector3d::Zero();
+        for (int q = 0; q < 4; ++q) d += pair.w[q] * x.col(pair.k[q]);
+        endDist = d.norm();
+        if (endDist < thick) {
+          const Eigen::Vector3d cross = (x.col(b) - x.col(a)).cross(x.col(dd) - x.col(c));
+          if (push(pair, d, endDist, cross.normalized())) return;
+        }
+      }
+      if (!continuous) return;
       load(pair);
-      if (edgesApart()) return;
+      if (edgesApart(endDist)) return;
       if (auto hit = edgeEdgeImpact(x0, x1, eps)) {
         pair.w = hit->w;
         answer(pair, *hit);
@@ -296,10 +305,24 @@ void SelfCollision::project(Points x, Points v, ConstPoints start, double, doubl
   if (x.cols() != static_cast<Eigen::Index>(frozen_.size()) || !x.allFinite()) return;
   const bool haveStart = start.cols() == x.cols() && start.allFinite();
   const ConstPoints none(nullptr, 3, 0);
-  proximityPass(x, v, haveStart ? start : none);
+  if (haveStart)  // the unit normals of the triangles at the start, for the filters
+    for (std::size_t t = 0; t < triangles_.size(); ++t) {
+      const Eigen::Vector3i& tri = triangles_[t];
+      const Eigen::Vector3d n =
+          (start.col(tri[1]) - start.col(tri[0])).cross(start.col(tri[2]) - start.col(tri[0]));
+      const double len = n.norm();
+      startNormals_[t] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+    }
+  // The first pass pushes the pairs closer than the thickness apart and, over the same
+  // candidates, looks for impacts over the step. When it pushed none, nothing moved but the
+  // impacts it answered: it was the first round of continuous detection, and a round that
+  // finds no impact ends the projection. Else the rounds start afresh from the pushed state.
+  const int impacts = pass(x, v, haveStart ? start : none, Mode::kProximity);
   if (!haveStart) return;
-  for (int pass = 0; pass < p_.passes; ++pass)
-    if (impactPass(x, v, start, true) == 0) return;
+  const bool firstRound = stats_.proximity == 0;
+  if (firstRound && impacts == 0) return;
+  for (int round = firstRound ? 1 : 0; round < p_.passes; ++round)
+    if (pass(x, v, start, Mode::kImpact) == 0) return;
   // The fallback: freeze the particles of every pair that still crosses and look again (a
   // frozen particle does not move over the step, so each round that finds a crossing freezes
   // at least one more particle, or finds only pairs it cannot change, and stops).
@@ -307,7 +330,7 @@ void SelfCollision::project(Points x, Points v, ConstPoints start, double, doubl
   int before = -1;
   while (stats_.frozen != before) {
     before = stats_.frozen;
-    if (impactPass(x, v, start, false) == 0) break;
+    if (pass(x, v, start, Mode::kFreeze) == 0) break;
   }
   if (stats_.frozen == 0) return;
   // The frozen particles move on together with their mean velocity v̄ = Σ m v / Σ m (m = 1 / m⁻¹),
