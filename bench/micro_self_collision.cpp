@@ -6,7 +6,8 @@
 //    and the drape use (a seventh of the grid spacing) added; after 1 s, not folded onto itself.
 //    The goal: with it, at most twice the step without.
 //  - heap: the heap scene from its folded state (after 2 s): the dense worst case.
-// Counters: with_ms and without_ms a step, ratio = with / without, contacts a step.
+// Counters: with_ms and without_ms a step, ratio = with / without; a step of the one with:
+// contacts (pairs pushed and impacts answered) and passes over the candidate pairs.
 
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -91,7 +92,7 @@ void BM_SelfCollisionCost(benchmark::State& state) {
   const a3::State& start = startState(heap);
   Run with(heap, true), without(heap, false);
   double tWith = 0, tWithout = 0;
-  long steps = 0, contacts = 0;
+  long steps = 0, contacts = 0, passes = 0;
   for (auto _ : state) {
     const double t0 = threadSeconds();
     if (!with.sim.step()) state.SkipWithError("diverged with self-collision");
@@ -100,7 +101,9 @@ void BM_SelfCollisionCost(benchmark::State& state) {
     const double t2 = threadSeconds();
     tWith += t1 - t0;
     tWithout += t2 - t1;
-    contacts += with.collision->lastStats().proximity + with.collision->lastStats().impacts;
+    const a3::SelfCollision::Stats stats = with.collision->lastStats();
+    contacts += stats.proximity + stats.impacts;
+    passes += stats.passes;
     if (++steps % kResetEvery == 0) {
       state.PauseTiming();
       with.sim.system().setState(start, with.time);
@@ -113,6 +116,7 @@ void BM_SelfCollisionCost(benchmark::State& state) {
   state.counters["without_ms"] = 1e3 * tWithout / std::max(steps, 1L);
   state.counters["ratio"] = tWith / std::max(tWithout, 1e-300);
   state.counters["contacts"] = static_cast<double>(contacts) / std::max(steps, 1L);
+  state.counters["passes"] = static_cast<double>(passes) / std::max(steps, 1L);
 }
 
 BENCHMARK(BM_SelfCollisionCost)->Arg(0)->Arg(1)->ArgName("heap")->Unit(benchmark::kMillisecond);

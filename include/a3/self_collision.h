@@ -45,11 +45,13 @@ class SelfCollision final : public Constraint {
   double violation(ConstPoints x) const override;
   const SelfCollisionParams& params() const { return p_; }
 
-  /// What the last projection did: pairs pushed apart, impacts answered, vertices frozen.
+  /// What the last projection did: pairs pushed apart, impacts answered, vertices frozen,
+  /// passes over the candidate pairs.
   struct Stats {
     int proximity = 0;
     int impacts = 0;
     int frozen = 0;
+    int passes = 0;
   };
   Stats lastStats() const;
 

@@ -13,13 +13,17 @@ namespace a3 {
 class SpatialHash {
  public:
   using Box = Eigen::AlignedBox3d;
-  using Cell = std::array<std::int64_t, 3>;
+  using Cell = std::array<std::int32_t, 3>;
+  /// The most cells a box spans along an axis (its extent at most kSpan - 1 cells), and in all.
+  static constexpr int kSpan = 3, kCells = kSpan * kSpan * kSpan;
 
-  /// Room for `capacity` boxes, each in up to 8 cells (a cell at least as large as any box).
+  /// Room for `capacity` boxes, each in up to kCells cells.
   explicit SpatialHash(int capacity);
 
   /// Stores boxes[0 .. count) in cells of side `cell`, which must be at least the largest extent
-  /// of any box stored or queried (so that each spans at most 2 cells along each axis).
+  /// of any box stored or queried over kSpan - 1 (so that each spans at most kSpan cells along
+  /// each axis). The
+  /// boxes are not copied: they must stay as they are until the next build.
   void build(const Box* boxes, int count, double cell);
 
   /// Calls visit(k) once for each stored box k that overlaps `box`. A pair of boxes shares
@@ -38,14 +42,16 @@ class SpatialHash {
       for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1])
         for (c[2] = lo[2]; c[2] <= hi[2]; ++c[2]) {
           const std::uint32_t b = bucketOf(c);
-          for (int e = start_[b]; e < start_[b + 1]; ++e) {
-            const int k = entries_[e];
-            if (k < first) continue;
-            const Cell& klo = low_[k];
-            if (c[0] != std::max(lo[0], klo[0]) || c[1] != std::max(lo[1], klo[1]) ||
-                c[2] != std::max(lo[2], klo[2]))
-              continue;  // reported from another cell (or a different cell in this bucket)
-            if (boxes_[k].intersects(box)) visit(k);
+          // Entries ascend in k within a bucket: from the last down to the first k >= first.
+          for (int e = start_[b + 1] - 1; e >= start_[b]; --e) {
+            const Entry& entry = entries_[e];
+            if (entry.k < first) break;
+            // Reported from another cell (or a different cell in this bucket)? One test for
+            // the three axes (no early exit: the outcome is hard to predict).
+            const bool here = (c[0] == std::max(lo[0], entry.low[0])) &
+                              (c[1] == std::max(lo[1], entry.low[1])) &
+                              (c[2] == std::max(lo[2], entry.low[2]));
+            if (here && overlap(boxes_[entry.k], box)) visit(entry.k);
           }
         }
   }
@@ -53,16 +59,30 @@ class SpatialHash {
   double cell() const { return cell_; }
 
  private:
+  /// Whether closed boxes a and b overlap: a_min <= b_max and b_min <= a_max on every axis.
+  static bool overlap(const Box& a, const Box& b) {
+    return (a.min()[0] <= b.max()[0]) & (b.min()[0] <= a.max()[0]) & (a.min()[1] <= b.max()[1]) &
+           (b.min()[1] <= a.max()[1]) & (a.min()[2] <= b.max()[2]) & (b.min()[2] <= a.max()[2]);
+  }
   Cell cellOf(const Eigen::Vector3d& p) const;
   std::uint32_t bucketOf(const Cell& c) const;
 
-  double cell_ = 1.0;
-  std::uint32_t mask_ = 0;    ///< buckets - 1 (a power of two)
-  std::vector<int> start_;    ///< bucket b holds entries_[start_[b] .. start_[b + 1])
-  std::vector<int> entries_;  ///< box indices, grouped by bucket
-  std::vector<int> fill_;     ///< the next free entry of each bucket while building
-  std::vector<Cell> low_;     ///< each stored box's lowest cell
-  std::vector<Box> boxes_;    ///< the stored boxes
+  /// A stored box in one of its buckets, with its lowest cell (read first by a query).
+  struct Entry {
+    int k;
+    Cell low;
+  };
+
+  double cell_ = 1.0, inverse_ = 1.0;  ///< the cell's side and its inverse
+  std::uint32_t mask_ = 0;             ///< buckets - 1 (a power of two)
+  std::vector<int> start_;             ///< bucket b holds entries_[start_[b] .. start_[b + 1])
+  std::vector<Entry> entries_;         ///< grouped by bucket, ascending in k within each
+  std::vector<int> fill_;              ///< the next free entry of each bucket while building
+  std::vector<std::uint32_t>
+      buckets_;  ///< the distinct buckets of box k: [kCells k, kCells k + count_[k])
+  std::vector<std::uint8_t> count_;
+  std::vector<Cell> low_;       ///< each stored box's lowest cell
+  const Box* boxes_ = nullptr;  ///< the stored boxes (the caller's)
 };
 
 }  // namespace a3
