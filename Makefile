@@ -60,6 +60,9 @@ bench: deps
 	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/a3-work-precision --out docs/work-precision --plot-dir $(BUILD)/work-precision --png
 	$(BUILD)/bench/a3-targets --out docs/work-precision/targets.md
+	$(BUILD)/bench/a3-micro-self-collision --benchmark_repetitions=3 \
+	  --benchmark_report_aggregates_only=true --benchmark_color=false \
+	  --benchmark_out=docs/work-precision/self-collision.txt --benchmark_out_format=console
 	@if [ -x $(BULLET_PEER) ]; then \
 	  echo "$(BULLET_PEER) --out docs/work-precision/bullet.md"; \
 	  $(BULLET_PEER) --out docs/work-precision/bullet.md; \

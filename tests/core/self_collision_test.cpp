@@ -1,6 +1,7 @@
 // Self-collision (a3/self_collision.h): the broad phase against all pairs, the collision
-// primitives against exact cases, momentum kept by the response, and the heap scene free of
-// intersections after every step (and not without the effect).
+// primitives against exact cases, momentum kept by the response, the heap scene free of
+// intersections after every step (and not without the effect), and the same heap bit for bit
+// with any thread count.
 
 #include "a3/self_collision.h"
 
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <set>
 #include <utility>
@@ -20,6 +22,7 @@
 #include "a3/simulation.h"
 #include "a3/spatial_hash.h"
 #include "a3/stepper_registry.h"
+#include "thread_limit.h"
 #include "triangle_intersection.h"
 
 namespace a3 {
@@ -415,6 +418,40 @@ TEST(SelfCollision, PinnedParticlesNeverMove) {
              0.01);
   EXPECT_EQ(x.leftCols(3), before.leftCols(3));
   EXPECT_GT((x.rightCols(3) - before.rightCols(3)).norm(), 0);
+}
+
+/// The heap at 61 x 61 (RK4, h = 0.0025; enough particles for the springs' evaluation to split
+/// over 3 threads), dropped from 0.1 m instead of 2 m so that it buckles onto itself (from about
+/// step 160) within its first 180 steps, with at most `threads` threads, every evaluation split
+/// as far as that allows: the end state.
+State heapAfterLanding(int threads) {
+  const ThreadLimit limit(threads);
+  const AlwaysSplit split;
+  SceneOptions o;
+  o.clothSize = 61;
+  SceneSpec spec = findScene("heap")->spec(o);
+  spec.system.get_if<ClothParams>()->origin.y() = 1.6;
+  Scene scene = buildScene(spec);
+  Simulation sim(std::move(scene.system), findStepper('r')->make(), 0.0025);
+  const SelfCollision* sc =
+      static_cast<MechanicalSystem&>(sim.system()).findConstraint<SelfCollision>();
+  int contacts = 0;
+  for (int step = 0; step < 180; ++step) {
+    EXPECT_TRUE(sim.step()) << sim.divergence().value_or("");
+    contacts += sc->lastStats().proximity + sc->lastStats().impacts;
+  }
+  EXPECT_GT(contacts, 0);  // the self-collision acted
+  return sim.system().state();
+}
+
+TEST(SelfCollision, TheHeapEndsBitForBitTheSameWithOneTwoOrThreeThreads) {
+  const State one = heapAfterLanding(1);
+  for (int threads : {2, 3}) {
+    const State many = heapAfterLanding(threads);
+    ASSERT_EQ(many.size(), one.size());
+    EXPECT_EQ(0, std::memcmp(many.data(), one.data(), sizeof(double) * one.size()))
+        << threads << " threads: max difference " << (many - one).cwiseAbs().maxCoeff();
+  }
 }
 
 }  // namespace
