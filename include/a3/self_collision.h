@@ -27,7 +27,8 @@ struct SelfCollisionParams {
 ///     barycentric weights (linear momentum is kept exactly);
 ///  2. continuous detection over the step (start → end, linear motion): every pair that becomes
 ///     coplanar in contact during the step is moved apart along the contact normal and its
-///     approaching velocity removed, for up to `passes` rounds;
+///     approaching velocity removed, for up to `passes` rounds. The proximity pass looks at
+///     the same candidates: when it pushes nothing it has also been the first round;
 ///  3. impact zones, simplified: the vertices of pairs that still cross go back to where the
 ///     step began and all such vertices take their common mass-weighted mean velocity (momentum
 ///     kept), until no pair crosses. A surface that began the step free of intersections ends it
