@@ -64,8 +64,29 @@ class SpatialHash {
     return (a.min()[0] <= b.max()[0]) & (b.min()[0] <= a.max()[0]) & (a.min()[1] <= b.max()[1]) &
            (b.min()[1] <= a.max()[1]) & (a.min()[2] <= b.max()[2]) & (b.min()[2] <= a.max()[2]);
   }
-  Cell cellOf(const Eigen::Vector3d& p) const;
-  std::uint32_t bucketOf(const Cell& c) const;
+  /// floor(p / cell) on each axis, clamped far beyond any scene (NaN to 0) so that the integer
+  /// conversion is defined; the clamp is monotone, so boxes that overlap still share a cell.
+  /// (The floor by truncation and a correction: std::floor is a library call on baseline x86-64.)
+  Cell cellOf(const Eigen::Vector3d& p) const {
+    Cell c;
+    for (int a = 0; a < 3; ++a) {
+      const double q = p[a] * inverse_;
+      if (q > -1e9 && q < 1e9) {
+        const auto t = static_cast<std::int32_t>(q);  // toward zero
+        c[a] = t - (static_cast<double>(t) > q);
+      } else {
+        c[a] = q > 0 ? 1000000000 : 0;
+      }
+    }
+    return c;
+  }
+  /// Teschner et al.'s (2003) hash of a cell: (x p1 xor y p2 xor z p3) mod buckets.
+  std::uint32_t bucketOf(const Cell& c) const {
+    const std::uint64_t h = static_cast<std::uint64_t>(c[0]) * 73856093u ^
+                            static_cast<std::uint64_t>(c[1]) * 19349663u ^
+                            static_cast<std::uint64_t>(c[2]) * 83492791u;
+    return static_cast<std::uint32_t>(h ^ (h >> 32)) & mask_;
+  }
 
   /// A stored box in one of its buckets, with its lowest cell (read first by a query).
   struct Entry {

@@ -20,25 +20,6 @@ SpatialHash::SpatialHash(int capacity) {
   low_.resize(n);
 }
 
-SpatialHash::Cell SpatialHash::cellOf(const Eigen::Vector3d& p) const {
-  // floor(p / cell) on each axis, clamped far beyond any scene (NaN to 0) so that the integer
-  // conversion is defined; the clamp is monotone, so boxes that overlap still share a cell.
-  Cell c;
-  for (int a = 0; a < 3; ++a) {
-    const double q = std::floor(p[a] * inverse_);
-    c[a] = q > -1e9 && q < 1e9 ? static_cast<std::int32_t>(q) : (q > 0 ? 1000000000 : 0);
-  }
-  return c;
-}
-
-std::uint32_t SpatialHash::bucketOf(const Cell& c) const {
-  // Teschner et al.'s (2003) hash of a cell: (x p1 xor y p2 xor z p3) mod buckets.
-  const std::uint64_t h = static_cast<std::uint64_t>(c[0]) * 73856093u ^
-                          static_cast<std::uint64_t>(c[1]) * 19349663u ^
-                          static_cast<std::uint64_t>(c[2]) * 83492791u;
-  return static_cast<std::uint32_t>(h ^ (h >> 32)) & mask_;
-}
-
 void SpatialHash::build(const Box* boxes, int count, double cell) {
   cell_ = cell > 0 && std::isfinite(cell) ? cell : 1.0;
   inverse_ = 1.0 / cell_;
