@@ -27,7 +27,8 @@ struct SelfCollisionParams {
 ///     barycentric weights (linear momentum is kept exactly);
 ///  2. continuous detection over the step (start → end, linear motion): every pair that becomes
 ///     coplanar in contact during the step is moved apart along the contact normal and its
-///     approaching velocity removed, for up to `passes` rounds;
+///     approaching velocity removed, for up to `passes` rounds. The proximity pass looks at
+///     the same candidates: when it pushes nothing it has also been the first round;
 ///  3. impact zones, simplified: the vertices of pairs that still cross go back to where the
 ///     step began and all such vertices take their common mass-weighted mean velocity (momentum
 ///     kept), until no pair crosses. A surface that began the step free of intersections ends it
@@ -45,11 +46,13 @@ class SelfCollision final : public Constraint {
   double violation(ConstPoints x) const override;
   const SelfCollisionParams& params() const { return p_; }
 
-  /// What the last projection did: pairs pushed apart, impacts answered, vertices frozen.
+  /// What the last projection did: pairs pushed apart, impacts answered, vertices frozen,
+  /// passes over the candidate pairs.
   struct Stats {
     int proximity = 0;
     int impacts = 0;
     int frozen = 0;
+    int passes = 0;
   };
   Stats lastStats() const;
 
@@ -60,10 +63,12 @@ class SelfCollision final : public Constraint {
   /// Boxes of each vertex, edge and triangle over the positions a and b (their union), grown
   /// by `pad` on each side; returns the cell side for the hashes (the largest extent).
   double makeBoxes(ConstPoints a, ConstPoints b, double pad) const;
-  void proximityPass(Points x, Points v, ConstPoints start) const;
-  /// One round of continuous detection over start → x; answers each impact when `respond`, else
-  /// freezes its vertices. Returns the pairs found.
-  int impactPass(Points x, Points v, ConstPoints start, bool respond) const;
+  /// kProximity: pushes the pairs closer than the thickness at the end apart and, given a
+  /// start, looks for impacts over start → x among the same candidates; kImpact: one round of
+  /// continuous detection, answering each impact; kFreeze: the same, freezing its vertices
+  /// instead. Returns the impacts found.
+  enum class Mode { kProximity, kImpact, kFreeze };
+  int pass(Points x, Points v, ConstPoints start, Mode mode) const;
 
   SelfCollisionParams p_;
   std::vector<Eigen::Vector3i> triangles_;
@@ -73,6 +78,8 @@ class SelfCollision final : public Constraint {
   mutable std::mutex mutex_;
   mutable SpatialHash triangleHash_, edgeHash_;
   mutable std::vector<SpatialHash::Box> vertexBoxes_, edgeBoxes_, triangleBoxes_;
+  mutable std::vector<Eigen::Vector3d>
+      startNormals_;  ///< unit normals of the triangles at the start
   mutable std::vector<char> frozen_;
   mutable Stats stats_;
 };
