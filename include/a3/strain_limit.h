@@ -17,8 +17,11 @@ struct StrainLimitParams {
   bool shear = true;        ///< limit the shear springs as well as the structural ones
   double tolerance = 1e-3;  ///< sweeps stop when no spring is beyond (1 + tolerance) its limit
   /// After the sweeps, hold every spring still beyond its limit at it exactly (to round-off),
-  /// by Gauss-Newton on the springs found (strain_limit.cpp); false: the sweeps alone.
-  bool exact = true;
+  /// by Gauss-Newton on the springs found (strain_limit.cpp; the cloth-provot scene). It
+  /// costs up to ten times the sweeps, and its result is not a smooth function of the
+  /// positions (which springs it holds can change with a small change of them); false (the
+  /// default): the sweeps alone.
+  bool exact = false;
 };
 
 /// After each step, every limited spring with |d| > (1 + max) r is shortened back to (1 + max) r

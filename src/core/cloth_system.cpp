@@ -153,7 +153,8 @@ const SystemType& clothSystemType() {
                f.positive("max", p.strainLimit->max);
                f.integer("iterations", p.strainLimit->iterations, 1, 1000);
                f.boolean("shear", p.strainLimit->shear);
-               f.boolean("exact", p.strainLimit->exact);
+               // Written only when set, so that the scene files of sweeps alone do not change.
+               if (f.reading() || p.strainLimit->exact) f.boolean("exact", p.strainLimit->exact);
              }},
             {"triangles", p.triangles.has_value(), [&p] { p.triangles.reset(); },
              [&p](SceneFields& f) {

@@ -81,6 +81,15 @@ SceneSpec clothScene(const SceneOptions& o) {
   return s;
 }
 
+SceneSpec clothProvotScene(const SceneOptions& o) {
+  SceneSpec s = clothScene(o);
+  s.name = "cloth-provot";
+  s.description =
+      "the default cloth with Provot's strain limit held exactly: no spring beyond 5% after a step";
+  s.system.get_if<ClothParams>()->strainLimit->exact = true;
+  return s;
+}
+
 SceneSpec flagScene(const SceneOptions& o) {
   SceneSpec s;
   s.name = "flag";
@@ -275,6 +284,8 @@ const std::vector<SceneInfo>& scenes() {
       {"pendulum", "a particle on a spring", pendulumScene, make<pendulumScene>},
       {"chain", "four particles on springs", chainScene, make<chainScene>},
       {"cloth", "a cloth pinned at two corners", clothScene, make<clothScene>},
+      {"cloth-provot", "the cloth's strain limit held exactly", clothProvotScene,
+       make<clothProvotScene>},
       {"flag", "a cloth on a pole in the wind", flagScene, make<flagScene>},
       {"drape", "a cloth falling on a sphere", drapeScene, make<drapeScene>},
       {"heap", "a cloth folding onto itself on the floor", heapScene, make<heapScene>},

@@ -1,7 +1,7 @@
-// Provot's strain limit with its exact stage: after every step of a 20 s swinging run of the
-// default cloth no limited spring is stretched beyond the limit by more than round-off, the
-// pins stay on their prescribed path, and every solver that runs the plain soft cloth at a step
-// runs it at that step with the limit too.
+// Provot's strain limit with its exact stage (the cloth-provot scene): after every step of a 20 s
+// swinging run of the default cloth no limited spring is stretched beyond the limit by more than
+// round-off, the pins stay on their prescribed path, and every solver that runs the plain soft
+// cloth at a step runs it at that step with the limit too.
 
 #include "a3/strain_limit.h"
 
@@ -47,7 +47,9 @@ TEST_P(StrainLimitRun, NoSpringBeyondTheLimitAfterAnyStepOfASwing) {
       ASSERT_TRUE(sim.step()) << "the plain cloth: " << *sim.divergence();
     }
   }
-  Simulation sim(std::make_unique<ClothSystem>(), findStepper(solver)->make(), h);
+  ClothParams provot;  // the cloth-provot scene: the default cloth, its limit held exactly
+  provot.strainLimit->exact = true;
+  Simulation sim(std::make_unique<ClothSystem>(provot), findStepper(solver)->make(), h);
   auto& cloth = static_cast<ClothSystem&>(sim.system());
   const StrainLimit* limit = cloth.findConstraint<StrainLimit>();
   ASSERT_NE(limit, nullptr);
