@@ -63,6 +63,7 @@ bench: deps
 	$(BUILD)/bench/a3-micro-self-collision --benchmark_repetitions=3 \
 	  --benchmark_report_aggregates_only=true --benchmark_color=false \
 	  --benchmark_out=docs/work-precision/self-collision.txt --benchmark_out_format=console
+	$(BUILD)/bench/a3-cloth-models --out docs/work-precision/cloth-models.md
 	@if [ -x $(BULLET_PEER) ]; then \
 	  echo "$(BULLET_PEER) --out docs/work-precision/bullet.md"; \
 	  $(BULLET_PEER) --out docs/work-precision/bullet.md; \

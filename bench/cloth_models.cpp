@@ -1,7 +1,9 @@
-// The same hanging cloth as springs, springs with Provot's strain limit, and Baraff and
-// Witkin's triangles: the largest strain, the sag and the cost per simulated second, as a
-// Markdown table (docs/cloth-models.md). Every model is stepped by implicit Euler at the same
-// step, on one thread; the cost is processor time.
+// The same cloth as springs, springs with Provot's strain limit (by its sweeps, and held
+// exactly), and Baraff and Witkin's triangles, hanging and then swinging: the largest strain at
+// rest and while it swings, the sag and the cost per simulated second, as a Markdown table
+// (docs/work-precision/cloth-models.md, quoted by docs/cloth-models.md), with the triangles' cost
+// as a multiple of the springs' measured in the same run. Every model is stepped by implicit Euler
+// at the same step, on one thread; the cost is processor time.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -20,7 +22,7 @@ namespace {
 using namespace a3;
 
 struct Row {
-  double strain, sag, centre, seconds;
+  double strain, sag, centre, swinging, seconds;
 };
 
 // The largest stretch of a grid edge (row and column neighbours), whatever the model.
@@ -40,40 +42,75 @@ double largestStrain(const ClothSystem& c, ConstPoints x) {
   return worst;
 }
 
-Row hang(const ClothParams& p, double h, double until) {
+// Falls and hangs for `until` seconds, then swings for `swing` more (the `s` key's swing).
+Row hangAndSwing(const ClothParams& p, double h, double until, double swing) {
   Simulation sim(std::make_unique<ClothSystem>(p), std::make_unique<ImplicitEuler>(), h);
+  auto& c = static_cast<ClothSystem&>(sim.system());
   // Processor time of this (one-threaded) process: a machine shared with other work slows the
   // wall clock, not this.
   const std::clock_t start = std::clock();
   sim.advance(static_cast<long>(until / h + 0.5));
-  const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
-  const auto& c = static_cast<const ClothSystem&>(sim.system());
-  const ConstPoints x = positions(c.state());
-  const double top = p.origin.y();
-  return {largestStrain(c, x), top - x.row(1).minCoeff(), top - x(1, c.indexOf(p.n / 2, p.n / 2)),
-          seconds / until};
+  double cpu = double(std::clock() - start);
+  Row r{};
+  {
+    const ConstPoints x = positions(c.state());
+    const double top = p.origin.y();
+    r.strain = largestStrain(c, x);
+    r.sag = top - x.row(1).minCoeff();
+    r.centre = top - x(1, c.indexOf(p.n / 2, p.n / 2));
+  }
+  c.swing().toggle(c.time());
+  const long swingSteps = static_cast<long>(swing / h + 0.5);
+  for (long k = 0; k < swingSteps; ++k) {
+    const std::clock_t t0 = std::clock();
+    sim.step();
+    cpu += double(std::clock() - t0);
+    r.swinging = std::max(r.swinging, largestStrain(c, positions(c.state())));
+  }
+  r.seconds = cpu / CLOCKS_PER_SEC / (until + swing);
+  return r;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"The cloth models side by side: springs, springs + strain limit, triangles"};
-  std::vector<int> sizes{15, 33};
-  double h = 1.0 / 60.0, until = 10.0;
+  std::vector<int> sizes{15, 33, 64};
+  double h = 1.0 / 60.0, until = 10.0, swing = 5.0;
+  std::string out;
   app.add_option("--sizes", sizes, "grid sizes n");
   app.add_option("--step", h, "implicit Euler's step");
-  app.add_option("--until", until, "simulated seconds (the cloth comes to rest)");
+  app.add_option("--until", until, "simulated seconds of the fall (the cloth comes to rest)");
+  app.add_option("--swing", swing, "simulated seconds of swinging after it");
+  app.add_option("--out", out, "write the Markdown table to this file as well");
   CLI11_PARSE(app, argc, argv);
   setThreadCount(1);
-  std::printf(
-      "| n | model | largest strain | lowest point below pins | centre below pins | cost "
-      "per simulated s |\n|---|---|---|---|---|---|\n");
+  std::string text;
+  auto emit = [&](const std::string& line) {
+    std::fputs(line.c_str(), stdout);
+    std::fflush(stdout);
+    text += line;
+  };
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "# Cloth models side by side\n\nThe 2 m x 2 m, 1 kg cloth pinned at two corners: "
+                "falling from horizontal and hanging for %g s, then swinging for %g s; implicit "
+                "Euler at h = %g on one thread (processor time). Written by "
+                "`build/bench/a3-cloth-models` (`make bench`).\n\n",
+                until, swing, h);
+  emit(line);
+  emit(
+      "| n | model | largest strain hanging | largest strain swinging | lowest point below pins "
+      "| centre below pins | cost per simulated s |\n|---|---|---|---|---|---|---|\n");
+  std::string ratios;
   for (const int n : sizes) {
     ClothParams springs;
     springs.n = n;
     springs.strainLimit.reset();
     ClothParams limited;
     limited.n = n;
+    ClothParams provot = limited;
+    provot.strainLimit->exact = true;
     ClothParams triangles;
     triangles.n = n;
     triangles.kStructural = triangles.kShear = triangles.kFlex = triangles.damping = 0;
@@ -82,11 +119,30 @@ int main(int argc, char** argv) {
     const std::pair<const char*, ClothParams> models[] = {
         {"springs", springs},
         {"springs + strain limit (cloth)", limited},
+        {"springs + exact strain limit (cloth-provot)", provot},
         {"triangles (cloth-bw)", triangles}};
+    double cost[4];
+    int k = 0;
     for (const auto& [name, p] : models) {
-      const Row r = hang(p, h, until);
-      std::printf("| %d | %s | %.1f%% | %.3f | %.3f | %.3f s |\n", n, name, 100 * r.strain, r.sag,
-                  r.centre, r.seconds);
+      const Row r = hangAndSwing(p, h, until, swing);
+      cost[k++] = r.seconds;
+      std::snprintf(line, sizeof line, "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.3f s |\n", n,
+                    name, 100 * r.strain, 100 * r.swinging, r.sag, r.centre, r.seconds);
+      emit(line);
+    }
+    std::snprintf(line, sizeof line,
+                  "- n = %d: a step of the triangles costs %.2f times the springs' and %.2f "
+                  "times the strain-limited cloth's\n",
+                  n, cost[3] / cost[0], cost[3] / cost[1]);
+    ratios += line;
+  }
+  emit("\n" + ratios);
+  if (!out.empty()) {
+    std::FILE* f = std::fopen(out.c_str(), "w");
+    if (!f || std::fputs(text.c_str(), f) < 0 || std::fclose(f) != 0) {
+      std::fprintf(stderr, "a3-cloth-models: cannot write %s\n", out.c_str());
+      return 1;
     }
   }
+  return 0;
 }
