@@ -18,7 +18,7 @@ struct StrainLimitParams {
   double tolerance = 1e-3;  ///< sweeps stop when no spring is beyond (1 + tolerance) its limit
   /// After the sweeps, hold every spring still beyond its limit at it exactly (to round-off),
   /// by Gauss-Newton on the springs found (strain_limit.cpp; the cloth-provot scene). It
-  /// costs up to ten times the sweeps, and its result is not a smooth function of the
+  /// costs ten to thirty times the sweeps, and its result is not a smooth function of the
   /// positions (which springs it holds can change with a small change of them); false (the
   /// default): the sweeps alone.
   bool exact = false;
@@ -30,11 +30,10 @@ struct StrainLimitParams {
 /// no spring is beyond the limit (to `tolerance` of it) or the sweeps run out; then, when
 /// `exact`, Gauss-Newton holds the springs still beyond it at their limit to round-off.
 /// violation() tells how far beyond the worst one still is. The velocities then follow the
-/// positions: each
-/// particle's v gains Δx / h, its total correction over the step's length, as Provot does, so that
-/// a correction is not undone by the velocity that caused it. Projections may run at once on
-/// any threads: the sweeps' scratch is the calling thread's own (no allocation once it has
-/// grown to the system).
+/// positions: each particle's v gains Δx / h, its total correction over the step's length, as
+/// Provot does, so that a correction is not undone by the velocity that caused it. Projections may
+/// run at once on any threads: the sweeps' and the exact stage's scratch is the calling thread's
+/// own (no allocation once it has grown to the system).
 class StrainLimit final : public Constraint {
  public:
   /// Limits the structural (and shear) springs of `springs`; inverseMasses as the system's.
