@@ -48,9 +48,9 @@ class SpatialHash {
             if (entry.k < first) break;
             // Reported from another cell (or a different cell in this bucket)? One test for
             // the three axes (no early exit: the outcome is hard to predict).
-            const bool here = (c[0] == std::max(lo[0], entry.low[0])) &
-                              (c[1] == std::max(lo[1], entry.low[1])) &
-                              (c[2] == std::max(lo[2], entry.low[2]));
+            const bool here = (int(c[0] == std::max(lo[0], entry.low[0])) &
+                               int(c[1] == std::max(lo[1], entry.low[1])) &
+                               int(c[2] == std::max(lo[2], entry.low[2]))) != 0;
             if (here && overlap(boxes_[entry.k], box)) visit(entry.k);
           }
         }
@@ -61,8 +61,9 @@ class SpatialHash {
  private:
   /// Whether closed boxes a and b overlap: a_min <= b_max and b_min <= a_max on every axis.
   static bool overlap(const Box& a, const Box& b) {
-    return (a.min()[0] <= b.max()[0]) & (b.min()[0] <= a.max()[0]) & (a.min()[1] <= b.max()[1]) &
-           (b.min()[1] <= a.max()[1]) & (a.min()[2] <= b.max()[2]) & (b.min()[2] <= a.max()[2]);
+    return (int(a.min()[0] <= b.max()[0]) & int(b.min()[0] <= a.max()[0]) &
+            int(a.min()[1] <= b.max()[1]) & int(b.min()[1] <= a.max()[1]) &
+            int(a.min()[2] <= b.max()[2]) & int(b.min()[2] <= a.max()[2])) != 0;
   }
   /// floor(p / cell) on each axis, clamped far beyond any scene (NaN to 0) so that the integer
   /// conversion is defined; the clamp is monotone, so boxes that overlap still share a cell.

@@ -363,12 +363,13 @@ Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
                                 std::string(made.system->name()) + "' is not one");
   const auto* mech = dynamic_cast<const MechanicalSystem*>(made.system.get());
   if (!stepper->rigidConstraints && mech && !mech->rigidConstraints().empty())
-    throw std::invalid_argument(
-        "solver " + std::string(1, stepper->letter) + " (" + std::string(stepper->name) +
-        ") cannot step rigid constraints (it has no Jacobian of their "
-        "force); system '" +
-        std::string(made.system->name()) + "' has " +
-        std::to_string(mech->rigidConstraints().list().size()) + ": use solver r, a, t, e or v");
+    throw std::invalid_argument("solver " + std::string(1, stepper->letter) + " (" +
+                                std::string(stepper->name) +
+                                ") cannot step rigid constraints (it has no Jacobian of their "
+                                "force); system '" +
+                                std::string(made.system->name()) + "' has " +
+                                std::to_string(mech->rigidConstraints().list().size()) +
+                                " of them: use solver r, a, t, e or v");
   if (camera) *camera = made.camera;
   return Simulation(std::move(made.system), std::move(solver), opts.h);
 }

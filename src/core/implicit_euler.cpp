@@ -232,7 +232,7 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
                                 "force); system '" +
                                 std::string(system.name()) + "' has " +
                                 std::to_string(ms.rigidConstraints().list().size()) +
-                                ": use solver r, a, t, e or v");
+                                " of them: use solver r, a, t, e or v");
   if (seenSystem_ != ms.id() || seenVersion_ != ms.structureVersion() ||
       seenParticles_ != ms.particleCount())
     rebuildPattern(ms);
