@@ -149,9 +149,8 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
   const double thick = p_.thickness, eps = 1e-4 * p_.thickness;
   const bool haveStart = start.cols() == x.cols();
   const bool proximity = mode == Mode::kProximity;
-  // Every pass with a start looks for impacts too; the first pass stops looking once it has
-  // pushed a pair (the rounds after it look again from the pushed state).
-  auto continuous = [&] { return haveStart; };
+  // Every pass with a start looks for impacts too (after the proximity pass pushed a pair, the
+  // rounds after it look again from the pushed state).
   const bool respond = mode != Mode::kFreeze;
   const ConstPoints end(x.data(), 3, x.cols());
   // The boxes: over the step (start ∪ end) when looking for impacts, grown by half the
@@ -269,7 +268,7 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
           if (push(pair, d, endDist, face)) return;
         }
       }
-      if (!continuous()) return;
+      if (!haveStart) return;
       load(pair);
       if (vertexTriangleApart(t, endDist)) return;
       if (auto hit = vertexTriangleImpact(x0, x1, eps)) {
@@ -296,7 +295,7 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
           if (push(pair, d, endDist, cross.normalized())) return;
         }
       }
-      if (!continuous()) return;
+      if (!haveStart) return;
       load(pair);
       if (edgesApart(endDist)) return;
       if (auto hit = edgeEdgeImpact(x0, x1, eps)) {
