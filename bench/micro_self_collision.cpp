@@ -6,8 +6,11 @@
 //    and the drape use (a seventh of the grid spacing) added; after 1 s, not folded onto itself.
 //    The goal: with it, at most twice the step without.
 //  - heap: the heap scene from its folded state (after 2 s): the dense worst case.
-// Counters: with_ms and without_ms a step, ratio = with / without; a step of the one with:
-// contacts (pairs pushed and impacts answered) and passes over the candidate pairs.
+// A third simulation steps alongside with the same effect but its normal-cone culling off
+// (SelfCollisionParams::cull). Counters: with_ms and without_ms a step, ratio = with / without,
+// unculled_ratio the same for the third; a step of the one with: contacts (pairs pushed and
+// impacts answered), passes over the candidate pairs, and the surface's patches the first pass
+// tested (active_patches, of patches).
 
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -40,7 +43,7 @@ double threadSeconds() {
 
 /// The scene at n = 64, with its selfCollision effect or without; the cloth scene gets the
 /// heap's (a seventh of the grid spacing).
-a3::SceneSpec specOf(bool heap, bool with) {
+a3::SceneSpec specOf(bool heap, bool with, bool cull = true) {
   a3::SceneOptions o;
   o.clothSize = kN;
   a3::SceneSpec spec = a3::findScene(heap ? "heap" : "cloth")->spec(o);
@@ -53,6 +56,7 @@ a3::SceneSpec specOf(bool heap, bool with) {
     const a3::ClothParams* cloth = spec.system.get_if<a3::ClothParams>();
     a3::SelfCollisionParams p;
     p.thickness = 0.14 * cloth->width / (cloth->n - 1);
+    p.cull = cull;
     spec.add(p);
   }
   return spec;
@@ -71,8 +75,8 @@ const a3::State& startState(bool heap) {
 }
 
 struct Run {
-  explicit Run(bool heap, bool with)
-      : scene(a3::buildScene(specOf(heap, with))),
+  explicit Run(bool heap, bool with, bool cull = true)
+      : scene(a3::buildScene(specOf(heap, with, cull))),
         time(heap ? 2.0 : 1.0),
         sim(std::move(scene.system), a3::findStepper('r')->make(), kStep) {
     sim.system().setState(startState(heap), time);
@@ -90,24 +94,30 @@ void BM_SelfCollisionCost(benchmark::State& state) {
   a3::setThreadCount(1);
   const bool heap = state.range(0) != 0;
   const a3::State& start = startState(heap);
-  Run with(heap, true), without(heap, false);
-  double tWith = 0, tWithout = 0;
-  long steps = 0, contacts = 0, passes = 0;
+  Run with(heap, true), without(heap, false), unculled(heap, true, false);
+  double tWith = 0, tWithout = 0, tUnculled = 0;
+  long steps = 0, contacts = 0, passes = 0, active = 0, patches = 0;
   for (auto _ : state) {
     const double t0 = threadSeconds();
     if (!with.sim.step()) state.SkipWithError("diverged with self-collision");
     const double t1 = threadSeconds();
     if (!without.sim.step()) state.SkipWithError("diverged without self-collision");
     const double t2 = threadSeconds();
+    if (!unculled.sim.step()) state.SkipWithError("diverged with self-collision unculled");
+    const double t3 = threadSeconds();
     tWith += t1 - t0;
     tWithout += t2 - t1;
+    tUnculled += t3 - t2;
     const a3::SelfCollision::Stats stats = with.collision->lastStats();
     contacts += stats.proximity + stats.impacts;
     passes += stats.passes;
+    active += stats.activePatches;
+    patches = stats.patches;
     if (++steps % kResetEvery == 0) {
       state.PauseTiming();
       with.sim.system().setState(start, with.time);
       without.sim.system().setState(start, without.time);
+      unculled.sim.system().setState(start, unculled.time);
       state.ResumeTiming();
     }
   }
@@ -115,8 +125,11 @@ void BM_SelfCollisionCost(benchmark::State& state) {
   state.counters["with_ms"] = 1e3 * tWith / std::max(steps, 1L);
   state.counters["without_ms"] = 1e3 * tWithout / std::max(steps, 1L);
   state.counters["ratio"] = tWith / std::max(tWithout, 1e-300);
+  state.counters["unculled_ratio"] = tUnculled / std::max(tWithout, 1e-300);
   state.counters["contacts"] = static_cast<double>(contacts) / std::max(steps, 1L);
   state.counters["passes"] = static_cast<double>(passes) / std::max(steps, 1L);
+  state.counters["active_patches"] = static_cast<double>(active) / std::max(steps, 1L);
+  state.counters["patches"] = static_cast<double>(patches);
 }
 
 BENCHMARK(BM_SelfCollisionCost)->Arg(0)->Arg(1)->ArgName("heap")->Unit(benchmark::kMillisecond);

@@ -10,6 +10,7 @@
 
 #include "a3/constraint.h"
 #include "a3/spatial_hash.h"
+#include "a3/surface_patches.h"
 
 namespace a3 {
 
@@ -18,6 +19,9 @@ struct EffectType;
 struct SelfCollisionParams {
   double thickness = 0.02;  ///< the distance kept between non-adjacent parts of the surface
   int passes = 4;           ///< rounds of continuous collision response before the fallback
+  /// Skip the patches that cannot touch themselves (surface_patches.h). Not in scene files:
+  /// off only to measure what it saves, or to check that it changes nothing.
+  bool cull = true;
 };
 
 /// After each step (method in self_collision.cpp):
@@ -33,8 +37,10 @@ struct SelfCollisionParams {
 ///     step began and all such vertices take their common mass-weighted mean velocity (momentum
 ///     kept), until no pair crosses. A surface that began the step free of intersections ends it
 ///     free of them.
-/// Pinned particles (inverse mass 0) never move. The broad phase is a spatial hash (spatial_hash.h)
-/// sized at construction: no allocation in a step. Projections of one object run one at a time.
+/// Pinned particles (inverse mass 0) never move. Each pass first culls by normal cones
+/// (surface_patches.h): only elements of patches that may touch themselves or each other go
+/// into the broad phase, a spatial hash (spatial_hash.h). Both are sized at construction: no
+/// allocation in a step. Projections of one object run one at a time.
 class SelfCollision final : public Constraint {
  public:
   SelfCollision(const std::vector<Eigen::Vector3i>& triangles, const Eigen::VectorXd& inverseMasses,
@@ -47,12 +53,15 @@ class SelfCollision final : public Constraint {
   const SelfCollisionParams& params() const { return p_; }
 
   /// What the last projection did: pairs pushed apart, impacts answered, vertices frozen,
-  /// passes over the candidate pairs.
+  /// passes over the candidate pairs, and the surface's patches the first pass tested (of
+  /// `patches`).
   struct Stats {
     int proximity = 0;
     int impacts = 0;
     int frozen = 0;
     int passes = 0;
+    int activePatches = 0;
+    int patches = 0;
   };
   Stats lastStats() const;
 
@@ -76,6 +85,7 @@ class SelfCollision final : public Constraint {
   Eigen::VectorXd w_;  ///< inverse masses
   // Scratch, sized at construction, guarded by mutex_.
   mutable std::mutex mutex_;
+  mutable SurfacePatches patches_;
   mutable SpatialHash triangleHash_, edgeHash_;
   mutable std::vector<SpatialHash::Box> vertexBoxes_, edgeBoxes_, triangleBoxes_;
   mutable std::vector<Eigen::Vector3d>

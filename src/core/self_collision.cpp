@@ -80,33 +80,38 @@ double spreadOf(const Eigen::Vector3d x0[4], const Eigen::Vector3d x1[4], int fi
   return std::sqrt(m);
 }
 
+/// The mesh's edges, each once (i < j), after checking that every corner names one of the
+/// system's n particles.
+std::vector<std::array<int, 2>> meshEdges(const std::vector<Eigen::Vector3i>& triangles, int n) {
+  std::vector<std::array<int, 2>> edges;
+  for (const Eigen::Vector3i& t : triangles)
+    for (int q = 0; q < 3; ++q) {
+      if (t[q] < 0 || t[q] >= n)
+        throw std::invalid_argument("selfCollision: a triangle names a particle the system lacks");
+      const int a = t[q], b = t[(q + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b)});
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
 }  // namespace
 
 SelfCollision::SelfCollision(const std::vector<Eigen::Vector3i>& triangles,
                              const Eigen::VectorXd& inverseMasses, const SelfCollisionParams& p)
     : p_(p),
       triangles_(triangles),
+      edges_(meshEdges(triangles, static_cast<int>(inverseMasses.size()))),
       w_(inverseMasses),
+      patches_(triangles_, edges_, static_cast<int>(inverseMasses.size())),
       triangleHash_(static_cast<int>(triangles.size())),
-      edgeHash_(1) {
+      edgeHash_(static_cast<int>(edges_.size())) {
   if (!(p.thickness > 0) || !std::isfinite(p.thickness))
     throw std::invalid_argument("selfCollision: thickness: found " + std::to_string(p.thickness) +
                                 ", expected a finite number > 0");
   if (p.passes < 1) throw std::invalid_argument("selfCollision: passes: expected at least 1");
   const int n = static_cast<int>(inverseMasses.size());
-  for (const Eigen::Vector3i& t : triangles)
-    for (int q = 0; q < 3; ++q)
-      if (t[q] < 0 || t[q] >= n)
-        throw std::invalid_argument("selfCollision: a triangle names a particle the system lacks");
-  // The mesh's edges, each once (i < j).
-  for (const Eigen::Vector3i& t : triangles)
-    for (int q = 0; q < 3; ++q) {
-      const int a = t[q], b = t[(q + 1) % 3];
-      edges_.push_back({std::min(a, b), std::max(a, b)});
-    }
-  std::sort(edges_.begin(), edges_.end());
-  edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
-  edgeHash_ = SpatialHash(static_cast<int>(edges_.size()));
   vertexBoxes_.resize(n);
   edgeBoxes_.resize(edges_.size());
   triangleBoxes_.resize(triangles_.size());
@@ -157,6 +162,24 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
   // thickness when looking for proximity (pairs closer than it at the end overlap), else by
   // the contact tolerance.
   const double cell = makeBoxes(haveStart ? start : end, end, proximity ? 0.5 * thick : eps);
+  // Culling: the elements of patches that can touch nothing leave the broad phase (their boxes
+  // emptied), and a candidate pair is tested only if its patches need it.
+  if (p_.cull) {
+    patches_.update(haveStart ? start : end, end, triangleBoxes_);
+    for (std::size_t t = 0; t < triangles_.size(); ++t)
+      if (!patches_.active(patches_.ofTriangle(static_cast<int>(t)))) triangleBoxes_[t].setEmpty();
+    for (std::size_t e = 0; e < edges_.size(); ++e)
+      if (!patches_.active(patches_.ofEdge(static_cast<int>(e)))) edgeBoxes_[e].setEmpty();
+    if (stats_.passes == 0) {
+      stats_.activePatches = patches_.activeCount();
+      stats_.patches = patches_.count();
+    }
+    if (patches_.activeCount() == 0) {  // nothing can touch: no broad phase
+      ++stats_.passes;
+      return 0;
+    }
+  }
+  auto tested = [&](int p, int q) { return !p_.cull || patches_.needs(p, q); };
   triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
   edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
   int found = 0;
@@ -250,9 +273,11 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
 
   // Vertex–triangle: p = x_i, q = Σ β x_abc its closest point.
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    const int patch = patches_.ofVertex(static_cast<int>(i));
+    if (p_.cull && !patches_.active(patch)) continue;
     triangleHash_.query(vertexBoxes_[i], [&](int t) {
       const Eigen::Vector3i& tri = triangles_[t];
-      if (hasVertex(tri, static_cast<int>(i))) return;
+      if (hasVertex(tri, static_cast<int>(i)) || !tested(patch, patches_.ofTriangle(t))) return;
       Pair pair{{static_cast<int>(i), tri[0], tri[1], tri[2]}, Eigen::Vector4d::Zero()};
       double endDist = -1;
       if (proximity) {
@@ -279,8 +304,10 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
   }
   // Edge–edge: the closest points p = x_a + s (x_b - x_a), q = x_c + t (x_d - x_c).
   for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const int patch = patches_.ofEdge(static_cast<int>(e));
+    if (p_.cull && !patches_.active(patch)) continue;
     edgeHash_.query(edgeBoxes_[e], static_cast<int>(e) + 1, [&](int f) {
-      if (sharesVertex(edges_[e], edges_[f])) return;
+      if (sharesVertex(edges_[e], edges_[f]) || !tested(patch, patches_.ofEdge(f))) return;
       const int a = edges_[e][0], b = edges_[e][1], c = edges_[f][0], dd = edges_[f][1];
       Pair pair{{a, b, c, dd}, Eigen::Vector4d::Zero()};
       double endDist = -1;
