@@ -108,6 +108,9 @@ SceneSpec flagScene(const SceneOptions& o) {
   w.gust = 0.6;
   w.friction = 0.2;
   s.add(w);
+  // Whipping in the gusts it folds through itself within 4 s without it (step 314 of RK4 at
+  // its step): the heap's self-collision.
+  s.add(selfCollisionFor(p));
   s.camera = camera({0, 0, 0}, 5.0, 35.0, 10.0);
   return s;
 }

@@ -335,9 +335,14 @@ TEST(SelfCollision, TheDrapeNeverIntersectsItselfOverTenSeconds) {  // 3 s when 
   expectNoSelfIntersection("drape");
 }
 
-TEST(SelfCollision, WithoutItTheHeapAndTheDrapePassThroughThemselves) {
+TEST(SelfCollision, WithoutItTheHeapTheDrapeAndTheFlagPassThroughThemselves) {
   expectSelfIntersectionWithout("heap");
   expectSelfIntersectionWithout("drape");
+  expectSelfIntersectionWithout("flag");
+}
+
+TEST(SelfCollision, TheFlagNeverIntersectsItselfOverTenSeconds) {  // 3 s when sanitized
+  expectNoSelfIntersection("flag");
 }
 
 TEST(SelfCollision, AnyStepFromAFlatSheetEndsFreeOfIntersectionsWithMomentumKept) {
