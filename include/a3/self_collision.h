@@ -89,7 +89,9 @@ class SelfCollision final : public Constraint {
   mutable SpatialHash triangleHash_, edgeHash_;
   mutable std::vector<SpatialHash::Box> vertexBoxes_, edgeBoxes_, triangleBoxes_;
   mutable std::vector<Eigen::Vector3d>
-      startNormals_;  ///< unit normals of the triangles at the start
+      startNormals_;                              ///< unit normals of the triangles at the start
+  mutable std::vector<long> normalOfProjection_;  ///< the projection each normal was made in
+  mutable long projection_ = 0;                   ///< projections begun
   mutable std::vector<char> frozen_;
   mutable Stats stats_;
 };

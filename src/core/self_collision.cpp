@@ -116,6 +116,7 @@ SelfCollision::SelfCollision(const std::vector<Eigen::Vector3i>& triangles,
   edgeBoxes_.resize(edges_.size());
   triangleBoxes_.resize(triangles_.size());
   startNormals_.resize(triangles_.size());
+  normalOfProjection_.assign(triangles_.size(), 0);
   frozen_.assign(n, 0);
 }
 
@@ -180,6 +181,20 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
     }
   }
   auto tested = [&](int p, int q) { return !p_.cull || patches_.needs(p, q); };
+  // The unit normals at the start of the triangles this pass may test, for the filters; each
+  // once a projection (the start does not move).
+  if (haveStart)
+    for (std::size_t t = 0; t < triangles_.size(); ++t) {
+      if (normalOfProjection_[t] == projection_ ||
+          (p_.cull && !patches_.active(patches_.ofTriangle(static_cast<int>(t)))))
+        continue;
+      normalOfProjection_[t] = projection_;
+      const Eigen::Vector3i& tri = triangles_[t];
+      const Eigen::Vector3d n =
+          (start.col(tri[1]) - start.col(tri[0])).cross(start.col(tri[2]) - start.col(tri[0]));
+      const double len = n.norm();
+      startNormals_[t] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+    }
   triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
   edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
   int found = 0;
@@ -340,14 +355,7 @@ void SelfCollision::project(Points x, Points v, ConstPoints start, double, doubl
   if (x.cols() != static_cast<Eigen::Index>(frozen_.size()) || !x.allFinite()) return;
   const bool haveStart = start.cols() == x.cols() && start.allFinite();
   const ConstPoints none(nullptr, 3, 0);
-  if (haveStart)  // the unit normals of the triangles at the start, for the filters
-    for (std::size_t t = 0; t < triangles_.size(); ++t) {
-      const Eigen::Vector3i& tri = triangles_[t];
-      const Eigen::Vector3d n =
-          (start.col(tri[1]) - start.col(tri[0])).cross(start.col(tri[2]) - start.col(tri[0]));
-      const double len = n.norm();
-      startNormals_[t] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
-    }
+  ++projection_;  // the start normals computed before are stale
   // The first pass pushes the pairs closer than the thickness apart and, over the same
   // candidates, looks for impacts over the step. When it pushed none, nothing moved but the
   // impacts it answered: it was the first round of continuous detection, and a round that
