@@ -1,6 +1,7 @@
 // The performance targets, measured in one run and reported as ratios: spring kernel speed,
 // threads, our RK4 against Boost.Odeint's, how the step cost grows with the particle count,
-// the 15 × 15 cloth's steps per second, the implicit step at 60 Hz on 81 × 81, and the default
+// the 15 × 15 cloth's steps per second, the implicit step at 60 Hz on 81 × 81 and as the cloth
+// grows from 32 × 32 to 256 × 256, and the default
 // thread count against one thread while busy loops load the cores. One-thread figures are
 // measured on each core in turn (cores.h).
 
@@ -206,7 +207,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Markdown file to write");
   std::vector<std::string> only;
   app.add_option("--only", only,
-                 "measure only these: kernel threads odeint exponent small implicit load");
+                 "measure only these: kernel threads odeint exponent small implicit "
+                 "implicit-scaling load");
 
   try {
     app.parse(argc, argv);
@@ -471,6 +473,64 @@ int main(int argc, char** argv) {
              "<= 10 ms", best <= 10e-3);
   } else {
     r.md << "| implicit Euler step, 81 x 81, h = 1/60 | no stepper `i` registered | <= 10 ms | |\n";
+  }
+
+  // --- 6b. implicit Euler as the cloth grows: n = 32, 64, 128, 256 at h = 1/60 ---------------
+  // The first 2 s of the fall (120 steps) from a fresh cloth and stepper, every step timed: the
+  // mean per step (not the cheapest block: the solves of the fall and of the swing back differ
+  // by ten times), the least over 3 runs (1 from 128 x 128 up); one thread on its CPU clock, then
+  // the default threads on the wall clock at 128 x 128 (2 runs). The cost exponent is that of the
+  // step cost in the particle count, from 32 x 32 to 256 x 256.
+  if (want("implicit-scaling")) {
+    if (const a3::StepperInfo* info = a3::findStepper('i')) {
+      constexpr long kSteps = 120;
+      struct Run {
+        double seconds;  // per step
+        double iterations;
+      };
+      auto run = [&](int n, int threadCount, int rounds) {
+        a3::setThreadCount(threadCount);
+        Run best{1e300, 0};
+        for (int round = 0; round < rounds; ++round) {
+          auto sys = unitCloth(n);
+          auto stepper = info->make();
+          stepper->takeStep(*sys, 1.0 / 60);  // scratch sized outside the clock
+          sys->reset();
+          long linear = 0;
+          auto now = threadCount == 1 ? threadSeconds : wallSeconds;
+          const double t0 = now();
+          for (long k = 0; k < kSteps; ++k) {
+            stepper->takeStep(*sys, 1.0 / 60);
+            sys->projectState();
+            linear += stepper->lastStep().linearIterations;
+          }
+          const double perStep = (now() - t0) / kSteps;
+          if (perStep < best.seconds) best = {perStep, static_cast<double>(linear) / kSteps};
+        }
+        a3::setThreadCount(1);
+        return best;
+      };
+      const int sizes[] = {32, 64, 128, 256};
+      Run one[4];
+      for (int k = 0; k < 4; ++k) one[k] = run(sizes[k], 1, sizes[k] >= 128 ? 1 : 3);
+      const Run two = run(128, std::max(2, threads), 2);
+      const double exponent = std::log(one[3].seconds / one[0].seconds) / std::log(64.0);
+      std::string each;
+      for (int k = 0; k < 4; ++k)
+        each += (k ? "; " : "") + std::to_string(sizes[k]) + ": " +
+                fmt(one[k].seconds * 1e3, "%.3g") + " ms, " + fmt(one[k].iterations, "%.1f") +
+                " iterations";
+      r.target(
+          "implicit Euler step cost exponent in the particle count, n = 32 ... 256, "
+          "h = 1/60, first 2 s (1 thread)",
+          fmt(exponent, "%.3f") + " (" + each + ")", "<= 1.15", exponent <= 1.15);
+      r.target("implicit Euler step, 128 x 128, h = 1/60, first 2 s, " +
+                   std::to_string(std::max(2, threads)) + " threads (wall)",
+               fmt(two.seconds * 1e3, "%.2f") + " ms (" + fmt(two.seconds * 1e3 / 8, "%.2f") +
+                   " x the limit; one thread " + fmt(one[2].seconds * 1e3, "%.2f") + " ms, " +
+                   fmt(one[2].seconds / two.seconds, "%.2f") + " x faster)",
+               "<= 8 ms", two.seconds <= 8e-3);
+    }
   }
 
   // --- 7. threads on a busy machine: the default thread count against one thread ------------
