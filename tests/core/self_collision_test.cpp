@@ -308,7 +308,8 @@ void expectNoSelfIntersection(const std::string& name) {
   EXPECT_GE(closest, 0.1 * params->thickness * (1 - 1e-9)) << name;
 }
 
-/// The same scene without its selfCollision effect: some pair of triangles intersects.
+/// The same scene without its selfCollision effect: some pair of triangles intersects within
+/// its first 10 s.
 void expectSelfIntersectionWithout(const std::string& name) {
   SceneSpec spec = findScene(name)->spec({});
   spec.effects.erase(std::remove_if(spec.effects.begin(), spec.effects.end(),
@@ -319,10 +320,12 @@ void expectSelfIntersectionWithout(const std::string& name) {
   Scene scene = buildScene(spec);
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
   const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
+  // Up to 10 s in every build, checked after each step: the run stops at the first crossing
+  // (the flag's comes after 3 s, beyond a sanitized build's kHeapSeconds).
   int worst = 0;
-  for (long k = 1; k <= std::lround(kHeapSeconds / scene.stepSize) && worst == 0; ++k) {
+  for (long k = 1; k <= std::lround(10.0 / scene.stepSize) && worst == 0; ++k) {
     ASSERT_TRUE(sim.step()) << name << ": " << sim.divergence().value_or("");
-    if (k % kCheckEvery == 0) worst = intersectingPairs(sys);
+    worst = intersectingPairs(sys);
   }
   EXPECT_GT(worst, 0) << name;
 }
