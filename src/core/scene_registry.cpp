@@ -250,6 +250,26 @@ SceneSpec clothOnRodsScene(const SceneOptions& o) {
   return s;
 }
 
+/// Cloth p as Baraff and Witkin's triangles (stretch, shear, bend) instead of springs.
+ClothParams withTriangles(ClothParams p) {
+  p.kStructural = p.kShear = p.kFlex = p.damping = 0;
+  p.strainLimit.reset();
+  p.triangles = ClothTriangleParams{};
+  return p;
+}
+
+/// A triangle cloth's solver: implicit Euler at h = 1/60, and the explicit solvers' limits at
+/// n = 15 (measured by make stability's bisection over 10 s, the swing on from 2 s to 10 s;
+/// the stability suite checks each against runs at 0.8 and 1.5 times it). The dampers'
+/// fastest decay rate sets them all: 2 / |λ| for e, t and v, 2.785 / |λ| for RK4; a scene's
+/// contacts and wind leave them as they are.
+void stepAsTriangles(SceneSpec& s, int n) {
+  s.solver = 'i';
+  s.stepSize = 1.0 / 60.0;
+  s.stableSteps.clear();
+  if (n == 15) s.stableSteps = {{'e', 1.85e-4}, {'t', 1.85e-4}, {'r', 2.55e-4}, {'v', 1.85e-4}};
+}
+
 SceneSpec clothBwScene(const SceneOptions& o) {
   SceneSpec s = clothScene(o);
   s.name = "cloth-bw";
@@ -257,17 +277,26 @@ SceneSpec clothBwScene(const SceneOptions& o) {
       "the cloth as Baraff and Witkin's triangles (stretch, shear, bend) instead of springs";
   ClothParams p;
   p.n = clothSize(o);
-  p.kStructural = p.kShear = p.kFlex = p.damping = 0;
-  p.strainLimit.reset();
-  p.triangles = ClothTriangleParams{};
-  s.system = p;
-  s.solver = 'i';
-  s.stepSize = 1.0 / 60.0;
-  // Measured at n = 15 over 10 s with the swing on, by the bisection make stability uses (the
-  // stability suite checks each against runs at 0.8 and 1.5 times it). The dampers' fastest
-  // decay rate sets them all: 2 / |λ| for e, t and v, 2.785 / |λ| for RK4.
-  s.stableSteps.clear();
-  if (p.n == 15) s.stableSteps = {{'e', 1.85e-4}, {'t', 1.85e-4}, {'r', 2.55e-4}, {'v', 1.85e-4}};
+  s.system = withTriangles(p);
+  stepAsTriangles(s, p.n);
+  return s;
+}
+
+SceneSpec flagBwScene(const SceneOptions& o) {
+  SceneSpec s = flagScene(o);
+  s.name = "flag-bw";
+  s.description = "the flag as Baraff and Witkin's triangles instead of springs";
+  s.system = withTriangles(*s.system.get_if<ClothParams>());
+  stepAsTriangles(s, clothSize(o));
+  return s;
+}
+
+SceneSpec drapeBwScene(const SceneOptions& o) {
+  SceneSpec s = drapeScene(o);
+  s.name = "drape-bw";
+  s.description = "the drape as Baraff and Witkin's triangles instead of springs";
+  s.system = withTriangles(*s.system.get_if<ClothParams>());
+  stepAsTriangles(s, clothSize(o));
   return s;
 }
 
@@ -294,6 +323,8 @@ const std::vector<SceneInfo>& scenes() {
        make<stiffClothScene>},
       {"cloth-bw", "triangles instead of springs (implicit Euler)", clothBwScene,
        make<clothBwScene>},
+      {"flag-bw", "the flag as triangles (implicit Euler)", flagBwScene, make<flagBwScene>},
+      {"drape-bw", "the drape as triangles (implicit Euler)", drapeBwScene, make<drapeBwScene>},
       {"bead", "a bead on a circular wire", beadScene, make<beadScene>},
       {"rod-pendulum", "a pendulum on a rigid rod", rodPendulumScene, make<rodPendulumScene>},
       {"double-pendulum", "two rigid rods: chaotic", doublePendulumScene,

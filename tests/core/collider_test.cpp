@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "a3/cloth_system.h"
 #include "a3/floor_collider.h"
 #include "a3/gravity.h"
@@ -36,34 +38,56 @@ TEST(Colliders, DrapeNeverLeavesAParticleInsideTheSphereOrBelowTheFloor) {
               sphere->radius() + sphere->thickness(), 1e-3);
 }
 
-// The drape dropped off-centre (the sphere 0.25 to the side): frictionless, the cloth slides off
-// the sphere to the floor (y = -0.5) within 6 s; with the scene's friction it stays on, hanging
-// around the sphere with its mean height near the centre's (y = 0), far above the floor.
+// The mean height of scene `name`'s cloth 6 s after it was dropped off-centre (the sphere 0.25
+// to the side), with the scene's friction on the sphere and the floor or without any.
+double meanHeightDroppedOffCentre(const char* name, bool friction) {
+  SceneSpec spec = findScene(name)->spec({});
+  for (EffectSpec& e : spec.effects) {
+    if (auto* sphere = std::any_cast<SphereParams>(&e.params)) {
+      EXPECT_GT(sphere->friction, 0.0) << name;
+      sphere->center = Eigen::Vector3d(0.25, 0, 0.1);
+      if (!friction) sphere->friction = 0;
+    }
+    if (auto* floor = std::any_cast<FloorParams>(&e.params); floor && !friction)
+      floor->friction = 0;
+  }
+  Scene drape = buildScene(spec);
+  auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
+  Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
+  const long steps = std::lround(6.0 / drape.stepSize);
+  EXPECT_EQ(sim.advance(steps), steps) << name;
+  return positions(cloth.state()).row(1).mean();
+}
+
+// The drape dropped off-centre: frictionless, the cloth slides off the sphere to the floor
+// (y = -0.5) within 6 s; with the scene's friction it stays on, hanging around the sphere with
+// its mean height near the centre's (y = 0), far above the floor. The same for the drape of
+// triangles (drape-bw) under its own solver.
 TEST(Colliders, TheDrapesFrictionHoldsAClothDroppedOffCentreOnTheSphere) {
 #if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "two 6 s drapes: optimized, unsanitized builds";
+  GTEST_SKIP() << "four 6 s drapes: optimized, unsanitized builds";
 #endif
-  for (bool friction : {false, true}) {
-    SceneSpec spec = findScene("drape")->spec({});
-    for (EffectSpec& e : spec.effects) {
-      if (auto* sphere = std::any_cast<SphereParams>(&e.params)) {
-        EXPECT_GT(sphere->friction, 0.0);
-        sphere->center = Eigen::Vector3d(0.25, 0, 0.1);
-        if (!friction) sphere->friction = 0;
-      }
-      if (auto* floor = std::any_cast<FloorParams>(&e.params); floor && !friction)
-        floor->friction = 0;
-    }
-    Scene drape = buildScene(spec);
-    auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
-    Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
-    ASSERT_EQ(sim.advance(600), 600);
-    const double meanHeight = positions(cloth.state()).row(1).mean();
-    if (friction)
-      EXPECT_GT(meanHeight, -0.2) << "it stays on the sphere";
-    else
-      EXPECT_LT(meanHeight, -0.3) << "it slides off to the floor at -0.5";
+  for (const char* name : {"drape", "drape-bw"}) {
+    EXPECT_GT(meanHeightDroppedOffCentre(name, true), -0.2) << name << " stays on the sphere";
+    EXPECT_LT(meanHeightDroppedOffCentre(name, false), -0.3)
+        << name << " slides off to the floor at -0.5";
   }
+}
+
+// The drape of triangles, landed and at rest after 20 s of its own solver: its centre particle
+// lies on the sphere at the collision radius, and nothing moves.
+TEST(Colliders, TheDrapeOfTrianglesComesToRestOnTheSphere) {
+  Scene drape = findScene("drape-bw")->make({});
+  auto& cloth = dynamic_cast<ClothSystem&>(*drape.system);
+  const auto* sphere = cloth.findConstraint<SphereCollider>();
+  ASSERT_NE(sphere, nullptr);
+  Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
+  const long steps = std::lround(20.0 / drape.stepSize);
+  ASSERT_EQ(sim.advance(steps), steps) << sim.divergence().value_or("");
+  const int centre = cloth.indexOf(7, 7);
+  EXPECT_NEAR((positions(cloth.state()).col(centre) - sphere->center()).norm(),
+              sphere->radius() + sphere->thickness(), 1e-3);
+  EXPECT_LT(velocities(cloth.state()).cwiseAbs().maxCoeff(), 1e-3);
 }
 
 TEST(Colliders, ParticlesRestingOnTheSphereAndTheFloorGainNoEnergy) {

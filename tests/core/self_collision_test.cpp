@@ -335,6 +335,10 @@ TEST(SelfCollision, TheDrapeNeverIntersectsItselfOverTenSeconds) {  // 3 s when 
   expectNoSelfIntersection("drape");
 }
 
+TEST(SelfCollision, TheDrapeOfTrianglesNeverIntersectsItselfOverTenSeconds) {  // 3 s sanitized
+  expectNoSelfIntersection("drape-bw");
+}
+
 TEST(SelfCollision, WithoutItTheHeapAndTheDrapePassThroughThemselves) {
   expectSelfIntersectionWithout("heap");
   expectSelfIntersectionWithout("drape");

@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "a3/cloth_system.h"
 #include "a3/mechanical_system.h"
 #include "a3/scene_builder.h"
 #include "a3/scene_registry.h"
+#include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 
 namespace a3 {
@@ -124,6 +129,36 @@ TEST(Wind, PushesTheFlagDownwind) {
   const double zCalm = positions(calm.system->state()).row(2).mean();
   EXPECT_LT(std::abs(zCalm), 1e-9);  // in its plane, by symmetry
   EXPECT_GT(zWindy, 0.05);
+}
+
+// The flag of triangles under its own solver (implicit Euler at 1/60) flaps: between 5 s and
+// 15 s its free lower corner swings downwind and back by more than a tenth of the flag's width,
+// and on average the flag lies downwind (+z). Without the wind it hangs in its plane.
+TEST(Wind, TheFlagOfTrianglesFlaps) {
+  for (bool windy : {true, false}) {
+    SceneSpec spec = findScene("flag-bw")->spec({});
+    if (!windy) spec.effects.clear();  // the flag's only added effect is its wind
+    Scene flag = buildScene(spec);
+    auto& cloth = dynamic_cast<ClothSystem&>(*flag.system);
+    Simulation sim(std::move(flag.system), findStepper(flag.solver)->make(), flag.stepSize);
+    const int corner = cloth.indexOf(cloth.n() - 1, cloth.n() - 1);
+    double lowest = INFINITY, highest = -INFINITY, meanZ = 0;
+    const long start = std::lround(5.0 / flag.stepSize), end = std::lround(15.0 / flag.stepSize);
+    for (long k = 0; k < end; ++k) {
+      ASSERT_TRUE(sim.step()) << *sim.divergence();
+      if (k < start) continue;
+      const double z = positions(cloth.state())(2, corner);
+      lowest = std::min(lowest, z);
+      highest = std::max(highest, z);
+      meanZ += positions(cloth.state()).row(2).mean() / double(end - start);
+    }
+    if (windy) {
+      EXPECT_GT(highest - lowest, 0.1 * cloth.params().width) << "it flaps";
+      EXPECT_GT(meanZ, 0.05) << "downwind";
+    } else {
+      EXPECT_LT(std::max(std::abs(lowest), std::abs(highest)), 1e-9) << "in its plane";
+    }
+  }
 }
 
 }  // namespace
