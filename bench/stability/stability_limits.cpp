@@ -3,16 +3,17 @@
 // (the first cloth's spring constants x100) stable for 20 simulated seconds, swinging from
 // t = 2 s to 10 s, found by bisection on log h; then the same for the built-in scenes with
 // rigid constraints (the rope, the chain of rods, the pendulums, the bead), every solver that
-// steps them, and the scenes of cloth in contact with itself (the heap, over 10 s), the
-// explicit solvers. Prints Markdown tables.
+// steps them, the scenes of cloth in contact with itself (the heap, over 10 s) and the scenes
+// of triangle cloth (cloth-bw, flag-bw, drape-bw, over 10 s), the explicit solvers. Prints
+// Markdown tables.
 //
 // A run at h is *stable* when, for ceil(T / h) steps,
 //   1. the core's divergence check never fires (every state entry finite and below 1e6),
 //   2. the solver never reports an unconverged step (CG residual, RK45 tolerance), and
 //      (on a constrained scene: no rod or wire violated by more than a tenth of its length),
-//   3. no spring ever stretches beyond the strain limit (default 1: twice its rest length;
-//      an accurate run (RK45, tol 1e-6) of the default cloth peaks at 0.38, the stiff cloth
-//      at 0.01),
+//   3. no spring (no triangle, along u or v) ever stretches beyond the strain limit (default 1:
+//      twice its rest length; an accurate run (RK45, tol 1e-6) of the default cloth peaks at
+//      0.38, the stiff cloth at 0.01),
 // so a run that is still finite but has torn the cloth apart counts as unstable. Bisection
 // assumes that stability is monotone in h (true for these linear-stability limits; runs near
 // the limit may flip once or twice, so treat the last digit with care).
@@ -32,6 +33,7 @@
 #include "a3/simulation.h"
 #include "a3/springs.h"
 #include "a3/stepper_registry.h"
+#include "a3/triangle_stretch_shear.h"
 
 namespace {
 
@@ -78,12 +80,20 @@ Maker maker(const char* name) {
   };
 }
 
-/// The largest spring strain (0 without springs).
+/// The largest spring strain, or on a cloth of triangles their largest strain along u or v
+/// (0 without either).
 double maxStrain(const MechanicalSystem& sys) {
   const Springs* s = sys.find<Springs>();
-  if (!s) return 0.0;
   const ConstPoints x = positions(sys.state());
   double worst = 0.0;
+  if (!s) {
+    const TriangleStretchShear* t = sys.find<TriangleStretchShear>();
+    for (int k = 0; t && k < t->size(); ++k) {
+      const Eigen::Vector3d strain = t->strains(x, k);
+      worst = std::max({worst, strain[0], strain[1]});
+    }
+    return worst;
+  }
   for (int k = 0; k < s->size(); ++k) {
     const double len = (x.col(s->first(k)) - x.col(s->second(k))).norm();
     worst = std::max(worst, (len - s->restLength(k)) / s->restLength(k));
@@ -243,6 +253,9 @@ int main(int argc, char** argv) {
   app.add_flag("--constrained-only", constrainedOnly, "only the scenes with rigid constraints");
   bool contactOnly = false;
   app.add_flag("--contact-only", contactOnly, "only the scenes of cloth in contact (the heap)");
+  bool trianglesOnly = false;
+  app.add_flag("--triangles-only", trianglesOnly,
+               "only the scenes of triangle cloth (cloth-bw, flag-bw, drape-bw)");
   CLI11_PARSE(app, argc, argv);
   for (char c : solvers)
     if (!findStepper(c)) {
@@ -256,7 +269,30 @@ int main(int argc, char** argv) {
       "Largest stable step h (s) over %g simulated seconds, swinging from 2 s to 10 s; stable = "
       "finite, no spring torn, every solve converged, strain <= %g.\n\n",
       s.duration, s.strainLimit);
-  if (!constrainedOnly && !contactOnly) clothTable(solvers, s);
+  if (!constrainedOnly && !contactOnly && !trianglesOnly) clothTable(solvers, s);
+
+  // The scenes of triangle cloth, over 10 s (the stable-step test's duration), the explicit
+  // solvers; lost also when a triangle stretches beyond the strain limit along u or v.
+  if (!constrainedOnly && !contactOnly) {
+    Settings tri = s;
+    tri.duration = 10.0;
+    const char* scenes[] = {"cloth-bw", "flag-bw", "drape-bw"};
+    std::printf("\nThe scenes of triangle cloth, over %g s:\n\n| solver |", tri.duration);
+    for (const char* name : scenes) std::printf(" %s |", name);
+    std::printf("\n|---|");
+    for (std::size_t k = 0; k < std::size(scenes); ++k) std::printf("---|");
+    std::printf("\n");
+    for (char c : solvers) {
+      if (std::string("etrv").find(c) == std::string::npos) continue;
+      std::printf("| %c %s |", c, std::string(findStepper(c)->name).c_str());
+      for (const char* name : scenes) {
+        std::printf(" %s |", format(search(maker(name), c, tri), tri).c_str());
+        std::fflush(stdout);
+      }
+      std::printf("\n");
+    }
+    if (trianglesOnly) return 0;
+  }
 
   // The scenes of cloth in contact with itself, over 10 s (the stable-step test's duration for
   // scenes without rigid constraints), the explicit solvers.
