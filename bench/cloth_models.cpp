@@ -1,6 +1,7 @@
 // The same cloth as springs, springs with Provot's strain limit (by its sweeps, and held
 // exactly), and Baraff and Witkin's triangles, hanging and then swinging: the largest strain at
-// rest and while it swings, the sag and the cost per simulated second, as a Markdown table
+// rest and while it swings, the sag, the cost per simulated second and the conjugate-gradient
+// iterations implicit Euler's solve takes per step (where the cost goes), as a Markdown table
 // (docs/work-precision/cloth-models.md, quoted by docs/cloth-models.md), with the triangles' cost
 // as a multiple of the springs' measured in the same run. Every model is stepped by implicit Euler
 // at the same step, on one thread; the cost is processor time.
@@ -23,6 +24,7 @@ using namespace a3;
 
 struct Row {
   double strain, sag, centre, swinging, seconds;
+  double hangingIterations, swingingIterations;  // CG iterations per step, mean
 };
 
 // The largest stretch of a grid edge (row and column neighbours), whatever the model.
@@ -48,10 +50,16 @@ Row hangAndSwing(const ClothParams& p, double h, double until, double swing) {
   auto& c = static_cast<ClothSystem&>(sim.system());
   // Processor time of this (one-threaded) process: a machine shared with other work slows the
   // wall clock, not this.
-  const std::clock_t start = std::clock();
-  sim.advance(static_cast<long>(until / h + 0.5));
-  double cpu = double(std::clock() - start);
+  const auto iterations = [&] { return sim.stepper().lastStep().linearIterations; };
+  const long hangingSteps = static_cast<long>(until / h + 0.5);
   Row r{};
+  double cpu = 0.0;
+  for (long k = 0; k < hangingSteps; ++k) {
+    const std::clock_t t0 = std::clock();
+    sim.step();
+    cpu += double(std::clock() - t0);
+    r.hangingIterations += iterations() / double(hangingSteps);
+  }
   {
     const ConstPoints x = positions(c.state());
     const double top = p.origin.y();
@@ -65,6 +73,7 @@ Row hangAndSwing(const ClothParams& p, double h, double until, double swing) {
     const std::clock_t t0 = std::clock();
     sim.step();
     cpu += double(std::clock() - t0);
+    r.swingingIterations += iterations() / double(swingSteps);
     r.swinging = std::max(r.swinging, largestStrain(c, positions(c.state())));
   }
   r.seconds = cpu / CLOCKS_PER_SEC / (until + swing);
@@ -101,7 +110,8 @@ int main(int argc, char** argv) {
   emit(line);
   emit(
       "| n | model | largest strain hanging | largest strain swinging | lowest point below pins "
-      "| centre below pins | cost per simulated s |\n|---|---|---|---|---|---|---|\n");
+      "| centre below pins | cost per simulated s | CG iterations per step, hanging / swinging "
+      "|\n|---|---|---|---|---|---|---|---|\n");
   std::string ratios;
   for (const int n : sizes) {
     ClothParams springs;
@@ -126,8 +136,10 @@ int main(int argc, char** argv) {
     for (const auto& [name, p] : models) {
       const Row r = hangAndSwing(p, h, until, swing);
       cost[k++] = r.seconds;
-      std::snprintf(line, sizeof line, "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.3f s |\n", n,
-                    name, 100 * r.strain, 100 * r.swinging, r.sag, r.centre, r.seconds);
+      std::snprintf(line, sizeof line,
+                    "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.3f s | %.1f / %.1f |\n", n, name,
+                    100 * r.strain, 100 * r.swinging, r.sag, r.centre, r.seconds,
+                    r.hangingIterations, r.swingingIterations);
       emit(line);
     }
     std::snprintf(line, sizeof line,
