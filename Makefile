@@ -139,7 +139,9 @@ tsan: deps
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target a3_concurrency_tests
 	cd $(TSAN_BUILD) && ctest --output-on-failure -L concurrency
 
-# The largest stable step of every solver on the default and the stiff cloth (a few minutes).
+# The largest stable step of every solver on the default and the stiff cloth (a few minutes;
+# $(BUILD)/bench/stability_limits --triangles-only measures the triangle cloth's scenes, an hour
+# or more).
 stability: deps
 	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/stability_limits

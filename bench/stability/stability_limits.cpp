@@ -3,9 +3,9 @@
 // (the first cloth's spring constants x100) stable for 20 simulated seconds, swinging from
 // t = 2 s to 10 s, found by bisection on log h; then the same for the built-in scenes with
 // rigid constraints (the rope, the chain of rods, the pendulums, the bead), every solver that
-// steps them, the scenes of cloth in contact with itself (the heap, over 10 s) and the scenes
-// of triangle cloth (cloth-bw, flag-bw, drape-bw, over 10 s), the explicit solvers. Prints
-// Markdown tables.
+// steps them, and the scenes of cloth in contact with itself (the heap, over 10 s), the
+// explicit solvers; with --triangles-only, instead, the scenes of triangle cloth (cloth-bw,
+// flag-bw, drape-bw, over 10 s), the explicit solvers. Prints Markdown tables.
 //
 // A run at h is *stable* when, for ceil(T / h) steps,
 //   1. the core's divergence check never fires (every state entry finite and below 1e6),
@@ -255,7 +255,8 @@ int main(int argc, char** argv) {
   app.add_flag("--contact-only", contactOnly, "only the scenes of cloth in contact (the heap)");
   bool trianglesOnly = false;
   app.add_flag("--triangles-only", trianglesOnly,
-               "only the scenes of triangle cloth (cloth-bw, flag-bw, drape-bw)");
+               "only the scenes of triangle cloth (cloth-bw, flag-bw, drape-bw; an hour or more: "
+               "their explicit steps are near 1e-4, the drape's with self-collision in each)");
   CLI11_PARSE(app, argc, argv);
   for (char c : solvers)
     if (!findStepper(c)) {
@@ -272,8 +273,9 @@ int main(int argc, char** argv) {
   if (!constrainedOnly && !contactOnly && !trianglesOnly) clothTable(solvers, s);
 
   // The scenes of triangle cloth, over 10 s (the stable-step test's duration), the explicit
-  // solvers; lost also when a triangle stretches beyond the strain limit along u or v.
-  if (!constrainedOnly && !contactOnly) {
+  // solvers; lost also when a triangle stretches beyond the strain limit along u or v. Only
+  // when asked for: up to 100,000 steps a trial.
+  if (trianglesOnly) {
     Settings tri = s;
     tri.duration = 10.0;
     const char* scenes[] = {"cloth-bw", "flag-bw", "drape-bw"};
@@ -291,7 +293,7 @@ int main(int argc, char** argv) {
       }
       std::printf("\n");
     }
-    if (trianglesOnly) return 0;
+    return 0;
   }
 
   // The scenes of cloth in contact with itself, over 10 s (the stable-step test's duration for
