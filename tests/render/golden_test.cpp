@@ -44,6 +44,8 @@ const GoldenCase kCases[] = {
     {"jelly", 200, false, "jelly.png"},
     {"stiff-cloth", 30, false, "stiff-cloth.png"},
     {"cloth-bw", 200, false, "cloth-bw.png"},
+    {"flag-bw", 200, false, "flag-bw.png"},
+    {"drape-bw", 300, false, "drape-bw.png"},
 };
 
 std::string goldenPath(const char* file) { return std::string(A3_GOLDEN_DIR) + "/" + file; }
