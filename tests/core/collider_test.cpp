@@ -77,6 +77,9 @@ TEST(Colliders, TheDrapesFrictionHoldsAClothDroppedOffCentreOnTheSphere) {
 // The drape of triangles, landed and at rest after 20 s of its own solver: its centre particle
 // lies on the sphere at the collision radius, and nothing moves.
 TEST(Colliders, TheDrapeOfTrianglesComesToRestOnTheSphere) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "20 s of the drape with self-collision: optimized, unsanitized builds";
+#endif
   Scene drape = findScene("drape-bw")->make({});
   auto& cloth = dynamic_cast<ClothSystem&>(*drape.system);
   const auto* sphere = cloth.findConstraint<SphereCollider>();

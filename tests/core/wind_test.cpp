@@ -135,6 +135,9 @@ TEST(Wind, PushesTheFlagDownwind) {
 // 15 s its free lower corner swings downwind and back by more than a tenth of the flag's width,
 // and on average the flag lies downwind (+z). Without the wind it hangs in its plane.
 TEST(Wind, TheFlagOfTrianglesFlaps) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "two 15 s flags: optimized, unsanitized builds";
+#endif
   for (bool windy : {true, false}) {
     SceneSpec spec = findScene("flag-bw")->spec({});
     if (!windy) spec.effects.clear();  // the flag's only added effect is its wind
