@@ -259,10 +259,12 @@ ClothParams withTriangles(ClothParams p) {
 }
 
 /// A triangle cloth's solver: implicit Euler at h = 1/60, and the explicit solvers' limits at
-/// n = 15 (measured by make stability's bisection over 10 s, the swing on from 2 s to 10 s;
-/// the stability suite checks each against runs at 0.8 and 1.5 times it). The dampers'
-/// fastest decay rate sets them all: 2 / |λ| for e, t and v, 2.785 / |λ| for RK4; a scene's
-/// contacts and wind leave them as they are.
+/// n = 15 over 10 s, the swing on from 2 s to 10 s (the stability suite checks each against
+/// runs at 0.8 and 1.5 times it). The dampers' fastest decay rate sets them all, 2 / |λ| for
+/// e, t and v and 2.785 / |λ| for RK4, whatever the scene's contacts and wind: the bisection
+/// of stability_limits --triangles-only found, for cloth-bw, flag-bw and drape-bw, e 1.88e-4,
+/// 1.93e-4, 1.88e-4; t 1.88e-4, 1.93e-4, 1.87e-4; r 2.62e-4, 2.67e-4, 2.60e-4; v 1.89e-4,
+/// 1.92e-4, 1.90e-4.
 void stepAsTriangles(SceneSpec& s, int n) {
   s.solver = 'i';
   s.stepSize = 1.0 / 60.0;
