@@ -338,6 +338,10 @@ TEST(SelfCollision, TheDrapeNeverIntersectsItselfOverTenSeconds) {  // 3 s when 
   expectNoSelfIntersection("drape");
 }
 
+TEST(SelfCollision, TheDrapeOfTrianglesNeverIntersectsItselfOverTenSeconds) {  // 3 s sanitized
+  expectNoSelfIntersection("drape-bw");
+}
+
 TEST(SelfCollision, WithoutItTheHeapTheDrapeAndTheFlagPassThroughThemselves) {
   expectSelfIntersectionWithout("heap");
   expectSelfIntersectionWithout("drape");
@@ -346,6 +350,22 @@ TEST(SelfCollision, WithoutItTheHeapTheDrapeAndTheFlagPassThroughThemselves) {
 
 TEST(SelfCollision, TheFlagNeverIntersectsItselfOverTenSeconds) {  // 3 s when sanitized
   expectNoSelfIntersection("flag");
+}
+
+TEST(SelfCollision, TheFlagOfTrianglesNeedsNoneItNeverFoldsThroughItself) {
+  // flag-bw has no selfCollision effect: over 10 s (3 s sanitized) of its gusts no two of its
+  // triangles intersect. Were they to, it would need the effect, as the spring flag does.
+  const SceneSpec spec = findScene("flag-bw")->spec({});
+  ASSERT_EQ(spec.find<SelfCollisionParams>(), nullptr);
+  Scene scene = buildScene(spec);
+  Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
+  const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
+  for (long k = 1; k <= std::lround(kHeapSeconds / scene.stepSize); ++k) {
+    ASSERT_TRUE(sim.step()) << sim.divergence().value_or("");
+    if (k % kCheckEvery == 0) {
+      ASSERT_EQ(intersectingPairs(sys), 0) << "step " << k;
+    }
+  }
 }
 
 TEST(SelfCollision, AnyStepFromAFlatSheetEndsFreeOfIntersectionsWithMomentumKept) {
