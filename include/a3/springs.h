@@ -10,13 +10,17 @@
 
 namespace a3 {
 
-/// Springs whose ends are (a + q, a + q + offset) for q = 0 … length-1 (Springs' plan).
+/// Springs whose ends are (a + q, a + q + offset) for q = 0 … length-1 (Springs' plan). A run
+/// may hold idle slots (stiffness and damping 0: a force of exactly ±0) where short runs of one
+/// offset were joined into one across the gaps between them.
 struct SpringRun {
-  int spring;  ///< first spring of the run in plan order
+  int spring;  ///< first slot of the run in plan order
   int length;
-  int first;     ///< particle a of the run's first spring
-  int offset;    ///< b - a, the same for every spring of the run
-  bool uniform;  ///< every spring of the run has the rest length and stiffness of its first
+  int first;     ///< particle a of the run's first slot
+  int offset;    ///< b - a, the same for every slot of the run
+  bool uniform;  ///< every slot of the run has the rest length and stiffness of its first
+  /// The b-ends of the run are summed before its a-ends (the order the runs it joins had).
+  bool bEndsFirst;
 };
 
 /// Springs evaluate by particle range (effect.h): MechanicalSystem splits the particles over
@@ -76,7 +80,10 @@ class Springs final : public Effect {
   // --- the evaluation plan (built on the first evaluation after add) ---
   // Springs whose ends are (a + q, a + q + offset) for q = 0 … length-1 form a run: the cloth
   // grid makes about 4n runs of n springs, so the kernel reads positions with unit stride
-  // instead of gathering them. Plan order is by (offset, first particle).
+  // instead of gathering them. Plan order is by (offset, first particle). Short runs of one
+  // offset are then joined across the gaps between them (idle slots fill the gaps) where that
+  // keeps the order in which each particle's forces are summed: on a small cloth the calls per
+  // run, not the springs, cost the most.
   using Run = SpringRun;
   /// Builds the plan unless it is built: the first of the evaluations that start at once builds
   /// it under planLock_ while the others wait; planned_ (release/acquire) then publishes it, and
@@ -86,8 +93,8 @@ class Springs final : public Effect {
   mutable std::mutex planLock_;
   mutable std::atomic<bool> planned_{false};
   mutable std::vector<Run> runs_;
-  mutable std::vector<double> planRest_, planK_;  ///< rest length and stiffness, plan order
-  mutable std::vector<double> planC_;             ///< damping, plan order (when damped_)
+  mutable std::vector<double> planRest_, planK_;  ///< rest length and stiffness, per slot
+  mutable std::vector<double> planC_;             ///< damping, per slot (when damped_)
   mutable int reach_ = 0;                         ///< the largest |j - i| of a spring
 };
 

@@ -136,6 +136,30 @@ A3_KERNEL_BODY void sumSegmentBody(double* __restrict fx, double* __restrict fy,
 A3_KERNEL_CLONES(addSegment, sumSegmentBody<true>)
 A3_KERNEL_CLONES(subtractSegment, sumSegmentBody<false>)
 
+// s_p = x_p for p in [0, count): the particles' coordinates from one column per particle
+// (x, y, z interleaved) to one array per coordinate.
+A3_KERNEL_BODY void deinterleaveBody(const double* __restrict x, double* __restrict sx,
+                                     double* __restrict sy, double* __restrict sz, int count) {
+  for (int p = 0; p < count; ++p) {
+    sx[p] = x[3 * p];
+    sy[p] = x[3 * p + 1];
+    sz[p] = x[3 * p + 2];
+  }
+}
+A3_KERNEL_CLONES(deinterleave, deinterleaveBody)
+
+// f_p += F_p for p in [0, count): the forces from one array per coordinate onto the columns.
+A3_KERNEL_BODY void addInterleavedBody(double* __restrict f, const double* __restrict fx,
+                                       const double* __restrict fy, const double* __restrict fz,
+                                       int count) {
+  for (int p = 0; p < count; ++p) {
+    f[3 * p] += fx[p];
+    f[3 * p + 1] += fy[p];
+    f[3 * p + 2] += fz[p];
+  }
+}
+A3_KERNEL_CLONES(addInterleaved, addInterleavedBody)
+
 // The tags of Springs' two sets of thread scratch (thread_scratch.h): positions and forces
 // (sx, sy, sz, fx, fy, fz), and velocities (svx, svy, svz; only when some spring is damped).
 struct PositionsAndForces;
@@ -180,17 +204,20 @@ struct Work {
                   count);
   }
   // Sums the chunk [s, s + count) of run `run` (forces at ox, oy, oz) onto the particles in
-  // [p0, p1): +g on a-ends, -g on b-ends.
+  // [p0, p1): +g on a-ends, then -g on b-ends (the other way round if run.bEndsFirst).
   void sum(const SpringRun& run, int s, int count, const double* ox, const double* oy,
            const double* oz, int p0, int p1) const {
     const int a = run.first + (s - run.spring);
     const int aLo = std::max(p0, a), aHi = std::min(p1, a + count);
+    const int b = a + run.offset;
+    const int bLo = std::max(p0, b), bHi = std::min(p1, b + count);
+    if (run.bEndsFirst && bLo < bHi)
+      subtractSegment(fx + (bLo - fBegin), fy + (bLo - fBegin), fz + (bLo - fBegin), ox + (bLo - b),
+                      oy + (bLo - b), oz + (bLo - b), bHi - bLo);
     if (aLo < aHi)
       addSegment(fx + (aLo - fBegin), fy + (aLo - fBegin), fz + (aLo - fBegin), ox + (aLo - a),
                  oy + (aLo - a), oz + (aLo - a), aHi - aLo);
-    const int b = a + run.offset;
-    const int bLo = std::max(p0, b), bHi = std::min(p1, b + count);
-    if (bLo < bHi)
+    if (!run.bEndsFirst && bLo < bHi)
       subtractSegment(fx + (bLo - fBegin), fy + (bLo - fBegin), fz + (bLo - fBegin), ox + (bLo - b),
                       oy + (bLo - b), oz + (bLo - b), bHi - bLo);
   }
@@ -257,28 +284,80 @@ void Springs::plan() const {
     if (i_[s] != i_[t]) return i_[s] < i_[t];
     return s < t;
   });
-  runs_.clear();
-  planRest_.resize(m);
-  planK_.resize(m);
-  planC_.resize(damped_ ? m : 0);
+  std::vector<Run> runs;
   for (int q = 0; q < m; ++q) {
     const int s = order[q];
     const int offset = j_[s] - i_[s];
-    if (!runs_.empty() && runs_.back().offset == offset &&
-        runs_.back().first + runs_.back().length == i_[s])
-      ++runs_.back().length;
+    if (!runs.empty() && runs.back().offset == offset &&
+        runs.back().first + runs.back().length == i_[s])
+      ++runs.back().length;
     else
-      runs_.push_back({q, 1, i_[s], offset, true});
+      runs.push_back({q, 1, i_[s], offset, true, false});
+  }
+  for (Run& run : runs)
+    for (int q = run.spring + 1; q < run.spring + run.length && run.uniform; ++q) {
+      const int s = order[q], s0 = order[run.spring];
+      run.uniform = rest_[s] == rest_[s0] && k_[s] == k_[s0] && c_[s] == c_[s0];
+    }
+  reach_ = 0;
+  for (const Run& run : runs) reach_ = std::max(reach_, std::abs(run.offset));
+
+  // Joining runs R_1 … R_m of one offset o (each within one chunk, the whole within one chunk)
+  // into one run keeps every particle's order of sums. A particle p is the a-end of spring p
+  // and the b-end of spring p - o. Apart, the a-end comes first when both springs are in one
+  // run (one chunk); when they are in two runs, the earlier run's end comes first: the b-end if
+  // o > 0 (spring p - o is the earlier), the a-end if o <= 0. Joined, one order holds for the
+  // whole run, so for o > 0 either every such pair lies within one R_k (a-ends first: every
+  // gap between the R_k is at least o slots) or none does (b-ends first: every R_k is at most o
+  // long). The idle slots add exactly ±0 to accumulators that start at +0 and so are never -0:
+  // no bit changes.
+  runs_.clear();
+  std::vector<int> slotSpring;  // the spring of each slot, -1 for an idle one
+  bool gapsAtLeastOffset = true, lengthsAtMostOffset = true;
+  int idle = 0;
+  for (const Run& r : runs) {
+    if (!runs_.empty()) {
+      Run& last = runs_.back();
+      const int gap = r.first - (last.first + last.length);
+      const int o = r.offset;
+      const bool gapsStay = gapsAtLeastOffset && (o <= 0 || gap >= o);
+      const bool lengthsStay = lengthsAtMostOffset && r.length <= o;
+      // Joined only if at most a fifth of the slots would be idle.
+      const bool join = last.offset == o && gap >= 0 && r.first + r.length - last.first <= kChunk &&
+                        5 * (idle + gap) <= last.length + gap + r.length &&
+                        (gapsStay || lengthsStay);
+      if (join) {
+        slotSpring.insert(slotSpring.end(), gap, -1);
+        for (int q = r.spring; q < r.spring + r.length; ++q) slotSpring.push_back(order[q]);
+        last.length += gap + r.length;
+        last.uniform = false;
+        last.bEndsFirst = !gapsStay;
+        gapsAtLeastOffset = gapsStay;
+        lengthsAtMostOffset = lengthsStay;
+        idle += gap;
+        continue;
+      }
+    }
+    runs_.push_back(
+        {static_cast<int>(slotSpring.size()), r.length, r.first, r.offset, r.uniform, false});
+    for (int q = r.spring; q < r.spring + r.length; ++q) slotSpring.push_back(order[q]);
+    gapsAtLeastOffset = true;
+    lengthsAtMostOffset = r.length <= r.offset;
+    idle = 0;
+  }
+  // A joined run is not uniform: its slots keep their own rest length, stiffness and damping
+  // (0 for the idle ones).
+  const std::size_t slots = slotSpring.size();
+  planRest_.assign(slots, 0.0);
+  planK_.assign(slots, 0.0);
+  planC_.assign(damped_ ? slots : 0, 0.0);
+  for (std::size_t q = 0; q < slots; ++q) {
+    const int s = slotSpring[q];
+    if (s < 0) continue;
     planRest_[q] = rest_[s];
     planK_[q] = k_[s];
     if (damped_) planC_[q] = c_[s];
   }
-  reach_ = 0;
-  for (const SpringRun& run : runs_) reach_ = std::max(reach_, std::abs(run.offset));
-  for (SpringRun& run : runs_)
-    for (int q = run.spring + 1; q < run.spring + run.length && run.uniform; ++q)
-      run.uniform = planRest_[q] == planRest_[run.spring] && planK_[q] == planK_[run.spring] &&
-                    (!damped_ || planC_[q] == planC_[run.spring]);
 }
 
 void Springs::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
@@ -296,22 +375,12 @@ void Springs::addRangeForces(ConstPoints x, ConstPoints v, double, Points f, int
   // The positions of [xBegin, xEnd): the range and the particles within reach of it, to
   // structure-of-arrays.
   const int xBegin = std::max(0, begin - reach_), xEnd = std::min(n, end + reach_);
-  const double* px = x.data();
-  for (int p = xBegin; p < xEnd; ++p) {
-    sx[p - xBegin] = px[3 * p];
-    sy[p - xBegin] = px[3 * p + 1];
-    sz[p - xBegin] = px[3 * p + 2];
-  }
+  deinterleave(x.data() + 3 * long(xBegin), sx, sy, sz, xEnd - xBegin);
   double *svx = nullptr, *svy = nullptr, *svz = nullptr;
   if (damped_) {
-    const double* pv = v.data();
     const std::array<double*, 3> sv = threadScratch<Velocities, 3>(n);
     svx = sv[0], svy = sv[1], svz = sv[2];
-    for (int p = xBegin; p < xEnd; ++p) {
-      svx[p - xBegin] = pv[3 * p];
-      svy[p - xBegin] = pv[3 * p + 1];
-      svz[p - xBegin] = pv[3 * p + 2];
-    }
+    deinterleave(v.data() + 3 * long(xBegin), svx, svy, svz, xEnd - xBegin);
   }
   const Work w{runs_.data(),
                static_cast<int>(runs_.size()),
@@ -337,12 +406,7 @@ void Springs::addRangeForces(ConstPoints x, ConstPoints v, double, Points f, int
   std::fill(w.fz, w.fz + count, 0.0);
   for (int p0 = begin; p0 < end; p0 += kBand) rangeForces(w, p0, std::min(end, p0 + kBand));
   // f += F
-  double* pf = f.data();
-  for (int p = begin; p < end; ++p) {
-    pf[3 * p] += w.fx[p - begin];
-    pf[3 * p + 1] += w.fy[p - begin];
-    pf[3 * p + 2] += w.fz[p - begin];
-  }
+  addInterleaved(f.data() + 3 * long(begin), w.fx, w.fy, w.fz, count);
 }
 
 std::optional<std::string> Springs::findDivergence(ConstPoints x) const {
