@@ -22,6 +22,7 @@ class Gravity final : public Effect {
  private:
   Eigen::VectorXd masses_;
   Eigen::Vector3d g_;
+  Eigen::Matrix3Xd weights_;  ///< m_i g, one column per particle
 };
 
 }  // namespace a3

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "a3/force_jacobian.h"
+#include "a3/kernel_clones.h"
 #include "a3/parallel.h"
 #include "a3/springs.h"
 #include "helper_threads.h"
@@ -18,14 +19,20 @@ namespace {
 // the cloth, two threads break even at about 2,000 particles).
 constexpr long kMinParticlesPerThread = 1200;
 
-// a_i = w_i F_i with w_i = 1/m_i (0 for pinned particles), for i in [begin, end), in place:
+// a_i = w_i F_i with w_i = 1/m_i (0 for pinned particles), for i in [0, count), in place:
 // one pass over the particles (a row-wise broadcast would walk the 3×n block three times).
-void scaleByInverseMass(double* a, const double* w, int begin, int end) {
-  for (int i = begin; i < end; ++i) {
+A3_KERNEL_BODY void scaleByInverseMassBody(double* __restrict a, const double* __restrict w,
+                                           int count) {
+  for (int i = 0; i < count; ++i) {
     a[3 * i] *= w[i];
     a[3 * i + 1] *= w[i];
     a[3 * i + 2] *= w[i];
   }
+}
+A3_KERNEL_CLONES(scaleByInverseMassClone, scaleByInverseMassBody)
+
+void scaleByInverseMass(double* a, const double* w, int begin, int end) {
+  scaleByInverseMassClone(a + 3 * long(begin), w + begin, end - begin);
 }
 }  // namespace
 

@@ -1,7 +1,8 @@
 // Every clone of the A3_KERNEL_CLONES loops gives the baseline's bits (kernel_clones.h): the
 // spring forces through each spring kernel (uniform runs with and without dampers, runs whose
-// springs differ, with and without dampers) and implicit Euler steps, whose conjugate gradients
-// run the vector and block-matrix kernels.
+// springs differ, with and without dampers), implicit Euler steps, whose conjugate gradients
+// run the vector and block-matrix kernels, and RK4 steps of the small cloth (its stage
+// arithmetic, gravity, drag and the runs of springs joined across the rows).
 
 #include "a3/kernel_clones.h"
 
@@ -16,6 +17,7 @@
 
 #include "a3/cloth_system.h"
 #include "a3/implicit_euler.h"
+#include "a3/rk4.h"
 #include "a3/springs.h"
 
 namespace a3 {
@@ -77,6 +79,7 @@ struct Results {
   std::vector<Eigen::Matrix3Xd> forces;
   State stepped;
   std::vector<int> iterations;
+  State rk4;
 };
 
 // What the kernels compute with the clone in use.
@@ -113,6 +116,19 @@ Results compute() {
     r.iterations.push_back(stepper.lastStep().linearIterations);
   }
   r.stepped = cloth.state();
+  // RK4 on the 15 × 15 default cloth (dampers, strain limit) and the classic one (neither).
+  for (const ClothParams& base : {ClothParams{}, ClothParams::classic()}) {
+    ClothParams q = base;
+    q.n = 15;
+    ClothSystem small(q);
+    RK4 rk4;
+    for (int k = 0; k < 20; ++k) {
+      rk4.takeStep(small, 0.005);
+      small.projectState();
+    }
+    r.rk4.conservativeResize(r.rk4.size() + small.state().size());
+    r.rk4.tail(small.state().size()) = small.state();
+  }
   return r;
 }
 
@@ -142,6 +158,7 @@ TEST_P(KernelClones, SameBitsAsTheBaseline) {
   EXPECT_GT(baseline.iterations.back(), 0);
   EXPECT_EQ(cloned.iterations, baseline.iterations);
   EXPECT_TRUE(cloned.stepped == baseline.stepped) << "implicit Euler's steps";
+  EXPECT_TRUE(cloned.rk4 == baseline.rk4) << "RK4's steps";
 }
 
 INSTANTIATE_TEST_SUITE_P(Clones, KernelClones,
