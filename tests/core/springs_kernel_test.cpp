@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -152,6 +153,95 @@ TEST(SpringKernel, AddingASpringAfterAnEvaluationIsSeen) {
   s.add(1, 2, 1.0, 10.0, SpringKind::kOther);
   // The new spring is stretched by 1: it pulls particle 2 back with k · 1 = 10.
   EXPECT_DOUBLE_EQ(kernelForces(s, x)(0, 2), -10.0);
+}
+
+// The forces summed in the order of the plan's runs before any are joined: the springs sorted
+// by (offset, first particle, index), cut into runs of consecutive first particles, each run in
+// chunks of 512 springs, a chunk's a-ends first, then its b-ends; each force computed as the
+// kernels compute it. Joining short runs must not change a bit of this.
+Eigen::Matrix3Xd runOrderForces(const Springs& springs, const Eigen::Matrix3Xd& x,
+                                const Eigen::Matrix3Xd& v, bool damped) {
+  const int m = springs.size();
+  std::vector<int> order(m);
+  for (int s = 0; s < m; ++s) order[s] = s;
+  auto offset = [&](int s) { return springs.second(s) - springs.first(s); };
+  std::sort(order.begin(), order.end(), [&](int s, int t) {
+    if (offset(s) != offset(t)) return offset(s) < offset(t);
+    if (springs.first(s) != springs.first(t)) return springs.first(s) < springs.first(t);
+    return s < t;
+  });
+  const double tiny = 1e-12;
+  auto force = [&](int s) {
+    const Eigen::Index a = springs.first(s), b = springs.second(s);
+    const double dx = x(0, a) - x(0, b), dy = x(1, a) - x(1, b), dz = x(2, a) - x(2, b);
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    double c;
+    if (damped) {
+      const double wd =
+          (v(0, a) - v(0, b)) * dx + (v(1, a) - v(1, b)) * dy + (v(2, a) - v(2, b)) * dz;
+      const double inv = 1.0 / std::max(len, tiny);
+      const double restOverLen = len > tiny ? springs.restLength(s) * inv : 0.0;
+      const double inv2 = len > tiny ? inv * inv : 0.0;
+      c = -springs.stiffness(s) * (1.0 - restOverLen) - springs.damping(s) * wd * inv2;
+    } else {
+      const double ratio = springs.restLength(s) / std::max(len, tiny);
+      const double restOverLen = len > tiny ? ratio : 0.0;
+      c = -springs.stiffness(s) * (1.0 - restOverLen);
+    }
+    return Eigen::Vector3d(c * dx, c * dy, c * dz);
+  };
+  Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
+  std::vector<Eigen::Vector3d> g;
+  for (int q = 0; q < m;) {
+    int end = q + 1;  // the run [q, end)
+    while (end < m && offset(order[end]) == offset(order[q]) &&
+           springs.first(order[end]) == springs.first(order[end - 1]) + 1)
+      ++end;
+    for (int c = q; c < end; c += 512) {
+      const int chunkEnd = std::min(end, c + 512);
+      g.clear();
+      for (int r = c; r < chunkEnd; ++r) g.push_back(force(order[r]));
+      for (int r = c; r < chunkEnd; ++r) f.col(springs.first(order[r])) += g[r - c];
+      for (int r = c; r < chunkEnd; ++r) f.col(springs.second(order[r])) -= g[r - c];
+    }
+    q = end;
+  }
+  return f;
+}
+
+TEST(SpringKernel, JoinedRunsKeepTheOrderOfTheSums) {
+  // The cloth's runs of one row each are joined across the rows, small and large cloths, with
+  // and without dampers; and springs that are not a grid (negative offsets, short runs with
+  // gaps both smaller and larger than their offset).
+  for (int n : {3, 7, 15, 40, 130}) {
+    for (const ClothParams& base : {ClothParams::classic(), ClothParams{}}) {
+      ClothParams p = base;
+      p.n = n;
+      const ClothSystem cloth(p);
+      const Springs& springs = *cloth.find<Springs>();
+      const Eigen::Matrix3Xd x = crumpled(cloth, 2 + n);
+      const Eigen::Matrix3Xd v = crumpled(cloth, 3 + n) - positions(cloth.state());
+      Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
+      const ConstPoints cx(x.data(), 3, x.cols()), cv(v.data(), 3, v.cols());
+      springs.addForces(cx, cv, 0.0, Points(f.data(), 3, f.cols()));
+      const bool damped = p.damping != 0;
+      EXPECT_TRUE(f == runOrderForces(springs, x, v, damped)) << "n=" << n << " damped " << damped;
+    }
+  }
+  Springs springs;
+  const int n = 400;
+  for (int i = 0; i + 9 < n; ++i)
+    if (i % 12 < 10) springs.add(i, i + 3, 0.05, 20.0, SpringKind::kOther);  // gaps of 2 < 3
+  for (int i = 0; i + 9 < n; ++i)
+    if (i % 5 < 4) springs.add(i, i + 5, 0.05, 20.0, SpringKind::kOther);  // runs of 4 < 5
+  for (int i = 0; i + 9 < n; ++i)
+    if (i % 8 < 6) springs.add(i + 2, i, 0.05, 20.0, SpringKind::kOther);  // offset -2
+  for (int i = 0; i + 9 < n; ++i)
+    if (i % 7 < 6) springs.add(i, i + 1, 0.05, 20.0 + i % 3, SpringKind::kOther);
+  Eigen::Matrix3Xd x(3, n);
+  for (int i = 0; i < n; ++i)
+    x.col(i) = Eigen::Vector3d(0.01 * i, std::sin(0.1 * i), 0.001 * i * i);
+  EXPECT_TRUE(kernelForces(springs, x) == runOrderForces(springs, x, x, false));
 }
 
 }  // namespace
