@@ -29,6 +29,10 @@ endforeach()
 add_executable(a3-targets targets.cpp)
 target_link_libraries(a3-targets PRIVATE a3_core Boost::headers CLI11::CLI11)
 
+# The step of a3-targets' 15 x 15 RK4 rate alone, a given number of times, for a profiler.
+add_executable(a3-small-step small_step.cpp)
+target_link_libraries(a3-small-step PRIVATE a3_core)
+
 # The tool runs end to end on a tiny sweep and checks the observed orders against theory (a few
 # seconds, sanitizer builds included). `make bench-quick` and `make bench` run the real sweeps.
 if(A3_BUILD_TESTS)
