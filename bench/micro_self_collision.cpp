@@ -10,7 +10,9 @@
 // (SelfCollisionParams::cull). Counters: with_ms and without_ms a step, ratio = with / without,
 // unculled_ratio the same for the third; a step of the one with: contacts (pairs pushed and
 // impacts answered), passes over the candidate pairs, and the surface's patches the first pass
-// tested (active_patches, of patches).
+// tested (active_patches, of patches); the most candidate pairs a pass took to its exact tests
+// in a step, per vertex and edge (candidates_per_element; a projection gives up past 64 over its
+// passes), and the same for the entries of the hashes scanned (scanned_per_element).
 
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -96,7 +98,7 @@ void BM_SelfCollisionCost(benchmark::State& state) {
   const a3::State& start = startState(heap);
   Run with(heap, true), without(heap, false), unculled(heap, true, false);
   double tWith = 0, tWithout = 0, tUnculled = 0;
-  long steps = 0, contacts = 0, passes = 0, active = 0, patches = 0;
+  long steps = 0, contacts = 0, passes = 0, active = 0, patches = 0, candidates = 0, scanned = 0;
   for (auto _ : state) {
     const double t0 = threadSeconds();
     if (!with.sim.step()) state.SkipWithError("diverged with self-collision");
@@ -112,6 +114,8 @@ void BM_SelfCollisionCost(benchmark::State& state) {
     contacts += stats.proximity + stats.impacts;
     passes += stats.passes;
     active += stats.activePatches;
+    candidates = std::max(candidates, stats.candidates / std::max(stats.passes, 1));
+    scanned = std::max(scanned, stats.scanned / std::max(stats.passes, 1));
     patches = stats.patches;
     if (++steps % kResetEvery == 0) {
       state.PauseTiming();
@@ -130,6 +134,9 @@ void BM_SelfCollisionCost(benchmark::State& state) {
   state.counters["passes"] = static_cast<double>(passes) / std::max(steps, 1L);
   state.counters["active_patches"] = static_cast<double>(active) / std::max(steps, 1L);
   state.counters["patches"] = static_cast<double>(patches);
+  const std::size_t elements = with.collision->edges().size() + with.sim.system().particleCount();
+  state.counters["candidates_per_element"] = static_cast<double>(candidates) / elements;
+  state.counters["scanned_per_element"] = static_cast<double>(scanned) / elements;
 }
 
 BENCHMARK(BM_SelfCollisionCost)->Arg(0)->Arg(1)->ArgName("heap")->Unit(benchmark::kMillisecond);

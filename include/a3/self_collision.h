@@ -53,8 +53,8 @@ class SelfCollision final : public Constraint {
   const SelfCollisionParams& params() const { return p_; }
 
   /// What the last projection did: pairs pushed apart, impacts answered, vertices frozen,
-  /// passes over the candidate pairs, and the surface's patches the first pass tested (of
-  /// `patches`).
+  /// passes over the candidate pairs, the surface's patches the first pass tested (of
+  /// `patches`), and the candidate pairs.
   struct Stats {
     int proximity = 0;
     int impacts = 0;
@@ -62,6 +62,9 @@ class SelfCollision final : public Constraint {
     int passes = 0;
     int activePatches = 0;
     int patches = 0;
+    long candidates = 0;      ///< pairs taken to the exact tests, over every pass
+    long scanned = 0;         ///< entries of the hashes looked at, over every pass
+    bool overloaded = false;  ///< the projection met more candidates than a sane cloth has: gave up
   };
   Stats lastStats() const;
 

@@ -28,15 +28,17 @@ class SpatialHash {
 
   /// Calls visit(k) once for each stored box k that overlaps `box`. A pair of boxes shares
   /// one or more cells; it is reported from the first of them, the cell whose coordinates are the
-  /// larger of the two boxes' lowest cells on each axis, so that no pair comes twice.
+  /// larger of the two boxes' lowest cells on each axis, so that no pair comes twice. Returns
+  /// the entries it looked at (its cost).
   template <class Visit>
-  void query(const Box& box, Visit&& visit) const {
-    query(box, 0, visit);
+  long query(const Box& box, Visit&& visit) const {
+    return query(box, 0, visit);
   }
   /// The same for the stored boxes k >= first only (each pair of one set once: first = own + 1).
   template <class Visit>
-  void query(const Box& box, int first, Visit&& visit) const {
+  long query(const Box& box, int first, Visit&& visit) const {
     const Cell lo = cellOf(box.min()), hi = cellOf(box.max());
+    long scanned = 0;
     Cell c;
     for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
       for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1])
@@ -46,6 +48,7 @@ class SpatialHash {
           for (int e = start_[b + 1] - 1; e >= start_[b]; --e) {
             const Entry& entry = entries_[e];
             if (entry.k < first) break;
+            ++scanned;
             // Reported from another cell (or a different cell in this bucket)? One test for
             // the three axes (no early exit: the outcome is hard to predict).
             const bool here = (int(c[0] == std::max(lo[0], entry.low[0])) &
@@ -54,6 +57,7 @@ class SpatialHash {
             if (here && overlap(boxes_[entry.k], box)) visit(entry.k);
           }
         }
+    return scanned;
   }
 
   double cell() const { return cell_; }

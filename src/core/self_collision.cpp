@@ -66,6 +66,19 @@ bool hasVertex(const Eigen::Vector3i& t, int i) { return t[0] == i || t[1] == i 
 /// thickness (the proximity pass of the next step restores the rest).
 constexpr double kImpactGap = 0.1;
 
+/// The most candidate pairs a projection takes to its exact tests, over all its passes, per
+/// vertex and edge. A cloth whose layers keep the thickness apart has few (at most 1.7 a pass,
+/// 2 passes a step, on the folded 64 x 64 heap, its densest case:
+/// bench/micro_self_collision.cpp); one that has blown up overlaps every box with every other
+/// and would cost all pairs, O(n²), in each of many passes (22 s for three steps of a 51 x 51
+/// drape of triangles under RK4 at 1e-3, the fuzzer's find): past this the projection gives up
+/// (Stats::overloaded) and the step goes on to the divergence check, which stops it.
+constexpr long kCandidatesPerElement = 64;
+/// The same for the entries of the hashes looked at: when one box is huge the cells are, and
+/// each query scans most entries without finding an overlap (at most 42 a pass on the folded
+/// heap).
+constexpr long kScansPerElement = 1024;
+
 /// The hashes' cell is the largest box's extent over this (measured: 1.5 beat 1 and 2 on the
 /// 64 x 64 heap and cloth); a box then spans at most 3 cells on an axis (SpatialHash::kSpan).
 constexpr double kCellsPerExtent = 1.5;
@@ -198,6 +211,11 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
   triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
   edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
   int found = 0;
+  // The candidates the exact tests may take and the entries the queries may scan in a
+  // projection (see kCandidatesPerElement): past them the projection gives up.
+  const long elements = static_cast<long>(x.cols() + edges_.size());
+  const long budget = kCandidatesPerElement * elements, scanBudget = kScansPerElement * elements;
+  long candidates = stats_.candidates, scanned = stats_.scanned;  // so far in this projection
   ++stats_.passes;
 
   // The normal of a pair in contact (d = 0): `fallback`, oriented by the side the pair had at
@@ -287,12 +305,13 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
   };
 
   // Vertex–triangle: p = x_i, q = Σ β x_abc its closest point.
-  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+  for (Eigen::Index i = 0; i < x.cols() && !(stats_.overloaded |= scanned > scanBudget); ++i) {
     const int patch = patches_.ofVertex(static_cast<int>(i));
     if (p_.cull && !patches_.active(patch)) continue;
-    triangleHash_.query(vertexBoxes_[i], [&](int t) {
+    scanned += triangleHash_.query(vertexBoxes_[i], [&](int t) {
       const Eigen::Vector3i& tri = triangles_[t];
       if (hasVertex(tri, static_cast<int>(i)) || !tested(patch, patches_.ofTriangle(t))) return;
+      if (stats_.overloaded || (stats_.overloaded = ++candidates > budget)) return;
       Pair pair{{static_cast<int>(i), tri[0], tri[1], tri[2]}, Eigen::Vector4d::Zero()};
       double endDist = -1;
       if (proximity) {
@@ -318,11 +337,12 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
     });
   }
   // Edge–edge: the closest points p = x_a + s (x_b - x_a), q = x_c + t (x_d - x_c).
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
+  for (std::size_t e = 0; e < edges_.size() && !(stats_.overloaded |= scanned > scanBudget); ++e) {
     const int patch = patches_.ofEdge(static_cast<int>(e));
     if (p_.cull && !patches_.active(patch)) continue;
-    edgeHash_.query(edgeBoxes_[e], static_cast<int>(e) + 1, [&](int f) {
+    scanned += edgeHash_.query(edgeBoxes_[e], static_cast<int>(e) + 1, [&](int f) {
       if (sharesVertex(edges_[e], edges_[f]) || !tested(patch, patches_.ofEdge(f))) return;
+      if (stats_.overloaded || (stats_.overloaded = ++candidates > budget)) return;
       const int a = edges_[e][0], b = edges_[e][1], c = edges_[f][0], dd = edges_[f][1];
       Pair pair{{a, b, c, dd}, Eigen::Vector4d::Zero()};
       double endDist = -1;
@@ -346,6 +366,8 @@ int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const 
       }
     });
   }
+  stats_.candidates = candidates;
+  stats_.scanned = scanned;
   return found;
 }
 
@@ -361,11 +383,11 @@ void SelfCollision::project(Points x, Points v, ConstPoints start, double, doubl
   // impacts it answered: it was the first round of continuous detection, and a round that
   // finds no impact ends the projection. Else the rounds start afresh from the pushed state.
   const int impacts = pass(x, v, haveStart ? start : none, Mode::kProximity);
-  if (!haveStart) return;
+  if (!haveStart || stats_.overloaded) return;
   const bool firstRound = stats_.proximity == 0;
   if (firstRound && impacts == 0) return;
   for (int round = firstRound ? 1 : 0; round < p_.passes; ++round)
-    if (pass(x, v, start, Mode::kImpact) == 0) return;
+    if (pass(x, v, start, Mode::kImpact) == 0 || stats_.overloaded) return;
   // The fallback: freeze the particles of every pair that still crosses and look again (a
   // frozen particle does not move over the step, so each round that finds a crossing freezes
   // at least one more particle, or finds only pairs it cannot change, and stops).
@@ -373,7 +395,7 @@ void SelfCollision::project(Points x, Points v, ConstPoints start, double, doubl
   int before = -1;
   while (stats_.frozen != before) {
     before = stats_.frozen;
-    if (pass(x, v, start, Mode::kFreeze) == 0) break;
+    if (pass(x, v, start, Mode::kFreeze) == 0 || stats_.overloaded) break;
   }
   if (stats_.frozen == 0) return;
   // The frozen particles move on together with their mean velocity v̄ = Σ m v / Σ m (m = 1 / m⁻¹),

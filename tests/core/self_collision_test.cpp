@@ -296,11 +296,14 @@ void expectNoSelfIntersection(const std::string& name) {
   ASSERT_NE(params, nullptr) << name;
   Scene scene = buildScene(spec);
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
-  const auto& sys = static_cast<const MechanicalSystem&>(sim.system());
+  auto& sys = static_cast<MechanicalSystem&>(sim.system());
   const long steps = std::lround(kHeapSeconds / scene.stepSize);
+  const auto* sc = sys.findConstraint<SelfCollision>();
+  ASSERT_NE(sc, nullptr);
   double closest = INFINITY;
   for (long k = 1; k <= steps; ++k) {
     ASSERT_TRUE(sim.step()) << name << ": " << sim.divergence().value_or("");
+    ASSERT_FALSE(sc->lastStats().overloaded) << name << ", step " << k;
     if (k % kCheckEvery) continue;
     ASSERT_EQ(intersectingPairs(sys), 0) << name << ", step " << k;
     if (k % 10 == 0) closest = std::min(closest, closestApproach(sys));
@@ -400,6 +403,29 @@ TEST(SelfCollision, AnyStepFromAFlatSheetEndsFreeOfIntersectionsWithMomentumKept
   }
   EXPECT_GT(tangled, 0);  // some of the unprojected ends intersect
   EXPECT_GT(frozen, 0);   // the fallback was reached
+}
+
+TEST(SelfCollision, GivesUpOnAClothThatHasBlownUpInsteadOfTestingAllPairs) {
+  // A 51 x 51 sheet whose particles have flown apart at random over 100 m within the step: every
+  // box overlaps nearly every other, and all pairs would be some 40 million exact tests. The
+  // projection stops at its budget (64 candidates per vertex and edge a projection) and says so.
+  ClothParams p;
+  p.n = 51;
+  p.pins = std::vector<std::array<int, 2>>{};
+  const ClothSystem cloth(p);
+  SelfCollision sc(cloth.surface(), cloth.inverseMasses(), SelfCollisionParams{0.005, 4});
+  const Eigen::Matrix3Xd start = positions(cloth.state());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-50, 50);
+  Eigen::Matrix3Xd x = start, v = Eigen::Matrix3Xd::Zero(3, start.cols());
+  for (Eigen::Index i = 0; i < x.cols(); ++i) x.col(i) = Vector3d(u(rng), u(rng), u(rng));
+  sc.project(Points(x.data(), 3, x.cols()), Points(v.data(), 3, v.cols()),
+             ConstPoints(start.data(), 3, start.cols()), 0, 0.01);
+  const SelfCollision::Stats stats = sc.lastStats();
+  EXPECT_TRUE(stats.overloaded);
+  const long elements = static_cast<long>(x.cols() + sc.edges().size());
+  EXPECT_LE(stats.candidates, 64 * elements + 1);
+  EXPECT_TRUE(x.allFinite());
 }
 
 TEST(SelfCollision, AThicknessBeyondTheStartingClothsGapsIsRefused) {
