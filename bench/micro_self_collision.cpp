@@ -49,11 +49,7 @@ a3::SceneSpec specOf(bool heap, bool with, bool cull = true) {
   a3::SceneOptions o;
   o.clothSize = kN;
   a3::SceneSpec spec = a3::findScene(heap ? "heap" : "cloth")->spec(o);
-  spec.effects.erase(std::remove_if(spec.effects.begin(), spec.effects.end(),
-                                    [](const a3::EffectSpec& e) {
-                                      return e.get_if<a3::SelfCollisionParams>() != nullptr;
-                                    }),
-                     spec.effects.end());
+  spec.remove<a3::SelfCollisionParams>();
   if (with) {
     const a3::ClothParams* cloth = spec.system.get_if<a3::ClothParams>();
     a3::SelfCollisionParams p;

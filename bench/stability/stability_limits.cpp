@@ -210,6 +210,26 @@ const char* sampleSolution(char letter) {
   }
 }
 
+/// A table of built-in scenes under the explicit solvers among `solvers` (e, t, r, v), over
+/// s.duration, headed by `title`.
+void explicitSceneTable(const char* title, const std::vector<const char*>& scenes,
+                        const std::string& solvers, const Settings& s) {
+  std::printf("\n%s, over %g s:\n\n| solver |", title, s.duration);
+  for (const char* name : scenes) std::printf(" %s |", name);
+  std::printf("\n|---|");
+  for (std::size_t k = 0; k < scenes.size(); ++k) std::printf("---|");
+  std::printf("\n");
+  for (char c : solvers) {
+    if (std::string("etrv").find(c) == std::string::npos) continue;
+    std::printf("| %c %s |", c, std::string(findStepper(c)->name).c_str());
+    for (const char* name : scenes) {
+      std::printf(" %s |", format(search(maker(name), c, s), s).c_str());
+      std::fflush(stdout);
+    }
+    std::printf("\n");
+  }
+}
+
 /// The cloths' table: every solver, the default cloth at three sizes, the first and the stiff.
 void clothTable(const std::string& solvers, const Settings& s) {
   std::printf(
@@ -278,21 +298,8 @@ int main(int argc, char** argv) {
   if (trianglesOnly) {
     Settings tri = s;
     tri.duration = 10.0;
-    const char* scenes[] = {"cloth-bw", "flag-bw", "drape-bw"};
-    std::printf("\nThe scenes of triangle cloth, over %g s:\n\n| solver |", tri.duration);
-    for (const char* name : scenes) std::printf(" %s |", name);
-    std::printf("\n|---|");
-    for (std::size_t k = 0; k < std::size(scenes); ++k) std::printf("---|");
-    std::printf("\n");
-    for (char c : solvers) {
-      if (std::string("etrv").find(c) == std::string::npos) continue;
-      std::printf("| %c %s |", c, std::string(findStepper(c)->name).c_str());
-      for (const char* name : scenes) {
-        std::printf(" %s |", format(search(maker(name), c, tri), tri).c_str());
-        std::fflush(stdout);
-      }
-      std::printf("\n");
-    }
+    explicitSceneTable("The scenes of triangle cloth", {"cloth-bw", "flag-bw", "drape-bw"}, solvers,
+                       tri);
     return 0;
   }
 
@@ -301,22 +308,7 @@ int main(int argc, char** argv) {
   if (!constrainedOnly) {
     Settings contact = s;
     contact.duration = 10.0;
-    const char* scenes[] = {"heap"};
-    std::printf("\nThe scenes of cloth in contact with itself, over %g s:\n\n| solver |",
-                contact.duration);
-    for (const char* name : scenes) std::printf(" %s |", name);
-    std::printf("\n|---|");
-    for (std::size_t k = 0; k < std::size(scenes); ++k) std::printf("---|");
-    std::printf("\n");
-    for (char c : solvers) {
-      if (std::string("etrv").find(c) == std::string::npos) continue;
-      std::printf("| %c %s |", c, std::string(findStepper(c)->name).c_str());
-      for (const char* name : scenes) {
-        std::printf(" %s |", format(search(maker(name), c, contact), contact).c_str());
-        std::fflush(stdout);
-      }
-      std::printf("\n");
-    }
+    explicitSceneTable("The scenes of cloth in contact with itself", {"heap"}, solvers, contact);
     if (contactOnly) return 0;
   }
 

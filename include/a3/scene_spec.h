@@ -3,6 +3,7 @@
 // camera, solver.
 // Parsed from and printed to JSON (scene_json.h); built into a simulation (scene_builder.h).
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -47,6 +48,15 @@ struct SceneSpec {
     for (const EffectSpec& e : effects)
       if (const P* p = e.get_if<P>()) return p;
     return nullptr;
+  }
+  /// Removes every effect of parameter type P (SelfCollisionParams); returns how many.
+  template <class P>
+  std::size_t remove() {
+    const std::size_t before = effects.size();
+    effects.erase(std::remove_if(effects.begin(), effects.end(),
+                                 [](const EffectSpec& e) { return e.get_if<P>() != nullptr; }),
+                  effects.end());
+    return before - effects.size();
   }
   /// Adds an effect by its parameters (its type is the one registered for P).
   template <class P>

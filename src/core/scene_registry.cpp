@@ -296,11 +296,7 @@ SceneSpec flagBwScene(const SceneOptions& o) {
   s.system = withTriangles(*s.system.get_if<ClothParams>());
   // The stiffer sheet of triangles does not fold through itself in the gusts (10 s without it:
   // tests/core/self_collision_test.cpp), so it goes without the spring flag's self-collision.
-  s.effects.erase(std::remove_if(s.effects.begin(), s.effects.end(),
-                                 [](const EffectSpec& e) {
-                                   return e.get_if<SelfCollisionParams>() != nullptr;
-                                 }),
-                  s.effects.end());
+  s.remove<SelfCollisionParams>();
   stepAsTriangles(s, clothSize(o));
   return s;
 }

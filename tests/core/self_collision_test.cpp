@@ -315,11 +315,7 @@ void expectNoSelfIntersection(const std::string& name) {
 /// its first 10 s.
 void expectSelfIntersectionWithout(const std::string& name) {
   SceneSpec spec = findScene(name)->spec({});
-  spec.effects.erase(std::remove_if(spec.effects.begin(), spec.effects.end(),
-                                    [](const EffectSpec& e) {
-                                      return e.get_if<SelfCollisionParams>() != nullptr;
-                                    }),
-                     spec.effects.end());
+  spec.remove<SelfCollisionParams>();
   Scene scene = buildScene(spec);
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
   const auto& sys = static_cast<const MechanicalSystem&>(sim.system());

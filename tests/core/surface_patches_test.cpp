@@ -181,11 +181,7 @@ State runWithCulling(const std::string& name, bool cull, double seconds) {
   SceneSpec spec = findScene(name)->spec({});
   SelfCollisionParams p;
   if (const auto* own = spec.find<SelfCollisionParams>()) p = *own;
-  spec.effects.erase(std::remove_if(spec.effects.begin(), spec.effects.end(),
-                                    [](const EffectSpec& e) {
-                                      return e.get_if<SelfCollisionParams>() != nullptr;
-                                    }),
-                     spec.effects.end());
+  spec.remove<SelfCollisionParams>();
   if (name == "cloth") p.thickness = 0.14 * 2.0 / 14;  // the heap's, a seventh of the spacing
   p.cull = cull;
   spec.add(p);
