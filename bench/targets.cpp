@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "a3/cloth_system.h"
+#include "a3/implicit_euler.h"
 #include "a3/parallel.h"
 #include "a3/simulation.h"
 #include "a3/springs.h"
@@ -208,7 +209,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   app.add_option("--only", only,
                  "measure only these: kernel threads odeint exponent small implicit "
-                 "implicit-scaling load");
+                 "implicit-scaling preconditioners load");
 
   try {
     app.parse(argc, argv);
@@ -531,6 +532,57 @@ int main(int argc, char** argv) {
                    fmt(one[2].seconds / two.seconds, "%.2f") + " x faster)",
                "<= 8 ms", two.seconds <= 8e-3);
     }
+  }
+
+  // --- 6c. implicit Euler's preconditioners side by side -------------------------------------
+  // Block Jacobi (the default) and aggregation multigrid (a3/aggregation_multigrid.h) on the
+  // same first 2 s of the fall at h = 1/60, one thread, turn about; the spring cloth of the
+  // sections above and the triangle cloth (cloth-bw's sheet, whose stiffness makes block
+  // Jacobi's iterations grow fastest). Per step: CPU time and CG iterations.
+  if (want("preconditioners")) {
+    using Preconditioner = a3::ImplicitEuler::Preconditioner;
+    constexpr long kSteps = 120;
+    auto run = [&](const a3::ClothParams& p, Preconditioner which) {
+      auto sys = std::make_unique<a3::ClothSystem>(p);
+      a3::ImplicitEuler stepper;
+      stepper.setPreconditioner(which);
+      stepper.takeStep(*sys, 1.0 / 60);  // pattern and hierarchy built outside the clock
+      sys->reset();
+      long linear = 0;
+      const double t0 = threadSeconds();
+      for (long k = 0; k < kSteps; ++k) {
+        stepper.takeStep(*sys, 1.0 / 60);
+        sys->projectState();
+        linear += stepper.lastStep().linearIterations;
+      }
+      return std::pair<double, double>{(threadSeconds() - t0) / kSteps,
+                                       static_cast<double>(linear) / kSteps};
+    };
+    a3::setThreadCount(1);
+    for (bool triangles : {false, true})
+      for (int n : {32, 64, 128}) {
+        a3::ClothParams p = a3::ClothParams::classic();
+        p.mass = 1.0;
+        p.n = n;
+        if (triangles) {
+          p = a3::ClothParams{};
+          p.n = n;
+          p.kStructural = p.kShear = p.kFlex = p.damping = 0;
+          p.strainLimit.reset();
+          p.triangles = a3::ClothTriangleParams{};
+        }
+        const auto jacobi = run(p, Preconditioner::kBlockJacobi);
+        const auto multigrid = run(p, Preconditioner::kMultigrid);
+        const std::string size = std::to_string(n) + " x " + std::to_string(n);
+        r.target("implicit Euler preconditioners, " + size +
+                     (triangles ? " triangles" : " springs") + ", h = 1/60, first 2 s (1 thread)",
+                 "block Jacobi " + fmt(jacobi.first * 1e3, "%.3g") + " ms, " +
+                     fmt(jacobi.second, "%.1f") + " iterations; multigrid " +
+                     fmt(multigrid.first * 1e3, "%.3g") + " ms, " + fmt(multigrid.second, "%.1f") +
+                     " iterations (" + fmt(jacobi.first / multigrid.first, "%.2f") +
+                     " x the speed of block Jacobi)",
+                 "multigrid faster", multigrid.first < jacobi.first);
+      }
   }
 
   // --- 7. threads on a busy machine: the default thread count against one thread ------------

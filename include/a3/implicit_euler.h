@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "a3/aggregation_multigrid.h"
 #include "a3/force_jacobian.h"
 #include "a3/symmetric_block_matrix.h"
 #include "a3/time_stepper.h"
@@ -52,6 +53,16 @@ class ImplicitEuler final : public TimeStepper {
   /// 3; 0 starts from Δv = 0. The solution's tolerance does not change.
   void setWarmStartHistory(int steps) { warmStartHistory_ = std::clamp(steps, 0, kHistory); }
 
+  /// CG's preconditioner: the inverses of A's diagonal 3×3 blocks (block Jacobi, the
+  /// default), or one V-cycle of aggregation multigrid (a3/aggregation_multigrid.h), whose
+  /// iteration count grows far more slowly with the grid and the stiffness but whose
+  /// iteration costs several products with A (docs/performance.md compares them).
+  enum class Preconditioner { kBlockJacobi, kMultigrid };
+  void setPreconditioner(Preconditioner p) { preconditioner_ = p; }
+  Preconditioner preconditioner() const { return preconditioner_; }
+  /// The multigrid hierarchy of the last step (empty before one under kMultigrid).
+  const AggregationMultigrid& multigrid() const { return multigrid_; }
+
  private:
   void rebuildPattern(const MechanicalSystem& ms);
   /// dv = the warm start (setWarmStartHistory) and r = b - A dv, the pins' entries prescribed.
@@ -78,13 +89,16 @@ class ImplicitEuler final : public TimeStepper {
   Eigen::VectorXd last_[kHistory], lastA_[kHistory];
   int history_ = 0;
   double historyEnd_ = 0.0, historyStep_ = 0.0;
-  Eigen::VectorXd blockInverse_;  // the preconditioner: A_ii⁻¹, entry (a, c) at (3a + c) n + i
+  Eigen::VectorXd blockInverse_;  // block Jacobi: A_ii⁻¹, entry (a, c) at (3a + c) n + i
+  AggregationMultigrid multigrid_;
+  bool multigridBuilt_ = false;  // for the current pattern
   State next_;
 
   double relTol_ = 1e-5;
   double absTol_ = 1e-12;
   int maxIterations_ = 0;
   int warmStartHistory_ = kHistory;
+  Preconditioner preconditioner_ = Preconditioner::kBlockJacobi;
 };
 
 }  // namespace a3

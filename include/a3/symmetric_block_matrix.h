@@ -16,7 +16,8 @@ class ForceJacobian;
 /// Vectors are component-major: element (a, i) (component a of particle i) is at a n + i.
 /// Blocks above the diagonal are kept in runs of equal offset j - i and consecutive i (a
 /// cloth grid gives about six runs per row of particles); within a run, each of the nine
-/// entries of the blocks is a contiguous array, so the product walks unit-stride arrays.
+/// entries of the blocks is a contiguous array, so the product walks unit-stride arrays. A
+/// pattern whose runs are short (under 8 blocks on average) is multiplied row by row instead.
 ///
 /// The pattern comes from a ForceJacobian (whose pattern must be symmetric, as pair forces
 /// make it); values are then written block by block, and multiply() never allocates.
@@ -34,6 +35,10 @@ class SymmetricBlockMatrix {
 
   void setDiagonal(int i, const Eigen::Matrix3d& D);
   void setUpper(int slot, const Eigen::Matrix3d& B);
+  void addDiagonal(int i, const Eigen::Matrix3d& D);
+  void addUpper(int slot, const Eigen::Matrix3d& B);
+  /// Every block back to zero (the pattern stays).
+  void setZero();
   Eigen::Matrix3d diagonal(int i) const;
   Eigen::Matrix3d upper(int slot) const;
   /// Block row and column of an upper slot.
@@ -53,12 +58,23 @@ class SymmetricBlockMatrix {
     int row;     ///< block row i of the first block
     int offset;  ///< j - i, the same for the whole run
   };
+  // q = A p row by row, for a pattern without long runs (the coarse levels of
+  // AggregationMultigrid): row i's upper slots rowEntry_[rowStart_[i] … rowStart_[i+1]),
+  // those stored at (i, j) before rowSplit_[i], those stored at (j, i) from there.
+  void multiplyByRows(const double* p, double* q) const;
+  // Where entry e = 3a + c of upper slot s is: entry-major for the runs, block-major by rows.
+  std::size_t upperIndex(int e, int s) const {
+    return byRows_ ? 9 * static_cast<std::size_t>(s) + e : e * upperRow_.size() + s;
+  }
+
   int n_ = 0;
   std::vector<Run> runs_;
+  bool byRows_ = false;
+  std::vector<int> rowStart_, rowSplit_, rowEntry_;
   std::vector<int> upperSlot_;               // per Jacobian block
   std::vector<int> upperRow_, upperColumn_;  // per upper slot
   // Entry (a, c) of diagonal block i at diag_[(3a + c) n + i]; of upper slot s at
-  // upper_[(3a + c) m + s], m = upperBlocks().
+  // upper_[upperIndex(3a + c, s)].
   std::vector<double> diag_, upper_;
 };
 

@@ -112,6 +112,7 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   z_.resize(3, n);
   moved_.resize(3, n);
   for (Eigen::VectorXd* v : {&b_, &r_, &p_, &q_, &s_}) v->resize(3 * n);
+  multigridBuilt_ = false;
   blockInverse_.setZero(9 * n);
   dv_.setZero(3 * n);
   for (int k = 0; k < kHistory; ++k) {
@@ -129,8 +130,14 @@ int ImplicitEuler::solve(double target) {
   const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m;
   double *dv = dv_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data(), *s = s_.data();
   const double* P = blockInverse_.data();
-  // s = P⁻¹ r, p = s
-  double rs = precondition(P, r, s, n);
+  const bool multigrid = preconditioner_ == Preconditioner::kMultigrid;
+  // s = B r: block Jacobi returns r·s itself.
+  auto precondition = [&] {
+    if (!multigrid) return a3::precondition(P, r, s, n);
+    multigrid_.apply(A_, r, s);
+    return dot(r, s, m);
+  };
+  double rs = precondition();
   p_ = s_;
   double rr = dot(r, r, m);
   int it = 0;
@@ -141,8 +148,8 @@ int ImplicitEuler::solve(double target) {
     if (!(pq > 0.0)) break;  // not positive definite along p (or NaN): give up
     const double alpha = rs / pq;
     rr = stepSolution(alpha, p, q, dv, r, m);
-    // s = P⁻¹ r, β = (r·s)_new / (r·s)_old, p = s + β p
-    const double rsNew = precondition(P, r, s, n);
+    // s = B r, β = (r·s)_new / (r·s)_old, p = s + β p
+    const double rsNew = precondition();
     stepDirection(rsNew / rs, s, p, m);
     rs = rsNew;
     ++it;
@@ -296,6 +303,14 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
          "implicit Euler: the right-hand side h (F + h dF/dx v) is not finite or its norm "
          "overflows (the forces are too large)");
     return;
+  }
+  if (preconditioner_ == Preconditioner::kMultigrid) {
+    if (multigridBuilt_) {
+      multigrid_.refresh(A_, x);
+    } else {
+      multigrid_.build(A_, x, pinned_);
+      multigridBuilt_ = true;
+    }
   }
   warmStart(ms, t, h);
   const double target = std::max(relTol_ * bNorm, absTol_ * m.sum());

@@ -83,23 +83,53 @@ void SymmetricBlockMatrix::setPattern(const ForceJacobian& J) {
     return a.offset != b.offset ? a.offset < b.offset : a.row < b.row;
   });
   const int m = static_cast<int>(upper.size());
-  upperSlot_.assign(J.blockCount(), -1);
-  upperRow_.resize(m);
-  upperColumn_.resize(m);
   runs_.clear();
   for (int s = 0; s < m; ++s) {
     const Upper& u = upper[s];
-    upperSlot_[u.block] = s;
-    upperRow_[s] = u.row;
-    upperColumn_[s] = u.row + u.offset;
     if (!runs_.empty() && runs_.back().offset == u.offset &&
         runs_.back().row + runs_.back().length == u.row)
       ++runs_.back().length;
     else
       runs_.push_back({s, 1, u.row, u.offset});
   }
+  // Short runs: row by row, the blocks in row order (each row's then read in one sweep).
+  byRows_ = m > 0 && static_cast<int>(runs_.size()) * 8 > m;
+  if (byRows_) {
+    runs_.clear();
+    std::sort(upper.begin(), upper.end(), [](const Upper& a, const Upper& b) {
+      return a.row != b.row ? a.row < b.row : a.offset < b.offset;
+    });
+  }
+  upperSlot_.assign(J.blockCount(), -1);
+  upperRow_.resize(m);
+  upperColumn_.resize(m);
+  for (int s = 0; s < m; ++s) {
+    const Upper& u = upper[s];
+    upperSlot_[u.block] = s;
+    upperRow_[s] = u.row;
+    upperColumn_[s] = u.row + u.offset;
+  }
   diag_.assign(9 * static_cast<std::size_t>(n_), 0.0);
   upper_.assign(9 * static_cast<std::size_t>(m), 0.0);
+  rowStart_.assign(byRows_ ? n_ + 1 : 0, 0);
+  rowSplit_.assign(byRows_ ? n_ : 0, 0);
+  rowEntry_.assign(byRows_ ? 2 * m : 0, 0);
+  if (byRows_) {
+    // Row i: the blocks stored at (i, j) first, then those stored at (j, i).
+    std::vector<int> stored(n_, 0);
+    for (int s = 0; s < m; ++s) {
+      ++stored[upperRow_[s]];
+      ++rowStart_[upperRow_[s] + 1];
+      ++rowStart_[upperColumn_[s] + 1];
+    }
+    std::partial_sum(rowStart_.begin(), rowStart_.end(), rowStart_.begin());
+    std::vector<int> fill(rowStart_.begin(), rowStart_.end() - 1), fillTransposed(n_);
+    for (int i = 0; i < n_; ++i) fillTransposed[i] = rowSplit_[i] = rowStart_[i] + stored[i];
+    for (int s = 0; s < m; ++s) {
+      rowEntry_[fill[upperRow_[s]]++] = s;
+      rowEntry_[fillTransposed[upperColumn_[s]]++] = s;
+    }
+  }
 }
 
 void SymmetricBlockMatrix::setDiagonal(int i, const Eigen::Matrix3d& D) {
@@ -108,9 +138,23 @@ void SymmetricBlockMatrix::setDiagonal(int i, const Eigen::Matrix3d& D) {
 }
 
 void SymmetricBlockMatrix::setUpper(int slot, const Eigen::Matrix3d& B) {
-  const std::size_t m = upperRow_.size();
   for (int a = 0; a < 3; ++a)
-    for (int c = 0; c < 3; ++c) upper_[(3 * a + c) * m + slot] = B(a, c);
+    for (int c = 0; c < 3; ++c) upper_[upperIndex(3 * a + c, slot)] = B(a, c);
+}
+
+void SymmetricBlockMatrix::addDiagonal(int i, const Eigen::Matrix3d& D) {
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) diag_[(3 * a + c) * static_cast<std::size_t>(n_) + i] += D(a, c);
+}
+
+void SymmetricBlockMatrix::addUpper(int slot, const Eigen::Matrix3d& B) {
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) upper_[upperIndex(3 * a + c, slot)] += B(a, c);
+}
+
+void SymmetricBlockMatrix::setZero() {
+  std::fill(diag_.begin(), diag_.end(), 0.0);
+  std::fill(upper_.begin(), upper_.end(), 0.0);
 }
 
 Eigen::Matrix3d SymmetricBlockMatrix::diagonal(int i) const {
@@ -121,10 +165,9 @@ Eigen::Matrix3d SymmetricBlockMatrix::diagonal(int i) const {
 }
 
 Eigen::Matrix3d SymmetricBlockMatrix::upper(int slot) const {
-  const std::size_t m = upperRow_.size();
   Eigen::Matrix3d B;
   for (int a = 0; a < 3; ++a)
-    for (int c = 0; c < 3; ++c) B(a, c) = upper_[(3 * a + c) * m + slot];
+    for (int c = 0; c < 3; ++c) B(a, c) = upper_[upperIndex(3 * a + c, slot)];
   return B;
 }
 
@@ -132,6 +175,10 @@ Eigen::Matrix3d SymmetricBlockMatrix::upper(int slot) const {
 // columns i0+o …) gives its two shares in chunks: the upper one onto rows, then the lower one
 // onto columns (the two never write the same element within one pass).
 void SymmetricBlockMatrix::multiply(const double* p, double* q) const {
+  if (byRows_) {
+    multiplyByRows(p, q);
+    return;
+  }
   const std::size_t n = n_, m = upperRow_.size();
   const double *px = p, *py = p + n, *pz = p + 2 * n;
   double *qx = q, *qy = q + n, *qz = q + 2 * n;
@@ -147,6 +194,36 @@ void SymmetricBlockMatrix::multiply(const double* p, double* q) const {
       blockProduct(b, px + j, py + j, pz + j, qx + i, qy + i, qz + i, count);
       transposedBlockProduct(b, px + i, py + i, pz + i, qx + j, qy + j, qz + j, count);
     }
+  }
+}
+
+// q_i = D_i p_i + Σ_j B p_j over row i's blocks, B = A_ij stored at (i, j) or A_jiᵀ.
+void SymmetricBlockMatrix::multiplyByRows(const double* p, double* q) const {
+  const std::size_t n = n_;
+  const double* d = diag_.data();
+  const double* u = upper_.data();
+  for (int i = 0; i < n_; ++i) {
+    const double px = p[i], py = p[n + i], pz = p[2 * n + i];
+    double qx = d[i] * px + d[n + i] * py + d[2 * n + i] * pz;
+    double qy = d[3 * n + i] * px + d[4 * n + i] * py + d[5 * n + i] * pz;
+    double qz = d[6 * n + i] * px + d[7 * n + i] * py + d[8 * n + i] * pz;
+    for (int k = rowStart_[i]; k < rowSplit_[i]; ++k) {  // A_ij, stored at (i, j)
+      const int s = rowEntry_[k], j = upperColumn_[s];
+      const double* e = u + 9 * static_cast<std::size_t>(s);
+      const double bx = p[j], by = p[n + j], bz = p[2 * n + j];
+      qx += e[0] * bx + e[1] * by + e[2] * bz;
+      qy += e[3] * bx + e[4] * by + e[5] * bz;
+      qz += e[6] * bx + e[7] * by + e[8] * bz;
+    }
+    for (int k = rowSplit_[i]; k < rowStart_[i + 1]; ++k) {  // A_jiᵀ, stored at (j, i)
+      const int s = rowEntry_[k], j = upperRow_[s];
+      const double* e = u + 9 * static_cast<std::size_t>(s);
+      const double bx = p[j], by = p[n + j], bz = p[2 * n + j];
+      qx += e[0] * bx + e[3] * by + e[6] * bz;
+      qy += e[1] * bx + e[4] * by + e[7] * bz;
+      qz += e[2] * bx + e[5] * by + e[8] * bz;
+    }
+    q[i] = qx, q[n + i] = qy, q[2 * n + i] = qz;
   }
 }
 

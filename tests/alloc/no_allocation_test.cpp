@@ -114,6 +114,30 @@ TEST(NoAllocation, WhenTheImplicitSolveStopsShort) {
       << *sim.warning();
 }
 
+// The multigrid preconditioner allocates its hierarchy in the first step of a structure
+// only; its refresh each step (coarse matrices, smoothers, the dense factorization of the last
+// level) and its cycles reuse it.
+TEST(NoAllocation, InImplicitEulerWithTheMultigridPreconditioner) {
+  for (bool triangles : {false, true}) {
+    ClothParams p;
+    p.n = 24;
+    if (triangles) {
+      p.kStructural = p.kShear = p.kFlex = p.damping = 0;
+      p.strainLimit.reset();
+      p.triangles = ClothTriangleParams{};
+    }
+    ClothSystem cloth(p);
+    ImplicitEuler ie;
+    ie.setPreconditioner(ImplicitEuler::Preconditioner::kMultigrid);
+    for (int k = 0; k < 3; ++k) ie.takeStep(cloth, 1.0 / 60);
+    ASSERT_GT(ie.multigrid().levels(), 1);
+    const long before = gAllocations.load();
+    for (int k = 0; k < 20; ++k) ie.takeStep(cloth, 1.0 / 60);
+    EXPECT_EQ(gAllocations.load() - before, 0) << "allocations in 20 steps";
+    EXPECT_TRUE(ie.lastStep().converged);
+  }
+}
+
 TEST_P(NoAllocation, InTakeStepSplitOverThreads) {
   // 64 × 64: enough particles for the evaluation to split over two threads, each with its own
   // scratch (sized in the first steps) and the cuts on the stack.

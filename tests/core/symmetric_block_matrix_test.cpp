@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "a3/cloth_system.h"
 #include "a3/force_jacobian.h"
@@ -26,12 +27,30 @@ ForceJacobian clothPattern(int n) {
   return J;
 }
 
+// The pattern of `pairs` random pairs among n particles: runs of one or two blocks, which the
+// product takes row by row.
+ForceJacobian scatteredPattern(int n, int pairs) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  ForceJacobian J;
+  J.beginPattern(n);
+  for (int k = 0; k < pairs; ++k) {
+    const int i = pick(rng), j = pick(rng);
+    J.addDx(i, j, Eigen::Matrix3d::Zero());
+    J.addDx(j, i, Eigen::Matrix3d::Zero());
+  }
+  J.endPattern();
+  return J;
+}
+
 TEST(SymmetricBlockMatrix, ProductEqualsTheDenseSymmetricMatrix) {
-  for (int n : {2, 3, 7, 24}) {  // 24 × 24: runs longer than one chunk of the product
-    const ForceJacobian J = clothPattern(n);
+  std::vector<ForceJacobian> patterns;
+  for (int n : {2, 3, 7, 24}) patterns.push_back(clothPattern(n));  // 24: runs over a chunk
+  patterns.push_back(scatteredPattern(300, 1500));
+  for (const ForceJacobian& J : patterns) {
     SymmetricBlockMatrix A;
     A.setPattern(J);
-    const int particles = n * n;
+    const int particles = J.particles(), n = particles;
     ASSERT_EQ(A.blockRows(), particles);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -58,7 +77,9 @@ TEST(SymmetricBlockMatrix, ProductEqualsTheDenseSymmetricMatrix) {
           A.setDiagonal(i, B);
         } else {
           ASSERT_GE(A.upperSlot(k), 0);
-          A.setUpper(A.upperSlot(k), B);
+          // In two halves: addUpper accumulates.
+          A.setUpper(A.upperSlot(k), 0.5 * B);
+          A.addUpper(A.upperSlot(k), 0.5 * B);
           EXPECT_EQ(A.upperRow(A.upperSlot(k)), i);
           EXPECT_EQ(A.upperColumn(A.upperSlot(k)), j);
           dense.block<3, 3>(3 * j, 3 * i) = B.transpose();
