@@ -121,11 +121,8 @@ int main(int argc, char** argv) {
     limited.n = n;
     ClothParams provot = limited;
     provot.strainLimit->exact = true;
-    ClothParams triangles;
+    ClothParams triangles = withTriangles(ClothParams{});
     triangles.n = n;
-    triangles.kStructural = triangles.kShear = triangles.kFlex = triangles.damping = 0;
-    triangles.strainLimit.reset();
-    triangles.triangles = ClothTriangleParams{};
     const std::pair<const char*, ClothParams> models[] = {
         {"springs", springs},
         {"springs + strain limit (cloth)", limited},

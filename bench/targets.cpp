@@ -565,11 +565,8 @@ int main(int argc, char** argv) {
         p.mass = 1.0;
         p.n = n;
         if (triangles) {
-          p = a3::ClothParams{};
+          p = a3::withTriangles(a3::ClothParams{});
           p.n = n;
-          p.kStructural = p.kShear = p.kFlex = p.damping = 0;
-          p.strainLimit.reset();
-          p.triangles = a3::ClothTriangleParams{};
         }
         const auto jacobi = run(p, Preconditioner::kBlockJacobi);
         const auto multigrid = run(p, Preconditioner::kMultigrid);

@@ -69,6 +69,10 @@ struct ClothParams {
   std::vector<std::array<int, 2>> effectivePins() const;
 };
 
+/// Cloth p as Baraff and Witkin's triangles (stretch, shear, bend) instead of springs: the
+/// sheet of the cloth-bw scenes.
+ClothParams withTriangles(ClothParams p);
+
 /// An n×n mass-spring cloth: structural (2n(n-1)), shear (2(n-1)²) and flex (2n(n-2)) springs
 /// whose rest lengths are their initial lengths (times restLengthScale); by default the two
 /// corners of row 0 are pinned. A spring kind of stiffness 0, zero gravity, zero drag, zero

@@ -9,6 +9,10 @@ namespace a3 {
 
 class ForceJacobian;
 
+/// D⁻¹ for a diagonal block of a preconditioner, D symmetric positive definite in theory; the
+/// inverse of its diagonal (1 where that is not positive) if round-off has made it singular.
+Eigen::Matrix3d blockInverse(const Eigen::Matrix3d& D);
+
 /// A = Aᵀ, n×n blocks of 3×3 (a 3n×3n matrix), for conjugate gradients, whose cost is the
 /// product A p. Stored: the diagonal blocks, and the blocks (i, j) with j > i; those below the
 /// diagonal are the transposes of those above (half the memory to read per product).

@@ -87,18 +87,6 @@ int pairUp(const Graph& g, const std::vector<char>& excluded, std::vector<int>& 
   return count;
 }
 
-// M⁻¹ for a block of the smoother, M symmetric positive definite in theory; the inverse of
-// its diagonal (1 where that is not positive) if round-off has made it singular.
-Block inverseOf(const Block& M) {
-  Block inverse;
-  bool invertible = false;
-  M.computeInverseWithCheck(inverse, invertible, 1e-300);
-  if (invertible && inverse.allFinite()) return inverse;
-  inverse.setZero();
-  for (int a = 0; a < 3; ++a) inverse(a, a) = M(a, a) > 0.0 ? 1.0 / M(a, a) : 1.0;
-  return inverse;
-}
-
 // S with S θ = θ × d: a member's displacement under its aggregate's rotation θ.
 Block rotationOf(const Eigen::Vector3d& d) {
   Block S;
@@ -326,7 +314,7 @@ void AggregationMultigrid::buildSmoother(int k) {
   for (std::size_t i = 0; i < n; ++i) {
     Block M = A.diagonal(i);
     for (int a = 0; a < 3; ++a) M(a, a) += sum[a * n + i];
-    const Block inverse = inverseOf(M);
+    const Block inverse = blockInverse(M);
     for (int e = 0; e < 9; ++e) L.smoother[e * n + i] = inverse(e / 3, e % 3);
   }
 }

@@ -25,6 +25,13 @@ ClothParams ClothParams::classic() {
   return p;
 }
 
+ClothParams withTriangles(ClothParams p) {
+  p.kStructural = p.kShear = p.kFlex = p.damping = 0;
+  p.strainLimit.reset();
+  p.triangles = ClothTriangleParams{};
+  return p;
+}
+
 std::vector<std::array<int, 2>> ClothParams::effectivePins() const {
   if (pins) return *pins;
   return {{0, 0}, {0, n - 1}};

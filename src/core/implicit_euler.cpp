@@ -14,19 +14,6 @@
 namespace a3 {
 
 namespace {
-// A diagonal block's inverse for the block-Jacobi preconditioner; the inverse of its diagonal
-// (or 1 where that is not positive) if the block is singular, which A's positive definiteness
-// rules out but round-off on huge steps might not.
-Eigen::Matrix3d preconditionerBlock(const Eigen::Matrix3d& D) {
-  Eigen::Matrix3d inverse;
-  bool invertible = false;
-  D.computeInverseWithCheck(inverse, invertible, 1e-300);
-  if (invertible && inverse.allFinite()) return inverse;
-  inverse.setZero();
-  for (int a = 0; a < 3; ++a) inverse(a, a) = D(a, a) > 0.0 ? 1.0 / D(a, a) : 1.0;
-  return inverse;
-}
-
 // The conjugate-gradient kernels fuse the vector passes of an iteration (four instead of seven).
 // Their sums run in eight lanes, lane l over the entries i ≡ l (mod 8), added up in a fixed
 // order at the end: the same bits whatever vector width the kernel is compiled for.
@@ -277,7 +264,7 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
         Ak.diagonal().array() += m[i];
         if (pinned_[i]) Ak.setIdentity();
         A_.setDiagonal(i, Ak);
-        const Eigen::Matrix3d P = preconditionerBlock(Ak);
+        const Eigen::Matrix3d P = blockInverse(Ak);
         for (int e = 0; e < 9; ++e) blockInverse_[e * n + i] = P(e / 3, e % 3);
         continue;
       }

@@ -255,14 +255,6 @@ SceneSpec clothOnRodsScene(const SceneOptions& o) {
   return s;
 }
 
-/// Cloth p as Baraff and Witkin's triangles (stretch, shear, bend) instead of springs.
-ClothParams withTriangles(ClothParams p) {
-  p.kStructural = p.kShear = p.kFlex = p.damping = 0;
-  p.strainLimit.reset();
-  p.triangles = ClothTriangleParams{};
-  return p;
-}
-
 /// A triangle cloth's solver: implicit Euler at h = 1/60, and the explicit solvers' limits at
 /// n = 15 over 10 s, the swing on from 2 s to 10 s (the stability suite checks each against
 /// runs at 0.8 and 1.5 times it). The dampers' fastest decay rate sets them all, 2 / |λ| for

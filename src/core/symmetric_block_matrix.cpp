@@ -1,5 +1,6 @@
 #include "a3/symmetric_block_matrix.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -61,6 +62,16 @@ A3_KERNEL_BODY void transposedBlockProductBody(Entries b, const double* __restri
 }
 A3_KERNEL_CLONES(transposedBlockProduct, transposedBlockProductBody)
 }  // namespace
+
+Eigen::Matrix3d blockInverse(const Eigen::Matrix3d& D) {
+  Eigen::Matrix3d inverse;
+  bool invertible = false;
+  D.computeInverseWithCheck(inverse, invertible, 1e-300);
+  if (invertible && inverse.allFinite()) return inverse;
+  inverse.setZero();
+  for (int a = 0; a < 3; ++a) inverse(a, a) = D(a, a) > 0.0 ? 1.0 / D(a, a) : 1.0;
+  return inverse;
+}
 
 void SymmetricBlockMatrix::setPattern(const ForceJacobian& J) {
   n_ = J.particles();

@@ -81,11 +81,7 @@ TEST_P(NoAllocation, InASimulationStepOfTheDrapeWithFriction) {
 
 // The cloth of Baraff and Witkin's triangles (stretch, shear and bend with their dampers).
 TEST_P(NoAllocation, InTakeStepOnTheTriangleCloth) {
-  ClothParams p;
-  p.kStructural = p.kShear = p.kFlex = p.damping = 0;
-  p.strainLimit.reset();
-  p.triangles = ClothTriangleParams{};
-  ClothSystem cloth(p);
+  ClothSystem cloth(withTriangles(ClothParams{}));
   auto stepper = findStepper(GetParam())->make();
   const double h = 1e-4;
   for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);  // sizes the scratch buffers
@@ -119,13 +115,8 @@ TEST(NoAllocation, WhenTheImplicitSolveStopsShort) {
 // level) and its cycles reuse it.
 TEST(NoAllocation, InImplicitEulerWithTheMultigridPreconditioner) {
   for (bool triangles : {false, true}) {
-    ClothParams p;
+    ClothParams p = triangles ? withTriangles(ClothParams{}) : ClothParams{};
     p.n = 24;
-    if (triangles) {
-      p.kStructural = p.kShear = p.kFlex = p.damping = 0;
-      p.strainLimit.reset();
-      p.triangles = ClothTriangleParams{};
-    }
     ClothSystem cloth(p);
     ImplicitEuler ie;
     ie.setPreconditioner(ImplicitEuler::Preconditioner::kMultigrid);

@@ -276,13 +276,8 @@ TEST(AggregationMultigrid, ImplicitEulerStepsTheSameClothWithEitherPreconditione
   // two cloths stay within a few millionths of the cloth's size of each other, with the
   // triangle model too, whose stiffer sheet is where multigrid pays.
   for (bool triangles : {false, true}) {
-    ClothParams p;
+    ClothParams p = triangles ? withTriangles(ClothParams{}) : ClothParams{};
     p.n = 20;
-    if (triangles) {
-      p.kStructural = p.kShear = p.kFlex = p.damping = 0;
-      p.strainLimit.reset();
-      p.triangles = ClothTriangleParams{};
-    }
     ClothSystem a(p), b(p);
     ImplicitEuler jacobi, multigrid;
     multigrid.setPreconditioner(ImplicitEuler::Preconditioner::kMultigrid);
