@@ -4,7 +4,8 @@
 // iterations implicit Euler's solve takes per step (where the cost goes), as a Markdown table
 // (docs/work-precision/cloth-models.md, quoted by docs/cloth-models.md), with the triangles' cost
 // as a multiple of the springs' measured in the same run. Every model is stepped by implicit Euler
-// at the same step, on one thread; the cost is processor time.
+// at the same step, on one thread, the models of one size in lockstep; the cost is processor
+// time. The triangles run with both preconditioners (multigrid is the cloth-bw scenes').
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <ctime>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "a3/cloth_system.h"
 #include "a3/implicit_euler.h"
@@ -44,40 +46,67 @@ double largestStrain(const ClothSystem& c, ConstPoints x) {
   return worst;
 }
 
-// Falls and hangs for `until` seconds, then swings for `swing` more (the `s` key's swing).
-Row hangAndSwing(const ClothParams& p, double h, double until, double swing) {
-  Simulation sim(std::make_unique<ClothSystem>(p), std::make_unique<ImplicitEuler>(), h);
-  auto& c = static_cast<ClothSystem&>(sim.system());
+constexpr long kChunk = 30;  // steps of one model at a time (half a simulated second)
+
+struct Model {
+  const char* name;
+  ClothParams params;
+  ImplicitEuler::Preconditioner preconditioner;
+};
+
+// Every model falls and hangs for `until` seconds, then swings for `swing` more (the `s` key's
+// swing), all of them in lockstep: kChunk steps of each in turn, each timed on its own. The
+// machine's slow spells (another program, a neighbour on the same physical core) then fall on
+// every model alike, and the ratios of their costs hold where each cost alone would move by a
+// third between runs; and each model's chunk runs with its own data in the caches, as it would
+// alone (one step of each in turn made the smallest model pay most for the others' data).
+std::vector<Row> hangAndSwing(const std::vector<Model>& models, double h, double until,
+                              double swing) {
+  std::vector<Simulation> sims;
+  sims.reserve(models.size());
+  for (const Model& m : models) {
+    auto stepper = std::make_unique<ImplicitEuler>();
+    stepper->setPreconditioner(m.preconditioner);
+    sims.emplace_back(std::make_unique<ClothSystem>(m.params), std::move(stepper), h);
+  }
+  const auto cloth = [&](std::size_t k) -> ClothSystem& {
+    return static_cast<ClothSystem&>(sims[k].system());
+  };
+  std::vector<Row> rows(models.size());
+  std::vector<double> cpu(models.size(), 0.0);
   // Processor time of this (one-threaded) process: a machine shared with other work slows the
   // wall clock, not this.
-  const auto iterations = [&] { return sim.stepper().lastStep().linearIterations; };
+  const auto step = [&](std::size_t k) {
+    const std::clock_t t0 = std::clock();
+    sims[k].step();
+    cpu[k] += double(std::clock() - t0);
+    return sims[k].stepper().lastStep().linearIterations;
+  };
   const long hangingSteps = static_cast<long>(until / h + 0.5);
-  Row r{};
-  double cpu = 0.0;
-  for (long k = 0; k < hangingSteps; ++k) {
-    const std::clock_t t0 = std::clock();
-    sim.step();
-    cpu += double(std::clock() - t0);
-    r.hangingIterations += iterations() / double(hangingSteps);
+  for (long s = 0; s < hangingSteps; s += kChunk)
+    for (std::size_t k = 0; k < sims.size(); ++k)
+      for (long c = s; c < std::min(s + kChunk, hangingSteps); ++c)
+        rows[k].hangingIterations += step(k) / double(hangingSteps);
+  for (std::size_t k = 0; k < sims.size(); ++k) {
+    const ConstPoints x = positions(cloth(k).state());
+    const double top = models[k].params.origin.y();
+    const int n = models[k].params.n;
+    rows[k].strain = largestStrain(cloth(k), x);
+    rows[k].sag = top - x.row(1).minCoeff();
+    rows[k].centre = top - x(1, cloth(k).indexOf(n / 2, n / 2));
+    cloth(k).swing().toggle(cloth(k).time());
   }
-  {
-    const ConstPoints x = positions(c.state());
-    const double top = p.origin.y();
-    r.strain = largestStrain(c, x);
-    r.sag = top - x.row(1).minCoeff();
-    r.centre = top - x(1, c.indexOf(p.n / 2, p.n / 2));
-  }
-  c.swing().toggle(c.time());
   const long swingSteps = static_cast<long>(swing / h + 0.5);
-  for (long k = 0; k < swingSteps; ++k) {
-    const std::clock_t t0 = std::clock();
-    sim.step();
-    cpu += double(std::clock() - t0);
-    r.swingingIterations += iterations() / double(swingSteps);
-    r.swinging = std::max(r.swinging, largestStrain(c, positions(c.state())));
-  }
-  r.seconds = cpu / CLOCKS_PER_SEC / (until + swing);
-  return r;
+  for (long s = 0; s < swingSteps; s += kChunk)
+    for (std::size_t k = 0; k < sims.size(); ++k)
+      for (long c = s; c < std::min(s + kChunk, swingSteps); ++c) {
+        rows[k].swingingIterations += step(k) / double(swingSteps);
+        rows[k].swinging =
+            std::max(rows[k].swinging, largestStrain(cloth(k), positions(cloth(k).state())));
+      }
+  for (std::size_t k = 0; k < sims.size(); ++k)
+    rows[k].seconds = cpu[k] / CLOCKS_PER_SEC / (until + swing);
+  return rows;
 }
 
 }  // namespace
@@ -104,7 +133,9 @@ int main(int argc, char** argv) {
   std::snprintf(line, sizeof line,
                 "# Cloth models side by side\n\nThe 2 m x 2 m, 1 kg cloth pinned at two corners: "
                 "falling from horizontal and hanging for %g s, then swinging for %g s; implicit "
-                "Euler at h = %g on one thread (processor time). Written by "
+                "Euler at h = %g on one thread (processor time; the models of one size step in "
+                "lockstep, 30 steps of each in turn, so that the machine's slow spells fall on "
+                "all of them alike). Written by "
                 "`build/bench/a3-cloth-models` (`make bench`).\n\n",
                 until, swing, h);
   emit(line);
@@ -123,26 +154,29 @@ int main(int argc, char** argv) {
     provot.strainLimit->exact = true;
     ClothParams triangles = withTriangles(ClothParams{});
     triangles.n = n;
-    const std::pair<const char*, ClothParams> models[] = {
-        {"springs", springs},
-        {"springs + strain limit (cloth)", limited},
-        {"springs + exact strain limit (cloth-provot)", provot},
-        {"triangles (cloth-bw)", triangles}};
-    double cost[4];
-    int k = 0;
-    for (const auto& [name, p] : models) {
-      const Row r = hangAndSwing(p, h, until, swing);
-      cost[k++] = r.seconds;
+    using Pre = ImplicitEuler::Preconditioner;
+    const std::vector<Model> models = {
+        {"springs", springs, Pre::kBlockJacobi},
+        {"springs + strain limit (cloth)", limited, Pre::kBlockJacobi},
+        {"springs + exact strain limit (cloth-provot)", provot, Pre::kBlockJacobi},
+        {"triangles (cloth-bw below n = 48), block Jacobi", triangles, Pre::kBlockJacobi},
+        {"triangles (cloth-bw from n = 48), multigrid", triangles, Pre::kMultigrid}};
+    const std::vector<Row> rows = hangAndSwing(models, h, until, swing);
+    double cost[5];
+    for (std::size_t k = 0; k < models.size(); ++k) {
+      const Row& r = rows[k];
+      cost[k] = r.seconds;
       std::snprintf(line, sizeof line,
-                    "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.3f s | %.1f / %.1f |\n", n, name,
-                    100 * r.strain, 100 * r.swinging, r.sag, r.centre, r.seconds,
+                    "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.3f s | %.1f / %.1f |\n", n,
+                    models[k].name, 100 * r.strain, 100 * r.swinging, r.sag, r.centre, r.seconds,
                     r.hangingIterations, r.swingingIterations);
       emit(line);
     }
     std::snprintf(line, sizeof line,
-                  "- n = %d: a step of the triangles costs %.2f times the springs' and %.2f "
-                  "times the strain-limited cloth's\n",
-                  n, cost[3] / cost[0], cost[3] / cost[1]);
+                  "- n = %d: a triangle step costs %.2f times the plain springs' and %.2f times "
+                  "the default cloth's (springs + strain limit) with block Jacobi, %.2f and %.2f "
+                  "with multigrid\n",
+                  n, cost[3] / cost[0], cost[3] / cost[1], cost[4] / cost[0], cost[4] / cost[1]);
     ratios += line;
   }
   emit("\n" + ratios);

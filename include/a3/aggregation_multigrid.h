@@ -75,6 +75,9 @@ class AggregationMultigrid {
   const SymmetricBlockMatrix& coarseMatrix(int level) const { return levels_[level].own; }
   /// The prolongation from level + 1 to level as a dense component-major matrix, for tests.
   Eigen::MatrixXd prolongation(int level) const;
+  /// The smoother M of a level (its diagonal blocks M_i, the inverses of those it stores) as a
+  /// dense component-major matrix, for tests.
+  Eigen::MatrixXd smoother(int level) const;
 
  private:
   struct Level {

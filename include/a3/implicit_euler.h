@@ -9,6 +9,7 @@
 
 #include "a3/aggregation_multigrid.h"
 #include "a3/force_jacobian.h"
+#include "a3/preconditioner.h"
 #include "a3/symmetric_block_matrix.h"
 #include "a3/time_stepper.h"
 
@@ -53,11 +54,12 @@ class ImplicitEuler final : public TimeStepper {
   /// 3; 0 starts from Δv = 0. The solution's tolerance does not change.
   void setWarmStartHistory(int steps) { warmStartHistory_ = std::clamp(steps, 0, kHistory); }
 
-  /// CG's preconditioner: the inverses of A's diagonal 3×3 blocks (block Jacobi, the
-  /// default), or one V-cycle of aggregation multigrid (a3/aggregation_multigrid.h), whose
-  /// iteration count grows far more slowly with the grid and the stiffness but whose
-  /// iteration costs several products with A (docs/performance.md compares them).
-  enum class Preconditioner { kBlockJacobi, kMultigrid };
+  /// CG's preconditioner (a3/preconditioner.h): the inverses of A's diagonal 3×3 blocks
+  /// (block Jacobi, the default), or one V-cycle of aggregation multigrid
+  /// (a3/aggregation_multigrid.h), whose iteration count grows far more slowly with the grid
+  /// and the stiffness but whose iteration costs several products with A
+  /// (docs/performance.md compares them).
+  using Preconditioner = a3::Preconditioner;
   void setPreconditioner(Preconditioner p) { preconditioner_ = p; }
   Preconditioner preconditioner() const { return preconditioner_; }
   /// The multigrid hierarchy of the last step (empty before one under kMultigrid).

@@ -12,6 +12,7 @@
 #include "a3/constraint_type.h"
 #include "a3/drift_control.h"
 #include "a3/effect_type.h"
+#include "a3/preconditioner.h"
 #include "a3/system_type.h"
 
 namespace a3 {
@@ -34,6 +35,9 @@ struct SceneSpec {
   CameraSpec camera;
   char solver = 'r';
   double stepSize = 0.01;
+  /// Implicit Euler's preconditioner on this scene (whichever solver the scene names; a scene
+  /// file's "preconditioner", written only when not block Jacobi).
+  Preconditioner preconditioner = Preconditioner::kBlockJacobi;
   /// The largest step at which each explicit solver keeps the scene stable at its default size,
   /// as measured (make stability); solvers not listed are not known to fail. The window leaves a
   /// solver that would explode here for the scene's own, and divergence messages quote it.

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "a3/implicit_euler.h"
 #include "a3/printable.h"
 #include "a3/scene_json.h"
 #include "a3/stepper_registry.h"
@@ -304,10 +305,14 @@ int main(int argc, char** argv) {
                    advice.c_str());
       return app::finishOutput(prog, 3);
     }
-    std::printf("system=%s solver=%c (%s) h=%g steps=%ld t=%.6g wall=%.4fs\n",
+    // Implicit Euler's preconditioner beside it: what its CG iterations and time depend on.
+    std::string preconditioner;
+    if (const auto* implicit = dynamic_cast<const ImplicitEuler*>(&sim.stepper()))
+      preconditioner = " preconditioner=" + std::string(toString(implicit->preconditioner()));
+    std::printf("system=%s solver=%c (%s)%s h=%g steps=%ld t=%.6g wall=%.4fs\n",
                 sceneLabel(opts.spec).c_str(), opts.solver,
-                std::string(sim.stepper().name()).c_str(), opts.h, sim.steps(), sim.system().time(),
-                wall);
+                std::string(sim.stepper().name()).c_str(), preconditioner.c_str(), opts.h,
+                sim.steps(), sim.system().time(), wall);
     if (!frames.png.empty()) std::printf("wrote %s\n", printable(frames.png, 1024).c_str());
     if (!frames.frames.empty()) {
       std::printf("wrote %ld frames to %s", nextFrame, printable(frames.frames, 1024).c_str());

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "a3/implicit_euler.h"
 #include "a3/mechanical_system.h"
 #include "a3/wind.h"
 #include "simple_lesson.h"
@@ -40,8 +41,10 @@ std::vector<std::string> hudStatus(const Simulation& sim, char solver, const Fra
   // The stepper's statistics where they mean something: CG iterations for implicit Euler,
   // accepted and rejected sub-steps for the adaptive RK45.
   const StepStats& st = sim.stepper().lastStep();
-  if (solver == 'i' && sim.steps() > 0)
-    lines.push_back("last step: " + std::to_string(st.linearIterations) + " CG iterations");
+  const auto* implicit = dynamic_cast<const ImplicitEuler*>(&sim.stepper());
+  if (implicit && sim.steps() > 0)
+    lines.push_back("last step: " + std::to_string(st.linearIterations) + " CG iterations (" +
+                    std::string(toString(implicit->preconditioner())) + ")");
   else if (solver == 'a' && sim.steps() > 0)
     lines.push_back("last step: " + std::to_string(st.substeps) + " sub-steps, " +
                     std::to_string(st.rejections) + " rejected");

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "a3/cloth_system.h"
+#include "a3/implicit_euler.h"
 #include "a3/mechanical_system.h"
 #include "a3/printable.h"
 #include "a3/rk45.h"
@@ -197,6 +198,10 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg, std:
   app.add_option("--tol", opts.tolArg,
                  "relative and absolute error tolerance of the adaptive solver a (0 < tol < 1, "
                  "default 1e-6)");
+  app.add_option("--preconditioner", opts.preconditionerArg,
+                 "implicit Euler's preconditioner: " + preconditionerNames() +
+                     " (default: the scene's own; multigrid on the triangle scenes from "
+                     "--size 48 on, else block-jacobi)");
 }
 
 void addRunOptions(CLI::App& app, Options& opts, bool honoured) {
@@ -261,6 +266,12 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
       opts.tol = parseFinite("--tol", opts.tolArg, expected);
       if (!(opts.tol > 0 && opts.tol < 1))
         throw BadArgument("--tol must be " + expected + "; found '" + opts.tolArg + "'");
+    }
+    if (app.count("--preconditioner")) {
+      opts.preconditioner = findPreconditioner(opts.preconditionerArg);
+      if (!opts.preconditioner)
+        throw BadArgument("--preconditioner must be one of " + preconditionerNames() + "; found '" +
+                          printable(opts.preconditionerArg, 40) + "'");
     }
     if (opts.runOptions) {
       if (app.count("--every"))
@@ -336,6 +347,8 @@ std::unique_ptr<TimeStepper> makeStepper(const Options& opts) {
   if (!stepper) throw std::invalid_argument("unknown solver");
   std::unique_ptr<TimeStepper> solver = stepper->make();
   if (auto* adaptive = dynamic_cast<RK45*>(solver.get())) adaptive->setTolerance(opts.tol);
+  if (auto* implicit = dynamic_cast<ImplicitEuler*>(solver.get()))
+    implicit->setPreconditioner(opts.preconditioner.value_or(opts.spec.preconditioner));
   return solver;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The command line both front ends share, parsed with CLI11: the solver letter and step size,
-// the scene (--system, --scene, --size, --print-scene), --tol, and the run options (--steps,
+// the scene (--system, --scene, --size, --print-scene), --tol, --preconditioner, and the run
+// options (--steps,
 // --until, --csv, --every) that a3-headless honours and the window refuses. A bad value ends
 // the program with exit status 2 and one line naming the option, what was found and what is
 // accepted.
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "a3/preconditioner.h"
 #include "a3/scene_registry.h"
 #include "a3/scene_spec.h"
 #include "a3/simulation.h"
@@ -40,8 +42,10 @@ struct Options {
   std::string csv;
   long every = 1;
   double tol = 1e-6;  ///< --tol: relative and absolute tolerance of adaptive solvers (a)
+  /// --preconditioner: implicit Euler's, for every scene; else each scene's own.
+  std::optional<Preconditioner> preconditioner;
   /// The raw text of the numeric options, converted and checked by parse.
-  std::string stepsArg, untilArg, everyArg, tolArg;
+  std::string stepsArg, untilArg, everyArg, tolArg, preconditionerArg;
 };
 
 /// Adds the shared positionals and options to app, writing into opts.
@@ -74,7 +78,8 @@ std::optional<std::string> unsuitable(char letter, double h, const SceneSpec& sp
 /// What to try after solver `letter` diverged on spec's scene: the largest stable step known
 /// for it there, and the scene's own solver and step. Empty when nothing is known.
 std::string stabilityAdvice(char letter, const SceneSpec& spec);
-/// The stepper of opts' solver, set up with its options (the tolerance of RK45).
+/// The stepper of opts' solver, set up with its options (the tolerance of RK45, implicit
+/// Euler's preconditioner: --preconditioner's, else the scene's).
 std::unique_ptr<TimeStepper> makeStepper(const Options& opts);
 
 /// The scene of opts (its system, camera, default solver); throws std::invalid_argument when

@@ -202,7 +202,7 @@ void AggregationMultigrid::build(const SymmetricBlockMatrix& A, ConstPoints x,
     Level& L = levels_[k];
     const int m = 3 * L.n;
     L.smoother.assign(9 * static_cast<std::size_t>(L.n), 0.0);
-    L.coupling.assign(3 * static_cast<std::size_t>(L.n), 0.0);
+    L.coupling.assign(6 * static_cast<std::size_t>(L.n), 0.0);
     L.position.resize(3, L.n);
     L.offset.resize(3, L.n);
     for (Eigen::VectorXd* v : {&L.r, &L.e, &L.t}) v->setZero(m);
@@ -290,26 +290,33 @@ void AggregationMultigrid::buildSmoother(int k) {
   Level& L = levels_[k];
   const SymmetricBlockMatrix& A = matrix(k);
   const std::size_t n = L.n;
-  // sqrt(w) per unknown first (in coupling's storage), then the sums (in L.t's).
+  // sqrt(w) and 1 / sqrt(w) per unknown first (in coupling's storage), then the sums (in
+  // L.t's), with products only: |A_ij(a, b)| sqrt(w_ia) / sqrt(w_jb) to row (i, a), and
+  // |A_ij(a, b)| sqrt(w_jb) / sqrt(w_ia) to row (j, b).
   double* root = L.coupling.data();
+  double* inverseRoot = root + 3 * n;
   double* sum = L.t.data();
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) {
       const double w = A.diagonal(static_cast<int>(i))(a, a);
       root[a * n + i] = w > 0.0 ? std::sqrt(w) : 1.0;
+      inverseRoot[a * n + i] = 1.0 / root[a * n + i];
       sum[a * n + i] = 0.0;
     }
   for (int s = 0; s < A.upperBlocks(); ++s) {
-    const int i = A.upperRow(s), j = A.upperColumn(s);
+    const std::size_t i = A.upperRow(s), j = A.upperColumn(s);
     const Block B = A.upper(s);
-    for (int a = 0; a < 3; ++a)
+    double column[3] = {0.0, 0.0, 0.0};  // Σ_a |A_ij(a, b)| / sqrt(w_ia)
+    for (int a = 0; a < 3; ++a) {
+      double row = 0.0;  // Σ_b |A_ij(a, b)| / sqrt(w_jb)
       for (int b = 0; b < 3; ++b) {
         const double x = std::abs(B(a, b));
-        if (x == 0.0) continue;
-        const double ratio = root[a * n + i] / root[b * n + j];
-        sum[a * n + i] += x * ratio;
-        sum[b * n + j] += x / ratio;
+        row += x * inverseRoot[b * n + j];
+        column[b] += x * inverseRoot[a * n + i];
       }
+      sum[a * n + i] += row * root[a * n + i];
+    }
+    for (int b = 0; b < 3; ++b) sum[b * n + j] += column[b] * root[b * n + j];
   }
   for (std::size_t i = 0; i < n; ++i) {
     Block M = A.diagonal(i);
@@ -438,6 +445,20 @@ void AggregationMultigrid::cycle(int k, const double* r, double* e) {
 void AggregationMultigrid::apply(const SymmetricBlockMatrix& A, const double* r, double* s) {
   fine_ = &A;
   cycle(0, r, s);
+}
+
+Eigen::MatrixXd AggregationMultigrid::smoother(int k) const {
+  const Level& L = levels_[k];
+  const int n = L.n;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+  for (int i = 0; i < n; ++i) {
+    Block inverse;
+    for (int e = 0; e < 9; ++e) inverse(e / 3, e % 3) = L.smoother[e * n + i];
+    const Block Mi = inverse.inverse();
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) M(a * n + i, c * n + i) = Mi(a, c);
+  }
+  return M;
 }
 
 Eigen::MatrixXd AggregationMultigrid::prolongation(int k) const {

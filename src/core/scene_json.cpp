@@ -519,7 +519,8 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
   SceneSpec spec;
   top.text("name", spec.name);
   top.text("description", spec.description);
-  for (const char* key : {"system", "effects", "constraints", "drift", "camera", "solver"})
+  for (const char* key :
+       {"system", "effects", "constraints", "drift", "camera", "solver", "preconditioner"})
     top.ask(key);
 
   const std::string types = "a system type: " + systemTypeNames();
@@ -558,6 +559,14 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
     spec.solver = s.get<std::string>()[0];
   }
   top.positive("step", spec.stepSize);
+  if (top.has("preconditioner")) {
+    const Json& p = root.at("preconditioner");
+    const auto found = p.is_string() ? findPreconditioner(p.get<std::string>()) : std::nullopt;
+    if (!found)
+      top.failAt("preconditioner", p,
+                 "implicit Euler's preconditioner, one of " + preconditionerNames());
+    spec.preconditioner = *found;
+  }
   top.allowOnlyAsked();
   return spec;
 }
@@ -623,6 +632,8 @@ std::string sceneToJson(const SceneSpec& spec) {
   root["camera"] = camera;
   root["solver"] = std::string(1, spec.solver);
   root["step"] = spec.stepSize;
+  if (spec.preconditioner != Preconditioner::kBlockJacobi)
+    root["preconditioner"] = std::string(toString(spec.preconditioner));
   return joinNumberArrays(root.dump(2)) + "\n";
 }
 

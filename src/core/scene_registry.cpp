@@ -262,9 +262,19 @@ SceneSpec clothOnRodsScene(const SceneOptions& o) {
 /// of stability_limits --triangles-only found, for cloth-bw, flag-bw and drape-bw, e 1.88e-4,
 /// 1.93e-4, 1.88e-4; t 1.88e-4, 1.93e-4, 1.87e-4; r 2.62e-4, 2.67e-4, 2.60e-4; v 1.89e-4,
 /// 1.92e-4, 1.90e-4.
+/// Its sheet is stiff: block Jacobi's iterations grow with n (21, 54 and 114 a step hanging at
+/// n = 15, 33 and 64) where multigrid's hardly do (7, 10, 16), but a multigrid iteration costs
+/// five or six of block Jacobi's. Measured side by side (a3-cloth-models, hanging and
+/// swinging), multigrid's step took 1.41 times block Jacobi's at n = 15, 1.00 times at 33 and
+/// 0.88 times at 64 (0.73 to 0.81 times at 64 and 128 falling): the scenes take it from
+/// n = kMultigridFrom on.
+constexpr int kMultigridFrom = 48;
+
 void stepAsTriangles(SceneSpec& s, int n) {
   s.solver = 'i';
   s.stepSize = 1.0 / 60.0;
+  s.preconditioner =
+      n >= kMultigridFrom ? Preconditioner::kMultigrid : Preconditioner::kBlockJacobi;
   s.stableSteps.clear();
   if (n == 15) s.stableSteps = {{'e', 1.85e-4}, {'t', 1.85e-4}, {'r', 2.55e-4}, {'v', 1.85e-4}};
 }

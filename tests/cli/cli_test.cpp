@@ -63,6 +63,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"EveryZero", "r --steps 3 --every 0", "--every 0 is not positive"},
         BadCase{"UnwritableCsv", "r --steps 3 --csv /nonexistent-dir/out.csv",
                 "cannot write CSV file '/nonexistent-dir/out.csv'"},
+        BadCase{"UnknownPreconditioner", "i --steps 1 --preconditioner ilu",
+                "--preconditioner must be one of block-jacobi, multigrid; found 'ilu'"},
+        BadCase{"EmptyPreconditioner", "i --steps 1 --preconditioner ''", "--preconditioner"},
         BadCase{"UnknownOption", "r --frobnicate", "frobnicate"}),
     [](const auto& info) { return std::string(info.param.label); });
 
@@ -184,6 +187,48 @@ TEST(CliStability, StiffClothRunsUnderImplicitEulerAtAFrameStep) {
   const Result r = run("i 0.0333333333333333 --system stiff-cloth --until 20");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+}
+
+// Implicit Euler's preconditioner: the scene's own (multigrid on the triangle scenes from
+// n = 48, as their printed scene says, and block Jacobi below and elsewhere), unless
+// --preconditioner says otherwise; named in the summary line.
+TEST(Cli, ImplicitEulerUsesTheScenesPreconditionerUnlessToldOtherwise) {
+  struct Case {
+    std::string args, says;
+  } cases[] = {
+      {"i --system cloth --steps 3", "preconditioner=block-jacobi"},
+      {"i --system cloth-bw --steps 3", "preconditioner=block-jacobi"},
+      {"i --system cloth-bw --size 48 --steps 3", "preconditioner=multigrid"},
+      {"i --system flag-bw --size 48 --steps 3", "preconditioner=multigrid"},
+      {"i --system cloth-bw --size 48 --steps 3 --preconditioner block-jacobi",
+       "preconditioner=block-jacobi"},
+      {"i --system cloth-bw --steps 3 --preconditioner multigrid", "preconditioner=multigrid"},
+      {"i --system cloth --steps 3 --preconditioner multigrid", "preconditioner=multigrid"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    ASSERT_EQ(r.status, 0) << c.args << ": " << r.out;
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << ": " << r.out;
+  }
+  // A scene file's own, read back from the printed scene.
+  const std::string path = tmp("cloth-bw-48.json");
+  const Result printed = run("i --system cloth-bw --size 48 --print-scene");
+  ASSERT_EQ(printed.status, 0) << printed.out;
+  EXPECT_NE(printed.out.find("\"preconditioner\": \"multigrid\""), std::string::npos)
+      << printed.out;
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(printed.out.c_str(), f);
+    std::fclose(f);
+  }
+  const Result fromFile = run("i --scene " + path + " --steps 3");
+  ASSERT_EQ(fromFile.status, 0) << fromFile.out;
+  EXPECT_NE(fromFile.out.find("preconditioner=multigrid"), std::string::npos) << fromFile.out;
+  // Only implicit Euler has one: another solver's line names none, and takes the option.
+  const Result rk4 = run("r --system cloth --steps 3 --preconditioner multigrid");
+  ASSERT_EQ(rk4.status, 0) << rk4.out;
+  EXPECT_EQ(rk4.out.find("preconditioner="), std::string::npos) << rk4.out;
 }
 
 }  // namespace

@@ -80,6 +80,17 @@ ClothSystem swingingCloth(int n) {
   return cloth;
 }
 
+// A cloth of n x n a moment into its fall, its implicit matrix at step h, and the hierarchy
+// built on it.
+struct Hierarchy {
+  ClothSystem cloth;
+  ImplicitMatrix im;
+  AggregationMultigrid mg;
+  Hierarchy(int n, double h, bool pinThePins) : cloth(swingingCloth(n)), im(cloth, h, pinThePins) {
+    mg.build(im.A, positions(cloth.state()), im.pinned);
+  }
+};
+
 // CG from zero on A x = b to ||r|| <= tol ||b||, preconditioned by `mg` (or by block
 // Jacobi when mg is null); returns the iterations.
 int iterationsToSolve(const SymmetricBlockMatrix& A, AggregationMultigrid* mg,
@@ -121,10 +132,8 @@ int iterationsToSolve(const SymmetricBlockMatrix& A, AggregationMultigrid* mg,
 }
 
 TEST(AggregationMultigrid, CoarseMatricesArePtAPOfSmallAggregatesWithRigidModes) {
-  ClothSystem cloth = swingingCloth(12);
-  ImplicitMatrix im(cloth, 1.0 / 60, true);
-  AggregationMultigrid mg;
-  mg.build(im.A, positions(cloth.state()), im.pinned);
+  Hierarchy built(12, 1.0 / 60, true);
+  auto& [cloth, im, mg] = built;
   ASSERT_GE(mg.levels(), 2);
   for (int level = 0; level + 1 < mg.levels(); ++level) {
     const SymmetricBlockMatrix& fine = level == 0 ? im.A : mg.coarseMatrix(level);
@@ -182,10 +191,8 @@ TEST(AggregationMultigrid, CoarseMatricesArePtAPOfSmallAggregatesWithRigidModes)
 
 TEST(AggregationMultigrid, SolvesASmallSystemExactly) {
   // 5 x 5 = 25 particles <= kDense: one level, a dense factorization.
-  ClothSystem cloth = swingingCloth(5);
-  ImplicitMatrix im(cloth, 1.0 / 60, true);
-  AggregationMultigrid mg;
-  mg.build(im.A, positions(cloth.state()), im.pinned);
+  Hierarchy built(5, 1.0 / 60, true);
+  auto& [cloth, im, mg] = built;
   ASSERT_EQ(mg.levels(), 1);
   const int m = 3 * im.A.blockRows();
   const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(m, -1.0, 2.0);
@@ -196,10 +203,8 @@ TEST(AggregationMultigrid, SolvesASmallSystemExactly) {
 }
 
 TEST(AggregationMultigrid, IsTheIdentityOnPinsAndSymmetricPositiveDefinite) {
-  ClothSystem cloth = swingingCloth(10);
-  ImplicitMatrix im(cloth, 1.0 / 60, true);
-  AggregationMultigrid mg;
-  mg.build(im.A, positions(cloth.state()), im.pinned);
+  Hierarchy built(10, 1.0 / 60, true);
+  auto& [cloth, im, mg] = built;
   const int n = im.A.blockRows(), m = 3 * n;
   Eigen::VectorXd r = Eigen::VectorXd::Random(m), s(m);
   mg.apply(im.A, r.data(), s.data());
@@ -218,28 +223,35 @@ TEST(AggregationMultigrid, IsTheIdentityOnPinsAndSymmetricPositiveDefinite) {
 }
 
 TEST(AggregationMultigrid, TheL1SmootherDominatesTheMatrix) {
-  // M - A is positive semidefinite for M_i = A_ii + (Σ_j ||A_ij||_F sqrt(w_i / w_j)) I,
-  // w = tr A_ii; checked densely.
-  ClothSystem cloth = swingingCloth(8);
-  ImplicitMatrix im(cloth, 1.0 / 30, false);
-  const Eigen::MatrixXd A = componentMajor(im.A);
-  const int n = im.A.blockRows();
-  Eigen::VectorXd coupling = Eigen::VectorXd::Zero(n);
-  for (int s = 0; s < im.A.upperBlocks(); ++s) {
-    const int i = im.A.upperRow(s), j = im.A.upperColumn(s);
-    const double ratio = std::sqrt(im.A.diagonal(i).trace() / im.A.diagonal(j).trace());
-    coupling[i] += im.A.upper(s).norm() * ratio;
-    coupling[j] += im.A.upper(s).norm() / ratio;
+  // The smoother's M - A is positive semidefinite on every level (so the sweep converges for
+  // any such A), checked densely on the M the hierarchy built, and M is no larger than the
+  // scaled l1 bound needs: its diagonal blocks are A's with c_ia added on the diagonal,
+  // c_ia = Σ_{j≠i} Σ_b |A_ij(a, b)| sqrt(A_ii(a, a) / A_jj(b, b)).
+  Hierarchy built(16, 1.0 / 30, false);
+  auto& [cloth, im, mg] = built;
+  ASSERT_GE(mg.levels(), 2);
+  for (int level = 0; level < 2; ++level) {
+    const SymmetricBlockMatrix& A = level == 0 ? im.A : mg.coarseMatrix(level);
+    const Eigen::MatrixXd dense = componentMajor(A);
+    const Eigen::MatrixXd M = mg.smoother(level);
+    const int n = A.blockRows();
+    ASSERT_EQ(M.rows(), 3 * n);
+    Eigen::MatrixXd bound = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) {
+        for (int c = 0; c < 3; ++c) bound(a * n + i, c * n + i) = dense(a * n + i, c * n + i);
+        for (int j = 0; j < n; ++j)
+          for (int b = 0; b < 3; ++b)
+            if (j != i && dense(b * n + j, b * n + j) > 0)
+              bound(a * n + i, a * n + i) +=
+                  std::abs(dense(a * n + i, b * n + j)) *
+                  std::sqrt(dense(a * n + i, a * n + i) / dense(b * n + j, b * n + j));
+      }
+    EXPECT_LT((M - bound).norm(), 1e-9 * bound.norm()) << "level " << level;
+    const Eigen::VectorXd eigenvalues =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M - dense).eigenvalues();
+    EXPECT_GE(eigenvalues.minCoeff(), -1e-12 * M.norm()) << "level " << level;
   }
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(3 * n, 3 * n);
-  for (int i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) {
-      for (int c = 0; c < 3; ++c) M(a * n + i, c * n + i) = A(a * n + i, c * n + i);
-      M(a * n + i, a * n + i) += coupling[i];
-    }
-  const Eigen::VectorXd eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M - A).eigenvalues();
-  EXPECT_GE(eigenvalues.minCoeff(), -1e-12 * M.norm());
 }
 
 TEST(AggregationMultigrid, IterationsGrowFarMoreSlowlyWithTheGridThanBlockJacobis) {
@@ -249,6 +261,10 @@ TEST(AggregationMultigrid, IterationsGrowFarMoreSlowlyWithTheGridThanBlockJacobi
   // Multigrid's coarse levels remove the smooth error that makes the condition number grow;
   // what is left grows about 1.5 times per doubling of n here (17, 27, 43, 58 when this was
   // written), against block Jacobi's 2 (34, 71, 146, 300).
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "CG on a 128 x 128 cloth, 40 s under the sanitizers: the other tests of this "
+                  "file run the same code there";
+#endif
   std::vector<int> jacobi, multigrid;
   for (int side : {16, 32, 64, 128}) {
     ClothSystem cloth = swingingCloth(side);

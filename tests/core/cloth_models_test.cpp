@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "a3/cloth_system.h"
 #include "a3/implicit_euler.h"
@@ -110,13 +111,16 @@ ClothParams clipped(ClothParams p) {
 }
 
 // The centre particle's sag below the pins after the cloth has come to rest (implicit Euler at
-// h = 1/30, 6 s: the sag then changes by less than 1e-5), and the triangles' mean strain along
-// u and v then (0 without triangles).
+// h = 1/30 with the multigrid preconditioner, 6 s: the sag is then within 1e-6 of its value
+// after 12 s at n = 65), and the triangles' mean strain along u and v then (0 without
+// triangles).
 struct Rest {
   double sag, meanStrain;
 };
 Rest atRest(const ClothParams& p) {
-  Simulation sim(std::make_unique<ClothSystem>(p), std::make_unique<ImplicitEuler>(), 1.0 / 30.0);
+  auto stepper = std::make_unique<ImplicitEuler>();
+  stepper->setPreconditioner(Preconditioner::kMultigrid);
+  Simulation sim(std::make_unique<ClothSystem>(p), std::move(stepper), 1.0 / 30.0);
   sim.advance(180);
   const ClothSystem& cloth = static_cast<const ClothSystem&>(sim.system());
   const ConstPoints x = positions(cloth.state());
@@ -128,34 +132,48 @@ Rest atRest(const ClothParams& p) {
   return {p.origin.y() - x(1, cloth.indexOf(p.n / 2, p.n / 2)), mean};
 }
 
-// The same sheet at n = 9, 17, 33 (spacings 1/4, 1/8, 1/16): the triangle model's
-// parameters are physical, so the mean strain is the same at every n and the resting sag
-// converges; measured, each difference of the sag is about 0.6 times the one before (1.0138,
-// 1.0155, 1.0166 below the pins: the ends of the clips concentrate the strain as r^(-1/2),
-// which slows the convergence below linear). The spring cloth's sag (with its strain limit)
-// moves further at each refinement instead.
+// The same sheet at n = 9, 17, 33, 65 (spacings 1/4 to 1/32): the triangle model's parameters
+// are physical, so the mean strain is the same at every n and the resting sag converges. Linear
+// elements converge linearly or better on a smooth problem (each difference half the one
+// before); the ends of the clips concentrate the strain as r^(-1/2), which slows the rate on
+// coarse grids, and it approaches linear as the grid is refined: measured, the sag is 1.01379,
+// 1.01554, 1.01660, 1.01720 below the pins, each difference 0.60 and then 0.57 times the one
+// before. The spring cloth's sag (with its strain limit) moves further at each refinement
+// instead.
 TEST(ClothModels, HangingShapeConvergesWithTheGridForTrianglesNotForSprings) {
 #if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "six cloths up to 33 x 33 brought to rest: optimized, unsanitized builds";
+  GTEST_SKIP() << "eight cloths up to 65 x 65 brought to rest: optimized, unsanitized builds";
 #endif
-  Rest tri[3];
-  double spr[3];
-  for (int k = 0; k < 3; ++k) {
+  constexpr int kGrids = 4;
+  Rest tri[kGrids];
+  double spr[kGrids];
+  for (int k = 0; k < kGrids; ++k) {
     const int n = (8 << k) + 1;
     tri[k] = atRest(clipped(triangleCloth(n)));
     ClothParams springs;
     springs.n = n;
     spr[k] = atRest(clipped(springs)).sag;
   }
-  const double d1 = tri[1].sag - tri[0].sag, d2 = tri[2].sag - tri[1].sag;
-  EXPECT_LE(std::abs(d2), 0.7 * std::abs(d1))
-      << tri[0].sag << " " << tri[1].sag << " " << tri[2].sag;
+  const auto sags = [](const auto& v, auto sag) {
+    std::string s;
+    for (const auto& r : v) s += " " + std::to_string(sag(r));
+    return s;
+  };
+  const std::string triSags = sags(tri, [](const Rest& r) { return r.sag; });
+  double ratio[kGrids - 2];
+  for (int k = 0; k + 2 < kGrids; ++k)
+    ratio[k] = std::abs(tri[k + 2].sag - tri[k + 1].sag) / std::abs(tri[k + 1].sag - tri[k].sag);
+  // Converging, faster on finer grids, and within a fifth of linear on the finest.
+  EXPECT_LE(ratio[0], 0.65) << triSags;
+  EXPECT_LT(ratio[1], ratio[0]) << triSags;
+  EXPECT_LE(ratio[1], 0.6) << triSags;
   EXPECT_GT(tri[0].meanStrain, 1e-4);
-  for (int k = 1; k < 3; ++k)
+  for (int k = 1; k < kGrids; ++k)
     EXPECT_NEAR(tri[k].meanStrain, tri[0].meanStrain, 0.05 * tri[0].meanStrain)
         << "n = " << (8 << k) + 1;
-  EXPECT_GT(std::abs(spr[2] - spr[1]), std::abs(spr[1] - spr[0]))
-      << spr[0] << " " << spr[1] << " " << spr[2];
+  const std::string springSags = sags(spr, [](double s) { return s; });
+  for (int k = 0; k + 2 < kGrids; ++k)
+    EXPECT_GT(std::abs(spr[k + 2] - spr[k + 1]), std::abs(spr[k + 1] - spr[k])) << springSags;
 }
 
 }  // namespace

@@ -48,6 +48,27 @@ TEST_P(EveryScene, PrintThenParseGivesTheSameSceneAndABitIdenticalTrajectory) {
   EXPECT_EQ(a, b);  // exactly, not approximately
 }
 
+// Implicit Euler's preconditioner: written only when not block Jacobi, read back as written;
+// the triangle scenes take multigrid from n = 48 on.
+TEST(SceneJson, PreconditionerRoundTripsAndIsBlockJacobiWhenAbsent) {
+  EXPECT_EQ(parseScene(R"({"system": {"type": "cloth"}})", "bare").preconditioner,
+            Preconditioner::kBlockJacobi);
+  SceneOptions small, large;
+  small.clothSize = 47;
+  large.clothSize = 48;
+  for (const char* name : {"cloth-bw", "flag-bw", "drape-bw"}) {
+    const SceneSpec below = findScene(name)->spec(small);
+    EXPECT_EQ(below.preconditioner, Preconditioner::kBlockJacobi) << name;
+    EXPECT_EQ(sceneToJson(below).find("preconditioner"), std::string::npos) << name;
+    const SceneSpec above = findScene(name)->spec(large);
+    EXPECT_EQ(above.preconditioner, Preconditioner::kMultigrid) << name;
+    const std::string json = sceneToJson(above);
+    EXPECT_NE(json.find("\"preconditioner\": \"multigrid\""), std::string::npos) << json;
+    EXPECT_EQ(parseScene(json, name).preconditioner, Preconditioner::kMultigrid) << name;
+  }
+  EXPECT_EQ(findScene("cloth")->spec(large).preconditioner, Preconditioner::kBlockJacobi);
+}
+
 TEST_P(EveryScene, ShippedFileIsTheBuiltInScene) {
   const std::string path = std::string(A3_SOURCE_DIR) + "/scenes/" + GetParam() + ".json";
   const SceneSpec file = loadSceneFile(path);
@@ -168,6 +189,13 @@ INSTANTIATE_TEST_SUITE_P(
                  "effects[0].direction: found [0,0,0], expected a non-zero direction"},
         BadScene{"BadSolver", R"({"system": {"type": "cloth"}, "solver": "z"})",
                  "solver: found \"z\", expected a solver letter: e (Euler)"},
+        BadScene{"UnknownPreconditioner",
+                 R"({"system": {"type": "cloth"}, "preconditioner": "ilu"})",
+                 "preconditioner: found \"ilu\", expected implicit Euler's preconditioner, one "
+                 "of block-jacobi, multigrid"},
+        BadScene{"PreconditionerNotAString",
+                 R"({"system": {"type": "cloth"}, "preconditioner": 2})",
+                 "preconditioner: found 2, expected implicit Euler's preconditioner"},
         BadScene{"ZeroStep", R"({"system": {"type": "cloth"}, "step": 0})",
                  "step: found 0, expected a finite number > 0"},
         BadScene{"BadCamera", R"({"system": {"type": "cloth"}, "camera": {"fovy": 200}})",
