@@ -5,7 +5,8 @@
 // (docs/work-precision/cloth-models.md, quoted by docs/cloth-models.md), with the triangles' cost
 // as a multiple of the springs' measured in the same run. Every model is stepped by implicit Euler
 // at the same step, on one thread, the models of one size in lockstep; the cost is processor
-// time. The triangles run with both preconditioners (multigrid is the cloth-bw scenes').
+// time. The triangles run with both preconditioners (the cloth-bw scenes take multigrid from
+// n = 48 on).
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
