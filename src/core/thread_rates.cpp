@@ -16,6 +16,9 @@ constexpr long kMaxSplitProbe = 1024;
 constexpr int kBurst = 16;
 // Splitting is judged on the mean of this many split evaluations: a busy machine makes some
 // of them wait a scheduler slice for a core, and only the mean says whether splitting pays.
+// A window or a burst whose sum already exceeds what its mean may be to win ends at once:
+// whatever its remaining samples, it has lost (on a busy machine, after a few evaluations
+// instead of all of them, which in a short run are a large share of it).
 constexpr int kWindow = 16;
 // The first four evaluations: serial and split, each kind once cold (the plan built, the
 // helpers' scratch sized: not timed) and once timed.
@@ -66,10 +69,14 @@ void ThreadRates::record(Choice c, double seconds) {
   if (now < kWarmUp) {
     splitSeconds_.store(seconds, kRelaxed);
   } else {
-    // Split evaluations are judged by the window (or the burst): the mean of its times.
+    // Split evaluations are judged by the window (or the burst): the mean of its times. It
+    // wins with a mean below `allowed`; a sum beyond full × allowed has lost already.
     const int count = windowCount_.load(kRelaxed) + 1;
     const double sum = windowSeconds_.load(kRelaxed) + seconds;
-    if (count < (splitting ? kWindow : kBurst)) {
+    const int full = splitting ? kWindow : kBurst;
+    const double allowed = (splitting ? 1.0 : kSplitGain) * serialSeconds_.load(kRelaxed);
+    const bool lost = allowed > 0.0 && sum > full * allowed;
+    if (count < full && !lost) {
       windowCount_.store(count, kRelaxed);
       windowSeconds_.store(sum, kRelaxed);
       return;

@@ -69,17 +69,37 @@ TEST(ThreadChoice, StopsSplittingWhenItIsSlowerAndSamplesItAtGrowingIntervals) {
   ASSERT_GE(splits.size(), 6u);
   EXPECT_EQ(splits[0], 1);
   EXPECT_EQ(splits[1], 3);
-  // Then bursts of 16 split evaluations, 16, 32, … evaluations after the last split one, at
-  // most 1024.
+  // Then bursts of split evaluations, 16, 32, … evaluations after the last split one, at
+  // most 1024. A burst of 16 wins with a mean below 0.9 of the serial time, so it has lost
+  // once its sum exceeds 16 × 0.9 × 1 ms: after 5 evaluations of 3 ms, where it ends.
+  constexpr size_t kLost = 5;
   long gap = 8, last = 3;
-  for (size_t k = 2; k < splits.size(); k += 16) {
+  for (size_t k = 2; k < splits.size(); k += kLost) {
     gap = std::min(2 * gap, 1024L);
     EXPECT_EQ(splits[k] - last, gap) << k;
-    ASSERT_LE(k + 16, splits.size());
-    EXPECT_EQ(splits[k + 15], splits[k] + 15) << k;
-    last = splits[k + 15];
+    ASSERT_LE(k + kLost, splits.size());
+    EXPECT_EQ(splits[k + kLost - 1], splits[k] + long(kLost) - 1) << k;
+    if (k + kLost < splits.size()) {
+      EXPECT_GT(splits[k + kLost], splits[k] + long(kLost)) << k;
+    }
+    last = splits[k + kLost - 1];
   }
-  EXPECT_LE(splits.size(), 2u + 16 * 9);
+  EXPECT_LE(splits.size(), 2u + kLost * 9);
+}
+
+TEST(ThreadChoice, AWindowThatHasLostEndsAtOnce) {
+  // Splitting pays in the warm-up and is kept; then every split takes 3 ms against 1 ms
+  // serial. The window of 16 loses once its sum exceeds 16 × 1 ms: after 6 evaluations
+  // (4 to 9), not 16; the next split one is a burst 32 evaluations later.
+  ThreadRates rates;
+  long index = 0;
+  run(rates, 4, 0.5e-3, 1e-3, index);
+  ASSERT_TRUE(rates.splitting());
+  const std::vector<long> splits = run(rates, 60, 3e-3, 1e-3, index);
+  EXPECT_FALSE(rates.splitting());
+  ASSERT_GE(splits.size(), 7u);
+  for (long k = 0; k < 6; ++k) EXPECT_EQ(splits[k], 4 + k);
+  EXPECT_EQ(splits[6], 9 + 32);
 }
 
 TEST(ThreadChoice, SplitsAgainWhenTheMachineIsFree) {
