@@ -107,10 +107,16 @@ void ForceJacobian::addPairDv(int i, int j, const Eigen::Matrix3d& D) {
       recorded_.push_back({a, b, true});
     return;
   }
-  addDv(i, i, D);
-  addDv(j, j, D);
-  addDv(i, j, -D);
-  addDv(j, i, -D);
+  const int ij = slot(i, j);  // recorded with its mirror (j, i)
+  const int ji = mirror_[ij] >= 0 ? mirror_[ij] : slot(j, i);
+  for (const int k : {diagonal_[i], diagonal_[j], ij, ji})
+    if (dvSlot_[k] < 0)
+      throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " +
+                             std::to_string(j) + ") has no recorded velocity part");
+  dv_[dvSlot_[diagonal_[i]]] += D;
+  dv_[dvSlot_[diagonal_[j]]] += D;
+  dv_[dvSlot_[ij]] -= D;
+  dv_[dvSlot_[ji]] -= D;
 }
 
 void ForceJacobian::addSymmetric(int i, int j, const Eigen::Matrix3d& K, const Eigen::Matrix3d* D) {

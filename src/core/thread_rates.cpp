@@ -26,6 +26,12 @@ constexpr long kWarmUp = 4;
 // A split must take less than this share of the serial time to be taken up again: a split
 // that only just wins is not worth the risk of a busy machine.
 constexpr double kSplitGain = 0.9;
+
+// The largest mean split time that wins: T_serial while splitting, kSplitGain T_serial to split
+// again. The window's early end and its decision both judge by it.
+double allowedMean(bool splitting, double serial) {
+  return (splitting ? 1.0 : kSplitGain) * serial;
+}
 }  // namespace
 
 ThreadRates::Choice ThreadRates::choose(int threads) {
@@ -70,11 +76,11 @@ void ThreadRates::record(Choice c, double seconds) {
     splitSeconds_.store(seconds, kRelaxed);
   } else {
     // Split evaluations are judged by the window (or the burst): the mean of its times. It
-    // wins with a mean below `allowed`; a sum beyond full × allowed has lost already.
+    // wins with a mean of at most `allowed`; a sum beyond full × allowed has lost already.
     const int count = windowCount_.load(kRelaxed) + 1;
     const double sum = windowSeconds_.load(kRelaxed) + seconds;
     const int full = splitting ? kWindow : kBurst;
-    const double allowed = (splitting ? 1.0 : kSplitGain) * serialSeconds_.load(kRelaxed);
+    const double allowed = allowedMean(splitting, serialSeconds_.load(kRelaxed));
     const bool lost = allowed > 0.0 && sum > full * allowed;
     if (count < full && !lost) {
       windowCount_.store(count, kRelaxed);
@@ -88,7 +94,7 @@ void ThreadRates::record(Choice c, double seconds) {
   const double split = splitSeconds_.load(kRelaxed), serial = serialSeconds_.load(kRelaxed);
   if (!(serial > 0.0)) return;
   const long interval = probeInterval_.load(kRelaxed);
-  if (splitting ? split > serial : !(split < kSplitGain * serial)) {
+  if (!(split <= allowedMean(splitting, serial))) {
     // Splitting does not pay: stop (or stay stopped), and sample it later than last time.
     const long longer =
         splitting && now < kWarmUp ? kMinSplitProbe : std::min(2 * interval, kMaxSplitProbe);

@@ -70,7 +70,7 @@ TEST(ThreadChoice, StopsSplittingWhenItIsSlowerAndSamplesItAtGrowingIntervals) {
   EXPECT_EQ(splits[0], 1);
   EXPECT_EQ(splits[1], 3);
   // Then bursts of split evaluations, 16, 32, … evaluations after the last split one, at
-  // most 1024. A burst of 16 wins with a mean below 0.9 of the serial time, so it has lost
+  // most 1024. A burst of 16 wins with a mean of at most 0.9 times the serial time, so it has lost
   // once its sum exceeds 16 × 0.9 × 1 ms: after 5 evaluations of 3 ms, where it ends.
   constexpr size_t kLost = 5;
   long gap = 8, last = 3;
