@@ -64,6 +64,7 @@ bench: deps
 	  --benchmark_report_aggregates_only=true --benchmark_color=false \
 	  --benchmark_out=docs/work-precision/self-collision.txt --benchmark_out_format=console
 	$(BUILD)/bench/a3-cloth-models --out docs/work-precision/cloth-models.md
+	$(BUILD)/bench/a3-cloth-convergence --out docs/work-precision/cloth-convergence.md
 	@if [ -x $(BULLET_PEER) ]; then \
 	  echo "$(BULLET_PEER) --out docs/work-precision/bullet.md"; \
 	  $(BULLET_PEER) --out docs/work-precision/bullet.md; \

@@ -15,6 +15,11 @@ target_link_libraries(a3-constraint-drift PRIVATE a3_core CLI11::CLI11)
 add_executable(a3-cloth-models cloth_models.cpp)
 target_link_libraries(a3-cloth-models PRIVATE a3_core CLI11::CLI11)
 
+# The hanging cloth's shape as the grid is refined, triangles against springs
+# (docs/cloth-models.md).
+add_executable(a3-cloth-convergence cloth_convergence.cpp)
+target_link_libraries(a3-cloth-convergence PRIVATE a3_core CLI11::CLI11)
+
 # One executable per micro_*.cpp: a3-micro-<name>.
 file(GLOB A3_MICRO_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro_*.cpp)
 foreach(source ${A3_MICRO_BENCHMARKS})

@@ -73,6 +73,12 @@ struct ClothParams {
 /// sheet of the cloth-bw scenes.
 ClothParams withTriangles(ClothParams p);
 
+/// Cloth p pinned, instead of at two corner particles, along `length` of row 0 from each corner
+/// (every particle of row 0 within it): clips of a fixed physical size. A single pinned
+/// particle is a point load, under which a continuous sheet's strain, and so its sag, grows
+/// without bound as the grid is refined; a clip's load is spread the same at every n.
+ClothParams clippedAtCorners(ClothParams p, double length);
+
 /// An n×n mass-spring cloth: structural (2n(n-1)), shear (2(n-1)²) and flex (2n(n-2)) springs
 /// whose rest lengths are their initial lengths (times restLengthScale); by default the two
 /// corners of row 0 are pinned. A spring kind of stiffness 0, zero gravity, zero drag, zero

@@ -32,6 +32,16 @@ ClothParams withTriangles(ClothParams p) {
   return p;
 }
 
+ClothParams clippedAtCorners(ClothParams p, double length) {
+  const double spacing = p.width / (p.n - 1);
+  std::vector<std::array<int, 2>> pins;
+  for (int j = 0; j < p.n; ++j)
+    if (j * spacing <= length + 1e-9 || (p.n - 1 - j) * spacing <= length + 1e-9)
+      pins.push_back({0, j});
+  p.pins = pins;
+  return p;
+}
+
 std::vector<std::array<int, 2>> ClothParams::effectivePins() const {
   if (pins) return *pins;
   return {{0, 0}, {0, n - 1}};

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "a3/cloth_system.h"
 #include "a3/implicit_euler.h"
@@ -97,17 +99,17 @@ TEST(ClothModels, StiffStretchIsStableUnderImplicitEulerAtLargeSteps) {
   EXPECT_LT(positions(cloth.state())(1, cloth.indexOf(7, 7)), 0.5);
 }
 
-// Pinned along 0.25 of row 0 at each corner (a clip of fixed physical size: a single pinned
-// particle is a point load, under which a continuous sheet's strain, and so its sag, grows
-// without bound as the grid is refined).
-ClothParams clipped(ClothParams p) {
-  const double spacing = p.width / (p.n - 1);
-  std::vector<std::array<int, 2>> pins;
-  for (int j = 0; j < p.n; ++j)
-    if (j * spacing <= 0.25 + 1e-9 || (p.n - 1 - j) * spacing <= 0.25 + 1e-9)
-      pins.push_back({0, j});
-  p.pins = pins;
-  return p;
+// Pinned along 0.25 of row 0 at each corner (a3/cloth_system.h: clips of a fixed size).
+ClothParams clipped(const ClothParams& p) { return clippedAtCorners(p, 0.25); }
+
+TEST(ClothModels, ClipsPinRowZeroWithinTheirLengthOfEachCorner) {
+  using Pins = std::vector<std::array<int, 2>>;
+  ClothParams p;
+  p.n = 9;  // spacing 0.25
+  EXPECT_EQ(clipped(p).effectivePins(), (Pins{{0, 0}, {0, 1}, {0, 7}, {0, 8}}));
+  p.n = 17;  // spacing 0.125
+  EXPECT_EQ(clipped(p).effectivePins(), (Pins{{0, 0}, {0, 1}, {0, 2}, {0, 14}, {0, 15}, {0, 16}}));
+  EXPECT_EQ(clippedAtCorners(p, 0).effectivePins(), (Pins{{0, 0}, {0, 16}}));
 }
 
 // The centre particle's sag below the pins after the cloth has come to rest (implicit Euler at
