@@ -11,6 +11,7 @@
 #include "a3/force_jacobian.h"
 #include "a3/preconditioner.h"
 #include "a3/symmetric_block_matrix.h"
+#include "a3/thread_rates.h"
 #include "a3/time_stepper.h"
 
 namespace a3 {
@@ -24,7 +25,8 @@ class MechanicalSystem;
 /// triangle of 3×3 blocks) whose pattern is built once per structure of the system
 /// (MechanicalSystem::id and structureVersion) and refilled each step; Δv is found by conjugate
 /// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
-/// warm-started from the best combination of the last steps' Δv (setWarmStartHistory). Pinned
+/// warm-started from the best combination of the last steps' Δv (setWarmStartHistory), its
+/// passes split over threads where that pays (solveThreads). Pinned
 /// particles are eliminated exactly: their Δv is the one their prescribed trajectory gives,
 /// their rows and columns become identity and move to the right-hand side. Works only on a
 /// MechanicalSystem; takeStep throws std::invalid_argument on any other system, and on one with
@@ -64,6 +66,10 @@ class ImplicitEuler final : public TimeStepper {
   Preconditioner preconditioner() const { return preconditioner_; }
   /// The multigrid hierarchy of the last step (empty before one under kMultigrid).
   const AggregationMultigrid& multigrid() const { return multigrid_; }
+  /// Threads the last step's conjugate gradients ran on (1 below 2,400 particles, or when
+  /// splitting was measured not to pay: a3/thread_rates.h). The cycle of the multigrid
+  /// preconditioner runs on the calling thread. Any thread count gives the same bits.
+  int solveThreads() const { return solveThreads_; }
 
  private:
   void rebuildPattern(const MechanicalSystem& ms);
@@ -91,6 +97,11 @@ class ImplicitEuler final : public TimeStepper {
   Eigen::VectorXd last_[kHistory], lastA_[kHistory];
   int history_ = 0;
   double historyEnd_ = 0.0, historyStep_ = 0.0;
+  // The solve's sums per block of particles (implicit_euler.cpp), its threads for this step
+  // and whether splitting it pays.
+  std::vector<double> pqPart_, rrPart_, rsPart_;
+  int solveThreads_ = 1;
+  ThreadRates solveRates_;
   Eigen::VectorXd blockInverse_;  // block Jacobi: A_ii⁻¹, entry (a, c) at (3a + c) n + i
   AggregationMultigrid multigrid_;
   bool multigridBuilt_ = false;  // for the current pattern

@@ -50,7 +50,10 @@ class SymmetricBlockMatrix {
   int upperColumn(int slot) const { return upperColumn_[slot]; }
 
   /// q = A p for component-major vectors of 3n; p and q must not overlap.
-  void multiply(const double* p, double* q) const;
+  void multiply(const double* p, double* q) const { multiply(p, q, 0, n_); }
+  /// Rows [begin, end) of q = A p (q's other rows untouched): each entry the same bits as
+  /// multiply() gives it, so ranges may run on different threads at once.
+  void multiply(const double* p, double* q, int begin, int end) const;
 
   /// Both triangles as a dense matrix in particle-major order (row 3i + a), for tests.
   Eigen::MatrixXd toDense() const;
@@ -65,7 +68,7 @@ class SymmetricBlockMatrix {
   // q = A p row by row, for a pattern without long runs (the coarse levels of
   // AggregationMultigrid): row i's upper slots rowEntry_[rowStart_[i] … rowStart_[i+1]),
   // those stored at (i, j) before rowSplit_[i], those stored at (j, i) from there.
-  void multiplyByRows(const double* p, double* q) const;
+  void multiplyByRows(const double* p, double* q, int begin, int end) const;
   // Where entry e = 3a + c of upper slot s is: entry-major for the runs, block-major by rows.
   std::size_t upperIndex(int e, int s) const {
     return byRows_ ? 9 * static_cast<std::size_t>(s) + e : e * upperRow_.size() + s;

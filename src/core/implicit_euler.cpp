@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,6 +11,8 @@
 
 #include "a3/kernel_clones.h"
 #include "a3/mechanical_system.h"
+#include "a3/parallel.h"
+#include "helper_threads.h"
 
 namespace a3 {
 
@@ -62,10 +65,10 @@ A3_KERNEL_BODY void stepDirectionBody(double beta, const double* __restrict s, d
 }
 A3_KERNEL_CLONES(stepDirection, stepDirectionBody)
 
-// s_i = P_i⁻¹ r_i for particle i, with P_i⁻¹ the inverse of A's diagonal block i, entry (a, c)
-// at P[(3a + c) n + i]; vectors component-major. Returns r·s.
+// s_i = P_i⁻¹ r_i for particles i in [begin, end), with P_i⁻¹ the inverse of A's diagonal
+// block i, entry (a, c) at P[(3a + c) n + i]; vectors component-major. Returns their r·s.
 A3_KERNEL_BODY double preconditionBody(const double* __restrict P, const double* __restrict r,
-                                       double* __restrict s, int n) {
+                                       double* __restrict s, int n, int begin, int end) {
   const double *rx = r, *ry = r + n, *rz = r + 2 * n;
   double *sx = s, *sy = s + n, *sz = s + 2 * n;
   double lane[kLanes] = {};
@@ -75,13 +78,63 @@ A3_KERNEL_BODY double preconditionBody(const double* __restrict P, const double*
     sz[i] = P[6 * n + i] * rx[i] + P[7 * n + i] * ry[i] + P[8 * n + i] * rz[i];
     return rx[i] * sx[i] + ry[i] * sy[i] + rz[i] * sz[i];
   };
-  int i = 0;
-  for (; i + kLanes <= n; i += kLanes)
+  int i = begin;
+  for (; i + kLanes <= end; i += kLanes)
     for (int l = 0; l < kLanes; ++l) lane[l] += particle(i + l);
-  for (int l = 0; i < n; ++i, ++l) lane[l] += particle(i);
+  for (int l = 0; i < end; ++i, ++l) lane[l] += particle(i);
   return addLanes(lane);
 }
 A3_KERNEL_CLONES(precondition, preconditionBody)
+
+// CG's sums are taken per block of kSumBlock particles (its three components' slices, each in
+// lanes, added x + y + z) and the blocks' sums added in block order; a thread takes whole
+// blocks, so the sums are the same bits on any number of threads.
+constexpr int kSumBlock = 512;
+// Particles per thread below which the solve runs on one thread (the evaluations' own
+// threshold, mechanical_system.cpp: an iteration costs about what an evaluation does).
+constexpr long kMinParticlesPerSolveThread = 1200;
+
+struct Block {
+  int begin, count;  // particles [begin, begin + count)
+};
+Block blockOf(int k, int n) {
+  const int begin = k * kSumBlock;
+  return {begin, std::min(kSumBlock, n - begin)};
+}
+
+// Σ over the slices of block k of f(offset, count), offset the slice's first entry: x + y + z.
+template <class Slice>
+double sumOverSlices(Block b, int n, Slice&& f) {
+  return (f(b.begin, b.count) + f(n + b.begin, b.count)) + f(2 * n + b.begin, b.count);
+}
+
+// The blocks' sums, added in block order.
+double sumInOrder(const std::vector<double>& part) {
+  double sum = 0.0;
+  for (const double s : part) sum += s;
+  return sum;
+}
+
+// Runs phase(kb, ke) on the blocks [kb, ke) of n particles: all of them on the calling thread
+// when threads is 1, else cut into `threads` shares taken by it and the helpers
+// (helper_threads.h; a helper that comes late finds its share done).
+template <class Phase>
+void forBlocks(int n, int threads, Phase& phase) {
+  const int blocks = (n + kSumBlock - 1) / kSumBlock;
+  if (threads <= 1) {
+    phase(0, blocks);
+    return;
+  }
+  struct Job {
+    Phase& phase;
+    int blocks, threads;
+    static void run(void* context, int k) {
+      const Job& job = *static_cast<const Job*>(context);
+      job.phase(shareBegin(job.blocks, k, job.threads), shareBegin(job.blocks, k + 1, job.threads));
+    }
+  } job{phase, blocks, threads};
+  if (!runOnHelpers(threads, threads, &Job::run, &job)) phase(0, blocks);
+}
 }  // namespace
 
 void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
@@ -100,6 +153,8 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   moved_.resize(3, n);
   for (Eigen::VectorXd* v : {&b_, &r_, &p_, &q_, &s_}) v->resize(3 * n);
   multigridBuilt_ = false;
+  const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
+  for (std::vector<double>* part : {&pqPart_, &rrPart_, &rsPart_}) part->assign(blocks, 0.0);
   blockInverse_.setZero(9 * n);
   dv_.setZero(3 * n);
   for (int k = 0; k < kHistory; ++k) {
@@ -112,32 +167,75 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   seenParticles_ = n;
 }
 
+// One iteration is three passes over the blocks, each split over the threads when
+// solveThreads_ > 1: q = A p with p·q; Δv and r updated with r·r, and s = B r with r·s (block
+// Jacobi; the multigrid cycle runs on the calling thread, then r·s); p = s + β p.
 int ImplicitEuler::solve(double target) {
   const int n = A_.blockRows(), m = 3 * n;
   const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m;
   double *dv = dv_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data(), *s = s_.data();
   const double* P = blockInverse_.data();
   const bool multigrid = preconditioner_ == Preconditioner::kMultigrid;
-  // s = B r: block Jacobi returns r·s itself.
-  auto precondition = [&] {
-    if (!multigrid) return a3::precondition(P, r, s, n);
-    multigrid_.apply(A_, r, s);
-    return dot(r, s, m);
+  const int threads = solveThreads_;
+  double alpha = 0.0, beta = 0.0;
+  bool updating = false;  // the second pass also updates Δv and r (not at the start)
+  // s = B r and its r·s per block, after (when updating) Δv += α p, r -= α q and r·r.
+  auto update = [&](int kb, int ke) {
+    for (int k = kb; k < ke; ++k) {
+      const Block b = blockOf(k, n);
+      if (updating)
+        rrPart_[k] = sumOverSlices(b, n, [&](int o, int c) {
+          return stepSolution(alpha, p + o, q + o, dv + o, r + o, c);
+        });
+      else
+        rrPart_[k] = sumOverSlices(b, n, [&](int o, int c) { return dot(r + o, r + o, c); });
+      if (!multigrid) rsPart_[k] = a3::precondition(P, r, s, n, b.begin, b.begin + b.count);
+    }
   };
-  double rs = precondition();
+  auto rsAfterCycle = [&](int kb, int ke) {
+    for (int k = kb; k < ke; ++k)
+      rsPart_[k] =
+          sumOverSlices(blockOf(k, n), n, [&](int o, int c) { return dot(r + o, s + o, c); });
+  };
+  auto product = [&](int kb, int ke) {
+    const Block first = blockOf(kb, n), last = blockOf(ke - 1, n);
+    A_.multiply(p, q, first.begin, last.begin + last.count);
+    for (int k = kb; k < ke; ++k)
+      pqPart_[k] =
+          sumOverSlices(blockOf(k, n), n, [&](int o, int c) { return dot(p + o, q + o, c); });
+  };
+  auto direction = [&](int kb, int ke) {
+    for (int k = kb; k < ke; ++k) {
+      const Block b = blockOf(k, n);
+      for (int a = 0; a < 3; ++a)
+        stepDirection(beta, s + a * n + b.begin, p + a * n + b.begin, b.count);
+    }
+  };
+  // rr = r·r, rs = r·s with s = B r.
+  auto precondition = [&](double& rr) {
+    forBlocks(n, threads, update);
+    rr = sumInOrder(rrPart_);
+    if (multigrid) {
+      multigrid_.apply(A_, r, s);
+      forBlocks(n, threads, rsAfterCycle);
+    }
+    return sumInOrder(rsPart_);
+  };
+  double rr = 0.0;
+  double rs = precondition(rr);
   p_ = s_;
-  double rr = dot(r, r, m);
+  updating = true;
   int it = 0;
   while (it < limit && std::sqrt(rr) > target) {
     // q = A p, α = (r·s)/(p·q), dv += α p, r -= α q
-    A_.multiply(p, q);
-    const double pq = dot(p, q, m);
+    forBlocks(n, threads, product);
+    const double pq = sumInOrder(pqPart_);
     if (!(pq > 0.0)) break;  // not positive definite along p (or NaN): give up
-    const double alpha = rs / pq;
-    rr = stepSolution(alpha, p, q, dv, r, m);
+    alpha = rs / pq;
     // s = B r, β = (r·s)_new / (r·s)_old, p = s + β p
-    const double rsNew = precondition();
-    stepDirection(rsNew / rs, s, p, m);
+    const double rsNew = precondition(rr);
+    beta = rsNew / rs;
+    forBlocks(n, threads, direction);
     rs = rsNew;
     ++it;
   }
@@ -301,7 +399,18 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   }
   warmStart(ms, t, h);
   const double target = std::max(relTol_ * bNorm, absTol_ * m.sum());
+  // The solve splits over threads only where it is measured to pay (ThreadRates::choose),
+  // judged by its wall time per iteration; either way the same bits.
+  const int threads = threadsFor(n, kMinParticlesPerSolveThread);
+  const ThreadRates::Choice choice =
+      threads > 1 ? solveRates_.choose(threads) : ThreadRates::Choice{};
+  solveThreads_ = choice.split ? threads : 1;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = choice.measure ? Clock::now() : Clock::time_point{};
   const int iterations = solve(target);
+  if (choice.measure)
+    solveRates_.record(
+        choice, std::chrono::duration<double>(Clock::now() - start).count() / (iterations + 1));
   const double residual = r_.norm();
   stats_.linearIterations = iterations;
   if (!std::isfinite(residual) || !dv_.allFinite()) {

@@ -184,36 +184,52 @@ Eigen::Matrix3d SymmetricBlockMatrix::upper(int slot) const {
 
 // q = A p: q_i = D_i p_i + Σ_{j>i} A_ij p_j + Σ_{j<i} A_jiᵀ p_j. Each run (rows i0 … i0+L-1,
 // columns i0+o …) gives its two shares in chunks: the upper one onto rows, then the lower one
-// onto columns (the two never write the same element within one pass).
-void SymmetricBlockMatrix::multiply(const double* p, double* q) const {
+// onto columns (the two never write the same element within one pass). Rows [begin, end) take
+// the same chunks, each pass cut to them, so every entry sums its terms in the same order
+// whatever the range.
+void SymmetricBlockMatrix::multiply(const double* p, double* q, int begin, int end) const {
   if (byRows_) {
-    multiplyByRows(p, q);
+    multiplyByRows(p, q, begin, end);
     return;
   }
   const std::size_t n = n_, m = upperRow_.size();
   const double *px = p, *py = p + n, *pz = p + 2 * n;
   double *qx = q, *qy = q + n, *qz = q + 2 * n;
   Entries d;
-  for (int e = 0; e < 9; ++e) d.e[e] = diag_.data() + e * n;
-  diagonalProduct(d, px, py, pz, qx, qy, qz, n_);
+  for (int e = 0; e < 9; ++e) d.e[e] = diag_.data() + e * n + begin;
+  diagonalProduct(d, px + begin, py + begin, pz + begin, qx + begin, qy + begin, qz + begin,
+                  end - begin);
   for (const Run& run : runs_) {
-    for (int t0 = 0; t0 < run.length; t0 += kChunk) {
-      const int count = std::min(kChunk, run.length - t0);
-      const int s = run.slot + t0, i = run.row + t0, j = i + run.offset;
+    // Rows run.row … and columns run.row + offset … meet [begin, end) only in this span of t.
+    const int first = std::max(0, begin - run.row - run.offset);
+    const int last = std::min(run.length, end - run.row);
+    for (int t0 = first - first % kChunk; t0 < last; t0 += kChunk) {
+      const int t1 = std::min(t0 + kChunk, run.length);
+      const int i = run.row, j = i + run.offset;
+      // The chunk's blocks t0 … t1-1: rows i + t and columns j + t inside [begin, end).
+      const int r0 = std::max(t0, begin - i), r1 = std::min(t1, end - i);
+      const int c0 = std::max(t0, begin - j), c1 = std::min(t1, end - j);
       Entries b;
-      for (int e = 0; e < 9; ++e) b.e[e] = upper_.data() + e * m + s;
-      blockProduct(b, px + j, py + j, pz + j, qx + i, qy + i, qz + i, count);
-      transposedBlockProduct(b, px + i, py + i, pz + i, qx + j, qy + j, qz + j, count);
+      if (r0 < r1) {
+        for (int e = 0; e < 9; ++e) b.e[e] = upper_.data() + e * m + run.slot + r0;
+        blockProduct(b, px + j + r0, py + j + r0, pz + j + r0, qx + i + r0, qy + i + r0,
+                     qz + i + r0, r1 - r0);
+      }
+      if (c0 < c1) {
+        for (int e = 0; e < 9; ++e) b.e[e] = upper_.data() + e * m + run.slot + c0;
+        transposedBlockProduct(b, px + i + c0, py + i + c0, pz + i + c0, qx + j + c0, qy + j + c0,
+                               qz + j + c0, c1 - c0);
+      }
     }
   }
 }
 
 // q_i = D_i p_i + Σ_j B p_j over row i's blocks, B = A_ij stored at (i, j) or A_jiᵀ.
-void SymmetricBlockMatrix::multiplyByRows(const double* p, double* q) const {
+void SymmetricBlockMatrix::multiplyByRows(const double* p, double* q, int begin, int end) const {
   const std::size_t n = n_;
   const double* d = diag_.data();
   const double* u = upper_.data();
-  for (int i = 0; i < n_; ++i) {
+  for (int i = begin; i < end; ++i) {
     const double px = p[i], py = p[n + i], pz = p[2 * n + i];
     double qx = d[i] * px + d[n + i] * py + d[2 * n + i] * pz;
     double qy = d[3 * n + i] * px + d[4 * n + i] * py + d[5 * n + i] * pz;

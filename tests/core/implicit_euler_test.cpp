@@ -22,6 +22,7 @@
 #include "a3/stepper_registry.h"
 #include "a3/viscous_drag.h"
 #include "dense_jacobian.h"
+#include "thread_limit.h"
 
 namespace a3 {
 namespace {
@@ -311,6 +312,38 @@ TEST(ImplicitEuler, ANewSystemWhereTheOldOneWasIsNotTakenForIt) {
   ClothSystem alone(second);
   ImplicitEuler fresh;
   EXPECT_TRUE(run(stepper, *slot, h, 5) == run(fresh, alone, h, 5));
+}
+
+// The solve's passes split over threads by particle blocks, and its sums are taken per block
+// in a fixed order: the same bits for 1, 2 or 3 threads, with either preconditioner, on
+// springs and on triangles, over steps whose warm starts carry any difference forward.
+TEST(ImplicitEuler, TheSolveGivesTheSameBitsOnAnyThreadCount) {
+  ClothParams springs;
+  springs.n = 64;
+  const ClothParams triangles = withTriangles(springs);
+  for (const ClothParams& params : {springs, triangles})
+    for (const Preconditioner pre : {Preconditioner::kBlockJacobi, Preconditioner::kMultigrid}) {
+      const auto run = [&](int threads) {
+        const ThreadLimit limit(threads);
+        const AlwaysSplit split;
+        ClothSystem cloth(params);
+        ImplicitEuler stepper;
+        stepper.setPreconditioner(pre);
+        for (int k = 0; k < 8; ++k) {
+          stepper.takeStep(cloth, 1.0 / 60.0);
+          EXPECT_EQ(stepper.solveThreads(), threads) << "step " << k;
+        }
+        return State(cloth.state());
+      };
+      const State one = run(1);
+      ASSERT_TRUE(one.allFinite());
+      for (const int threads : {2, 3}) {
+        const State many = run(threads);
+        EXPECT_EQ((one.array() != many.array()).count(), 0)
+            << threads << " threads, " << (params.triangles ? "triangles" : "springs") << ", "
+            << toString(pre);
+      }
+    }
 }
 
 TEST(MechanicalSystem, IdsDifferAndAMoveDrawsNewOnes) {

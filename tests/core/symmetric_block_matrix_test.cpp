@@ -103,6 +103,25 @@ TEST(SymmetricBlockMatrix, ProductEqualsTheDenseSymmetricMatrix) {
       for (int a = 0; a < 3; ++a)
         worst = std::max(worst, std::abs(q[a * particles + i] - expected[3 * i + a]));
     EXPECT_LT(worst, 1e-12) << "n = " << n;
+
+    // Rows [begin, end) alone, as threads take them: the same bits as the whole product, and
+    // no other row written.
+    for (const int parts : {2, 3, 7}) {
+      Eigen::VectorXd pieces = Eigen::VectorXd::Constant(3 * particles, 99.0);
+      for (int k = 0; k < parts; ++k) {
+        const int begin = particles * k / parts, end = particles * (k + 1) / parts;
+        Eigen::VectorXd one = Eigen::VectorXd::Constant(3 * particles, 99.0);
+        A.multiply(p.data(), one.data(), begin, end);
+        for (int i = 0; i < particles; ++i)
+          for (int a = 0; a < 3; ++a)
+            if (i < begin || i >= end) {
+              EXPECT_EQ(one[a * particles + i], 99.0) << "row " << i;
+            }
+        A.multiply(p.data(), pieces.data(), begin, end);
+      }
+      EXPECT_EQ((pieces.array() != q.array()).count(), 0)
+          << "n = " << n << ", " << parts << " parts";
+    }
   }
 }
 
