@@ -66,9 +66,10 @@ class ImplicitEuler final : public TimeStepper {
   Preconditioner preconditioner() const { return preconditioner_; }
   /// The multigrid hierarchy of the last step (empty before one under kMultigrid).
   const AggregationMultigrid& multigrid() const { return multigrid_; }
-  /// Threads the last step's conjugate gradients ran on (1 below 2,400 particles, or when
-  /// splitting was measured not to pay: a3/thread_rates.h). The cycle of the multigrid
-  /// preconditioner runs on the calling thread. Any thread count gives the same bits.
+  /// Threads the last iteration of the last step's conjugate gradients ran on (1 below 2,400
+  /// particles, or when splitting an iteration was measured not to pay: a3/thread_rates.h).
+  /// The cycle of the multigrid preconditioner runs on the calling thread. Any thread count
+  /// gives the same bits.
   int solveThreads() const { return solveThreads_; }
 
  private:
@@ -97,11 +98,11 @@ class ImplicitEuler final : public TimeStepper {
   Eigen::VectorXd last_[kHistory], lastA_[kHistory];
   int history_ = 0;
   double historyEnd_ = 0.0, historyStep_ = 0.0;
-  // The solve's sums per block of particles (implicit_euler.cpp), its threads for this step
-  // and whether splitting it pays.
+  // The solve's sums per block of particles (implicit_euler.cpp), the threads of its last
+  // iteration and whether splitting an iteration pays.
   std::vector<double> pqPart_, rrPart_, rsPart_;
   int solveThreads_ = 1;
-  ThreadRates solveRates_;
+  ThreadRates rates_;
   Eigen::VectorXd blockInverse_;  // block Jacobi: A_ii⁻¹, entry (a, c) at (3a + c) n + i
   AggregationMultigrid multigrid_;
   bool multigridBuilt_ = false;  // for the current pattern

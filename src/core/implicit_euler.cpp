@@ -167,8 +167,8 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   seenParticles_ = n;
 }
 
-// One iteration is three passes over the blocks, each split over the threads when
-// solveThreads_ > 1: q = A p with p·q; Δv and r updated with r·r, and s = B r with r·s (block
+// One iteration is three passes over the blocks, each split over the threads when the
+// iteration splits: q = A p with p·q; Δv and r updated with r·r, and s = B r with r·s (block
 // Jacobi; the multigrid cycle runs on the calling thread, then r·s); p = s + β p.
 int ImplicitEuler::solve(double target) {
   const int n = A_.blockRows(), m = 3 * n;
@@ -176,7 +176,11 @@ int ImplicitEuler::solve(double target) {
   double *dv = dv_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data(), *s = s_.data();
   const double* P = blockInverse_.data();
   const bool multigrid = preconditioner_ == Preconditioner::kMultigrid;
-  const int threads = solveThreads_;
+  // Each iteration splits over `threads` or runs on this thread alone, as the thread choice
+  // says (ThreadRates::choose, judged by the iteration's wall time): within the first
+  // iterations of a step on a busy machine, where a helper may not come when called.
+  const int most = threadsFor(n, kMinParticlesPerSolveThread);
+  int threads = 1;
   double alpha = 0.0, beta = 0.0;
   bool updating = false;  // the second pass also updates Δv and r (not at the start)
   // s = B r and its r·s per block, after (when updating) Δv += α p, r -= α q and r·r.
@@ -226,7 +230,11 @@ int ImplicitEuler::solve(double target) {
   p_ = s_;
   updating = true;
   int it = 0;
+  using Clock = std::chrono::steady_clock;
   while (it < limit && std::sqrt(rr) > target) {
+    const ThreadRates::Choice choice = most > 1 ? rates_.choose(most) : ThreadRates::Choice{};
+    threads = choice.split ? most : 1;
+    const Clock::time_point start = choice.measure ? Clock::now() : Clock::time_point{};
     // q = A p, α = (r·s)/(p·q), dv += α p, r -= α q
     forBlocks(n, threads, product);
     const double pq = sumInOrder(pqPart_);
@@ -238,7 +246,10 @@ int ImplicitEuler::solve(double target) {
     forBlocks(n, threads, direction);
     rs = rsNew;
     ++it;
+    if (choice.measure)
+      rates_.record(choice, std::chrono::duration<double>(Clock::now() - start).count());
   }
+  solveThreads_ = threads;
   return it;
 }
 
@@ -399,18 +410,7 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   }
   warmStart(ms, t, h);
   const double target = std::max(relTol_ * bNorm, absTol_ * m.sum());
-  // The solve splits over threads only where it is measured to pay (ThreadRates::choose),
-  // judged by its wall time per iteration; either way the same bits.
-  const int threads = threadsFor(n, kMinParticlesPerSolveThread);
-  const ThreadRates::Choice choice =
-      threads > 1 ? solveRates_.choose(threads) : ThreadRates::Choice{};
-  solveThreads_ = choice.split ? threads : 1;
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point start = choice.measure ? Clock::now() : Clock::time_point{};
   const int iterations = solve(target);
-  if (choice.measure)
-    solveRates_.record(
-        choice, std::chrono::duration<double>(Clock::now() - start).count() / (iterations + 1));
   const double residual = r_.norm();
   stats_.linearIterations = iterations;
   if (!std::isfinite(residual) || !dv_.allFinite()) {
