@@ -20,6 +20,7 @@
 #include "a3/preconditioner.h"
 #include "a3/simulation.h"
 #include "a3/triangle_stretch_shear.h"
+#include "markdown_report.h"
 
 namespace {
 
@@ -73,12 +74,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "write the Markdown table to this file as well");
   CLI11_PARSE(app, argc, argv);
   setThreadCount(1);
-  std::string text;
-  auto emit = [&](const std::string& line) {
-    std::fputs(line.c_str(), stdout);
-    std::fflush(stdout);
-    text += line;
-  };
+  bench::MarkdownReport report;
   char line[512];
   std::snprintf(line, sizeof line,
                 "# The hanging cloth's shape as the grid is refined\n\nThe 2 m x 2 m, 1 kg cloth "
@@ -88,8 +84,8 @@ int main(int argc, char** argv) {
                 "(0.5 is first order); order: log2(1 / ratio). Written by "
                 "`build/bench/a3-cloth-convergence` (`make bench`).\n\n",
                 clip);
-  emit(line);
-  emit(
+  report.emit(line);
+  report.emit(
       "| n | spacing | triangles: sag | difference | ratio | order | mean strain | springs "
       "(default cloth): sag | difference |\n|---|---|---|---|---|---|---|---|---|\n");
   double triLast = 0, triDiff = 0, sprLast = 0;
@@ -119,16 +115,10 @@ int main(int argc, char** argv) {
                   "| %d | 1/%g m | %.7f m | %s | %s | %s | %.4f%% | %.5f m | %s |\n", sizes[k],
                   (sizes[k] - 1) / springs.width, tri.sag, diff.c_str(), ratio.c_str(),
                   order.c_str(), 100 * tri.meanStrain, spr.sag, sprDiff.c_str());
-    emit(line);
+    report.emit(line);
     triLast = tri.sag;
     sprLast = spr.sag;
   }
-  if (!out.empty()) {
-    std::FILE* f = std::fopen(out.c_str(), "w");
-    if (!f || std::fputs(text.c_str(), f) < 0 || std::fclose(f) != 0) {
-      std::fprintf(stderr, "a3-cloth-convergence: cannot write %s\n", out.c_str());
-      return 1;
-    }
-  }
+  if (!report.write(out, "a3-cloth-convergence")) return 1;
   return 0;
 }

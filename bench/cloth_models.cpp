@@ -20,6 +20,7 @@
 #include "a3/implicit_euler.h"
 #include "a3/parallel.h"
 #include "a3/simulation.h"
+#include "markdown_report.h"
 
 namespace {
 
@@ -124,12 +125,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "write the Markdown table to this file as well");
   CLI11_PARSE(app, argc, argv);
   setThreadCount(1);
-  std::string text;
-  auto emit = [&](const std::string& line) {
-    std::fputs(line.c_str(), stdout);
-    std::fflush(stdout);
-    text += line;
-  };
+  bench::MarkdownReport report;
   char line[512];
   std::snprintf(line, sizeof line,
                 "# Cloth models side by side\n\nThe 2 m x 2 m, 1 kg cloth pinned at two corners: "
@@ -139,8 +135,8 @@ int main(int argc, char** argv) {
                 "all of them alike). Written by "
                 "`build/bench/a3-cloth-models` (`make bench`).\n\n",
                 until, swing, h);
-  emit(line);
-  emit(
+  report.emit(line);
+  report.emit(
       "| n | model | largest strain hanging | largest strain swinging | lowest point below pins "
       "| centre below pins | cost per simulated s | CG iterations per step, hanging / swinging "
       "|\n|---|---|---|---|---|---|---|---|\n");
@@ -171,7 +167,7 @@ int main(int argc, char** argv) {
                     "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.3f s | %.1f / %.1f |\n", n,
                     models[k].name, 100 * r.strain, 100 * r.swinging, r.sag, r.centre, r.seconds,
                     r.hangingIterations, r.swingingIterations);
-      emit(line);
+      report.emit(line);
     }
     std::snprintf(line, sizeof line,
                   "- n = %d: a triangle step costs %.2f times the plain springs' and %.2f times "
@@ -180,13 +176,7 @@ int main(int argc, char** argv) {
                   n, cost[3] / cost[0], cost[3] / cost[1], cost[4] / cost[0], cost[4] / cost[1]);
     ratios += line;
   }
-  emit("\n" + ratios);
-  if (!out.empty()) {
-    std::FILE* f = std::fopen(out.c_str(), "w");
-    if (!f || std::fputs(text.c_str(), f) < 0 || std::fclose(f) != 0) {
-      std::fprintf(stderr, "a3-cloth-models: cannot write %s\n", out.c_str());
-      return 1;
-    }
-  }
+  report.emit("\n" + ratios);
+  if (!report.write(out, "a3-cloth-models")) return 1;
   return 0;
 }
