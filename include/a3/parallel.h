@@ -23,6 +23,10 @@ void setAlwaysSplit(bool always);
 /// Threads worth using for `work` items when one thread should get at least `minPerThread`
 /// of them (threads cost a few microseconds to wake): 1 for small systems.
 int threadsFor(long work, long minPerThread);
+/// Particles one thread should get at least before a second thread pays for its wake-up (on
+/// the cloth, two threads break even at about 2,000 particles): the threshold of a split
+/// evaluation and of a split conjugate-gradient iteration (which costs about as much).
+constexpr long kMinParticlesPerThread = 1200;
 
 /// Where part `part` of `parts` begins when `count` items are cut into equal shares (part
 /// `parts` begins at `count`).

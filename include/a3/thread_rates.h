@@ -42,7 +42,7 @@ class ThreadRates {
   /// (judged by the mean of 16) and one serial in 64; while not, every serial one and a burst
   /// of 16 split ones after 16, 32, … up to 1024 evaluations, the interval doubling every time
   /// the burst loses. Splitting stops when it is slower than the serial estimate and starts
-  /// again when a burst takes less than 0.9 of it. With alwaysSplit() (parallel.h), every
+  /// again when a burst takes at most 0.9 of it. With alwaysSplit() (parallel.h), every
   /// evaluation splits. Either kind gives the same bits.
   Choice choose(int threads);
   /// The evaluation `choose` answered `c` took `seconds` (wall clock).

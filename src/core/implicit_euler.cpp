@@ -90,9 +90,6 @@ A3_KERNEL_CLONES(precondition, preconditionBody)
 // lanes, added x + y + z) and the blocks' sums added in block order; a thread takes whole
 // blocks, so the sums are the same bits on any number of threads.
 constexpr int kSumBlock = 512;
-// Particles per thread below which the solve runs on one thread (the evaluations' own
-// threshold, mechanical_system.cpp: an iteration costs about what an evaluation does).
-constexpr long kMinParticlesPerSolveThread = 1200;
 
 struct Block {
   int begin, count;  // particles [begin, begin + count)
@@ -179,7 +176,7 @@ int ImplicitEuler::solve(double target) {
   // Each iteration splits over `threads` or runs on this thread alone, as the thread choice
   // says (ThreadRates::choose, judged by the iteration's wall time): within the first
   // iterations of a step on a busy machine, where a helper may not come when called.
-  const int most = threadsFor(n, kMinParticlesPerSolveThread);
+  const int most = threadsFor(n, kMinParticlesPerThread);
   int threads = 1;
   double alpha = 0.0, beta = 0.0;
   bool updating = false;  // the second pass also updates Δv and r (not at the start)

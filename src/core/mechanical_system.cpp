@@ -15,10 +15,6 @@
 namespace a3 {
 
 namespace {
-// Particles one thread should get at least before a second thread pays for its wake-up (on
-// the cloth, two threads break even at about 2,000 particles).
-constexpr long kMinParticlesPerThread = 1200;
-
 // a_i = w_i F_i with w_i = 1/m_i (0 for pinned particles), for i in [0, count), in place:
 // one pass over the particles (a row-wise broadcast would walk the 3×n block three times).
 A3_KERNEL_BODY void scaleByInverseMassBody(double* __restrict a, const double* __restrict w,

@@ -23,7 +23,7 @@ constexpr int kWindow = 16;
 // The first four evaluations: serial and split, each kind once cold (the plan built, the
 // helpers' scratch sized: not timed) and once timed.
 constexpr long kWarmUp = 4;
-// A split must take less than this share of the serial time to be taken up again: a split
+// A split must take at most this share of the serial time to be taken up again: a split
 // that only just wins is not worth the risk of a busy machine.
 constexpr double kSplitGain = 0.9;
 
