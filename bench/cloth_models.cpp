@@ -149,6 +149,7 @@ int main(int argc, char** argv) {
     limited.n = n;
     ClothParams provot = limited;
     provot.strainLimit->exact = true;
+    provot.strainLimit->tethers = false;
     ClothParams triangles = withTriangles(ClothParams{});
     triangles.n = n;
     using Pre = ImplicitEuler::Preconditioner;

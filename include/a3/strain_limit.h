@@ -22,12 +22,22 @@ struct StrainLimitParams {
   /// positions (which springs it holds can change with a small change of them); false (the
   /// default): the sweeps alone.
   bool exact = false;
+  /// Also sweep tethers: each particle held within (1 + max) g of its nearest pinned
+  /// particles, g its distance from them through the limited springs at rest (a "long range
+  /// attachment", Kim et al. 2012). A bound every configuration within the limit already meets,
+  /// so it forbids nothing; but it takes a hanging cloth's stretch back in one sweep, where the
+  /// springs' sweeps carry a correction one spring further each (strain_limit.cpp). The
+  /// cloth-provot scene turns them off: its exact stage, started from sweeps with tethers, left
+  /// springs beyond the limit by more than round-off after 456 of the 2,000 steps of the
+  /// 15 x 15 cloth's swing under r at h = 0.01 (4 under v), and after none without them.
+  bool tethers = true;
 };
 
 /// After each step, every limited spring with |d| > (1 + max) r is shortened back to (1 + max) r
 /// by moving its ends along d, in proportion to their inverse masses (pinned ends, of inverse
-/// mass 0, never move; the momentum is kept). Jacobi sweeps (see strain_limit.cpp) repeat until
-/// no spring is beyond the limit (to `tolerance` of it) or the sweeps run out; then, when
+/// mass 0, never move; the momentum is kept), and so is every tether (params().tethers), by
+/// moving its particle. Jacobi sweeps (see strain_limit.cpp) repeat until no spring or tether is
+/// beyond its limit (to `tolerance` of it) or the sweeps run out; then, when
 /// `exact`, Gauss-Newton holds the springs still beyond it at their limit to round-off.
 /// violation() tells how far beyond the worst one still is. The velocities then follow the
 /// positions: each particle's v gains Δx / h, its total correction over the step's length, as
@@ -46,7 +56,15 @@ class StrainLimit final : public Constraint {
   /// The largest stretch (|d| - r)/r of a limited spring.
   double maxStrain(ConstPoints x) const;
   const StrainLimitParams& params() const { return p_; }
-  int size() const { return static_cast<int>(i_.size()); }
+  /// The limited springs.
+  int size() const { return springs_; }
+  /// The tethers swept with them (params().tethers).
+  int tethers() const { return static_cast<int>(i_.size()) - springs_; }
+  struct Tether {
+    int particle, pin;
+    double length;  ///< g: |x_particle - x_pin| <= (1 + max) g
+  };
+  Tether tether(int k) const { return {i_[springs_ + k], j_[springs_ + k], rest_[springs_ + k]}; }
 
   /// What the last projection on this thread did.
   struct Stats {
@@ -73,7 +91,11 @@ class StrainLimit final : public Constraint {
   /// The exact stage: x ← x + W Jᵀ δ, (J W Jᵀ + ε D) δ = -C on the springs beyond their limit.
   void holdExactly(Points x, Stats& stats) const;
 
+  /// Tethers from each particle to its nearest pinned particles, after the springs.
+  void addTethers(const Eigen::VectorXd& inverseMasses);
+
   StrainLimitParams p_;
+  int springs_ = 0;  ///< entries [0, springs_) are springs, the rest tethers
   std::vector<int> i_, j_;
   std::vector<double> limit_;   ///< (1 + max) r of each limited spring
   std::vector<double> limit2_;  ///< its square

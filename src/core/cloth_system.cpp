@@ -172,6 +172,8 @@ const SystemType& clothSystemType() {
                f.boolean("shear", p.strainLimit->shear);
                // Written only when set, so that the scene files of sweeps alone do not change.
                if (f.reading() || p.strainLimit->exact) f.boolean("exact", p.strainLimit->exact);
+               if (f.reading() || !p.strainLimit->tethers)
+                 f.boolean("tethers", p.strainLimit->tethers);
              }},
             {"triangles", p.triangles.has_value(), [&p] { p.triangles.reset(); },
              [&p](SceneFields& f) {

@@ -79,7 +79,7 @@ SceneSpec clothScene(const SceneOptions& o) {
   s.camera = camera({0, 0, 0}, 5.0, 30.0, 15.0);
   // Measured at n = 15 over 10 s with the swing on (make stability); the stability suite
   // checks each against runs at 0.8 and 1.5 times it.
-  if (p.n == 15) s.stableSteps = {{'e', 0.018}, {'t', 0.017}, {'r', 0.034}, {'v', 0.082}};
+  if (p.n == 15) s.stableSteps = {{'e', 0.0198}, {'t', 0.0176}, {'r', 0.034}, {'v', 0.14}};
   return s;
 }
 
@@ -89,6 +89,10 @@ SceneSpec clothProvotScene(const SceneOptions& o) {
   s.description =
       "the default cloth with Provot's strain limit held exactly: no spring beyond 5% after a step";
   s.system.get_if<ClothParams>()->strainLimit->exact = true;
+  s.system.get_if<ClothParams>()->strainLimit->tethers = false;  // see StrainLimitParams
+  // The default cloth's without tethers (make stability before them), which hold here too.
+  if (!s.stableSteps.empty())
+    s.stableSteps = {{'e', 0.018}, {'t', 0.017}, {'r', 0.034}, {'v', 0.082}};
   return s;
 }
 

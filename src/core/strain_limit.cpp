@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <queue>
+#include <utility>
 #include <vector>
 
 #include "a3/springs.h"
@@ -71,10 +73,93 @@ StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseM
     wa_.push_back(wa);
     wb_.push_back(wb);
   }
+  springs_ = static_cast<int>(i_.size());
+  if (p.tethers) addTethers(inverseMasses);
+}
+
+// g_i, the length of the shortest path from particle i to a pinned particle (w = 0) through
+// the limited springs at rest, by Dijkstra from every pinned particle at once, and which
+// pinned particles are that near (the ends of the shortest paths, to 1e-9 of g_i: both pins
+// for a particle on a symmetric cloth's mirror line, so that its tethers keep it there). If
+// every limited spring is within its limit, |x_i - x_p| <= Σ |d| <= (1 + max) g_i along the
+// path, so a tether |x_i - x_p| <= (1 + max) g_i forbids nothing the limit allows; but it
+// takes the whole chain's stretch back in one sweep, where the springs' sweeps move it one
+// spring further each (a cloth of n x n particles hanging from its corners needs about n).
+// A tether that would repeat a spring (i joined to p by one spring of that length) is left out.
+void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
+  const int n = static_cast<int>(inverseMasses.size());
+  constexpr int kNearest = 4;  // pinned particles kept per particle, when equally near
+  struct Edge {
+    int to;
+    double length;
+  };
+  std::vector<std::vector<Edge>> edges(n);
+  for (int s = 0; s < springs_; ++s) {
+    edges[i_[s]].push_back({j_[s], rest_[s]});
+    edges[j_[s]].push_back({i_[s], rest_[s]});
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> g(n, inf);
+  std::vector<std::array<int, kNearest>> nearest(n);
+  std::vector<int> nearestCount(n, 0);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (int i = 0; i < n; ++i)
+    if (inverseMasses[i] == 0 && !edges[i].empty()) {
+      g[i] = 0.0;
+      nearest[i][0] = i;
+      nearestCount[i] = 1;
+      queue.push({0.0, i});
+    }
+  std::vector<char> done(n, 0);
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (done[u]) continue;
+    done[u] = 1;
+    for (const Edge& e : edges[u]) {
+      const int v = e.to;
+      if (done[v] || inverseMasses[v] == 0) continue;
+      const double through = d + e.length;
+      if (through < g[v] * (1 - 1e-9)) {
+        g[v] = through;
+        nearest[v] = nearest[u];
+        nearestCount[v] = nearestCount[u];
+        queue.push({through, v});
+      } else if (through <= g[v] * (1 + 1e-9)) {
+        for (int k = 0; k < nearestCount[u]; ++k) {
+          int* const first = nearest[v].data();
+          int* const last = first + nearestCount[v];
+          if (std::find(first, last, nearest[u][k]) == last && nearestCount[v] < kNearest)
+            nearest[v][nearestCount[v]++] = nearest[u][k];
+        }
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (inverseMasses[i] == 0 || !(g[i] < inf)) continue;
+    std::sort(nearest[i].begin(), nearest[i].begin() + nearestCount[i]);
+    for (int k = 0; k < nearestCount[i]; ++k) {
+      const int p = nearest[i][k];
+      const bool oneSpring = std::any_of(edges[i].begin(), edges[i].end(), [&](const Edge& e) {
+        return e.to == p && e.length == g[i];
+      });
+      if (oneSpring) continue;
+      i_.push_back(i);
+      j_.push_back(p);
+      rest_.push_back(g[i]);
+      limit_.push_back((1.0 + p_.max) * g[i]);
+      limit2_.push_back(limit_.back() * limit_.back());
+      wi_.push_back(1.0);
+      wj_.push_back(0.0);
+      wa_.push_back(inverseMasses[i]);
+      wb_.push_back(0.0);
+    }
+  }
 }
 
 void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) const {
-  const int m = size();
+  const int m = static_cast<int>(i_.size());  // springs, then tethers
   const Eigen::Index n = x.cols();
   // x at the start, for the velocity correction (after a step); a sweep's Σ |p_k| p_k and Σ |p_k|
   // of the corrections p_k proposed to each particle: the thread's scratch.

@@ -1,6 +1,6 @@
-// StrainLimit::project finds the springs beyond their limit in a pass of its own and sweeps
-// only those: the same positions and velocities, bit for bit, as the plain Jacobi sweep over
-// every spring, written out below as the reference.
+// StrainLimit::project finds the springs (and tethers) beyond their limit in a pass of its own
+// and sweeps only those: the same positions and velocities, bit for bit, as the plain Jacobi
+// sweep over every spring and tether, written out below as the reference.
 
 #include <gtest/gtest.h>
 
@@ -15,9 +15,9 @@
 namespace a3 {
 namespace {
 
-// The sweep over every limited spring, as StrainLimit documents it.
-void referenceProject(const Springs& springs, const Eigen::VectorXd& w, const StrainLimitParams& p,
-                      Points x, Points v, double h) {
+// The sweep over every limited spring and then every tether, as StrainLimit documents it.
+void referenceProject(const Springs& springs, const StrainLimit& tethers, const Eigen::VectorXd& w,
+                      const StrainLimitParams& p, Points x, Points v, double h) {
   std::vector<int> is, js;
   std::vector<double> limit, wi, wj;
   for (int s = 0; s < springs.size(); ++s) {
@@ -30,6 +30,13 @@ void referenceProject(const Springs& springs, const Eigen::VectorXd& w, const St
     limit.push_back((1.0 + p.max) * springs.restLength(s));
     wi.push_back(w[a] / (w[a] + w[b]));
     wj.push_back(w[b] / (w[a] + w[b]));
+  }
+  for (int k = 0; k < tethers.tethers(); ++k) {  // the particle moves, the pin does not
+    is.push_back(tethers.tether(k).particle);
+    js.push_back(tethers.tether(k).pin);
+    limit.push_back((1.0 + p.max) * tethers.tether(k).length);
+    wi.push_back(1.0);
+    wj.push_back(0.0);
   }
   const Eigen::Matrix3Xd start = x;
   Eigen::Matrix3Xd delta(3, x.cols());
@@ -64,6 +71,7 @@ TEST(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
   ClothSystem cloth(params);
   const StrainLimit* limit = cloth.findConstraint<StrainLimit>();
   ASSERT_NE(limit, nullptr);
+  ASSERT_GT(limit->tethers(), 0);
   const Springs& springs = *cloth.find<Springs>();
   auto stepper = findStepper('r')->make();
   int projected = 0;
@@ -74,8 +82,8 @@ TEST(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
       State ours = cloth.state(), reference = cloth.state();
       limit->project(positions(ours), velocities(ours), ConstPoints(nullptr, 3, 0), cloth.time(),
                      h);
-      referenceProject(springs, cloth.inverseMasses(), *params.strainLimit, positions(reference),
-                       velocities(reference), h);
+      referenceProject(springs, *limit, cloth.inverseMasses(), *params.strainLimit,
+                       positions(reference), velocities(reference), h);
       ASSERT_TRUE(ours == reference) << "step " << step << ", h " << h;
       projected += !(ours == cloth.state());
     }
