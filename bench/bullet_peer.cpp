@@ -55,8 +55,10 @@ std::string fmt(double v, const char* f = "%.3g") {
 
 // --- a3's explicit solvers: which one is cheapest per simulated second ----------------------
 
-// The default cloth's largest stable steps at n = 15, 32, 64 (make stability, as
-// docs/stability.md quotes them; the cloth scene quotes those at 15).
+// The default cloth's largest stable steps at n = 15, 32, 64 (make stability), as measured
+// before the strain limit's tethers: still stable with them, which raised them all
+// (docs/stability.md); extrapolated from the raised ones, symplectic Euler's step at 128 x 128
+// broke the criteria (strain 1.9 in the 5 s fall).
 struct StableSteps {
   char letter;
   double h[3];
