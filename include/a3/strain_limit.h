@@ -91,6 +91,8 @@ class StrainLimit final : public Constraint {
   /// The exact stage: x ← x + W Jᵀ δ, (J W Jᵀ + ε D) δ = -C on the springs beyond their limit.
   void holdExactly(Points x, Stats& stats) const;
 
+  /// Appends a limited pair: a and b kept within (1 + max) rest, moved by shares of wa, wb.
+  void addLimited(int a, int b, double rest, double wa, double wb);
   /// Tethers from each particle to its nearest pinned particles, after the springs.
   void addTethers(const Eigen::VectorXd& inverseMasses);
 

@@ -63,18 +63,22 @@ StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseM
     // A spring of rest length 0 has no strain to limit ((|d| - r) / r is undefined); every
     // length would be beyond its limit of 0, and the sweeps would never end early.
     if (!(springs.restLength(s) > 0)) continue;
-    i_.push_back(a);
-    j_.push_back(b);
-    rest_.push_back(springs.restLength(s));
-    limit_.push_back((1.0 + p.max) * springs.restLength(s));
-    limit2_.push_back(limit_.back() * limit_.back());
-    wi_.push_back(wa / (wa + wb));
-    wj_.push_back(wb / (wa + wb));
-    wa_.push_back(wa);
-    wb_.push_back(wb);
+    addLimited(a, b, springs.restLength(s), wa, wb);
   }
   springs_ = static_cast<int>(i_.size());
   if (p.tethers) addTethers(inverseMasses);
+}
+
+void StrainLimit::addLimited(int a, int b, double rest, double wa, double wb) {
+  i_.push_back(a);
+  j_.push_back(b);
+  rest_.push_back(rest);
+  limit_.push_back((1.0 + p_.max) * rest);
+  limit2_.push_back(limit_.back() * limit_.back());
+  wi_.push_back(wa / (wa + wb));
+  wj_.push_back(wb / (wa + wb));
+  wa_.push_back(wa);
+  wb_.push_back(wb);
 }
 
 // g_i, the length of the shortest path from particle i to a pinned particle (w = 0) through
@@ -88,7 +92,8 @@ StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseM
 // A tether that would repeat a spring (i joined to p by one spring of that length) is left out.
 void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
   const int n = static_cast<int>(inverseMasses.size());
-  constexpr int kNearest = 4;  // pinned particles kept per particle, when equally near
+  constexpr int kNearest = 4;    // pinned particles kept per particle, when equally near
+  constexpr double kTie = 1e-9;  // paths this close in length (relative) are equally near
   struct Edge {
     int to;
     double length;
@@ -121,12 +126,12 @@ void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
       const int v = e.to;
       if (done[v] || inverseMasses[v] == 0) continue;
       const double through = d + e.length;
-      if (through < g[v] * (1 - 1e-9)) {
+      if (through < g[v] * (1 - kTie)) {
         g[v] = through;
         nearest[v] = nearest[u];
         nearestCount[v] = nearestCount[u];
         queue.push({through, v});
-      } else if (through <= g[v] * (1 + 1e-9)) {
+      } else if (through <= g[v] * (1 + kTie)) {
         for (int k = 0; k < nearestCount[u]; ++k) {
           int* const first = nearest[v].data();
           int* const last = first + nearestCount[v];
@@ -144,16 +149,7 @@ void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
       const bool oneSpring = std::any_of(edges[i].begin(), edges[i].end(), [&](const Edge& e) {
         return e.to == p && e.length == g[i];
       });
-      if (oneSpring) continue;
-      i_.push_back(i);
-      j_.push_back(p);
-      rest_.push_back(g[i]);
-      limit_.push_back((1.0 + p_.max) * g[i]);
-      limit2_.push_back(limit_.back() * limit_.back());
-      wi_.push_back(1.0);
-      wj_.push_back(0.0);
-      wa_.push_back(inverseMasses[i]);
-      wb_.push_back(0.0);
+      if (!oneSpring) addLimited(i, p, g[i], inverseMasses[i], 0.0);  // the pin does not move
     }
   }
 }
