@@ -161,14 +161,10 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   // of the corrections p_k proposed to each particle: the thread's scratch.
   const auto [startData, deltaData] = threadScratch<StartAndDelta, 2>(3 * n);
   Points start(startData, 3, n), delta(deltaData, 3, n);
-  Eigen::Map<Eigen::VectorXd> count(threadScratch<Count, 1>(n)[0], n);
+  double* const cs = threadScratch<Count, 1>(n)[0];
   if (h > 0) start = x;
   // The exact stage's scratch grown now, before the first step that needs it: none later.
   if (p_.exact) exactScratch(m, n);
-  // The springs beyond their limit in this sweep: the calling thread's own list.
-  thread_local std::vector<int> beyondLimit;
-  if (static_cast<int>(beyondLimit.size()) < m) beyondLimit.resize(m);
-  int* over = beyondLimit.data();
   // Jacobi sweeps: every spring beyond its limit proposes to move its ends (w_a/(w_a+w_b) and
   // w_b/(w_a+w_b) of its excess), all from the same positions, and each particle moves by
   // the mean of its proposals p_k weighted by their lengths, Σ |p_k| p_k / Σ |p_k| (over-relaxing
@@ -177,41 +173,55 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   // Gauss-Seidel sweep would not), and the weights make the move a continuous function of the
   // positions: a spring that just reaches its limit proposes nothing and weighs nothing (a plain
   // mean would jump when a proposal appears).
+  // One pass over the springs tests |d|² > L² and corrects only those beyond (a quarter to a
+  // third of them on a hanging cloth), with raw pointers: the test and the correction share
+  // the loads, and no list of the springs beyond is kept (a pass to find them, then a pass over
+  // them, took twice the time). A sweep that finds none changes nothing and ends the projection.
+  double* const xs = x.data();
+  double* const ds = delta.data();
+  const int* const ia = i_.data();
+  const int* const ja = j_.data();
+  const double* const limit = limit_.data();
+  const double* const limit2 = limit2_.data();
+  const double* const wi = wi_.data();
+  const double* const wj = wj_.data();
+  const double beyondFactor = 1.0 + p_.tolerance;
   Stats stats;
   bool clear = false;  // a sweep found no spring beyond its limit
   for (int sweep = 0; sweep < p_.iterations; ++sweep) {
     ++stats.sweeps;
-    // First the springs beyond their limit, |d|² > L², in a branch-free pass (most are not):
-    // a sweep that finds none changes nothing and ends the projection.
-    int overCount = 0;
+    std::fill(ds, ds + 3 * n, 0.0);
+    std::fill(cs, cs + n, 0.0);
+    bool found = false, beyond = false;
     for (int s = 0; s < m; ++s) {
-      over[overCount] = s;
-      overCount += !((x.col(i_[s]) - x.col(j_[s])).squaredNorm() <= limit2_[s]);
+      const int a = 3 * ia[s], b = 3 * ja[s];
+      const double dx = xs[a] - xs[b], dy = xs[a + 1] - xs[b + 1], dz = xs[a + 2] - xs[b + 2];
+      const double len2 = (dx * dx + dy * dy) + dz * dz;
+      if (len2 <= limit2[s]) continue;
+      found = true;
+      // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
+      const double len = std::sqrt(len2);
+      const double q = (len - limit[s]) / len;
+      const double ex = q * dx, ey = q * dy, ez = q * dz;  // the excess, (|d| - L) d/|d|
+      const double e = std::sqrt((ex * ex + ey * ey) + ez * ez);
+      const double pa = wi[s] * e, pb = wj[s] * e;  // |p_a|, |p_b|
+      const double ca = pa * wi[s], cb = pb * wj[s];
+      ds[a] -= ca * ex;
+      ds[a + 1] -= ca * ey;
+      ds[a + 2] -= ca * ez;
+      ds[b] += cb * ex;
+      ds[b + 1] += cb * ey;
+      ds[b + 2] += cb * ez;
+      cs[ia[s]] += pa;
+      cs[ja[s]] += pb;
+      beyond = beyond || len > beyondFactor * limit[s];
     }
-    if (overCount == 0) {
+    if (!found) {
       clear = true;
       break;
     }
-    delta.setZero();
-    count.setZero();
-    bool beyond = false;
-    for (int k = 0; k < overCount; ++k) {
-      const int s = over[k];
-      const int a = i_[s], b = j_[s];
-      const Eigen::Vector3d d = x.col(a) - x.col(b);
-      const double len = std::sqrt(d.squaredNorm());
-      // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
-      const Eigen::Vector3d excess = (len - limit_[s]) / len * d;
-      const double e = excess.norm();
-      const double pa = wi_[s] * e, pb = wj_[s] * e;
-      delta.col(a) -= pa * wi_[s] * excess;
-      delta.col(b) += pb * wj_[s] * excess;
-      count[a] += pa;
-      count[b] += pb;
-      beyond = beyond || len > (1.0 + p_.tolerance) * limit_[s];
-    }
     for (Eigen::Index i = 0; i < n; ++i)
-      if (count[i] > 0) x.col(i) += delta.col(i) / count[i];
+      if (cs[i] > 0) x.col(i) += delta.col(i) / cs[i];
     if (!beyond) break;
   }
   if (p_.exact && !clear) holdExactly(x, stats);

@@ -1,6 +1,6 @@
-// StrainLimit::project finds the springs (and tethers) beyond their limit in a pass of its own
-// and sweeps only those: the same positions and velocities, bit for bit, as the plain Jacobi
-// sweep over every spring and tether, written out below as the reference.
+// StrainLimit::project sweeps the springs (and tethers) in one pass of raw loads that corrects
+// only those beyond their limit: the same positions and velocities, bit for bit, as the plain
+// Jacobi sweep over every spring and tether, written out below in Eigen as the reference.
 
 #include <gtest/gtest.h>
 
