@@ -31,13 +31,24 @@ struct StrainLimitParams {
   /// springs beyond the limit by more than round-off after 456 of the 2,000 steps of the
   /// 15 x 15 cloth's swing under r at h = 0.01 (4 under v), and after none without them.
   bool tethers = true;
+  /// ρ of the Chebyshev semi-iterative acceleration of the sweeps (Wang 2015): an estimate of
+  /// the plain sweeps' spectral radius, in [0, 1); 0 sweeps plainly. From the
+  /// (kChebyshevDelay + 1)-th sweep on, x_{k+1} = x_{k-1} + ω_{k+1} (x̂_{k+1} - x_{k-1}), x̂ the
+  /// plain sweep's result, ω rising from 2 / (2 - ρ²) towards 2 / (1 + sqrt(1 - ρ²)). At 0.95
+  /// the hanging default cloth's largest strain after 32 sweeps a step is 5.4% instead of 6.6%
+  /// at n = 15, and 10.5% instead of 23% at 64 (docs/cloth-models.md); ρ nearer 1 overshoots
+  /// on the small cloth, which then trembles as it hangs. The cloth-provot scene sweeps
+  /// plainly: its exact stage, started from accelerated sweeps, left a spring beyond the limit
+  /// by more than round-off at step 86 of the 15 x 15 cloth's swing under r at h = 0.01.
+  double chebyshev = 0.95;
 };
 
 /// After each step, every limited spring with |d| > (1 + max) r is shortened back to (1 + max) r
 /// by moving its ends along d, in proportion to their inverse masses (pinned ends, of inverse
 /// mass 0, never move; the momentum is kept), and so is every tether (params().tethers), by
-/// moving its particle. Jacobi sweeps (see strain_limit.cpp) repeat until no spring or tether is
-/// beyond its limit (to `tolerance` of it) or the sweeps run out; then, when
+/// moving its particle. Jacobi sweeps (see strain_limit.cpp), accelerated by Chebyshev's method
+/// (params().chebyshev), repeat until no spring or tether is beyond its limit (to `tolerance` of
+/// it) or the sweeps run out; then, when
 /// `exact`, Gauss-Newton holds the springs still beyond it at their limit to round-off.
 /// violation() tells how far beyond the worst one still is. The velocities then follow the
 /// positions: each particle's v gains Δx / h, its total correction over the step's length, as
@@ -76,6 +87,8 @@ class StrainLimit final : public Constraint {
   };
   static const Stats& lastStats();
 
+  /// The plain sweeps before Chebyshev's acceleration starts (params().chebyshev).
+  static constexpr int kChebyshevDelay = 4;
   /// Gauss-Newton stops when no spring is beyond its limit L by more than kExactTolerance L.
   static constexpr double kExactTolerance = 1e-13;
   /// At most this many Gauss-Newton corrections,

@@ -78,8 +78,10 @@ SceneSpec clothScene(const SceneOptions& o) {
   s.system = p;
   s.camera = camera({0, 0, 0}, 5.0, 30.0, 15.0);
   // Measured at n = 15 over 10 s with the swing on (make stability); the stability suite
-  // checks each against runs at 0.8 and 1.5 times it.
-  if (p.n == 15) s.stableSteps = {{'e', 0.0198}, {'t', 0.0176}, {'r', 0.034}, {'v', 0.14}};
+  // checks each against runs at 0.8 and 1.5 times it. Symplectic Euler held at every step
+  // tried, up to 2 s (the strain limit, with Chebyshev's acceleration, takes back what any
+  // of its steps stretches): no step to quote.
+  if (p.n == 15) s.stableSteps = {{'e', 0.0181}, {'t', 0.0164}, {'r', 0.0344}};
   return s;
 }
 
@@ -89,7 +91,10 @@ SceneSpec clothProvotScene(const SceneOptions& o) {
   s.description =
       "the default cloth with Provot's strain limit held exactly: no spring beyond 5% after a step";
   s.system.get_if<ClothParams>()->strainLimit->exact = true;
-  s.system.get_if<ClothParams>()->strainLimit->tethers = false;  // see StrainLimitParams
+  // Its exact stage starts from the plain sweeps, without tethers or Chebyshev's acceleration
+  // (see StrainLimitParams).
+  s.system.get_if<ClothParams>()->strainLimit->tethers = false;
+  s.system.get_if<ClothParams>()->strainLimit->chebyshev = 0.0;
   // The default cloth's without tethers (make stability before them), which hold here too.
   if (!s.stableSteps.empty())
     s.stableSteps = {{'e', 0.018}, {'t', 0.017}, {'r', 0.034}, {'v', 0.082}};
@@ -160,8 +165,8 @@ SceneSpec heapScene(const SceneOptions& o) {
   s.solver = 'r';
   s.stepSize = 0.01;
   // Measured at n = 15 over 10 s (make stability's table of scenes in contact); the stability
-  // suite checks each against runs at 0.8 and 1.5 times it. Forward Euler was not measured.
-  if (p.n == 15) s.stableSteps = {{'t', 0.0199}, {'r', 0.0344}, {'v', 0.064}};
+  // suite checks each against runs at 0.8 and 1.5 times it.
+  if (p.n == 15) s.stableSteps = {{'e', 0.0233}, {'t', 0.0194}, {'r', 0.0349}, {'v', 0.0761}};
   return s;
 }
 

@@ -14,8 +14,9 @@
 namespace a3 {
 
 namespace {
-// The tags of the projection's two sets of thread scratch (thread_scratch.h): the positions
-// at the start and a sweep's summed corrections (3n each), and their summed weights (n).
+// The tags of the projection's sets of thread scratch (thread_scratch.h): the positions at
+// the start, a sweep's summed corrections and the positions before the last sweep (3n each),
+// and the corrections' summed weights (n).
 struct StartAndDelta;
 struct Count;
 struct ExactParticles;
@@ -158,9 +159,11 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   const int m = static_cast<int>(i_.size());  // springs, then tethers
   const Eigen::Index n = x.cols();
   // x at the start, for the velocity correction (after a step); a sweep's Σ |p_k| p_k and Σ |p_k|
-  // of the corrections p_k proposed to each particle: the thread's scratch.
-  const auto [startData, deltaData] = threadScratch<StartAndDelta, 2>(3 * n);
+  // of the corrections p_k proposed to each particle; x before the last sweep, for Chebyshev's
+  // acceleration: the thread's scratch.
+  const auto [startData, deltaData, previousData] = threadScratch<StartAndDelta, 3>(3 * n);
   Points start(startData, 3, n), delta(deltaData, 3, n);
+  double* const previous = previousData;
   double* const cs = threadScratch<Count, 1>(n)[0];
   if (h > 0) start = x;
   // The exact stage's scratch grown now, before the first step that needs it: none later.
@@ -186,6 +189,14 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   const double* const wi = wi_.data();
   const double* const wj = wj_.data();
   const double beyondFactor = 1.0 + p_.tolerance;
+  // Chebyshev's semi-iterative acceleration (Wang 2015, "A Chebyshev semi-iterative approach
+  // for accelerating projective and position-based dynamics"): after kChebyshevDelay plain
+  // sweeps, x_{k+1} = x_{k-1} + ω_{k+1} (x̂_{k+1} - x_{k-1}), with x̂_{k+1} the plain sweep from
+  // x_k, ω = 2 / (2 - ρ²) first and then ω_{k+1} = 4 / (4 - ρ² ω_k): the polynomial in the
+  // sweep's iteration matrix that is smallest on [-ρ, ρ]. Element-wise, so a mirror-symmetric
+  // cloth stays symmetric; a coordinate the sweeps have not moved (a pin's) stays bit for bit.
+  const double rho2 = p_.chebyshev * p_.chebyshev;
+  double omega = 1.0;
   Stats stats;
   bool clear = false;  // a sweep found no spring beyond its limit
   for (int sweep = 0; sweep < p_.iterations; ++sweep) {
@@ -220,8 +231,23 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
       clear = true;
       break;
     }
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (cs[i] > 0) x.col(i) += delta.col(i) / cs[i];
+    if (rho2 > 0 && sweep >= kChebyshevDelay)
+      omega = sweep == kChebyshevDelay ? 2.0 / (2.0 - rho2) : 4.0 / (4.0 - rho2 * omega);
+    if (omega == 1.0) {
+      // x_{k-1} for the first accelerated sweep.
+      if (rho2 > 0 && sweep + 1 == kChebyshevDelay) std::copy(xs, xs + 3 * n, previous);
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (cs[i] > 0) x.col(i) += delta.col(i) / cs[i];
+    } else {
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) {
+          const Eigen::Index k = 3 * i + c;
+          const double plain = cs[i] > 0 ? xs[k] + ds[k] / cs[i] : xs[k];
+          const double before = previous[k];
+          previous[k] = xs[k];
+          xs[k] = plain == before ? plain : before + omega * (plain - before);
+        }
+    }
     if (!beyond) break;
   }
   if (p_.exact && !clear) holdExactly(x, stats);

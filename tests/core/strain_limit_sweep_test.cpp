@@ -1,6 +1,7 @@
 // StrainLimit::project sweeps the springs (and tethers) in one pass of raw loads that corrects
 // only those beyond their limit: the same positions and velocities, bit for bit, as the plain
-// Jacobi sweep over every spring and tether, written out below in Eigen as the reference.
+// Jacobi sweep over every spring and tether, with Chebyshev's acceleration, written out below in
+// Eigen as the reference.
 
 #include <gtest/gtest.h>
 
@@ -39,8 +40,9 @@ void referenceProject(const Springs& springs, const StrainLimit& tethers, const 
     wj.push_back(0.0);
   }
   const Eigen::Matrix3Xd start = x;
-  Eigen::Matrix3Xd delta(3, x.cols());
+  Eigen::Matrix3Xd delta(3, x.cols()), previous = x;
   Eigen::VectorXd count(x.cols());
+  double omega = 1.0;
   for (int sweep = 0; sweep < p.iterations; ++sweep) {
     delta.setZero();
     count.setZero();
@@ -58,23 +60,40 @@ void referenceProject(const Springs& springs, const StrainLimit& tethers, const 
       count[js[s]] += pb;
       beyond = beyond || len > (1.0 + p.tolerance) * limit[s];
     }
+    // Chebyshev: x_{k+1} = x_{k-1} + ω (x̂ - x_{k-1}) from the sweep after kChebyshevDelay on,
+    // where x̂ is the plain sweep's; a coordinate it leaves where it was before stays there.
+    Eigen::Matrix3Xd plain = x;
     for (Eigen::Index i = 0; i < x.cols(); ++i)
-      if (count[i] > 0) x.col(i) += delta.col(i) / count[i];
+      if (count[i] > 0) plain.col(i) += delta.col(i) / count[i];
+    if (p.chebyshev > 0 && sweep >= StrainLimit::kChebyshevDelay) {
+      const double rho2 = p.chebyshev * p.chebyshev;
+      omega =
+          sweep == StrainLimit::kChebyshevDelay ? 2.0 / (2.0 - rho2) : 4.0 / (4.0 - rho2 * omega);
+      for (Eigen::Index k = 0; k < x.size(); ++k)
+        if (plain(k) != previous(k)) plain(k) = previous(k) + omega * (plain(k) - previous(k));
+    }
+    previous = x;
+    x = plain;
     if (!beyond) break;
   }
   if (h > 0) v += (x - start) / h;
 }
 
-TEST(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
-  ClothParams params;  // the default cloth: 15 x 15, limited to 5% strain, by the sweeps alone
+// The default cloth (15 x 15, limited to 5% strain, by the sweeps alone) with Chebyshev's
+// acceleration at the given ρ: its default, and 0 for the plain sweeps.
+class StrainLimitSweep : public ::testing::TestWithParam<double> {};
+
+TEST_P(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
+  ClothParams params;
   params.strainLimit->exact = false;
+  params.strainLimit->chebyshev = GetParam();
   ClothSystem cloth(params);
   const StrainLimit* limit = cloth.findConstraint<StrainLimit>();
   ASSERT_NE(limit, nullptr);
   ASSERT_GT(limit->tethers(), 0);
   const Springs& springs = *cloth.find<Springs>();
   auto stepper = findStepper('r')->make();
-  int projected = 0;
+  int projected = 0, accelerated = 0;
   // A falling cloth stretched beyond its limit by large unprojected steps, at many states.
   for (int step = 0; step < 60; ++step) {
     stepper->takeStep(cloth, 0.01);
@@ -82,6 +101,7 @@ TEST(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
       State ours = cloth.state(), reference = cloth.state();
       limit->project(positions(ours), velocities(ours), ConstPoints(nullptr, 3, 0), cloth.time(),
                      h);
+      accelerated += StrainLimit::lastStats().sweeps > StrainLimit::kChebyshevDelay + 1;
       referenceProject(springs, *limit, cloth.inverseMasses(), *params.strainLimit,
                        positions(reference), velocities(reference), h);
       ASSERT_TRUE(ours == reference) << "step " << step << ", h " << h;
@@ -90,7 +110,11 @@ TEST(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
     if (step % 3 == 0) cloth.projectState(0.01);
   }
   EXPECT_GT(projected, 20) << "states the limit changed";
+  EXPECT_GT(accelerated, 20) << "projections that went on past the plain sweeps";
 }
+
+INSTANTIATE_TEST_SUITE_P(Chebyshev, StrainLimitSweep,
+                         ::testing::Values(StrainLimitParams{}.chebyshev, 0.0));
 
 }  // namespace
 }  // namespace a3

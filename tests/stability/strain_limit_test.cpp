@@ -50,6 +50,7 @@ TEST_P(StrainLimitRun, NoSpringBeyondTheLimitAfterAnyStepOfASwing) {
   ClothParams provot;  // the cloth-provot scene: the default cloth, its limit held exactly
   provot.strainLimit->exact = true;
   provot.strainLimit->tethers = false;
+  provot.strainLimit->chebyshev = 0.0;
   Simulation sim(std::make_unique<ClothSystem>(provot), findStepper(solver)->make(), h);
   auto& cloth = static_cast<ClothSystem&>(sim.system());
   const StrainLimit* limit = cloth.findConstraint<StrainLimit>();
