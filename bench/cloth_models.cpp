@@ -19,6 +19,7 @@
 #include "a3/cloth_system.h"
 #include "a3/implicit_euler.h"
 #include "a3/parallel.h"
+#include "a3/scene_registry.h"
 #include "a3/simulation.h"
 #include "markdown_report.h"
 
@@ -147,9 +148,8 @@ int main(int argc, char** argv) {
     springs.strainLimit.reset();
     ClothParams limited;
     limited.n = n;
-    ClothParams provot = limited;
-    provot.strainLimit->exact = true;
-    provot.strainLimit->tethers = false;
+    // The cloth-provot scene's cloth, as the scene registry builds it at size n.
+    const ClothParams provot = *findScene("cloth-provot")->spec({n}).system.get_if<ClothParams>();
     ClothParams triangles = withTriangles(ClothParams{});
     triangles.n = n;
     using Pre = ImplicitEuler::Preconditioner;

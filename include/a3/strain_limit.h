@@ -34,13 +34,15 @@ struct StrainLimitParams {
   /// ρ of the Chebyshev semi-iterative acceleration of the sweeps (Wang 2015): an estimate of
   /// the plain sweeps' spectral radius, in [0, 1); 0 sweeps plainly. From the
   /// (kChebyshevDelay + 1)-th sweep on, x_{k+1} = x_{k-1} + ω_{k+1} (x̂_{k+1} - x_{k-1}), x̂ the
-  /// plain sweep's result, ω rising from 2 / (2 - ρ²) towards 2 / (1 + sqrt(1 - ρ²)). At 0.95
-  /// the hanging default cloth's largest strain after 32 sweeps a step is 5.4% instead of 6.6%
-  /// at n = 15, and 10.5% instead of 23% at 64 (docs/cloth-models.md); ρ nearer 1 overshoots
-  /// on the small cloth, which then trembles as it hangs. The cloth-provot scene sweeps
-  /// plainly: its exact stage, started from accelerated sweeps, left a spring beyond the limit
-  /// by more than round-off at step 86 of the 15 x 15 cloth's swing under r at h = 0.01.
-  double chebyshev = 0.95;
+  /// plain sweep's result, ω rising from 2 / (2 - ρ²) towards 2 / (1 + sqrt(1 - ρ²)). At 0.9
+  /// the hanging default cloth's largest strain after 32 sweeps a step is 5.7% instead of 6.6%
+  /// at n = 15, and 12.6% instead of 23% at 64 (docs/cloth-models.md). ρ nearer 1 overshoots:
+  /// at 0.95 the 15 x 15 cloth hanging under r at h = 0.01 breaks its mirror symmetry (by
+  /// 1.7e-4 m within 5 s, where plain sweeps or ρ = 0.9 keep it to 1e-14), at 0.98 it trembles
+  /// as it hangs. The cloth-provot scene sweeps plainly: its exact stage, started from
+  /// accelerated sweeps, left a spring beyond the limit by more than round-off at step 227 of
+  /// the 15 x 15 cloth's swing under r at h = 0.01.
+  double chebyshev = 0.9;
 };
 
 /// After each step, every limited spring with |d| > (1 + max) r is shortened back to (1 + max) r

@@ -78,10 +78,10 @@ SceneSpec clothScene(const SceneOptions& o) {
   s.system = p;
   s.camera = camera({0, 0, 0}, 5.0, 30.0, 15.0);
   // Measured at n = 15 over 10 s with the swing on (make stability); the stability suite
-  // checks each against runs at 0.8 and 1.5 times it. Symplectic Euler held at every step
-  // tried, up to 2 s (the strain limit, with Chebyshev's acceleration, takes back what any
-  // of its steps stretches): no step to quote.
-  if (p.n == 15) s.stableSteps = {{'e', 0.0181}, {'t', 0.0164}, {'r', 0.0344}};
+  // checks each against runs at 0.8 and 1.5 times it. Symplectic Euler has no such limit:
+  // with the strain limit taking back what a step stretches, it holds at every step tried up
+  // to 0.47 s, is lost at 0.51 and holds again from 0.55 to 0.87 (docs/stability.md).
+  if (p.n == 15) s.stableSteps = {{'e', 0.0185}, {'t', 0.0174}, {'r', 0.0342}};
   return s;
 }
 
@@ -165,8 +165,10 @@ SceneSpec heapScene(const SceneOptions& o) {
   s.solver = 'r';
   s.stepSize = 0.01;
   // Measured at n = 15 over 10 s (make stability's table of scenes in contact); the stability
-  // suite checks each against runs at 0.8 and 1.5 times it.
-  if (p.n == 15) s.stableSteps = {{'e', 0.0233}, {'t', 0.0194}, {'r', 0.0349}, {'v', 0.0761}};
+  // suite checks each against runs at 0.8 and 1.5 times it. Symplectic Euler has no such
+  // limit: it is lost at some steps from 0.047 s on and holds at others up to 0.112 s
+  // (docs/stability.md).
+  if (p.n == 15) s.stableSteps = {{'e', 0.0236}, {'t', 0.0194}, {'r', 0.0346}};
   return s;
 }
 

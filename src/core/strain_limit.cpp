@@ -193,8 +193,10 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   // for accelerating projective and position-based dynamics"): after kChebyshevDelay plain
   // sweeps, x_{k+1} = x_{k-1} + ω_{k+1} (x̂_{k+1} - x_{k-1}), with x̂_{k+1} the plain sweep from
   // x_k, ω = 2 / (2 - ρ²) first and then ω_{k+1} = 4 / (4 - ρ² ω_k): the polynomial in the
-  // sweep's iteration matrix that is smallest on [-ρ, ρ]. Element-wise, so a mirror-symmetric
-  // cloth stays symmetric; a coordinate the sweeps have not moved (a pin's) stays bit for bit.
+  // sweep's iteration matrix that is smallest on [-ρ, ρ]. Element-wise, so it maps a
+  // mirror-symmetric cloth to a mirror-symmetric one (though a ρ too near 1 makes the hanging
+  // cloth's symmetric rest unstable: StrainLimitParams::chebyshev); a coordinate the sweeps
+  // have not moved (a pin's) stays bit for bit.
   const double rho2 = p_.chebyshev * p_.chebyshev;
   double omega = 1.0;
   Stats stats;

@@ -1,7 +1,8 @@
 // Provot's strain limit with its exact stage (the cloth-provot scene): after every step of a 20 s
 // swinging run of the default cloth no limited spring is stretched beyond the limit by more than
 // round-off, the pins stay on their prescribed path, and every solver that runs the plain soft
-// cloth at a step runs it at that step with the limit too.
+// cloth at a step runs it at that step with the limit too. And the default cloth's accelerated
+// sweeps keep the hanging cloth as mirror-symmetric as its pins and its grid are.
 
 #include "a3/strain_limit.h"
 
@@ -83,6 +84,36 @@ TEST_P(StrainLimitRun, NoSpringBeyondTheLimitAfterAnyStepOfASwing) {
 INSTANTIATE_TEST_SUITE_P(ExplicitSolvers, StrainLimitRun,
                          ::testing::Values(Run{'e', 0.002}, Run{'t', 0.005}, Run{'r', 0.01},
                                            Run{'v', 0.01}),
+                         [](const auto& info) { return std::string(1, info.param.solver); });
+
+// The default cloth, its pins and gravity are symmetric under x -> -x with particle (i, j) ->
+// (i, n - 1 - j), and so is every sweep (Chebyshev's step is coordinate by coordinate): the
+// cloth hanging from the start keeps the symmetry up to round-off (about 1e-14 m after 20 s,
+// plain or accelerated at the default ρ). An acceleration that overshoots breaks it: at ρ = 0.95
+// the hanging cloth under RK4 settles 1.7e-4 m off its mirror image within 5 s.
+class StrainLimitSymmetry : public ::testing::TestWithParam<Run> {};
+
+TEST_P(StrainLimitSymmetry, TheHangingClothStaysMirrorSymmetric) {
+  const auto [solver, h] = GetParam();
+  const ClothParams params;
+  Simulation sim(std::make_unique<ClothSystem>(params), findStepper(solver)->make(), h);
+  const long steps = std::lround(kUntil / h);
+  for (long k = 0; k < steps; ++k) ASSERT_TRUE(sim.step()) << *sim.divergence();
+  const ConstPoints x = positions(sim.system().state());
+  const int n = params.n;
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      Eigen::Vector3d mirror = x.col(i * n + (n - 1 - j));
+      mirror.x() = -mirror.x();
+      worst = std::max(worst, (x.col(i * n + j) - mirror).norm());
+    }
+  EXPECT_LE(worst, 1e-10) << "largest distance of a particle from its mirror image's mirror";
+  std::printf("%c h = %g: %.1e m off the mirror image after %g s\n", solver, h, worst, kUntil);
+}
+
+INSTANTIATE_TEST_SUITE_P(DefaultCloth, StrainLimitSymmetry,
+                         ::testing::Values(Run{'r', 0.01}, Run{'v', 0.01}),
                          [](const auto& info) { return std::string(1, info.param.solver); });
 
 }  // namespace
