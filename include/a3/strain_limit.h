@@ -36,7 +36,7 @@ struct StrainLimitParams {
   /// (kChebyshevDelay + 1)-th sweep on, x_{k+1} = x_{k-1} + ω_{k+1} (x̂_{k+1} - x_{k-1}), x̂ the
   /// plain sweep's result, ω rising from 2 / (2 - ρ²) towards 2 / (1 + sqrt(1 - ρ²)). At 0.9
   /// the hanging default cloth's largest strain after 32 sweeps a step is 5.7% instead of 6.6%
-  /// at n = 15, and 12.6% instead of 23% at 64 (docs/cloth-models.md). ρ nearer 1 overshoots:
+  /// at n = 15, and 12.5% instead of 23% at 64 (docs/cloth-models.md). ρ nearer 1 overshoots:
   /// at 0.95 the 15 x 15 cloth hanging under r at h = 0.01 breaks its mirror symmetry (by
   /// 1.7e-4 m within 5 s, where plain sweeps or ρ = 0.9 keep it to 1e-14), at 0.98 it trembles
   /// as it hangs. The cloth-provot scene sweeps plainly: its exact stage, started from

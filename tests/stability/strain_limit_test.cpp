@@ -108,7 +108,7 @@ TEST_P(StrainLimitSymmetry, TheHangingClothStaysMirrorSymmetric) {
       mirror.x() = -mirror.x();
       worst = std::max(worst, (x.col(i * n + j) - mirror).norm());
     }
-  EXPECT_LE(worst, 1e-10) << "largest distance of a particle from its mirror image's mirror";
+  EXPECT_LE(worst, 1e-10) << "largest distance of a particle from its partner's mirror image";
   std::printf("%c h = %g: %.1e m off the mirror image after %g s\n", solver, h, worst, kUntil);
 }
 
