@@ -586,7 +586,8 @@ int main(int argc, char** argv) {
   // Busy loops in 0, 1 and 2 child processes; for each solver and size the same number of steps
   // of a fresh simulation with the default thread count and with one thread, taking turns
   // (which goes first alternates), 9 rounds; the median of the rounds' ratios of wall times.
-  // The steps are as many as take about 0.05 s on one thread (explicit: at least 64).
+  // The steps are as many as take about 0.25 s on one thread (explicit: at least 64, implicit
+  // at least 12).
   if (want("load")) {
     struct Case {
       char solver;
@@ -597,12 +598,16 @@ int main(int argc, char** argv) {
     for (char solver : {'e', 't', 'r', 'i'})
       for (int n : {15, 64, 128}) cases.push_back({solver, n, solver == 'i' ? 1.0 / 60 : 1e-5});
     std::vector<long> steps;
+    // Runs of about a quarter of a second: on a loaded machine the scheduler hands out the
+    // cores in slices of milliseconds, and a run of a few slices would measure its luck (with
+    // 0.05 s, the 15 x 15 rows, the same code on both sides, ranged from 0.95 to 1.57).
+    constexpr double kRunSeconds = 0.25;
     // Explicit runs of at least 64 steps, so that the choice is made within a run many times
     // over (a run of a few steps would measure the first evaluations' trials alone).
     for (const Case& c : cases) {
       const double once = simulationSeconds(c.solver, c.n, c.h, 10, 1) / 10;
-      const long least = c.solver == 'i' ? 3 : 64;
-      steps.push_back(std::clamp(static_cast<long>(0.05 / once), least, 20000L));
+      const long least = c.solver == 'i' ? 12 : 64;
+      steps.push_back(std::clamp(static_cast<long>(kRunSeconds / once), least, 100000L));
     }
     constexpr int kRounds = 9;
     const int loads[] = {0, 1, 2};

@@ -1,5 +1,6 @@
 #include "helper_threads.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -57,8 +58,10 @@ class Helpers {
   bool run(int ranges, int threads, void (*work)(void*, int), void* context, bool oneEach) {
     if (busy_.exchange(true, std::memory_order_acquire)) return false;
     try {
-      while (static_cast<int>(threads_.size()) < threads - 1)
+      while (static_cast<int>(threads_.size()) < threads - 1) {
         threads_.emplace_back([this, seen = generation_] { helperLoop(seen); });
+        started_.fetch_add(1, std::memory_order_relaxed);
+      }
     } catch (const std::exception&) {
       // No more threads to be had: the helpers there are (the caller takes what they leave).
     }
@@ -83,6 +86,11 @@ class Helpers {
     }
     busy_.store(false, std::memory_order_release);
     return true;
+  }
+
+  int awake() const {
+    return std::max(
+        0, started_.load(std::memory_order_relaxed) - sleepers_.load(std::memory_order_relaxed));
   }
 
  private:
@@ -137,6 +145,7 @@ class Helpers {
   std::atomic<int> done_{0};  ///< ranges of the current job finished
   std::atomic<bool> stop_{false};
   std::atomic<int> sleepers_{0};
+  std::atomic<int> started_{0};  ///< threads_.size(), readable from any thread
   std::mutex sleep_;
   std::condition_variable wake_;
   std::vector<std::thread> threads_;  ///< grown only by the holder
@@ -148,6 +157,8 @@ Helpers& helpers() {
 }
 
 }  // namespace
+
+int helpersAwake() { return helpers().awake(); }
 
 bool runOnHelpers(int ranges, int threads, void (*work)(void*, int), void* context, bool oneEach) {
   return helpers().run(ranges, threads, work, context, oneEach);

@@ -17,4 +17,8 @@ namespace a3 {
 bool runOnHelpers(int ranges, int threads, void (*work)(void* context, int k), void* context,
                   bool oneEach = false);
 
+/// Helper threads started and not asleep (spinning on the watch for a job, or running one):
+/// threads of this process that the kernel may count as ready to run. Safe from any thread.
+int helpersAwake();
+
 }  // namespace a3

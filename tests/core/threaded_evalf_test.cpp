@@ -91,6 +91,7 @@ TEST(ThreadedEvalF, ForcesAreTheSumOfTheEffects) {
 // the calling thread (ThreadRates::choose): the first evaluations try both kinds, later ones
 // sample the other kind now and then. Whichever ran, the serial bits.
 TEST(ThreadedEvalF, SameBitsWhetherTheChoiceSplitsOrNot) {
+  const IgnoreLoad quiet;
   for (bool wind : {false, true}) {
     const Fixture fx(wind);
     const State one = fx.evalF(1);
