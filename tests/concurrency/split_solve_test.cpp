@@ -1,0 +1,95 @@
+// Implicit Euler's solve split over the helper threads (conjugate gradients in blocks of
+// particles, tests/core/implicit_euler_test.cpp checks its bits), here where threads meet:
+// one solve split over two threads, and two callers that each step a cloth of their own with
+// split solves at once (the helpers serve one of them at a time; the other runs its ranges
+// itself). Each gets, bit for bit, what one thread alone gets. `make tsan` runs these under
+// ThreadSanitizer, which reports a range written by two threads or a sum read before its
+// helper has written it, even when the bits come out right. The check whether other programs
+// take the cores is asked from several threads at once along the way.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+#include <vector>
+
+#include "a3/cloth_system.h"
+#include "a3/core_load.h"
+#include "a3/implicit_euler.h"
+#include "a3/preconditioner.h"
+#include "thread_limit.h"
+
+namespace a3 {
+namespace {
+
+// 50 x 50 = 2,500 particles: just enough for two threads of at least 1,200 each.
+ClothParams cloth(bool triangles) {
+  ClothParams p;
+  p.n = 50;
+  return triangles ? withTriangles(p) : p;
+}
+
+// The state after `steps` steps of implicit Euler at 1/60, and the threads its last solve used.
+State run(const ClothParams& params, Preconditioner pre, int steps, int* threadsUsed) {
+  ClothSystem sys(params);
+  ImplicitEuler stepper;
+  stepper.setPreconditioner(pre);
+  for (int k = 0; k < steps; ++k) stepper.takeStep(sys, 1.0 / 60.0);
+  if (threadsUsed) *threadsUsed = stepper.solveThreads();
+  return sys.state();
+}
+
+struct Case {
+  bool triangles;
+  Preconditioner pre;
+};
+const Case kCases[] = {{false, Preconditioner::kBlockJacobi}, {true, Preconditioner::kMultigrid}};
+constexpr int kSteps = 3;
+
+TEST(SplitSolve, TwoThreadsGiveTheBitsOfOne) {
+  for (const Case& c : kCases) {
+    State one;
+    {
+      const ThreadLimit limit(1);
+      one = run(cloth(c.triangles), c.pre, kSteps, nullptr);
+    }
+    const ThreadLimit limit(2);
+    const AlwaysSplit split;
+    int used = 0;
+    const State two = run(cloth(c.triangles), c.pre, kSteps, &used);
+    EXPECT_EQ(used, 2);
+    EXPECT_EQ((one.array() != two.array()).count(), 0) << toString(c.pre);
+  }
+}
+
+TEST(SplitSolve, TwoCallersAtOnceEachGetTheBitsOfOneThread) {
+  for (const Case& c : kCases) {
+    State one;
+    {
+      const ThreadLimit limit(1);
+      one = run(cloth(c.triangles), c.pre, kSteps, nullptr);
+    }
+    const ThreadLimit limit(2);
+    const AlwaysSplit split;
+    std::atomic<int> arrived{0};
+    std::vector<State> got(2);
+    std::vector<int> free(2, 0);
+    std::vector<std::thread> callers;
+    for (int k = 0; k < 2; ++k)
+      callers.emplace_back([&, k] {
+        arrived.fetch_add(1);
+        while (arrived.load() < 2) std::this_thread::yield();
+        got[k] = run(cloth(c.triangles), c.pre, kSteps, nullptr);
+        for (int q = 0; q < 100; ++q) free[k] += coresFreeFor(2);
+      });
+    for (std::thread& t : callers) t.join();
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ((one.array() != got[k].array()).count(), 0) << "caller " << k << ", "
+                                                            << toString(c.pre);
+      EXPECT_EQ(free[k], 100) << "AlwaysSplit: the cores count as free";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace a3
