@@ -162,7 +162,7 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   // of the corrections p_k proposed to each particle; x before the last sweep, for Chebyshev's
   // acceleration: the thread's scratch.
   const auto [startData, deltaData, previousData] = threadScratch<StartAndDelta, 3>(3 * n);
-  Points start(startData, 3, n), delta(deltaData, 3, n);
+  Points start(startData, 3, n);
   double* const previous = previousData;
   double* const cs = threadScratch<Count, 1>(n)[0];
   if (h > 0) start = x;
@@ -181,7 +181,7 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   // the loads, and no list of the springs beyond is kept (a pass to find them, then a pass over
   // them, took twice the time). A sweep that finds none changes nothing and ends the projection.
   double* const xs = x.data();
-  double* const ds = delta.data();
+  double* const ds = deltaData;
   const int* const ia = i_.data();
   const int* const ja = j_.data();
   const double* const limit = limit_.data();
@@ -235,21 +235,23 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
     }
     if (rho2 > 0 && sweep >= kChebyshevDelay)
       omega = sweep == kChebyshevDelay ? 2.0 / (2.0 - rho2) : 4.0 / (4.0 - rho2 * omega);
-    if (omega == 1.0) {
-      // x_{k-1} for the first accelerated sweep.
-      if (rho2 > 0 && sweep + 1 == kChebyshevDelay) std::copy(xs, xs + 3 * n, previous);
-      for (Eigen::Index i = 0; i < n; ++i)
-        if (cs[i] > 0) x.col(i) += delta.col(i) / cs[i];
-    } else {
-      for (Eigen::Index i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) {
-          const Eigen::Index k = 3 * i + c;
-          const double plain = cs[i] > 0 ? xs[k] + ds[k] / cs[i] : xs[k];
-          const double before = previous[k];
-          previous[k] = xs[k];
-          xs[k] = plain == before ? plain : before + omega * (plain - before);
+    // The plain sweep x̂ = x + Σ |p_k| p_k / Σ |p_k|, and with the acceleration
+    // x_{k+1} = x_{k-1} + ω (x̂ - x_{k-1}), coordinate by coordinate.
+    const bool accelerated = omega != 1.0;
+    // x_{k-1} for the first accelerated sweep.
+    if (rho2 > 0 && sweep + 1 == kChebyshevDelay) std::copy(xs, xs + 3 * n, previous);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const Eigen::Index k = 3 * i + c;
+        const double plain = cs[i] > 0 ? xs[k] + ds[k] / cs[i] : xs[k];
+        if (!accelerated) {
+          xs[k] = plain;
+          continue;
         }
-    }
+        const double before = previous[k];
+        previous[k] = xs[k];
+        xs[k] = plain == before ? plain : before + omega * (plain - before);
+      }
     if (!beyond) break;
   }
   if (p_.exact && !clear) holdExactly(x, stats);
