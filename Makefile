@@ -52,23 +52,25 @@ test: deps
 	$(MAKE) --no-print-directory bench-quick
 
 # Work-precision study: CSV, Markdown, one figure per system, the performance targets, Bullet's
-# cloth beside a3's (docs/work-precision/; under 10 minutes on 2 cores).
+# cloth beside a3's, first, so that the targets take its table (docs/work-precision/; a3-targets
+# alone takes about 10 minutes on 2 cores, its load test 3 of them).
 BULLET_PEER = $(BUILD)/bench/a3-bullet-peer
 NO_BULLET_PEER = echo "$(BULLET_PEER) not built (Bullet was not found when $(BUILD) was \
   configured; after make deps, run cmake $(BUILD) to configure it again)"
 bench: deps
 	$(MAKE) --no-print-directory build-all
 	$(BUILD)/bench/a3-work-precision --out docs/work-precision --plot-dir $(BUILD)/work-precision --png
-	$(BUILD)/bench/a3-targets --out docs/work-precision/targets.md
+	@if [ -x $(BULLET_PEER) ]; then \
+	  echo "$(BULLET_PEER) --out docs/work-precision/bullet.md"; \
+	  $(BULLET_PEER) --out docs/work-precision/bullet.md; \
+	else $(NO_BULLET_PEER); fi
+	$(BUILD)/bench/a3-targets --out docs/work-precision/targets.md \
+	  $$([ -x $(BULLET_PEER) ] && echo --bullet docs/work-precision/bullet.md)
 	$(BUILD)/bench/a3-micro-self-collision --benchmark_repetitions=3 \
 	  --benchmark_report_aggregates_only=true --benchmark_color=false \
 	  --benchmark_out=docs/work-precision/self-collision.txt --benchmark_out_format=console
 	$(BUILD)/bench/a3-cloth-models --out docs/work-precision/cloth-models.md
 	$(BUILD)/bench/a3-cloth-convergence --out docs/work-precision/cloth-convergence.md
-	@if [ -x $(BULLET_PEER) ]; then \
-	  echo "$(BULLET_PEER) --out docs/work-precision/bullet.md"; \
-	  $(BULLET_PEER) --out docs/work-precision/bullet.md; \
-	else $(NO_BULLET_PEER); fi
 
 # A coarse sweep (about a minute) that checks the tool works; no timing is asserted.
 bench-quick: deps

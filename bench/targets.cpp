@@ -206,6 +206,11 @@ int main(int argc, char** argv) {
   CLI::App app{"Measures the performance targets in one run; prints and writes a Markdown table"};
   std::string out;
   app.add_option("--out", out, "Markdown file to write");
+  std::string bullet;
+  app.add_option("--bullet", bullet,
+                 "a3-bullet-peer's Markdown (make bench writes it first): its goal table is "
+                 "added as a target and a section")
+      ->check(CLI::ExistingFile);
   std::vector<std::string> only;
   app.add_option("--only", only,
                  "measure only these: kernel threads odeint exponent small implicit "
@@ -278,12 +283,20 @@ int main(int argc, char** argv) {
       auto c = unitCloth(n);
       const a3::State X = crumpled(*c);
       a3::State f(X.size());
-      auto work = [&] { c->evalF(X, 0.0, f); };
+      long calls = 0, split = 0;  // of the default's fastest-call run: how many split
+      auto work = [&] {
+        c->evalF(X, 0.0, f);
+        ++calls;
+        split += c->lastRangeCount() > 1;
+      };
       a3::setThreadCount(1);
       const std::vector<double> oneFastest = onEachCore(cores, [&] { return fastestCall(work); });
       const std::vector<double> one = onEachCore(cores, [&] { return perCall(work, true); });
       a3::setThreadCount(2);
-      const double twoFastest = fastestCall(work), two = perCall(work, true);
+      calls = split = 0;
+      const double twoFastest = fastestCall(work);
+      const long twoCalls = calls, twoSplit = split;
+      const double two = perCall(work, true);
       // The same with every call split, whatever the choice would be (on a busy machine the
       // default runs many calls on one thread).
       a3::setAlwaysSplit(true);
@@ -301,8 +314,9 @@ int main(int argc, char** argv) {
       r.target("evalF " + std::to_string(n) + " x " + std::to_string(n) + ", 2 threads vs 1 (wall)",
                fmt(speedup, "%.2f") + " x, fastest call against fastest call: one thread " +
                    eachCore(cores, each) + ", two threads " + fmt(twoFastest * 1e6, "%.0f") +
-                   " us (" + fmt(100 * speedup / 2, "%.0f") +
-                   "% of the ideal split); against the fastest core alone " +
+                   " us (" + fmt(100 * speedup / 2, "%.0f") + "% of the ideal split; " +
+                   std::to_string(twoSplit) + " of its " + std::to_string(twoCalls) +
+                   " calls split); against the fastest core alone " +
                    fmt(oneFastest[fastest(oneFastest)] / twoFastest, "%.2f") +
                    " x; over blocks of calls " + fmt(harmonicMean(one) / two, "%.2f") +
                    " x (every call split: " + fmt(harmonicMean(one) / twoAlways, "%.2f") + " x)",
@@ -671,6 +685,52 @@ int main(int argc, char** argv) {
   }
   a3::setThreadCount(threads);
 
+  // Bullet beside a3: measured by a3-bullet-peer in a run of its own (both simulators in
+  // turn on one core); its goal table is taken over as it stands, with the row's verdict.
+  std::string bulletSection;
+  if (!bullet.empty()) {
+    std::ifstream in(bullet);
+    std::vector<std::string> table;
+    bool inGoal = false;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("## ", 0) == 0) {
+        if (inGoal && !table.empty()) break;
+        inGoal = line == "## Goal";
+      } else if (inGoal && line.rfind("|", 0) == 0) {
+        table.push_back(line);
+      }
+    }
+    // Rows after the header and the rule: "| n | a3 i / Bullet default | ... | cost | strain |".
+    double worst = 0;
+    int rows = 0;
+    bool costMet = true, strainMet = true;
+    for (size_t k = 2; k < table.size(); ++k) {
+      std::vector<std::string> cells;
+      std::stringstream row(table[k]);
+      for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+      if (cells.size() < 10) continue;
+      worst = std::max(worst, std::atof(cells[2].c_str()));
+      costMet = costMet && cells[8].find("not met") == std::string::npos;
+      strainMet = strainMet && cells[9].find("not met") == std::string::npos;
+      ++rows;
+    }
+    if (rows == 0) {
+      std::cerr << bullet << ": no goal table (a \"## Goal\" section with a table) found\n";
+      return 1;
+    }
+    r.target("a3's implicit Euler / Bullet's default soft-body cloth, CPU time per simulated s, "
+             "h = 1/60, n = 15 32 64 128 (a3-bullet-peer's run)",
+             "at most " + fmt(worst, "%.2f") + " x; strain held below Bullet's at every n: " +
+                 (strainMet ? "yes" : "no") + " (table below)",
+             "<= 1 at every n, strain bounded", costMet && strainMet);
+    std::ostringstream section;
+    section << "\n### Bullet's cloth beside a3's\n\nFrom `a3-bullet-peer` (" << bullet
+            << ", written earlier in the same `make bench`; the settings, every simulator's "
+               "cost and strain, and notes are there):\n\n";
+    for (const std::string& line : table) section << line << "\n";
+    bulletSection = section.str();
+  }
+
   if (!out.empty()) {
     std::ofstream f(out);
     f << "# Performance targets\n\nMeasured by `a3-targets` in one run (Release build). Times "
@@ -682,7 +742,7 @@ int main(int argc, char** argv) {
          "judged on the core where that measurement ran fastest (a slowed core is also a noisy "
          "one), and the two-thread speedup against the harmonic mean of the cores' one-thread "
          "times (what the ideal split of the particles between these cores would halve).\n\n"
-      << r.md.str() << loadTable;
+      << r.md.str() << loadTable << bulletSection;
     std::cout << "wrote " << out << "\n";
   }
   return 0;
