@@ -718,11 +718,12 @@ int main(int argc, char** argv) {
       std::cerr << bullet << ": no goal table (a \"## Goal\" section with a table) found\n";
       return 1;
     }
-    r.target("a3's implicit Euler / Bullet's default soft-body cloth, CPU time per simulated s, "
-             "h = 1/60, n = 15 32 64 128 (a3-bullet-peer's run)",
-             "at most " + fmt(worst, "%.2f") + " x; strain held below Bullet's at every n: " +
-                 (strainMet ? "yes" : "no") + " (table below)",
-             "<= 1 at every n, strain bounded", costMet && strainMet);
+    r.target(
+        "a3's implicit Euler / Bullet's default soft-body cloth, CPU time per simulated s, "
+        "h = 1/60, n = 15 32 64 128 (a3-bullet-peer's run)",
+        "at most " + fmt(worst, "%.2f") + " x; strain held below Bullet's at every n: " +
+            (strainMet ? "yes" : "no") + " (table below)",
+        "<= 1 at every n, strain bounded", costMet && strainMet);
     std::ostringstream section;
     section << "\n### Bullet's cloth beside a3's\n\nFrom `a3-bullet-peer` (" << bullet
             << ", written earlier in the same `make bench`; the settings, every simulator's "

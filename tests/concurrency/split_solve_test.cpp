@@ -84,8 +84,8 @@ TEST(SplitSolve, TwoCallersAtOnceEachGetTheBitsOfOneThread) {
       });
     for (std::thread& t : callers) t.join();
     for (int k = 0; k < 2; ++k) {
-      EXPECT_EQ((one.array() != got[k].array()).count(), 0) << "caller " << k << ", "
-                                                            << toString(c.pre);
+      EXPECT_EQ((one.array() != got[k].array()).count(), 0)
+          << "caller " << k << ", " << toString(c.pre);
       EXPECT_EQ(free[k], 100) << "AlwaysSplit: the cores count as free";
     }
   }
