@@ -35,9 +35,12 @@ class ThreadRates {
     bool cold = false;     ///< the first split: every helper takes a range (sizes its scratch)
   };
   /// Whether the next evaluation over `threads` (> 1) threads should split or run on the
-  /// calling thread alone. A split waits for the ranges its helpers took: on a machine whose
-  /// cores are busy with other programs a helper can lose its core in the middle of one for a
-  /// scheduler slice (milliseconds), many times an evaluation. So both kinds are timed (wall
+  /// calling thread alone. While other programs take the cores (coresFreeFor, core_load.h) it
+  /// runs alone, untimed, and nothing below advances. Otherwise: a split waits for the ranges
+  /// its helpers took, and on a machine whose cores are busy with other programs a helper can
+  /// lose its core in the middle of one for a scheduler slice (milliseconds), many times an
+  /// evaluation; the load check sees a busy core only after it has been busy a few milliseconds,
+  /// and not a program that runs in short bursts. So both kinds are timed (wall
   /// clock): the first four evaluations try each twice; while splitting, every split one
   /// (judged by the mean of 16) and one serial in 64; while not, every serial one and a burst
   /// of 16 split ones after 16, 32, … up to 1024 evaluations, the interval doubling every time

@@ -9,7 +9,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "a3/core_load.h"
 #include "a3/kernel_clones.h"
 #include "a3/mechanical_system.h"
 #include "a3/parallel.h"
@@ -230,8 +229,7 @@ int ImplicitEuler::solve(double target) {
   int it = 0;
   using Clock = std::chrono::steady_clock;
   while (it < limit && std::sqrt(rr) > target) {
-    const ThreadRates::Choice choice =
-        most > 1 && coresFreeFor(most) ? rates_.choose(most) : ThreadRates::Choice{};
+    const ThreadRates::Choice choice = most > 1 ? rates_.choose(most) : ThreadRates::Choice{};
     threads = choice.split ? most : 1;
     const Clock::time_point start = choice.measure ? Clock::now() : Clock::time_point{};
     // q = A p, α = (r·s)/(p·q), dv += α p, r -= α q

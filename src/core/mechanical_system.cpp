@@ -6,7 +6,6 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "a3/core_load.h"
 #include "a3/force_jacobian.h"
 #include "a3/kernel_clones.h"
 #include "a3/parallel.h"
@@ -98,11 +97,9 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
   bool allSplit = true;
   for (const auto& effect : effects_) allSplit = allSplit && effect->splitsByParticle();
   const int threads = threadsFor(n, kMinParticlesPerThread);
-  // Split only while other programs leave the cores free (coresFreeFor) and where it is
-  // measured to pay (ThreadRates::choose): on a busy machine the other cores may not come when
-  // called.
-  const ThreadRates::Choice choice =
-      threads > 1 && coresFreeFor(threads) ? rates_.choose(threads) : ThreadRates::Choice{};
+  // Split only while other programs leave the cores free and where it is measured to pay
+  // (ThreadRates::choose): on a busy machine the other cores may not come when called.
+  const ThreadRates::Choice choice = threads > 1 ? rates_.choose(threads) : ThreadRates::Choice{};
   rates_.setRanges(choice.split ? threads : 1);
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = choice.measure ? Clock::now() : Clock::time_point{};

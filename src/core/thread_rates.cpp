@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "a3/core_load.h"
+
 namespace a3 {
 
 namespace {
@@ -35,6 +37,8 @@ double allowedMean(bool splitting, double serial) {
 }  // namespace
 
 ThreadRates::Choice ThreadRates::choose(int threads) {
+  // Other programs take the cores: serial, untimed, and the schedule below waits.
+  if (!coresFreeFor(threads)) return {};
   if (choiceThreads_.load(kRelaxed) != threads) {
     serialSeconds_.store(0.0, kRelaxed);
     splitSeconds_.store(0.0, kRelaxed);

@@ -46,13 +46,14 @@ struct Case {
 const Case kCases[] = {{false, Preconditioner::kBlockJacobi}, {true, Preconditioner::kMultigrid}};
 constexpr int kSteps = 3;
 
+State onOneThread(const Case& c) {
+  const ThreadLimit limit(1);
+  return run(cloth(c.triangles), c.pre, kSteps, nullptr);
+}
+
 TEST(SplitSolve, TwoThreadsGiveTheBitsOfOne) {
   for (const Case& c : kCases) {
-    State one;
-    {
-      const ThreadLimit limit(1);
-      one = run(cloth(c.triangles), c.pre, kSteps, nullptr);
-    }
+    const State one = onOneThread(c);
     const ThreadLimit limit(2);
     const AlwaysSplit split;
     int used = 0;
@@ -64,11 +65,7 @@ TEST(SplitSolve, TwoThreadsGiveTheBitsOfOne) {
 
 TEST(SplitSolve, TwoCallersAtOnceEachGetTheBitsOfOneThread) {
   for (const Case& c : kCases) {
-    State one;
-    {
-      const ThreadLimit limit(1);
-      one = run(cloth(c.triangles), c.pre, kSteps, nullptr);
-    }
+    const State one = onOneThread(c);
     const ThreadLimit limit(2);
     const AlwaysSplit split;
     std::atomic<int> arrived{0};

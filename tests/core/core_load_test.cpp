@@ -1,6 +1,6 @@
 // Whether other programs leave the cores free: /proc/loadavg's count of runnable threads read
 // right, the rule against the online cores, and the real kernel's count seen to rise when
-// threads spin on every core (the evaluations then stay on one thread).
+// threads spin on every core (the choice and the evaluations then stay on one thread).
 
 #include "a3/core_load.h"
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "a3/cloth_system.h"
+#include "a3/thread_rates.h"
 #include "thread_limit.h"
 
 namespace a3 {
@@ -40,8 +41,9 @@ TEST(CoreLoad, TakenWhenOthersLeaveFewerCoresThanTheSplitNeeds) {
 }
 
 // Busy threads on every online core: the kernel counts them runnable, so within a few
-// readings the cores are taken, and a split evaluation of a cloth big enough for two threads
-// runs on one. With AlwaysSplit it splits all the same.
+// readings the cores are taken: ThreadRates::choose answers serial and untimed, and a split
+// evaluation of a cloth big enough for two threads runs on one. With AlwaysSplit it splits all the
+// same.
 TEST(CoreLoad, ThreadsSpinningOnEveryCoreTakeThem) {
   std::ifstream loadavg("/proc/loadavg");
   if (!loadavg) GTEST_SKIP() << "no /proc/loadavg";
@@ -63,6 +65,14 @@ TEST(CoreLoad, ThreadsSpinningOnEveryCoreTakeThem) {
   }
   EXPECT_FALSE(free) << "the cores still count as free after 2 s of " << online
                      << " spinning threads";
+
+  // The choice runs serial evaluations, untimed, and leaves its schedule where it was.
+  ThreadRates rates;
+  for (int k = 0; k < 8; ++k) {
+    const ThreadRates::Choice c = rates.choose(2);
+    EXPECT_FALSE(c.split) << "choice " << k;
+    EXPECT_FALSE(c.measure) << "choice " << k;
+  }
 
   const ThreadLimit limit(2);
   ClothParams p = ClothParams::classic();

@@ -2,7 +2,7 @@
 // tests make up (no clock is read), so the rules themselves are checked: both kinds tried
 // first, splitting dropped when it is slower than one thread and sampled again at growing
 // intervals, taken up again when it pays; the first split is cold (every helper takes a
-// range).
+// range). What the load of other programs does to it: tests/core/core_load_test.cpp.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +14,12 @@
 
 namespace a3 {
 namespace {
+
+// The rules alone: whatever else the machine runs (a parallel ctest) does not keep choose() on
+// one thread.
+class ThreadChoice : public ::testing::Test {
+  IgnoreLoad quiet_;
+};
 
 // Runs `count` evaluations on `rates`, each taking split or serial seconds; returns the
 // indices (from 0 on this object) of the split ones.
@@ -27,7 +33,7 @@ std::vector<long> run(ThreadRates& rates, long count, double split, double seria
   return splits;
 }
 
-TEST(ThreadChoice, TriesBothKindsFirstAndTimesEachOnceWarm) {
+TEST_F(ThreadChoice, TriesBothKindsFirstAndTimesEachOnceWarm) {
   ThreadRates rates;
   const bool split[] = {false, true, false, true};
   const bool measure[] = {false, false, true, true};
@@ -40,7 +46,7 @@ TEST(ThreadChoice, TriesBothKindsFirstAndTimesEachOnceWarm) {
   }
 }
 
-TEST(ThreadChoice, KeepsSplittingWhenItPaysAndTimesOneThreadEvery64) {
+TEST_F(ThreadChoice, KeepsSplittingWhenItPaysAndTimesOneThreadEvery64) {
   // A split that pays on the mean, though one in 16 waits for a core.
   ThreadRates bursty;
   long at = 0;
@@ -60,7 +66,7 @@ TEST(ThreadChoice, KeepsSplittingWhenItPaysAndTimesOneThreadEvery64) {
   EXPECT_EQ(serial, (1000 - 4) / 64);
 }
 
-TEST(ThreadChoice, StopsSplittingWhenItIsSlowerAndSamplesItAtGrowingIntervals) {
+TEST_F(ThreadChoice, StopsSplittingWhenItIsSlowerAndSamplesItAtGrowingIntervals) {
   ThreadRates rates;
   long index = 0;
   // A busy machine: a split evaluation waits for a core.
@@ -87,7 +93,7 @@ TEST(ThreadChoice, StopsSplittingWhenItIsSlowerAndSamplesItAtGrowingIntervals) {
   EXPECT_LE(splits.size(), 2u + kLost * 9);
 }
 
-TEST(ThreadChoice, AWindowThatHasLostEndsAtOnce) {
+TEST_F(ThreadChoice, AWindowThatHasLostEndsAtOnce) {
   // Splitting pays in the warm-up and is kept; then every split takes 3 ms against 1 ms
   // serial. The window of 16 loses once its sum exceeds 16 × 1 ms: after 6 evaluations
   // (4 to 9), not 16; the next split one is a burst 32 evaluations later.
@@ -102,7 +108,7 @@ TEST(ThreadChoice, AWindowThatHasLostEndsAtOnce) {
   EXPECT_EQ(splits[6], 9 + 32);
 }
 
-TEST(ThreadChoice, SplitsAgainWhenTheMachineIsFree) {
+TEST_F(ThreadChoice, SplitsAgainWhenTheMachineIsFree) {
   ThreadRates rates;
   long index = 0;
   run(rates, 200, 3e-3, 1e-3, index);
@@ -118,14 +124,14 @@ TEST(ThreadChoice, SplitsAgainWhenTheMachineIsFree) {
   EXPECT_FALSE(close.splitting());
 }
 
-TEST(ThreadChoice, AlwaysSplitSplitsEveryEvaluation) {
+TEST_F(ThreadChoice, AlwaysSplitSplitsEveryEvaluation) {
   const AlwaysSplit always;
   ThreadRates rates;
   long index = 0;
   EXPECT_EQ(run(rates, 100, 3e-3, 1e-3, index).size(), 100u);
 }
 
-TEST(ThreadChoice, ANewThreadCountStartsAfresh) {
+TEST_F(ThreadChoice, ANewThreadCountStartsAfresh) {
   ThreadRates rates;
   long index = 0;
   run(rates, 200, 3e-3, 1e-3, index);

@@ -18,30 +18,31 @@ class ThreadLimit {
   int before_;
 };
 
-/// Every evaluation splits when the limit allows, whatever splitting is measured to cost (tests
-/// of the split itself).
-class AlwaysSplit {
+/// A global setting (read by Get, written by Set) changed for one scope and restored after.
+template <bool (*Get)(), void (*Set)(bool)>
+class ScopedSetting {
  public:
-  AlwaysSplit() : before_(alwaysSplit()) { setAlwaysSplit(true); }
-  ~AlwaysSplit() { setAlwaysSplit(before_); }
-  AlwaysSplit(const AlwaysSplit&) = delete;
-  AlwaysSplit& operator=(const AlwaysSplit&) = delete;
+  explicit ScopedSetting(bool value) : before_(Get()) { Set(value); }
+  ~ScopedSetting() { Set(before_); }
+  ScopedSetting(const ScopedSetting&) = delete;
+  ScopedSetting& operator=(const ScopedSetting&) = delete;
 
  private:
   bool before_;
 };
 
-/// The cores count as free whatever else the machine runs (core_load.h): tests of the timed
-/// choice in real evaluations, which a busy machine would keep on one thread.
-class IgnoreLoad {
+/// Every evaluation splits when the limit allows, whatever splitting is measured to cost (tests
+/// of the split itself).
+class AlwaysSplit : public ScopedSetting<alwaysSplit, setAlwaysSplit> {
  public:
-  IgnoreLoad() : before_(ignoresLoad()) { setIgnoresLoad(true); }
-  ~IgnoreLoad() { setIgnoresLoad(before_); }
-  IgnoreLoad(const IgnoreLoad&) = delete;
-  IgnoreLoad& operator=(const IgnoreLoad&) = delete;
+  AlwaysSplit() : ScopedSetting(true) {}
+};
 
- private:
-  bool before_;
+/// The cores count as free whatever else the machine runs (core_load.h): tests of the timed
+/// choice, which a busy machine would keep on one thread.
+class IgnoreLoad : public ScopedSetting<ignoresLoad, setIgnoresLoad> {
+ public:
+  IgnoreLoad() : ScopedSetting(true) {}
 };
 
 }  // namespace a3
