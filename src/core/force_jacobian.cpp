@@ -7,8 +7,10 @@
 
 namespace a3 {
 
-void ForceJacobian::beginPattern(int particles) {
+void ForceJacobian::beginPattern(int particles, JacobianForm form) {
   n_ = particles;
+  form_ = form;
+  v_ = nullptr;
   recording_ = true;
   recorded_.clear();
   for (int i = 0; i < n_; ++i) recorded_.push_back({i, i, false});
@@ -36,8 +38,26 @@ void ForceJacobian::endPattern() {
   mirror_.resize(col_.size());
   for (int i = 0; i < n_; ++i)
     for (int k = rowStart_[i]; k < rowStart_[i + 1]; ++k) mirror_[k] = find(col_[k], i);
-  dx_.assign(col_.size(), Eigen::Matrix3d::Zero());
-  dv_.assign(dvBlocks, Eigen::Matrix3d::Zero());
+  if (form_ == JacobianForm::kSeparate) {
+    dx_.assign(col_.size(), Eigen::Matrix3d::Zero());
+    dv_.assign(dvBlocks, Eigen::Matrix3d::Zero());
+    half_.clear();
+    sum_.clear();
+    dxV_.resize(3, 0);
+  } else {
+    dx_.clear();
+    dv_.clear();
+    half_.assign(col_.size(), -1);
+    int halves = 0;
+    for (int i = 0; i < n_; ++i)
+      for (int k = rowStart_[i]; k < rowStart_[i + 1]; ++k)
+        if (col_[k] >= i) half_[k] = halves++;
+    for (int i = 0; i < n_; ++i)
+      for (int k = rowStart_[i]; k < rowStart_[i + 1]; ++k)
+        if (col_[k] < i) half_[k] = half_[mirror_[k]];
+    sum_.assign(halves, Eigen::Matrix3d::Zero());
+    dxV_.setZero(3, n_);
+  }
   recorded_.clear();
   recorded_.shrink_to_fit();
   recording_ = false;
@@ -46,6 +66,23 @@ void ForceJacobian::endPattern() {
 void ForceJacobian::setZero() {
   for (auto& b : dx_) b.setZero();
   for (auto& b : dv_) b.setZero();
+  for (auto& b : sum_) b.setZero();
+  dxV_.setZero();
+}
+
+void ForceJacobian::setCombination(double alpha, double beta, ConstPoints v) {
+  if (v.cols() != n_)
+    throw std::invalid_argument("force Jacobian: velocities of " + std::to_string(v.cols()) +
+                                " particles for a pattern of " + std::to_string(n_));
+  alpha_ = alpha;
+  beta_ = beta;
+  v_ = v.data();
+}
+
+Eigen::Map<const Eigen::Vector3d> ForceJacobian::velocity(int j) const {
+  if (!v_)
+    throw std::logic_error("force Jacobian: the combined form is filled before setCombination");
+  return Eigen::Map<const Eigen::Vector3d>(v_ + 3 * static_cast<std::size_t>(j));
 }
 
 const Eigen::Matrix3d& ForceJacobian::dv(int k) const {
@@ -73,7 +110,13 @@ void ForceJacobian::addDx(int i, int j, const Eigen::Matrix3d& K) {
     recorded_.push_back({i, j, false});
     return;
   }
-  dx_[slot(i, j)] += K;
+  if (form_ == JacobianForm::kSeparate) {
+    dx_[slot(i, j)] += K;
+    return;
+  }
+  const int k = slot(i, j);
+  dxV_.col(i).noalias() += K * velocity(j);
+  if (j >= i) sum_[half_[k]].noalias() += alpha_ * K;
 }
 
 void ForceJacobian::addDv(int i, int j, const Eigen::Matrix3d& D) {
@@ -85,7 +128,10 @@ void ForceJacobian::addDv(int i, int j, const Eigen::Matrix3d& D) {
   if (dvSlot_[k] < 0)
     throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " + std::to_string(j) +
                            ") has no recorded velocity part");
-  dv_[dvSlot_[k]] += D;
+  if (form_ == JacobianForm::kSeparate)
+    dv_[dvSlot_[k]] += D;
+  else if (j >= i)
+    sum_[half_[k]].noalias() += beta_ * D;
 }
 
 void ForceJacobian::addPairDx(int i, int j, const Eigen::Matrix3d& K) {
@@ -95,8 +141,21 @@ void ForceJacobian::addPairDx(int i, int j, const Eigen::Matrix3d& K) {
     return;
   }
   const int ij = slot(i, j);  // recorded with its mirror (j, i)
-  dx_[slot(i, i)] += K;
-  dx_[slot(j, j)] += K;
+  const int ii = slot(i, i), jj = slot(j, j);
+  if (form_ == JacobianForm::kCombined) {
+    // F_i = g(x_i - x_j): (∂F/∂x v)_i = K (v_i - v_j) = -(∂F/∂x v)_j; S gets αK twice on the
+    // diagonal and -αK once for the pair.
+    const Eigen::Vector3d Kv = K * (velocity(i) - velocity(j));
+    dxV_.col(i) += Kv;
+    dxV_.col(j) -= Kv;
+    const Eigen::Matrix3d S = alpha_ * K;
+    sum_[half_[ii]] += S;
+    sum_[half_[jj]] += S;
+    sum_[half_[ij]] -= S;
+    return;
+  }
+  dx_[ii] += K;
+  dx_[jj] += K;
   dx_[ij] -= K;
   dx_[mirror_[ij] >= 0 ? mirror_[ij] : slot(j, i)] -= K;
 }
@@ -113,6 +172,13 @@ void ForceJacobian::addPairDv(int i, int j, const Eigen::Matrix3d& D) {
     if (dvSlot_[k] < 0)
       throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " +
                              std::to_string(j) + ") has no recorded velocity part");
+  if (form_ == JacobianForm::kCombined) {
+    const Eigen::Matrix3d S = beta_ * D;
+    sum_[half_[diagonal_[i]]] += S;
+    sum_[half_[diagonal_[j]]] += S;
+    sum_[half_[ij]] -= S;
+    return;
+  }
   dv_[dvSlot_[diagonal_[i]]] += D;
   dv_[dvSlot_[diagonal_[j]]] += D;
   dv_[dvSlot_[ij]] -= D;
@@ -127,12 +193,24 @@ void ForceJacobian::addSymmetric(int i, int j, const Eigen::Matrix3d& K, const E
   }
   const int ij = slot(i, j);
   const int ji = i == j ? ij : mirror_[ij] >= 0 ? mirror_[ij] : slot(j, i);
+  if (D && (dvSlot_[ij] < 0 || dvSlot_[ji] < 0))
+    throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " + std::to_string(j) +
+                           ") has no recorded velocity part");
+  if (form_ == JacobianForm::kCombined) {
+    // (∂F/∂x v)_i += K v_j, (∂F/∂x v)_j += Kᵀ v_i; S_ij = α K + β D, kept above the diagonal.
+    dxV_.col(i).noalias() += K * velocity(j);
+    if (i != j) dxV_.col(j).noalias() += K.transpose() * velocity(i);
+    Eigen::Matrix3d S = alpha_ * K;
+    if (D) S += beta_ * *D;
+    if (j >= i)
+      sum_[half_[ij]] += S;
+    else
+      sum_[half_[ij]] += S.transpose();
+    return;
+  }
   dx_[ij] += K;
   if (i != j) dx_[ji] += K.transpose();
   if (!D) return;
-  if (dvSlot_[ij] < 0 || dvSlot_[ji] < 0)
-    throw std::logic_error("force Jacobian block (" + std::to_string(i) + ", " + std::to_string(j) +
-                           ") has no recorded velocity part");
   dv_[dvSlot_[ij]] += *D;
   if (i != j) dv_[dvSlot_[ji]] += D->transpose();
 }

@@ -137,7 +137,7 @@ void forBlocks(int n, int threads, Phase& phase) {
 void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   const int n = ms.particleCount();
   const State& X = ms.state();
-  J_.beginPattern(n);
+  J_.beginPattern(n, JacobianForm::kCombined);
   ms.addForceJacobians(positions(X), velocities(X), ms.time(), J_);
   J_.endPattern();
   A_.setPattern(J_);
@@ -343,8 +343,10 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   const ConstPoints x = positions(X), v = velocities(X);
   const Eigen::VectorXd& m = ms.masses();
 
-  // F, ∂F/∂x, ∂F/∂v at the start of the step.
+  // F at the start of the step; and -h² ∂F/∂x - h ∂F/∂v and (∂F/∂x) v there, which is what
+  // the matrix and the right-hand side below take of the force Jacobians (their combined form).
   ms.forces(x, v, t, Points(F_.data(), 3, n));
+  J_.setCombination(-(h * h), -h, v);
   J_.setZero();
   ms.addForceJacobians(x, v, t, J_);
 
@@ -359,13 +361,10 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   // row j; rows j > i are finished later, so row i's share is complete once row i is.
   moved_.setZero();
   for (int i = 0; i < n; ++i) {
-    Eigen::Vector3d jxv = Eigen::Vector3d::Zero();
     for (int k = J_.rowBegin(i); k < J_.rowEnd(i); ++k) {
       const int j = J_.column(k);
-      jxv.noalias() += J_.dx(k) * v.col(j);
       if (j < i) continue;  // below the diagonal: the transpose of block (j, i)
-      Eigen::Matrix3d Ak = -(h * h) * J_.dx(k);
-      if (J_.hasDv(k)) Ak -= h * J_.dv(k);
+      Eigen::Matrix3d Ak = J_.sum(k);
       if (i == j) {
         Ak.diagonal().array() += m[i];
         if (pinned_[i]) Ak.setIdentity();
@@ -381,9 +380,9 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
       }
       A_.setUpper(A_.upperSlot(k), Ak);
     }
-    const Eigen::Vector3d bi = pinned_[i]
-                                   ? Eigen::Vector3d(z_.col(i))
-                                   : Eigen::Vector3d(h * (F_.col(i) + h * jxv) - moved_.col(i));
+    const Eigen::Vector3d bi =
+        pinned_[i] ? Eigen::Vector3d(z_.col(i))
+                   : Eigen::Vector3d(h * (F_.col(i) + h * J_.dxTimesV().col(i)) - moved_.col(i));
     for (int a = 0; a < 3; ++a) b_[a * n + i] = bi[a];
   }
 

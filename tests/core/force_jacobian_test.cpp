@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <random>
 
+#include "a3/cloth_system.h"
 #include "a3/springs.h"
 #include "a3/viscous_drag.h"
 #include "effect_derivatives.h"
@@ -135,6 +137,87 @@ TEST(ForceJacobian, SymmetricPairsWriteBothBlocks) {
   EXPECT_EQ(J.dv(J.find(1, 1)), K);
   EXPECT_THROW(J.addSymmetric(0, 2, K, &K), std::logic_error);
   EXPECT_THROW(J.addSymmetric(0, 1, K), std::logic_error);
+}
+
+// The combined form keeps, above the diagonal, α ∂F/∂x + β ∂F/∂v of the separate form, and
+// (∂F/∂x) v: for a spring cloth with dampers and drag and for a triangle cloth with damped
+// stretch, shear and bend, each away from rest and moving.
+TEST(ForceJacobian, TheCombinedFormIsTheSeparateFormsCombination) {
+  ClothParams springs;
+  springs.n = 6;
+  ClothParams triangles = withTriangles(ClothParams{});
+  triangles.n = 6;
+  for (const ClothParams& params : {springs, triangles}) {
+    ClothSystem cloth(params);
+    const int n = cloth.particleCount();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    Eigen::Matrix3Xd x = positions(cloth.state()), v(3, n);
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) {
+        x(a, i) += u(rng);
+        v(a, i) = 10 * u(rng);
+      }
+    const ConstPoints cx(x.data(), 3, n), cv(v.data(), 3, n);
+    ForceJacobian separate, combined;
+    separate.beginPattern(n);
+    combined.beginPattern(n, JacobianForm::kCombined);
+    for (ForceJacobian* J : {&separate, &combined}) {
+      cloth.addForceJacobians(cx, cv, 0.0, *J);
+      J->endPattern();
+    }
+    EXPECT_THROW(cloth.addForceJacobians(cx, cv, 0.0, combined), std::logic_error)
+        << "filled before setCombination";
+    const double alpha = -0.01 * 0.01, beta = -0.01;
+    combined.setCombination(alpha, beta, cv);
+    for (ForceJacobian* J : {&separate, &combined}) {
+      J->setZero();
+      cloth.addForceJacobians(cx, cv, 0.0, *J);
+    }
+    ASSERT_EQ(combined.blockCount(), separate.blockCount());
+    double worst = 0.0, scale = 0.0;
+    Eigen::Matrix3Xd product = Eigen::Matrix3Xd::Zero(3, n);
+    for (int i = 0; i < n; ++i)
+      for (int k = separate.rowBegin(i); k < separate.rowEnd(i); ++k) {
+        const int j = separate.column(k);
+        ASSERT_EQ(combined.column(k), j);
+        product.col(i) += separate.dx(k) * v.col(j);
+        if (j < i) continue;
+        const Eigen::Matrix3d expected = alpha * separate.dx(k) + beta * separate.dv(k);
+        worst = std::max(worst, (combined.sum(k) - expected).cwiseAbs().maxCoeff());
+        scale = std::max(scale, expected.cwiseAbs().maxCoeff());
+      }
+    ASSERT_GT(scale, 0.0);
+    EXPECT_LT(worst, 1e-13 * scale);
+    EXPECT_LT((combined.dxTimesV() - product).cwiseAbs().maxCoeff(),
+              1e-12 * product.cwiseAbs().maxCoeff());
+  }
+}
+
+// Below the diagonal, a block addDx adds enters the product (∂F/∂x) v but not the sums: its
+// transpose above the diagonal stands for it.
+TEST(ForceJacobian, TheCombinedFormTakesTheUpperHalf) {
+  ForceJacobian J;
+  J.beginPattern(2, JacobianForm::kCombined);
+  J.addDx(0, 1, Eigen::Matrix3d::Zero());
+  J.addDx(1, 0, Eigen::Matrix3d::Zero());
+  J.addDv(0, 0, Eigen::Matrix3d::Zero());
+  J.endPattern();
+  Eigen::Matrix3Xd v(3, 2);
+  v << 1, 4, 2, 5, 3, 6;
+  EXPECT_THROW(J.setCombination(1.0, 1.0, ConstPoints(v.data(), 3, 1)), std::invalid_argument);
+  J.setCombination(2.0, 3.0, ConstPoints(v.data(), 3, 2));
+  J.setZero();
+  Eigen::Matrix3d K;
+  K << 1, 2, 3, 4, 5, 6, 7, 8, 9;
+  J.addDx(0, 1, K);
+  J.addDx(1, 0, K.transpose());
+  J.addDv(0, 0, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(J.sum(J.find(0, 1)), 2.0 * K);
+  EXPECT_EQ(J.sum(J.find(0, 0)), 3.0 * Eigen::Matrix3d::Identity());
+  EXPECT_EQ(J.dxTimesV().col(0), K * v.col(1));
+  EXPECT_EQ(J.dxTimesV().col(1), K.transpose() * v.col(0));
+  EXPECT_THROW(J.addDv(0, 1, K), std::logic_error);  // no velocity part recorded there
 }
 
 }  // namespace
