@@ -50,6 +50,15 @@ class Effect {
   /// effect explicitly (its force still enters their right-hand side). Gravity needs none.
   virtual void addJacobians(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/,
                             ForceJacobian& /*J*/) const {}
+
+  /// addForces and addJacobians in one pass, for an effect whose two share work (a hinge's
+  /// angle, a triangle's frame): the same forces, bit for bit, and the same Jacobians. Called
+  /// for the effects that do not split by particle (MechanicalSystem::forcesAndJacobians).
+  virtual void addForcesAndJacobians(ConstPoints x, ConstPoints v, double t, Points f,
+                                     ForceJacobian& J) const {
+    addForces(x, v, t, f);
+    addJacobians(x, v, t, J);
+  }
 };
 
 }  // namespace a3

@@ -115,6 +115,10 @@ class MechanicalSystem : public ParticleSystem {
   int lastRangeCount() const { return rates_.ranges(); }
   /// Adds every effect's ∂F/∂x and ∂F/∂v at (x, v, t) to J (effects without one add nothing).
   void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;
+  /// forces(x, v, t, f) and addForceJacobians(x, v, t, J) at once (the same f, bit for bit, and
+  /// the same J up to the order of its sums): the effects that do not split give both in one
+  /// pass (Effect::addForcesAndJacobians), then those that split add their Jacobians.
+  void forcesAndJacobians(ConstPoints x, ConstPoints v, double t, Points f, ForceJacobian& J) const;
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   /// The first effect of type E, or nullptr.
@@ -145,8 +149,9 @@ class MechanicalSystem : public ParticleSystem {
 
  private:
   /// f = F(x, v, t) (forces); with dxdt, evalF but the pins in the same passes over the
-  /// particles: dxdt = v and f = M⁻¹F.
-  void evaluate(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt) const;
+  /// particles: dxdt = v and f = M⁻¹F; with J, forcesAndJacobians.
+  void evaluate(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt,
+                ForceJacobian* J = nullptr) const;
   /// The effects that split, in `threads` particle ranges taken by the calling thread and the
   /// helper threads; with dxdt, dxdt = v too, and with `scale`, f = M⁻¹F; `cold`: each thread
   /// takes one range (the first split, which sizes every helper's scratch).

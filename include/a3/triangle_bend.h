@@ -39,6 +39,9 @@ class TriangleBend final : public Effect {
   double potentialEnergy(ConstPoints x, double t) const override;
   /// -k_e ∇θ ∇θᵀ (Gauss-Newton; see triangle_bend.cpp) and -k_d ∇θ ∇θᵀ.
   void addJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const override;
+  /// Each hinge's angle once, for its force and its Jacobian.
+  void addForcesAndJacobians(ConstPoints x, ConstPoints v, double t, Points f,
+                             ForceJacobian& J) const override;
 
   int size() const { return static_cast<int>(hinge_.size()); }
   /// The particles (x_1, x_2, x_3, x_4) of hinge k.
@@ -58,6 +61,12 @@ class TriangleBend final : public Effect {
   };
   std::vector<Hinge> hinge_;
   double damping_;
+
+  struct Angle;  // a hinge's θ and its gradient (triangle_bend.cpp)
+  static Angle angleOf(const int* p, ConstPoints x);
+  void recordPattern(ForceJacobian& J) const;
+  void addHingeForce(const Hinge& h, const Angle& A, ConstPoints v, Points f) const;
+  void addHingeJacobian(const Hinge& h, const Angle& A, ForceJacobian& J) const;
 };
 
 }  // namespace a3

@@ -44,6 +44,9 @@ class TriangleStretchShear final : public Effect {
   double potentialEnergy(ConstPoints x, double t) const override;
   /// See triangle_stretch_shear.cpp for the blocks and what kDefinite drops.
   void addJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const override;
+  /// Each triangle's frame once, for its force and its Jacobian.
+  void addForcesAndJacobians(ConstPoints x, ConstPoints v, double t, Points f,
+                             ForceJacobian& J) const override;
   /// A triangle stretched beyond kTornStretch along u or v (a3/divergence.h).
   std::optional<std::string> findDivergence(ConstPoints x) const override;
 
@@ -63,6 +66,12 @@ class TriangleStretchShear final : public Effect {
   std::vector<Triangle> tri_;
   double kStretch_, kShear_, damping_;
   TriangleJacobian jacobian_;
+
+  struct Frame;  // w_u, w_v of a triangle, their lengths and directions (the .cpp)
+  static Frame frameOf(const Triangle& T, ConstPoints x);
+  void recordPattern(ForceJacobian& J) const;
+  void addTriangleForce(const Triangle& T, const Frame& F, ConstPoints v, Points f) const;
+  void addTriangleJacobian(const Triangle& T, const Frame& F, ForceJacobian& J) const;
 };
 
 }  // namespace a3

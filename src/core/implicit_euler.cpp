@@ -345,10 +345,9 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
 
   // F at the start of the step; and -h² ∂F/∂x - h ∂F/∂v and (∂F/∂x) v there, which is what
   // the matrix and the right-hand side below take of the force Jacobians (their combined form).
-  ms.forces(x, v, t, Points(F_.data(), 3, n));
   J_.setCombination(-(h * h), -h, v);
   J_.setZero();
-  ms.addForceJacobians(x, v, t, J_);
+  ms.forcesAndJacobians(x, v, t, Points(F_.data(), 3, n), J_);
 
   // Pins: the Δv their trajectory prescribes, z_p = v_p(t + h) - v_p.
   z_.setZero();

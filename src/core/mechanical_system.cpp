@@ -91,8 +91,13 @@ void MechanicalSystem::forces(ConstPoints x, ConstPoints v, double t, Points f) 
   evaluate(x, v, t, f, nullptr);
 }
 
-void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f,
-                                double* dxdt) const {
+void MechanicalSystem::forcesAndJacobians(ConstPoints x, ConstPoints v, double t, Points f,
+                                          ForceJacobian& J) const {
+  evaluate(x, v, t, f, nullptr, &J);
+}
+
+void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt,
+                                ForceJacobian* J) const {
   const int n = static_cast<int>(x.cols());
   bool allSplit = true;
   for (const auto& effect : effects_) allSplit = allSplit && effect->splitsByParticle();
@@ -115,12 +120,20 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
     for (const auto& effect : effects_)
       if (effect->splitsByParticle()) effect->addForces(x, v, t, f);
   }
-  // The effects that do not split, on every particle.
+  // The effects that do not split, on every particle (with J, each with its Jacobians).
   for (const auto& effect : effects_)
-    if (!effect->splitsByParticle()) effect->addForces(x, v, t, f);
+    if (!effect->splitsByParticle()) {
+      if (J)
+        effect->addForcesAndJacobians(x, v, t, f, *J);
+      else
+        effect->addForces(x, v, t, f);
+    }
   if (dxdt && !scaled) scaleByInverseMass(f.data(), inverseMass_.data(), 0, n);
   if (choice.measure)
     rates_.record(choice, std::chrono::duration<double>(Clock::now() - t0).count());
+  if (J)
+    for (const auto& effect : effects_)
+      if (effect->splitsByParticle()) effect->addJacobians(x, v, t, *J);
 }
 
 void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f,

@@ -19,10 +19,15 @@ void requireNonNegative(const char* field, double value) {
                                 std::to_string(value) + ", expected a finite number >= 0");
 }
 
-struct Angle {
-  double theta = 0.0;
-  Eigen::Vector3d g[4];  // ∂θ/∂x_1 … ∂θ/∂x_4
+struct DirectedEdge {
+  int lo, hi;     // the edge's particles, lo < hi
+  int from, opp;  // the triangle lists it from → (the other end); opp its third particle
+  int triangle;
+  bool operator<(const DirectedEdge& o) const {
+    return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : triangle < o.triangle;
+  }
 };
+}  // namespace
 
 // θ = atan2((n_1 × n_2)·ê, n_1·n_2) and its gradient (Bridson, Marino and Fedkiw 2003, with
 // the sign of this θ): with h_1 = |n_1| / |e| the height of x_1 over the edge,
@@ -30,7 +35,12 @@ struct Angle {
 //   ∂θ/∂x_3 = -[(x_1 - x_4)·ê n_1 / |n_1|² + (x_2 - x_4)·ê n_2 / |n_2|²],
 //   ∂θ/∂x_4 = +[(x_1 - x_3)·ê n_1 / |n_1|² + (x_2 - x_3)·ê n_2 / |n_2|²];
 // they sum to zero (translations) and are orthogonal to rotations about any axis.
-Angle angleOf(const int* p, ConstPoints x) {
+struct TriangleBend::Angle {
+  double theta = 0.0;
+  Eigen::Vector3d g[4];  // ∂θ/∂x_1 … ∂θ/∂x_4
+};
+
+TriangleBend::Angle TriangleBend::angleOf(const int* p, ConstPoints x) {
   Angle A;
   const Eigen::Vector3d x1 = x.col(p[0]), x2 = x.col(p[1]), x3 = x.col(p[2]), x4 = x.col(p[3]);
   const Eigen::Vector3d e = x4 - x3;
@@ -49,16 +59,6 @@ Angle angleOf(const int* p, ConstPoints x) {
   A.g[3] = (x1 - x3).dot(ue) * m1 + (x2 - x3).dot(ue) * m2;
   return A;
 }
-
-struct DirectedEdge {
-  int lo, hi;     // the edge's particles, lo < hi
-  int from, opp;  // the triangle lists it from → (the other end); opp its third particle
-  int triangle;
-  bool operator<(const DirectedEdge& o) const {
-    return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : triangle < o.triangle;
-  }
-};
-}  // namespace
 
 TriangleBend::TriangleBend(const std::vector<Eigen::Vector3i>& triangles,
                            const Eigen::Matrix3Xd& rest, double stiffness, double damping)
@@ -125,18 +125,8 @@ std::array<Eigen::Vector3d, 4> TriangleBend::gradient(ConstPoints x, int k) cons
   return {A.g[0], A.g[1], A.g[2], A.g[3]};
 }
 
-// F_k = -(k_e (θ - θ_0) + k_d θ̇) ∂θ/∂x_k, θ̇ = Σ_k ∂θ/∂x_k · v_k
 void TriangleBend::addForces(ConstPoints x, ConstPoints v, double, Points f) const {
-  for (const Hinge& h : hinge_) {
-    const Angle A = angleOf(h.p, x);
-    double s = h.k * (A.theta - h.rest);
-    if (damping_ != 0) {
-      double rate = 0.0;
-      for (int c = 0; c < 4; ++c) rate += A.g[c].dot(v.col(h.p[c]));
-      s += damping_ * h.k * rate;
-    }
-    for (int c = 0; c < 4; ++c) f.col(h.p[c]) -= s * A.g[c];
-  }
+  for (const Hinge& h : hinge_) addHingeForce(h, angleOf(h.p, x), v, f);
 }
 
 double TriangleBend::potentialEnergy(ConstPoints x, double) const {
@@ -148,6 +138,48 @@ double TriangleBend::potentialEnergy(ConstPoints x, double) const {
   return u;
 }
 
+void TriangleBend::addJacobians(ConstPoints x, ConstPoints, double, ForceJacobian& J) const {
+  if (J.recording()) {
+    recordPattern(J);
+    return;
+  }
+  for (const Hinge& h : hinge_) addHingeJacobian(h, angleOf(h.p, x), J);
+}
+
+// One angle per hinge for both.
+void TriangleBend::addForcesAndJacobians(ConstPoints x, ConstPoints v, double t, Points f,
+                                         ForceJacobian& J) const {
+  if (J.recording()) {
+    addForces(x, v, t, f);
+    recordPattern(J);
+    return;
+  }
+  for (const Hinge& h : hinge_) {
+    const Angle A = angleOf(h.p, x);
+    addHingeForce(h, A, v, f);
+    addHingeJacobian(h, A, J);
+  }
+}
+
+void TriangleBend::recordPattern(ForceJacobian& J) const {
+  const Eigen::Matrix3d zero = Eigen::Matrix3d::Zero();
+  for (const Hinge& h : hinge_)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i; j < 4; ++j)
+        J.addSymmetric(h.p[i], h.p[j], zero, damping_ != 0 ? &zero : nullptr);
+}
+
+// F_k = -(k_e (θ - θ_0) + k_d θ̇) ∂θ/∂x_k, θ̇ = Σ_k ∂θ/∂x_k · v_k
+void TriangleBend::addHingeForce(const Hinge& h, const Angle& A, ConstPoints v, Points f) const {
+  double s = h.k * (A.theta - h.rest);
+  if (damping_ != 0) {
+    double rate = 0.0;
+    for (int c = 0; c < 4; ++c) rate += A.g[c].dot(v.col(h.p[c]));
+    s += damping_ * h.k * rate;
+  }
+  for (int c = 0; c < 4; ++c) f.col(h.p[c]) -= s * A.g[c];
+}
+
 // ∂F_i/∂x_j = -k_e (∇_i θ ∇_j θᵀ + (θ - θ_0) ∇_i ∇_j θ). The second term is indefinite (θ's
 // Hessian has eigenvalues of both signs) and vanishes at the rest angle; we drop it and keep
 // the Gauss-Newton part -k_e ∇_i θ ∇_j θᵀ, whose negation is positive semidefinite (rank one
@@ -156,25 +188,14 @@ double TriangleBend::potentialEnergy(ConstPoints x, double) const {
 // step late (its force is still exact).
 // The damper's ∂F/∂v = -k_d ∇θ ∇θᵀ is exact; its ∂F/∂x (in θ̇ ∇∇θ and ∂θ̇/∂x, zero at rest)
 // is left out, as Baraff and Witkin do.
-void TriangleBend::addJacobians(ConstPoints x, ConstPoints, double, ForceJacobian& J) const {
-  const bool damped = damping_ != 0;
-  if (J.recording()) {
-    const Eigen::Matrix3d zero = Eigen::Matrix3d::Zero();
-    for (const Hinge& h : hinge_)
-      for (int i = 0; i < 4; ++i)
-        for (int j = i; j < 4; ++j) J.addSymmetric(h.p[i], h.p[j], zero, damped ? &zero : nullptr);
-    return;
-  }
+void TriangleBend::addHingeJacobian(const Hinge& h, const Angle& A, ForceJacobian& J) const {
   // Blocks (i, j), j >= i; (j, i) is the transpose.
-  for (const Hinge& h : hinge_) {
-    const Angle A = angleOf(h.p, x);
-    for (int i = 0; i < 4; ++i)
-      for (int j = i; j < 4; ++j) {
-        const Eigen::Matrix3d K = -h.k * (A.g[i] * A.g[j].transpose());
-        const Eigen::Matrix3d D = damping_ * K;
-        J.addSymmetric(h.p[i], h.p[j], K, damped ? &D : nullptr);
-      }
-  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = i; j < 4; ++j) {
+      const Eigen::Matrix3d K = -h.k * (A.g[i] * A.g[j].transpose());
+      const Eigen::Matrix3d D = damping_ * K;
+      J.addSymmetric(h.p[i], h.p[j], K, damping_ != 0 ? &D : nullptr);
+    }
 }
 
 }  // namespace a3

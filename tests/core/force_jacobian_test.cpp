@@ -194,6 +194,53 @@ TEST(ForceJacobian, TheCombinedFormIsTheSeparateFormsCombination) {
   }
 }
 
+// MechanicalSystem::forcesAndJacobians, the effects that do not split giving both in one pass
+// (the triangles: one frame and one angle each), against forces() and addForceJacobians():
+// the same forces bit for bit, the same Jacobians up to the order of their sums.
+TEST(ForceJacobian, OnePassGivesTheForcesAndJacobiansOfTwo) {
+  ClothParams springs;
+  springs.n = 6;
+  ClothParams triangles = withTriangles(ClothParams{});
+  triangles.n = 6;
+  for (const ClothParams& params : {springs, triangles}) {
+    ClothSystem cloth(params);
+    const int n = cloth.particleCount();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    Eigen::Matrix3Xd x = positions(cloth.state()), v(3, n);
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) {
+        x(a, i) += u(rng);
+        v(a, i) = 10 * u(rng);
+      }
+    const ConstPoints cx(x.data(), 3, n), cv(v.data(), 3, n);
+    ForceJacobian apart, together;
+    for (ForceJacobian* J : {&apart, &together}) {
+      J->beginPattern(n, JacobianForm::kCombined);
+      cloth.addForceJacobians(cx, cv, 0.0, *J);
+      J->endPattern();
+      J->setCombination(-1e-4, -1e-2, cv);
+      J->setZero();
+    }
+    Eigen::Matrix3Xd f1(3, n), f2(3, n);
+    cloth.forces(cx, cv, 0.0, Points(f1.data(), 3, n));
+    cloth.addForceJacobians(cx, cv, 0.0, apart);
+    cloth.forcesAndJacobians(cx, cv, 0.0, Points(f2.data(), 3, n), together);
+    EXPECT_EQ((f1.array() != f2.array()).count(), 0);
+    double worst = 0.0, scale = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int k = apart.rowBegin(i); k < apart.rowEnd(i); ++k)
+        if (apart.column(k) >= i) {
+          worst = std::max(worst, (apart.sum(k) - together.sum(k)).cwiseAbs().maxCoeff());
+          scale = std::max(scale, apart.sum(k).cwiseAbs().maxCoeff());
+        }
+    ASSERT_GT(scale, 0.0);
+    EXPECT_LT(worst, 1e-13 * scale);
+    EXPECT_LT((apart.dxTimesV() - together.dxTimesV()).cwiseAbs().maxCoeff(),
+              1e-12 * apart.dxTimesV().cwiseAbs().maxCoeff());
+  }
+}
+
 // Below the diagonal, a block addDx adds enters the product (∂F/∂x) v but not the sums: its
 // transpose above the diagonal stands for it.
 TEST(ForceJacobian, TheCombinedFormTakesTheUpperHalf) {
