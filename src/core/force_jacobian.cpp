@@ -143,8 +143,8 @@ void ForceJacobian::addPairDx(int i, int j, const Eigen::Matrix3d& K) {
   const int ij = slot(i, j);  // recorded with its mirror (j, i)
   const int ii = slot(i, i), jj = slot(j, j);
   if (form_ == JacobianForm::kCombined) {
-    // F_i = g(x_i - x_j): (∂F/∂x v)_i = K (v_i - v_j) = -(∂F/∂x v)_j; S gets αK twice on the
-    // diagonal and -αK once for the pair.
+    // F_i = g(x_i - x_j): (∂F/∂x v)_i = K (v_i - v_j) = -(∂F/∂x v)_j; S gets αK on both
+    // diagonal blocks and -αK on the pair's block.
     const Eigen::Vector3d Kv = K * (velocity(i) - velocity(j));
     dxV_.col(i) += Kv;
     dxV_.col(j) -= Kv;

@@ -120,7 +120,8 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
     for (const auto& effect : effects_)
       if (effect->splitsByParticle()) effect->addForces(x, v, t, f);
   }
-  // The effects that do not split, on every particle (with J, each with its Jacobians).
+  // The effects that do not split, on every particle (with J, each with its Jacobians: the
+  // thread choice then times those too, the same work on this thread whether it split or not).
   for (const auto& effect : effects_)
     if (!effect->splitsByParticle()) {
       if (J)
