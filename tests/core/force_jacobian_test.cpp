@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "a3/cloth_system.h"
 #include "a3/springs.h"
@@ -139,25 +141,39 @@ TEST(ForceJacobian, SymmetricPairsWriteBothBlocks) {
   EXPECT_THROW(J.addSymmetric(0, 1, K), std::logic_error);
 }
 
-// The combined form keeps, above the diagonal, α ∂F/∂x + β ∂F/∂v of the separate form, and
-// (∂F/∂x) v: for a spring cloth with dampers and drag and for a triangle cloth with damped
-// stretch, shear and bend, each away from rest and moving.
-TEST(ForceJacobian, TheCombinedFormIsTheSeparateFormsCombination) {
+// A 6 x 6 spring cloth (dampers, drag) and a 6 x 6 triangle cloth (damped stretch, shear and
+// bend).
+std::vector<ClothParams> smallClothModels() {
   ClothParams springs;
   springs.n = 6;
   ClothParams triangles = withTriangles(ClothParams{});
   triangles.n = 6;
-  for (const ClothParams& params : {springs, triangles}) {
+  return {springs, triangles};
+}
+
+// The cloth's positions moved by up to 5 cm and velocities of up to 0.5 m/s, at random.
+std::pair<Eigen::Matrix3Xd, Eigen::Matrix3Xd> awayFromRestAndMoving(const ClothSystem& cloth,
+                                                                    unsigned seed) {
+  const int n = cloth.particleCount();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  Eigen::Matrix3Xd x = positions(cloth.state()), v(3, n);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) {
+      x(a, i) += u(rng);
+      v(a, i) = 10 * u(rng);
+    }
+  return {x, v};
+}
+
+// The combined form keeps, above the diagonal, α ∂F/∂x + β ∂F/∂v of the separate form, and
+// (∂F/∂x) v: for a spring cloth with dampers and drag and for a triangle cloth with damped
+// stretch, shear and bend, each away from rest and moving.
+TEST(ForceJacobian, TheCombinedFormIsTheSeparateFormsCombination) {
+  for (const ClothParams& params : smallClothModels()) {
     ClothSystem cloth(params);
     const int n = cloth.particleCount();
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(-0.05, 0.05);
-    Eigen::Matrix3Xd x = positions(cloth.state()), v(3, n);
-    for (int i = 0; i < n; ++i)
-      for (int a = 0; a < 3; ++a) {
-        x(a, i) += u(rng);
-        v(a, i) = 10 * u(rng);
-      }
+    const auto [x, v] = awayFromRestAndMoving(cloth, 3);
     const ConstPoints cx(x.data(), 3, n), cv(v.data(), 3, n);
     ForceJacobian separate, combined;
     separate.beginPattern(n);
@@ -198,21 +214,10 @@ TEST(ForceJacobian, TheCombinedFormIsTheSeparateFormsCombination) {
 // (the triangles: one frame and one angle each), against forces() and addForceJacobians():
 // the same forces bit for bit, the same Jacobians up to the order of their sums.
 TEST(ForceJacobian, OnePassGivesTheForcesAndJacobiansOfTwo) {
-  ClothParams springs;
-  springs.n = 6;
-  ClothParams triangles = withTriangles(ClothParams{});
-  triangles.n = 6;
-  for (const ClothParams& params : {springs, triangles}) {
+  for (const ClothParams& params : smallClothModels()) {
     ClothSystem cloth(params);
     const int n = cloth.particleCount();
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(-0.05, 0.05);
-    Eigen::Matrix3Xd x = positions(cloth.state()), v(3, n);
-    for (int i = 0; i < n; ++i)
-      for (int a = 0; a < 3; ++a) {
-        x(a, i) += u(rng);
-        v(a, i) = 10 * u(rng);
-      }
+    const auto [x, v] = awayFromRestAndMoving(cloth, 5);
     const ConstPoints cx(x.data(), 3, n), cv(v.data(), 3, n);
     ForceJacobian apart, together;
     for (ForceJacobian* J : {&apart, &together}) {
