@@ -73,6 +73,17 @@ struct ClothParams {
 /// sheet of the cloth-bw scenes.
 ClothParams withTriangles(ClothParams p);
 
+/// Cloth p as springs whose sheet is as stiff in its plane as the triangle sheet t: the same
+/// cloth as t's triangles, built of springs (no triangles, no strain limit). A square lattice
+/// of structural k_s, shear k_d and flex k_f springs stores (k_s + k_d + 4 k_f) eps^2 / 2 per
+/// unit area under a uniaxial strain eps (each diagonal stretches by eps / 2, each flex spring
+/// spans two cells) and k_d gamma^2 / 2 under a simple shear gamma, where the triangles store
+/// stretch eps^2 / 2 and shear gamma^2 / 2. So k_d = shear and k_s + k_d + 4 k_f = stretch,
+/// with the default cloth's k_f = k_s / 4 (450, 100 and 112.5 N/m for the default sheet), and
+/// the dampers take t's damping time. The flex springs give no bending stiffness to a flat
+/// sheet, so t's bend has no counterpart.
+ClothParams withSpringsAsStiffAs(ClothParams p, const ClothTriangleParams& t);
+
 /// Cloth p pinned, instead of at two corner particles, along `length` of row 0 from each corner
 /// (every particle of row 0 within it): clips of a fixed physical size. A single pinned
 /// particle is a point load, under which a continuous sheet's strain, and so its sag, grows

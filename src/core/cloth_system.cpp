@@ -32,6 +32,16 @@ ClothParams withTriangles(ClothParams p) {
   return p;
 }
 
+ClothParams withSpringsAsStiffAs(ClothParams p, const ClothTriangleParams& t) {
+  p.triangles.reset();
+  p.strainLimit.reset();
+  p.kShear = t.shear;
+  p.kStructural = (t.stretch - t.shear) / 2;  // k_s + k_d + 4 (k_s / 4) = stretch
+  p.kFlex = p.kStructural / 4;
+  p.damping = t.damping;
+  return p;
+}
+
 ClothParams clippedAtCorners(ClothParams p, double length) {
   const double spacing = p.width / (p.n - 1);
   std::vector<std::array<int, 2>> pins;

@@ -99,6 +99,57 @@ TEST(ClothModels, StiffStretchIsStableUnderImplicitEulerAtLargeSteps) {
   EXPECT_LT(positions(cloth.state())(1, cloth.indexOf(7, 7)), 0.5);
 }
 
+// The strain energy of the flat n x n sheet under the uniform map x -> o + F (x - o) of its
+// rest positions (o the grid's corner), as springs over as triangles: withSpringsAsStiffAs'
+// springs and the default triangles.
+double springsOverTriangles(int n, const Eigen::Matrix3d& F) {
+  const ClothParams triangles = triangleCloth(n);
+  ClothParams springs;
+  springs.n = n;
+  springs = withSpringsAsStiffAs(springs, *triangles.triangles);
+  ClothSystem t(triangles), s(springs);
+  State X = t.state();
+  Points x = positions(X);
+  for (int k = 0; k < x.cols(); ++k)
+    x.col(k) = triangles.origin + F * (x.col(k) - triangles.origin);
+  const ConstPoints deformed(x.data(), 3, x.cols());
+  return s.find<Springs>()->potentialEnergy(deformed, 0) /
+         t.find<TriangleStretchShear>()->potentialEnergy(deformed, 0);
+}
+
+// Springs as stiff as the triangles store the triangles' energy under a uniaxial strain (along
+// either side of the sheet) and a simple shear, but for the lattice's edges: along a side the
+// springs store (k_s n (n - 1) + k_d (n - 1)^2 + 4 k_f n (n - 2)) / (stretch (n - 1)^2) times the
+// triangles' energy (row and flex spring counts against the cells), 1 + 0.45 / (n - 1) + O(n^-2)
+// for the default sheet. So the ratio tends to 1 as 1 / n: the limit extrapolated from n = 17
+// and 33 is within 1e-3 of 1 (a spring kind 1% off would move it by about 0.5%), and the shear
+// (only the diagonals, 2 (n - 1)^2 of them for the (n - 1)^2 cells) matches at every n.
+TEST(ClothModels, SpringsAsStiffAsTheTrianglesStoreTheirStrainEnergy) {
+  constexpr double kStrain = 1e-4;
+  for (const int axis : {0, 2}) {  // the horizontal sheet's sides: along x and along z
+    Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+    F(axis, axis) += kStrain;
+    double excess[3];
+    const int grids[3] = {9, 17, 33};
+    for (int k = 0; k < 3; ++k) {
+      const double n = grids[k];
+      const double closedForm =
+          (450 * n * (n - 1) + 100 * (n - 1) * (n - 1) + 4 * 112.5 * n * (n - 2)) /
+          (1000 * (n - 1) * (n - 1));
+      const double ratio = springsOverTriangles(grids[k], F);
+      EXPECT_NEAR(ratio, closedForm, 1e-3) << "axis " << axis << ", n = " << n;
+      excess[k] = ratio - 1;
+    }
+    EXPECT_GT(excess[0], excess[1]);
+    EXPECT_GT(excess[1], excess[2]);
+    EXPECT_GT(excess[2], 0);
+    EXPECT_NEAR(2 * (1 + excess[2]) - (1 + excess[1]), 1.0, 1e-3) << "axis " << axis;
+  }
+  Eigen::Matrix3d shear = Eigen::Matrix3d::Identity();
+  shear(0, 2) = kStrain;  // x += gamma z
+  for (const int n : {9, 33}) EXPECT_NEAR(springsOverTriangles(n, shear), 1.0, 1e-3) << n;
+}
+
 // Pinned along 0.25 of row 0 at each corner (a3/cloth_system.h: clips of a fixed size).
 ClothParams clipped(const ClothParams& p) { return clippedAtCorners(p, 0.25); }
 
