@@ -152,15 +152,18 @@ int main(int argc, char** argv) {
     const ClothParams provot = *findScene("cloth-provot")->spec({n}).system.get_if<ClothParams>();
     ClothParams triangles = withTriangles(ClothParams{});
     triangles.n = n;
+    const ClothParams stiff = withSpringsAsStiffAs(springs, *triangles.triangles);
     using Pre = ImplicitEuler::Preconditioner;
     const std::vector<Model> models = {
         {"springs", springs, Pre::kBlockJacobi},
         {"springs + strain limit (cloth)", limited, Pre::kBlockJacobi},
         {"springs + exact strain limit (cloth-provot)", provot, Pre::kBlockJacobi},
+        {"springs as stiff as the triangles, block Jacobi", stiff, Pre::kBlockJacobi},
+        {"springs as stiff as the triangles, multigrid", stiff, Pre::kMultigrid},
         {"triangles (cloth-bw below n = 48), block Jacobi", triangles, Pre::kBlockJacobi},
         {"triangles (cloth-bw from n = 48), multigrid", triangles, Pre::kMultigrid}};
     const std::vector<Row> rows = hangAndSwing(models, h, until, swing);
-    double cost[5];
+    double cost[7];
     for (std::size_t k = 0; k < models.size(); ++k) {
       const Row& r = rows[k];
       cost[k] = r.seconds;
@@ -170,11 +173,14 @@ int main(int argc, char** argv) {
                     r.hangingIterations, r.swingingIterations);
       report.emit(line);
     }
+    const double stiffest = std::min(cost[3], cost[4]);  // the stiff springs' cheaper solve
     std::snprintf(line, sizeof line,
-                  "- n = %d: a triangle step costs %.2f times the plain springs' and %.2f times "
-                  "the default cloth's (springs + strain limit) with block Jacobi, %.2f and %.2f "
-                  "with multigrid\n",
-                  n, cost[3] / cost[0], cost[3] / cost[1], cost[4] / cost[0], cost[4] / cost[1]);
+                  "- n = %d: a triangle step costs %.2f times the plain springs', %.2f times the "
+                  "default cloth's (springs + strain limit) and %.2f times the equally stiff "
+                  "springs' (with the cheaper of their preconditioners) with block Jacobi; "
+                  "%.2f, %.2f and %.2f with multigrid\n",
+                  n, cost[5] / cost[0], cost[5] / cost[1], cost[5] / stiffest, cost[6] / cost[0],
+                  cost[6] / cost[1], cost[6] / stiffest);
     ratios += line;
   }
   report.emit("\n" + ratios);
