@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
       const Row& r = rows[k];
       cost[k] = r.seconds;
       std::snprintf(line, sizeof line,
-                    "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.3f s | %.1f / %.1f |\n", n,
+                    "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.4f s | %.1f / %.1f |\n", n,
                     models[k].name, 100 * r.strain, 100 * r.swinging, r.sag, r.centre, r.seconds,
                     r.hangingIterations, r.swingingIterations);
       report.emit(line);
