@@ -136,6 +136,27 @@ A3_KERNEL_BODY void sumSegmentBody(double* __restrict fx, double* __restrict fy,
 A3_KERNEL_CLONES(addSegment, sumSegmentBody<true>)
 A3_KERNEL_CLONES(subtractSegment, sumSegmentBody<false>)
 
+// f_q = (f_q + ga_q) - gb_q for q in [0, count), or (f_q - gb_q) + ga_q if kBFirst: particles
+// that are the a-end of one spring of a chunk and the b-end of another take both sums in one
+// pass, in the order the two passes above give them (the same bits, one load and store of f
+// fewer).
+template <bool kBFirst>
+A3_KERNEL_BODY void addAndSubtractSegmentBody(double* __restrict fx, double* __restrict fy,
+                                              double* __restrict fz, const double* __restrict ax,
+                                              const double* __restrict ay,
+                                              const double* __restrict az,
+                                              const double* __restrict bx,
+                                              const double* __restrict by,
+                                              const double* __restrict bz, int count) {
+  for (int q = 0; q < count; ++q) {
+    fx[q] = kBFirst ? (fx[q] - bx[q]) + ax[q] : (fx[q] + ax[q]) - bx[q];
+    fy[q] = kBFirst ? (fy[q] - by[q]) + ay[q] : (fy[q] + ay[q]) - by[q];
+    fz[q] = kBFirst ? (fz[q] - bz[q]) + az[q] : (fz[q] + az[q]) - bz[q];
+  }
+}
+A3_KERNEL_CLONES(addThenSubtractSegment, addAndSubtractSegmentBody<false>)
+A3_KERNEL_CLONES(subtractThenAddSegment, addAndSubtractSegmentBody<true>)
+
 // s_p = x_p for p in [0, count): the particles' coordinates from one column per particle
 // (x, y, z interleaved) to one array per coordinate.
 A3_KERNEL_BODY void deinterleaveBody(const double* __restrict x, double* __restrict sx,
@@ -204,22 +225,44 @@ struct Work {
                   count);
   }
   // Sums the chunk [s, s + count) of run `run` (forces at ox, oy, oz) onto the particles in
-  // [p0, p1): +g on a-ends, then -g on b-ends (the other way round if run.bEndsFirst).
+  // [p0, p1): +g on a-ends, then -g on b-ends (the other way round if run.bEndsFirst). A
+  // particle that is both an a-end and a b-end of the chunk takes both in one pass.
   void sum(const SpringRun& run, int s, int count, const double* ox, const double* oy,
            const double* oz, int p0, int p1) const {
     const int a = run.first + (s - run.spring);
     const int aLo = std::max(p0, a), aHi = std::min(p1, a + count);
     const int b = a + run.offset;
     const int bLo = std::max(p0, b), bHi = std::min(p1, b + count);
-    if (run.bEndsFirst && bLo < bHi)
-      subtractSegment(fx + (bLo - fBegin), fy + (bLo - fBegin), fz + (bLo - fBegin), ox + (bLo - b),
-                      oy + (bLo - b), oz + (bLo - b), bHi - bLo);
-    if (aLo < aHi)
-      addSegment(fx + (aLo - fBegin), fy + (aLo - fBegin), fz + (aLo - fBegin), ox + (aLo - a),
-                 oy + (aLo - a), oz + (aLo - a), aHi - aLo);
-    if (!run.bEndsFirst && bLo < bHi)
-      subtractSegment(fx + (bLo - fBegin), fy + (bLo - fBegin), fz + (bLo - fBegin), ox + (bLo - b),
-                      oy + (bLo - b), oz + (bLo - b), bHi - bLo);
+    // Both ends: [lo, hi) (empty if the two ranges do not meet).
+    const int lo = std::max(aLo, bLo), hi = std::min(aHi, bHi);
+    if (lo >= hi) {
+      addEnds(a, aLo, aHi, ox, oy, oz);
+      subtractEnds(b, bLo, bHi, ox, oy, oz);
+      return;
+    }
+    addEnds(a, aLo, lo, ox, oy, oz);
+    addEnds(a, hi, aHi, ox, oy, oz);
+    subtractEnds(b, bLo, lo, ox, oy, oz);
+    subtractEnds(b, hi, bHi, ox, oy, oz);
+    double *px = fx + (lo - fBegin), *py = fy + (lo - fBegin), *pz = fz + (lo - fBegin);
+    const double *ax = ox + (lo - a), *ay = oy + (lo - a), *az = oz + (lo - a);
+    const double *bx = ox + (lo - b), *by = oy + (lo - b), *bz = oz + (lo - b);
+    if (run.bEndsFirst)
+      subtractThenAddSegment(px, py, pz, ax, ay, az, bx, by, bz, hi - lo);
+    else
+      addThenSubtractSegment(px, py, pz, ax, ay, az, bx, by, bz, hi - lo);
+  }
+  // f_p += g of the a-ends p in [lo, hi) of a chunk whose first a-end is a; f_p -= g likewise.
+  void addEnds(int a, int lo, int hi, const double* ox, const double* oy, const double* oz) const {
+    if (lo < hi)
+      addSegment(fx + (lo - fBegin), fy + (lo - fBegin), fz + (lo - fBegin), ox + (lo - a),
+                 oy + (lo - a), oz + (lo - a), hi - lo);
+  }
+  void subtractEnds(int b, int lo, int hi, const double* ox, const double* oy,
+                    const double* oz) const {
+    if (lo < hi)
+      subtractSegment(fx + (lo - fBegin), fy + (lo - fBegin), fz + (lo - fBegin), ox + (lo - b),
+                      oy + (lo - b), oz + (lo - b), hi - lo);
   }
 };
 
