@@ -173,14 +173,14 @@ int main(int argc, char** argv) {
                     r.hangingIterations, r.swingingIterations);
       report.emit(line);
     }
-    const double stiffest = std::min(cost[3], cost[4]);  // the stiff springs' cheaper solve
+    const double stiffSprings = std::min(cost[3], cost[4]);  // with their cheaper preconditioner
     std::snprintf(line, sizeof line,
                   "- n = %d: a triangle step costs %.2f times the plain springs', %.2f times the "
                   "default cloth's (springs + strain limit) and %.2f times the equally stiff "
                   "springs' (with the cheaper of their preconditioners) with block Jacobi; "
                   "%.2f, %.2f and %.2f with multigrid\n",
-                  n, cost[5] / cost[0], cost[5] / cost[1], cost[5] / stiffest, cost[6] / cost[0],
-                  cost[6] / cost[1], cost[6] / stiffest);
+                  n, cost[5] / cost[0], cost[5] / cost[1], cost[5] / stiffSprings,
+                  cost[6] / cost[0], cost[6] / cost[1], cost[6] / stiffSprings);
     ratios += line;
   }
   report.emit("\n" + ratios);
