@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ctime>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -154,6 +155,17 @@ int main(int argc, char** argv) {
     triangles.n = n;
     const ClothParams stiff = withSpringsAsStiffAs(springs, *triangles.triangles);
     using Pre = ImplicitEuler::Preconditioner;
+    // The models in row order, named for the cost ratios below.
+    enum : std::size_t {
+      kSprings,
+      kLimited,
+      kProvot,
+      kStiffJacobi,
+      kStiffMultigrid,
+      kTrianglesJacobi,
+      kTrianglesMultigrid,
+      kModels
+    };
     const std::vector<Model> models = {
         {"springs", springs, Pre::kBlockJacobi},
         {"springs + strain limit (cloth)", limited, Pre::kBlockJacobi},
@@ -162,25 +174,28 @@ int main(int argc, char** argv) {
         {"springs as stiff as the triangles, multigrid", stiff, Pre::kMultigrid},
         {"triangles (cloth-bw below n = 48), block Jacobi", triangles, Pre::kBlockJacobi},
         {"triangles (cloth-bw from n = 48), multigrid", triangles, Pre::kMultigrid}};
+    if (models.size() != kModels) throw std::logic_error("a3-cloth-models: a model unnamed");
     const std::vector<Row> rows = hangAndSwing(models, h, until, swing);
-    double cost[7];
+    const auto cost = [&](std::size_t k) { return rows[k].seconds; };
     for (std::size_t k = 0; k < models.size(); ++k) {
       const Row& r = rows[k];
-      cost[k] = r.seconds;
       std::snprintf(line, sizeof line,
                     "| %d | %s | %.1f%% | %.1f%% | %.3f | %.3f | %.4f s | %.1f / %.1f |\n", n,
                     models[k].name, 100 * r.strain, 100 * r.swinging, r.sag, r.centre, r.seconds,
                     r.hangingIterations, r.swingingIterations);
       report.emit(line);
     }
-    const double stiffSprings = std::min(cost[3], cost[4]);  // with their cheaper preconditioner
-    std::snprintf(line, sizeof line,
-                  "- n = %d: a triangle step costs %.2f times the plain springs', %.2f times the "
-                  "default cloth's (springs + strain limit) and %.2f times the equally stiff "
-                  "springs' (with the cheaper of their preconditioners) with block Jacobi; "
-                  "%.2f, %.2f and %.2f with multigrid\n",
-                  n, cost[5] / cost[0], cost[5] / cost[1], cost[5] / stiffSprings,
-                  cost[6] / cost[0], cost[6] / cost[1], cost[6] / stiffSprings);
+    // The equally stiff springs with their cheaper preconditioner.
+    const double stiffSprings = std::min(cost(kStiffJacobi), cost(kStiffMultigrid));
+    std::snprintf(
+        line, sizeof line,
+        "- n = %d: a triangle step costs %.2f times the plain springs', %.2f times the "
+        "default cloth's (springs + strain limit) and %.2f times the equally stiff "
+        "springs' (with the cheaper of their preconditioners) with block Jacobi; "
+        "%.2f, %.2f and %.2f with multigrid\n",
+        n, cost(kTrianglesJacobi) / cost(kSprings), cost(kTrianglesJacobi) / cost(kLimited),
+        cost(kTrianglesJacobi) / stiffSprings, cost(kTrianglesMultigrid) / cost(kSprings),
+        cost(kTrianglesMultigrid) / cost(kLimited), cost(kTrianglesMultigrid) / stiffSprings);
     ratios += line;
   }
   report.emit("\n" + ratios);

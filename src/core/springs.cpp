@@ -233,17 +233,14 @@ struct Work {
     const int aLo = std::max(p0, a), aHi = std::min(p1, a + count);
     const int b = a + run.offset;
     const int bLo = std::max(p0, b), bHi = std::min(p1, b + count);
-    // Both ends: [lo, hi) (empty if the two ranges do not meet).
+    // Both ends: [lo, hi) (empty if the two ranges do not meet). One end only: the parts of
+    // each range before lo and from hi (the whole range if the two do not meet).
     const int lo = std::max(aLo, bLo), hi = std::min(aHi, bHi);
-    if (lo >= hi) {
-      addEnds(a, aLo, aHi, ox, oy, oz);
-      subtractEnds(b, bLo, bHi, ox, oy, oz);
-      return;
-    }
-    addEnds(a, aLo, lo, ox, oy, oz);
-    addEnds(a, hi, aHi, ox, oy, oz);
-    subtractEnds(b, bLo, lo, ox, oy, oz);
-    subtractEnds(b, hi, bHi, ox, oy, oz);
+    addEnds(a, aLo, std::min(aHi, lo), ox, oy, oz);
+    addEnds(a, std::max(aLo, hi), aHi, ox, oy, oz);
+    subtractEnds(b, bLo, std::min(bHi, lo), ox, oy, oz);
+    subtractEnds(b, std::max(bLo, hi), bHi, ox, oy, oz);
+    if (lo >= hi) return;
     double *px = fx + (lo - fBegin), *py = fy + (lo - fBegin), *pz = fz + (lo - fBegin);
     const double *ax = ox + (lo - a), *ay = oy + (lo - a), *az = oz + (lo - a);
     const double *bx = ox + (lo - b), *by = oy + (lo - b), *bz = oz + (lo - b);
