@@ -74,8 +74,17 @@ class ImplicitEuler final : public TimeStepper {
 
  private:
   void rebuildPattern(const MechanicalSystem& ms);
+  /// Threads for the passes of a step outside CG's iterations (filling A and b, the warm
+  /// start's products): as many as an iteration splits over while iterations split and the
+  /// cores are free, else 1.
+  int passThreads(int n) const;
+  /// Rows [begin, end) of A, of its block inverses and of b, the pins eliminated (their share
+  /// of b, moved_, already summed).
+  void fillRows(int begin, int end, const Eigen::VectorXd& m, double h);
+  /// q = A p, its rows split over `threads`.
+  void multiply(const double* p, double* q, int threads);
   /// dv = the warm start (setWarmStartHistory) and r = b - A dv, the pins' entries prescribed.
-  void warmStart(const MechanicalSystem& ms, double t, double h);
+  void warmStart(const MechanicalSystem& ms, double t, double h, int threads);
   /// Preconditioned CG on A dv = b, starting from dv with residual r; returns the iterations
   /// taken.
   int solve(double target);

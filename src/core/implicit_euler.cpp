@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "a3/core_load.h"
 #include "a3/kernel_clones.h"
 #include "a3/mechanical_system.h"
 #include "a3/parallel.h"
@@ -164,6 +165,48 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
   seenParticles_ = n;
 }
 
+int ImplicitEuler::passThreads(int n) const {
+  const int most = threadsFor(n, kMinParticlesPerThread);
+  if (most <= 1 || !coresFreeFor(most)) return 1;
+  return alwaysSplit() || rates_.splitting() ? most : 1;
+}
+
+void ImplicitEuler::multiply(const double* p, double* q, int threads) {
+  const int n = A_.blockRows();
+  auto rows = [&](int kb, int ke) {
+    A_.multiply(p, q, blockOf(kb, n).begin, blockOf(ke - 1, n).begin + blockOf(ke - 1, n).count);
+  };
+  forBlocks(n, threads, rows);
+}
+
+// A's row i: A_ii = M_i - [h ∂F/∂v + h² ∂F/∂x]_ii (the identity if i is pinned) and its inverse,
+// the blocks (i, j > i) (zero if i or j is pinned), and b_i = h (F_i + h (∂F/∂x v)_i) - moved_i
+// (z_i if i is pinned). Every write is row i's own.
+void ImplicitEuler::fillRows(int begin, int end, const Eigen::VectorXd& m, double h) {
+  const int n = A_.blockRows();
+  for (int i = begin; i < end; ++i) {
+    for (int k = J_.rowBegin(i); k < J_.rowEnd(i); ++k) {
+      const int j = J_.column(k);
+      if (j < i) continue;  // below the diagonal: the transpose of block (j, i)
+      Eigen::Matrix3d Ak = J_.sum(k);
+      if (i == j) {
+        Ak.diagonal().array() += m[i];
+        if (pinned_[i]) Ak.setIdentity();
+        A_.setDiagonal(i, Ak);
+        const Eigen::Matrix3d P = blockInverse(Ak);
+        for (int e = 0; e < 9; ++e) blockInverse_[e * n + i] = P(e / 3, e % 3);
+        continue;
+      }
+      if (pinned_[i] || pinned_[j]) Ak.setZero();
+      A_.setUpper(A_.upperSlot(k), Ak);
+    }
+    const Eigen::Vector3d bi =
+        pinned_[i] ? Eigen::Vector3d(z_.col(i))
+                   : Eigen::Vector3d(h * (F_.col(i) + h * J_.dxTimesV().col(i)) - moved_.col(i));
+    for (int a = 0; a < 3; ++a) b_[a * n + i] = bi[a];
+  }
+}
+
 // One iteration is three passes over the blocks, each split over the threads when the
 // iteration splits: q = A p with p·q; Δv and r updated with r·r, and s = B r with r·s (block
 // Jacobi; the multigrid cycle runs on the calling thread, then r·s); p = s + β p.
@@ -250,7 +293,7 @@ int ImplicitEuler::solve(double target) {
   return it;
 }
 
-void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
+void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h, int threads) {
   const int n = A_.blockRows(), m = 3 * n;
   // A jump in time (a reset) or a new h starts the history again.
   if (t != historyEnd_ || h != historyStep_) history_ = 0;
@@ -278,7 +321,7 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
   for (int a = 0; a < k; ++a) {
     for (const Pin& pin : ms.pins())
       for (int c = 0; c < 3; ++c) last_[a][c * n + pin.particle] = 0.0;
-    A_.multiply(last_[a].data(), lastA_[a].data());
+    multiply(last_[a].data(), lastA_[a].data(), threads);
   }
   for (int a = 0; a < k; ++a) {
     rhs[a] = dot(last_[a].data(), b_.data(), m);
@@ -296,7 +339,7 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
   // r = b - A dv, from the product rather than from A V c: nearly dependent columns of V (a
   // cloth at rest) make c large and that shortcut inexact. Where round-off has spoilt the
   // guess, it is worse than none: start from Δv = 0 instead.
-  A_.multiply(dv_.data(), r_.data());
+  multiply(dv_.data(), r_.data(), threads);
   r_ = b_ - r_;
   double fromZero = b_.squaredNorm();  // |r|² from Δv = 0: b's without the pins' entries
   for (const Pin& pin : ms.pins())
@@ -355,35 +398,28 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   for (const Pin& pin : ms.pins()) z_.col(pin.particle) = next.v - v.col(pin.particle);
 
   // A = M - h ∂F/∂v - h² ∂F/∂x and b = h (F + h ∂F/∂x v), with the pinned particles' rows and
-  // columns eliminated: b_i -= A_ip z_p, then A_ip = A_pi = 0, A_pp = I, b_p = z_p. Only A's
-  // upper triangle is stored: its block (i, j), j > i, moves A_ij z_j to row i and A_ijᵀ z_i to
-  // row j; rows j > i are finished later, so row i's share is complete once row i is.
+  // columns eliminated: b_i -= A_ip z_p, then A_ip = A_pi = 0, A_pp = I, b_p = z_p. The pins'
+  // share of b first, pin by pin in particle order (a particle beside several pins sums their
+  // shares in that order); then every row on its own (fillRows), the rows split over threads.
+  // Only A's upper triangle is stored: J_.sum(k) of block (p, j) is the block (min, max).
   moved_.setZero();
-  for (int i = 0; i < n; ++i) {
-    for (int k = J_.rowBegin(i); k < J_.rowEnd(i); ++k) {
+  for (int p = 0; p < n; ++p) {
+    if (!pinned_[p]) continue;
+    for (int k = J_.rowBegin(p); k < J_.rowEnd(p); ++k) {
       const int j = J_.column(k);
-      if (j < i) continue;  // below the diagonal: the transpose of block (j, i)
-      Eigen::Matrix3d Ak = J_.sum(k);
-      if (i == j) {
-        Ak.diagonal().array() += m[i];
-        if (pinned_[i]) Ak.setIdentity();
-        A_.setDiagonal(i, Ak);
-        const Eigen::Matrix3d P = blockInverse(Ak);
-        for (int e = 0; e < 9; ++e) blockInverse_[e * n + i] = P(e / 3, e % 3);
-        continue;
-      }
-      if (pinned_[i] || pinned_[j]) {
-        if (!pinned_[i]) moved_.col(i).noalias() += Ak * z_.col(j);
-        if (!pinned_[j]) moved_.col(j).noalias() += Ak.transpose() * z_.col(i);
-        Ak.setZero();
-      }
-      A_.setUpper(A_.upperSlot(k), Ak);
+      if (j == p || pinned_[j]) continue;
+      const Eigen::Matrix3d& Ak = J_.sum(k);  // A_pj if p < j, else A_jp
+      if (p < j)
+        moved_.col(j).noalias() += Ak.transpose() * z_.col(p);
+      else
+        moved_.col(j).noalias() += Ak * z_.col(p);
     }
-    const Eigen::Vector3d bi =
-        pinned_[i] ? Eigen::Vector3d(z_.col(i))
-                   : Eigen::Vector3d(h * (F_.col(i) + h * J_.dxTimesV().col(i)) - moved_.col(i));
-    for (int a = 0; a < 3; ++a) b_[a * n + i] = bi[a];
   }
+  const int threads = passThreads(n);
+  auto fill = [&](int kb, int ke) {
+    fillRows(blockOf(kb, n).begin, blockOf(ke - 1, n).begin + blockOf(ke - 1, n).count, m, h);
+  };
+  forBlocks(n, threads, fill);
 
   stats_ = StepStats{};
   // A force so large that |b| overflows would make the target infinite and "converge" at
@@ -403,7 +439,7 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
       multigridBuilt_ = true;
     }
   }
-  warmStart(ms, t, h);
+  warmStart(ms, t, h, threads);
   const double target = std::max(relTol_ * bNorm, absTol_ * m.sum());
   const int iterations = solve(target);
   const double residual = r_.norm();

@@ -1,5 +1,6 @@
-// Implicit Euler's solve split over the helper threads (conjugate gradients in blocks of
-// particles, tests/core/implicit_euler_test.cpp checks its bits), here where threads meet:
+// Implicit Euler's step split over the helper threads (filling A and b, the warm start's
+// products and conjugate gradients, in blocks of particles; tests/core/implicit_euler_test.cpp
+// checks the solve's bits), here where threads meet:
 // one solve split over two threads, and two callers that each step a cloth of their own with
 // split solves at once (the helpers serve one of them at a time; the other runs its ranges
 // itself). Each gets, bit for bit, what one thread alone gets. `make tsan` runs these under
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <thread>
 #include <vector>
@@ -22,16 +24,28 @@
 namespace a3 {
 namespace {
 
-// 50 x 50 = 2,500 particles: just enough for two threads of at least 1,200 each.
-ClothParams cloth(bool triangles) {
+// 50 x 50 = 2,500 particles: just enough for two threads of at least 1,200 each. With
+// `clips`, besides the corners of row 0, every other particle of rows 30 and 31 is pinned:
+// particles there sit beside several pins, on both sides of where the two threads' rows meet
+// (particle 1,536, in row 30), and the pins swing.
+ClothParams cloth(bool triangles, bool clips = false) {
   ClothParams p;
   p.n = 50;
+  if (clips) {
+    std::vector<std::array<int, 2>> pins = {{0, 0}, {0, p.n - 1}};
+    for (int row : {30, 31})
+      for (int column = row % 2; column < p.n; column += 2) pins.push_back({row, column});
+    p.pins = pins;
+  }
   return triangles ? withTriangles(p) : p;
 }
 
-// The state after `steps` steps of implicit Euler at 1/60, and the threads its last solve used.
-State run(const ClothParams& params, Preconditioner pre, int steps, int* threadsUsed) {
+// The state after `steps` steps of implicit Euler at 1/60, and the threads its last solve used;
+// with `swinging`, the pins swing (their prescribed Δv moves to the right-hand side).
+State run(const ClothParams& params, Preconditioner pre, int steps, int* threadsUsed,
+          bool swinging = false) {
   ClothSystem sys(params);
+  if (swinging) sys.swing().start(0.0);
   ImplicitEuler stepper;
   stepper.setPreconditioner(pre);
   for (int k = 0; k < steps; ++k) stepper.takeStep(sys, 1.0 / 60.0);
@@ -42,13 +56,16 @@ State run(const ClothParams& params, Preconditioner pre, int steps, int* threads
 struct Case {
   bool triangles;
   Preconditioner pre;
+  bool clips = false;
 };
-const Case kCases[] = {{false, Preconditioner::kBlockJacobi}, {true, Preconditioner::kMultigrid}};
+const Case kCases[] = {{false, Preconditioner::kBlockJacobi},
+                       {true, Preconditioner::kMultigrid},
+                       {false, Preconditioner::kBlockJacobi, true}};
 constexpr int kSteps = 3;
 
 State onOneThread(const Case& c) {
   const ThreadLimit limit(1);
-  return run(cloth(c.triangles), c.pre, kSteps, nullptr);
+  return run(cloth(c.triangles, c.clips), c.pre, kSteps, nullptr, c.clips);
 }
 
 TEST(SplitSolve, TwoThreadsGiveTheBitsOfOne) {
@@ -57,7 +74,7 @@ TEST(SplitSolve, TwoThreadsGiveTheBitsOfOne) {
     const ThreadLimit limit(2);
     const AlwaysSplit split;
     int used = 0;
-    const State two = run(cloth(c.triangles), c.pre, kSteps, &used);
+    const State two = run(cloth(c.triangles, c.clips), c.pre, kSteps, &used, c.clips);
     EXPECT_EQ(used, 2);
     EXPECT_EQ((one.array() != two.array()).count(), 0) << toString(c.pre);
   }
@@ -76,7 +93,7 @@ TEST(SplitSolve, TwoCallersAtOnceEachGetTheBitsOfOneThread) {
       callers.emplace_back([&, k] {
         arrived.fetch_add(1);
         while (arrived.load() < 2) std::this_thread::yield();
-        got[k] = run(cloth(c.triangles), c.pre, kSteps, nullptr);
+        got[k] = run(cloth(c.triangles, c.clips), c.pre, kSteps, nullptr, c.clips);
         for (int q = 0; q < 100; ++q) free[k] += coresFreeFor(2);
       });
     for (std::thread& t : callers) t.join();
