@@ -35,6 +35,16 @@ class Effect {
   virtual void addRangeForces(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/, Points /*f*/,
                               int /*begin*/, int /*end*/) const {}
 
+  /// True if the effect's Jacobians also have the range form below (an effect that splits by
+  /// particle and adds no Jacobians, like gravity, says true and leaves it empty).
+  virtual bool splitsJacobiansByParticle() const { return false; }
+  /// Adds the parts of this effect's ∂F/∂x and ∂F/∂v that belong to rows [begin, end) of J's
+  /// combined form (ForceJacobian::addPairInRows says which) and writes no other: on ranges
+  /// covering [0, n), at the same time on different threads. Each block must get what
+  /// addJacobians adds to it, in the same order. Called only when splitsJacobiansByParticle()
+  /// and J is filled in the combined form.
+  virtual void addRangeJacobians(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/,
+                                 ForceJacobian& /*J*/, int /*begin*/, int /*end*/) const {}
   /// Why positions x are a state no sane run reaches (a spring torn to many times its rest
   /// length), or nothing; checked after every step, so it must be cheap and must not
   /// allocate unless it finds something.

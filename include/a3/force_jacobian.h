@@ -48,6 +48,8 @@ class ForceJacobian {
   /// The combined form's α, β and velocities (3 × n, kept by reference: they must outlive the
   /// filling) for the adds from now on; required before filling that form.
   void setCombination(double alpha, double beta, ConstPoints v);
+  /// Whether setCombination has been called (the combined form can be filled).
+  bool hasCombination() const { return v_ != nullptr; }
 
   /// ∂F_i/∂x_j += K
   void addDx(int i, int j, const Eigen::Matrix3d& K);
@@ -58,6 +60,15 @@ class ForceJacobian {
   void addPairDx(int i, int j, const Eigen::Matrix3d& K);
   /// The same for ∂F/∂v of a pair force F_i = g(v_i - v_j), F_j = -F_i (a damper).
   void addPairDv(int i, int j, const Eigen::Matrix3d& D);
+  /// Combined form, for a pair force: what addPairDv(i, j, *D) (when D) and then
+  /// addPairDx(i, j, K) add, but only to the parts that belong to rows [begin, end): the
+  /// sum's blocks (i, i), (j, j) and (min(i, j), max(i, j)) are rows i, j and min(i, j)'s, and
+  /// (∂F/∂x v)_i and (∂F/∂x v)_j rows i and j's. So calls for disjoint row ranges may run at
+  /// once on different threads, and each block gets the same terms in the same order as from
+  /// addPairDv and addPairDx. The pair must have been recorded (by addPairDx, and by
+  /// addPairDv when D is given): nothing is checked, and nothing is thrown.
+  void addPairInRows(int i, int j, const Eigen::Matrix3d& K, const Eigen::Matrix3d* D, int begin,
+                     int end);
   /// For an effect whose Jacobians are symmetric, both blocks of a pair with one look-up:
   /// ∂F_i/∂x_j += K and, for j != i, ∂F_j/∂x_i += Kᵀ; with D, the same for ∂F/∂v.
   void addSymmetric(int i, int j, const Eigen::Matrix3d& K, const Eigen::Matrix3d* D = nullptr);

@@ -15,6 +15,8 @@ class Gravity final : public Effect {
   bool splitsByParticle() const override { return true; }
   void addRangeForces(ConstPoints x, ConstPoints v, double t, Points f, int begin,
                       int end) const override;
+  /// No Jacobians (the force depends on neither x nor v), in any range.
+  bool splitsJacobiansByParticle() const override { return true; }
   /// U = -Σ m_i g·x_i
   double potentialEnergy(ConstPoints x, double t) const override;
   const Eigen::Vector3d& acceleration() const { return g_; }

@@ -117,7 +117,9 @@ class MechanicalSystem : public ParticleSystem {
   void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;
   /// forces(x, v, t, f) and addForceJacobians(x, v, t, J) at once (the same f, bit for bit, and
   /// the same J up to the order of its sums): the effects that do not split give both in one
-  /// pass (Effect::addForcesAndJacobians), then those that split add their Jacobians.
+  /// pass (Effect::addForcesAndJacobians), then those that split add their Jacobians: by rows
+  /// over the threads the forces split over, in J's combined form, when each has the range
+  /// form (Effect::addRangeJacobians; the same J, bit for bit, on any thread count).
   void forcesAndJacobians(ConstPoints x, ConstPoints v, double t, Points f, ForceJacobian& J) const;
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
@@ -157,6 +159,9 @@ class MechanicalSystem : public ParticleSystem {
   /// takes one range (the first split, which sizes every helper's scratch).
   void splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt, int threads,
                         bool scale, bool cold) const;
+  /// The Jacobians of the effects that split (each with its range form) in `threads` equal
+  /// ranges of rows, taken like the forces' ranges.
+  void splitJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J, int threads) const;
 
   /// Drawn from a process-wide counter on construction, and for both sides of a move.
   class Id {

@@ -1,6 +1,7 @@
 #pragma once
 // A set of Hookean springs, stored structure-of-arrays.
 
+#include <Eigen/Core>
 #include <atomic>
 #include <mutex>
 #include <vector>
@@ -61,6 +62,10 @@ class Springs final : public Effect {
   /// the clamp keeps -∂F/∂x positive semidefinite (see springs.cpp). ∂F_i/∂v_i = -c u uᵀ for
   /// damped springs.
   void addJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const override;
+  bool splitsJacobiansByParticle() const override { return true; }
+  /// The parts of rows [begin, end) of every spring with an end among them, in spring order.
+  void addRangeJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J, int begin,
+                         int end) const override;
 
   int size() const { return static_cast<int>(i_.size()); }
   int count(SpringKind kind) const;
@@ -72,6 +77,9 @@ class Springs final : public Effect {
   SpringKind kind(int s) const { return kind_[s]; }
 
  private:
+  // Spring s's ∂F/∂x block K and its damper's ∂F/∂v block D at its first end (springs.cpp).
+  void pairJacobians(int s, ConstPoints x, Eigen::Matrix3d& K, Eigen::Matrix3d& D) const;
+
   std::vector<int> i_, j_;
   std::vector<double> rest_, k_, c_;
   bool damped_ = false;  ///< some spring has a damper

@@ -15,6 +15,10 @@ class ViscousDrag final : public Effect {
                       int end) const override;
   /// ∂F_i/∂v_i = -k I
   void addJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const override;
+  bool splitsJacobiansByParticle() const override { return true; }
+  /// The diagonal blocks of [begin, end).
+  void addRangeJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J, int begin,
+                         int end) const override;
   double coefficient() const { return k_; }
 
  private:

@@ -185,6 +185,29 @@ void ForceJacobian::addPairDv(int i, int j, const Eigen::Matrix3d& D) {
   dv_[dvSlot_[ji]] -= D;
 }
 
+void ForceJacobian::addPairInRows(int i, int j, const Eigen::Matrix3d& K, const Eigen::Matrix3d* D,
+                                  int begin, int end) {
+  const bool ownsI = i >= begin && i < end, ownsJ = j >= begin && j < end;
+  const bool ownsPair = i < j ? ownsI : ownsJ;  // the block (min, max) is row min's
+  const int ii = diagonal_[i], jj = diagonal_[j];
+  const int ij = ownsPair ? find(i, j) : -1;
+  if (D) {
+    const Eigen::Matrix3d S = beta_ * *D;
+    if (ownsI) sum_[half_[ii]] += S;
+    if (ownsJ) sum_[half_[jj]] += S;
+    if (ownsPair) sum_[half_[ij]] -= S;
+  }
+  const Eigen::Map<const Eigen::Vector3d> vi(v_ + 3 * static_cast<std::size_t>(i));
+  const Eigen::Map<const Eigen::Vector3d> vj(v_ + 3 * static_cast<std::size_t>(j));
+  const Eigen::Vector3d Kv = K * (vi - vj);
+  if (ownsI) dxV_.col(i) += Kv;
+  if (ownsJ) dxV_.col(j) -= Kv;
+  const Eigen::Matrix3d S = alpha_ * K;
+  if (ownsI) sum_[half_[ii]] += S;
+  if (ownsJ) sum_[half_[jj]] += S;
+  if (ownsPair) sum_[half_[ij]] -= S;
+}
+
 void ForceJacobian::addSymmetric(int i, int j, const Eigen::Matrix3d& K, const Eigen::Matrix3d* D) {
   if (recording_) {
     recorded_.push_back({i, j, D != nullptr});

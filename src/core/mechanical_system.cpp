@@ -132,9 +132,38 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
   if (dxdt && !scaled) scaleByInverseMass(f.data(), inverseMass_.data(), 0, n);
   if (choice.measure)
     rates_.record(choice, std::chrono::duration<double>(Clock::now() - t0).count());
-  if (J)
+  if (!J) return;
+  // The Jacobians of the effects that split: by rows over the same threads when the forces
+  // split and every such effect has the range form (the combined form only), else here.
+  bool rowsSplit = choice.split && J->form() == JacobianForm::kCombined && J->hasCombination();
+  for (const auto& effect : effects_)
+    rowsSplit = rowsSplit && (!effect->splitsByParticle() || effect->splitsJacobiansByParticle());
+  if (rowsSplit) {
+    splitJacobians(x, v, t, *J, threads);
+    return;
+  }
+  for (const auto& effect : effects_)
+    if (effect->splitsByParticle()) effect->addJacobians(x, v, t, *J);
+}
+
+void MechanicalSystem::splitJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J,
+                                      int threads) const {
+  const int n = static_cast<int>(x.cols());
+  // Equal shares of the rows, each effect in list order on each: every block gets its terms
+  // in the order one thread gives them.
+  auto rows = [&](int begin, int end) {
     for (const auto& effect : effects_)
-      if (effect->splitsByParticle()) effect->addJacobians(x, v, t, *J);
+      if (effect->splitsByParticle()) effect->addRangeJacobians(x, v, t, J, begin, end);
+  };
+  struct Job {
+    const decltype(rows)& add;
+    int n, threads;
+    static void run(void* context, int k) {
+      const Job& job = *static_cast<const Job*>(context);
+      job.add(shareBegin(job.n, k, job.threads), shareBegin(job.n, k + 1, job.threads));
+    }
+  } job{rows, n, threads};
+  if (!runOnHelpers(threads, threads, &Job::run, &job)) rows(0, n);
 }
 
 void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f,

@@ -510,22 +510,41 @@ void Springs::addJacobians(ConstPoints x, ConstPoints, double, ForceJacobian& J)
     }
     return;
   }
+  Eigen::Matrix3d K, D;
   for (int s = 0; s < m; ++s) {
     const int a = first(s), b = second(s);
-    const Eigen::Vector3d d = x.col(a) - x.col(b);
-    const double len = d.norm();
-    Eigen::Matrix3d K;
-    if (len > kTinyLength) {
-      const Eigen::Vector3d u = d / len;
-      const double transverse = std::max(0.0, 1.0 - restLength(s) / len);
-      const Eigen::Matrix3d uu = u * u.transpose();
-      K = -stiffness(s) * (uu + transverse * (Eigen::Matrix3d::Identity() - uu));
-      if (c_[s] != 0) J.addPairDv(a, b, -c_[s] * uu);
-    } else {
-      K = -stiffness(s) * Eigen::Matrix3d::Identity();
-      if (c_[s] != 0) J.addPairDv(a, b, Eigen::Matrix3d::Zero());
-    }
+    pairJacobians(s, x, K, D);
+    if (c_[s] != 0) J.addPairDv(a, b, D);
     J.addPairDx(a, b, K);
+  }
+}
+
+void Springs::addRangeJacobians(ConstPoints x, ConstPoints, double, ForceJacobian& J, int begin,
+                                int end) const {
+  const int m = size();
+  Eigen::Matrix3d K, D;
+  for (int s = 0; s < m; ++s) {
+    const int a = first(s), b = second(s);
+    if ((a < begin || a >= end) && (b < begin || b >= end)) continue;
+    pairJacobians(s, x, K, D);
+    J.addPairInRows(a, b, K, c_[s] != 0 ? &D : nullptr, begin, end);
+  }
+}
+
+// Spring s's ∂F_a/∂x_a = -k [u uᵀ + max(0, 1 - r/|d|) (I - u uᵀ)] and its damper's
+// ∂F_a/∂v_a = -c u uᵀ, d = x_a - x_b, u = d/|d|; -k I and 0 for a spring of (near) zero length.
+void Springs::pairJacobians(int s, ConstPoints x, Eigen::Matrix3d& K, Eigen::Matrix3d& D) const {
+  const Eigen::Vector3d d = x.col(first(s)) - x.col(second(s));
+  const double len = d.norm();
+  if (len > kTinyLength) {
+    const Eigen::Vector3d u = d / len;
+    const double transverse = std::max(0.0, 1.0 - restLength(s) / len);
+    const Eigen::Matrix3d uu = u * u.transpose();
+    K = -stiffness(s) * (uu + transverse * (Eigen::Matrix3d::Identity() - uu));
+    D = -c_[s] * uu;
+  } else {
+    K = -stiffness(s) * Eigen::Matrix3d::Identity();
+    D.setZero();
   }
 }
 

@@ -24,10 +24,15 @@ void ViscousDrag::addRangeForces(ConstPoints, ConstPoints v, double, Points f, i
   subtractDrag(f.data() + 3 * long(begin), v.data() + 3 * long(begin), k_, 3 * long(end - begin));
 }
 
-void ViscousDrag::addJacobians(ConstPoints, ConstPoints v, double, ForceJacobian& J) const {
+void ViscousDrag::addJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const {
+  addRangeJacobians(x, v, t, J, 0, static_cast<int>(v.cols()));
+}
+
+void ViscousDrag::addRangeJacobians(ConstPoints, ConstPoints, double, ForceJacobian& J, int begin,
+                                    int end) const {
   // ∂F_i/∂v_i = -k I
   const Eigen::Matrix3d D = -k_ * Eigen::Matrix3d::Identity();
-  for (Eigen::Index i = 0; i < v.cols(); ++i) J.addDv(static_cast<int>(i), static_cast<int>(i), D);
+  for (int i = begin; i < end; ++i) J.addDv(i, i, D);
 }
 
 }  // namespace a3

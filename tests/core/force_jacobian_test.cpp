@@ -246,6 +246,60 @@ TEST(ForceJacobian, OnePassGivesTheForcesAndJacobiansOfTwo) {
   }
 }
 
+// The effects whose Jacobians split by rows (springs with dampers, drag, gravity) give, over
+// any cut of the rows into ranges, each its own range's parts, the blocks and (∂F/∂x) v one
+// pass over every particle gives, bit for bit: on a 9 x 9 cloth away from rest and moving,
+// whose springs (the flex ones reach 18 particles on) cross every boundary of the cuts.
+TEST(ForceJacobian, RowRangesGiveTheBitsOfOnePass) {
+  ClothParams params;
+  params.n = 9;
+  ClothSystem cloth(params);
+  const int n = cloth.particleCount();
+  const auto [x, v] = awayFromRestAndMoving(cloth, 7);
+  const ConstPoints cx(x.data(), 3, n), cv(v.data(), 3, n);
+  int splitting = 0;
+  for (const auto& effect : cloth.effects()) splitting += effect->splitsJacobiansByParticle();
+  ASSERT_EQ(splitting, 3) << "springs, drag and gravity";
+  // Cuts: one range; halves; ranges of 1, 2, 9 (a row), 10, 18 and 41; an empty one first.
+  const std::vector<std::vector<int>> cuts = {
+      {0, n}, {0, n / 2, n}, {0, 1, 3, 12, 22, 40, n}, {0, 0, 40, 41, n}};
+  auto fill = [&](const std::vector<int>& cut, ForceJacobian& J) {
+    J.beginPattern(n, JacobianForm::kCombined);
+    cloth.addForceJacobians(cx, cv, 0.0, J);
+    J.endPattern();
+    J.setCombination(-1e-4, -1e-2, cv);
+    J.setZero();
+    for (std::size_t r = 0; r + 1 < cut.size(); ++r)
+      for (const auto& effect : cloth.effects())
+        if (effect->splitsJacobiansByParticle())
+          effect->addRangeJacobians(cx, cv, 0.0, J, cut[r], cut[r + 1]);
+  };
+  ForceJacobian whole;
+  whole.beginPattern(n, JacobianForm::kCombined);
+  cloth.addForceJacobians(cx, cv, 0.0, whole);
+  whole.endPattern();
+  whole.setCombination(-1e-4, -1e-2, cv);
+  whole.setZero();
+  for (const auto& effect : cloth.effects())
+    if (effect->splitsJacobiansByParticle()) effect->addJacobians(cx, cv, 0.0, whole);
+  for (const std::vector<int>& cut : cuts) {
+    ForceJacobian J;
+    fill(cut, J);
+    int differ = 0, blocks = 0;
+    for (int i = 0; i < n; ++i)
+      for (int k = whole.rowBegin(i); k < whole.rowEnd(i); ++k)
+        if (whole.column(k) >= i) {
+          ++blocks;
+          differ += (whole.sum(k).array() != J.sum(k).array()).any();
+        }
+    EXPECT_GT(blocks, n);
+    EXPECT_EQ(differ, 0) << cut.size() - 1 << " ranges";
+    EXPECT_EQ((whole.dxTimesV().array() != J.dxTimesV().array()).count(), 0)
+        << cut.size() - 1 << " ranges";
+    EXPECT_GT(J.dxTimesV().cwiseAbs().maxCoeff(), 0.0);
+  }
+}
+
 // Below the diagonal, a block addDx adds enters the product (∂F/∂x) v but not the sums: its
 // transpose above the diagonal stands for it.
 TEST(ForceJacobian, TheCombinedFormTakesTheUpperHalf) {
