@@ -26,11 +26,13 @@ class MechanicalSystem;
 /// (MechanicalSystem::id and structureVersion) and refilled each step; Δv is found by conjugate
 /// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
 /// warm-started from the best combination of the last steps' Δv (setWarmStartHistory), its
-/// passes split over threads where that pays (solveThreads). Pinned
-/// particles are eliminated exactly: their Δv is the one their prescribed trajectory gives,
-/// their rows and columns become identity and move to the right-hand side. Works only on a
-/// MechanicalSystem; takeStep throws std::invalid_argument on any other system, and on one with
-/// rigid constraints (a3/rigid_constraints.h), whose force is not among those it linearizes.
+/// passes split over threads where that pays (solveThreads); so are the force Jacobians
+/// (MechanicalSystem::forcesAndJacobians), the filling of A and b, and the warm start's
+/// products, with the same bits on any thread count. Pinned particles are eliminated exactly: their
+/// Δv is the one their prescribed trajectory gives, their rows and columns become identity and move
+/// to the right-hand side. Works only on a MechanicalSystem; takeStep throws std::invalid_argument
+/// on any other system, and on one with rigid constraints (a3/rigid_constraints.h), whose force is
+/// not among those it linearizes.
 class ImplicitEuler final : public TimeStepper {
  public:
   void takeStep(ParticleSystem& system, double h) override;
