@@ -118,20 +118,7 @@ double sumInOrder(const std::vector<double>& part) {
 // (helper_threads.h; a helper that comes late finds its share done).
 template <class Phase>
 void forBlocks(int n, int threads, Phase& phase) {
-  const int blocks = (n + kSumBlock - 1) / kSumBlock;
-  if (threads <= 1) {
-    phase(0, blocks);
-    return;
-  }
-  struct Job {
-    Phase& phase;
-    int blocks, threads;
-    static void run(void* context, int k) {
-      const Job& job = *static_cast<const Job*>(context);
-      job.phase(shareBegin(job.blocks, k, job.threads), shareBegin(job.blocks, k + 1, job.threads));
-    }
-  } job{phase, blocks, threads};
-  if (!runOnHelpers(threads, threads, &Job::run, &job)) phase(0, blocks);
+  runShares((n + kSumBlock - 1) / kSumBlock, threads, phase);
 }
 }  // namespace
 

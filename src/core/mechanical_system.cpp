@@ -155,15 +155,7 @@ void MechanicalSystem::splitJacobians(ConstPoints x, ConstPoints v, double t, Fo
     for (const auto& effect : effects_)
       if (effect->splitsByParticle()) effect->addRangeJacobians(x, v, t, J, begin, end);
   };
-  struct Job {
-    const decltype(rows)& add;
-    int n, threads;
-    static void run(void* context, int k) {
-      const Job& job = *static_cast<const Job*>(context);
-      job.add(shareBegin(job.n, k, job.threads), shareBegin(job.n, k + 1, job.threads));
-    }
-  } job{rows, n, threads};
-  if (!runOnHelpers(threads, threads, &Job::run, &job)) rows(0, n);
+  runShares(n, threads, rows);
 }
 
 void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f,
