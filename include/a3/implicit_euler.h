@@ -77,9 +77,9 @@ class ImplicitEuler final : public TimeStepper {
  private:
   void rebuildPattern(const MechanicalSystem& ms);
   /// Threads for the passes of a step outside CG's iterations (filling A and b, the warm
-  /// start's products): as many as an iteration splits over while iterations split and the
-  /// cores are free, else 1.
-  int passThreads(int n) const;
+  /// start's products): those the last step's last iteration split over while the cores are
+  /// free, else 1.
+  int passThreads() const;
   /// Rows [begin, end) of A, of its block inverses and of b, the pins eliminated (their share
   /// of b, moved_, already summed).
   void fillRows(int begin, int end, const Eigen::VectorXd& m, double h);

@@ -147,15 +147,16 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
     lastA_[k].setZero(3 * n);
   }
   history_ = 0;  // the first step starts from Δv = 0
+  solveThreads_ = 1;
   seenSystem_ = ms.id();
   seenVersion_ = ms.structureVersion();
   seenParticles_ = n;
 }
 
-int ImplicitEuler::passThreads(int n) const {
-  const int most = threadsFor(n, kMinParticlesPerThread);
-  if (most <= 1 || !coresFreeFor(most)) return 1;
-  return alwaysSplit() || rates_.splitting() ? most : 1;
+int ImplicitEuler::passThreads() const {
+  // The threads the last step's last iteration split over: that split started the helpers,
+  // so these passes never start them (which allocates) in the middle of a run.
+  return solveThreads_ > 1 && coresFreeFor(solveThreads_) ? solveThreads_ : 1;
 }
 
 void ImplicitEuler::multiply(const double* p, double* q, int threads) {
@@ -402,7 +403,7 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
         moved_.col(j).noalias() += Ak * z_.col(p);
     }
   }
-  const int threads = passThreads(n);
+  const int threads = passThreads();
   auto fill = [&](int kb, int ke) {
     fillRows(blockOf(kb, n).begin, blockOf(ke - 1, n).begin + blockOf(ke - 1, n).count, m, h);
   };
