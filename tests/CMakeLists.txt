@@ -19,6 +19,7 @@ set_tests_properties(KernelCloneFromTheEnvironment PROPERTIES ENVIRONMENT A3_KER
 file(GLOB A3_ALLOC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/*_test.cpp)
 add_executable(a3_allocation_tests ${A3_ALLOC_TESTS})
 target_link_libraries(a3_allocation_tests PRIVATE a3_core GTest::gtest_main)
+target_include_directories(a3_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 gtest_discover_tests(a3_allocation_tests DISCOVERY_TIMEOUT 30)
 
 # Several threads evaluating one system at once (label "concurrency"): its own executable,

@@ -18,6 +18,7 @@
 #include "a3/simulation.h"
 #include "a3/sphere_collider.h"
 #include "a3/stepper_registry.h"
+#include "thread_limit.h"
 
 namespace {
 std::atomic<long> gAllocations{0};
@@ -151,19 +152,21 @@ TEST_P(NoAllocation, InTakeStepSplitOverThreads) {
 
 TEST_P(NoAllocation, InTakeStepChoosingWhetherToSplit) {
   // The default: evaluations split or not as measured (ThreadRates::choose); the first ones try
-  // both, so the scratch of both kinds is sized in the first steps.
+  // both, so the scratch of both kinds is sized in the first steps. The cores count as free:
+  // with other tests running beside this one, the load check could keep every warm-up
+  // evaluation on one thread, and the first split (which starts the helper threads) would fall
+  // among the counted steps.
+  const IgnoreLoad quiet;
+  const ThreadLimit two(2);
   ClothParams p = ClothParams::classic();
   p.n = 64;
   ClothSystem cloth(p);
-  const int threads = threadCount();
-  setThreadCount(2);
   auto stepper = findStepper(GetParam())->make();
   const double h = 1e-4;
   for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);
   const long before = gAllocations.load();
   for (int k = 0; k < 50; ++k) stepper->takeStep(cloth, h);
   const long allocations = gAllocations.load() - before;
-  setThreadCount(threads);
   EXPECT_EQ(allocations, 0) << "allocations in 50 steps";
 }
 
