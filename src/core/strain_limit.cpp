@@ -216,7 +216,7 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
       const double len = std::sqrt(len2);
       const double q = (len - limit[s]) / len;
       const double ex = q * dx, ey = q * dy, ez = q * dz;  // the excess, (|d| - L) d/|d|
-      const double e = std::sqrt((ex * ex + ey * ey) + ez * ez);
+      const double e = len - limit[s];                      // its length, without a root
       const double pa = wi[s] * e, pb = wj[s] * e;  // |p_a|, |p_b|
       const double ca = pa * wi[s], cb = pb * wj[s];
       ds[a] -= ca * ex;

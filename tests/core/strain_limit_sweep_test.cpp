@@ -53,7 +53,8 @@ void referenceProject(const Springs& springs, const StrainLimit& tethers, const 
       if (len2 <= limit[s] * limit[s]) continue;
       const double len = std::sqrt(len2);
       const Eigen::Vector3d excess = (len - limit[s]) / len * d;
-      const double pa = wi[s] * excess.norm(), pb = wj[s] * excess.norm();
+      // |excess| = |d| - L.
+      const double pa = wi[s] * (len - limit[s]), pb = wj[s] * (len - limit[s]);
       delta.col(is[s]) -= pa * wi[s] * excess;
       delta.col(js[s]) += pb * wj[s] * excess;
       count[is[s]] += pa;
