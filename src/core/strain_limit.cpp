@@ -214,10 +214,10 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
       found = true;
       // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
       const double len = std::sqrt(len2);
-      const double q = (len - limit[s]) / len;
+      const double e = len - limit[s];  // the excess's length (no second root)
+      const double q = e / len;
       const double ex = q * dx, ey = q * dy, ez = q * dz;  // the excess, (|d| - L) d/|d|
-      const double e = len - limit[s];                      // its length, without a root
-      const double pa = wi[s] * e, pb = wj[s] * e;  // |p_a|, |p_b|
+      const double pa = wi[s] * e, pb = wj[s] * e;         // |p_a|, |p_b|
       const double ca = pa * wi[s], cb = pb * wj[s];
       ds[a] -= ca * ex;
       ds[a + 1] -= ca * ey;
