@@ -24,6 +24,7 @@ class ThreadRates {
     threads_.store(0, std::memory_order_relaxed);
     ranges_.store(1, std::memory_order_relaxed);
     choiceThreads_.store(0, std::memory_order_relaxed);
+    pendingChoice_.store(-1, std::memory_order_relaxed);
     return *this;
   }
 
@@ -41,8 +42,9 @@ class ThreadRates {
   /// lose its core in the middle of one for a scheduler slice (milliseconds), many times an
   /// evaluation; the load check sees a busy core only after it has been busy a few milliseconds,
   /// and not a program that runs in short bursts. So both kinds are timed (wall
-  /// clock): the first four evaluations try each twice; while splitting, every split one
-  /// (judged by the mean of 16) and one serial in 64; while not, every serial one and a burst
+  /// clock; a system's evaluations by their cycles, startEvaluation below): the first four
+  /// evaluations try each twice; while splitting, every split one (judged by the mean of 16)
+  /// and one serial in 63 (smoothed over four); while not, every serial one and a burst
   /// of 16 split ones after 16, 32, … up to 1024 evaluations, the interval doubling every time
   /// the burst loses. Splitting stops when it is slower than the serial estimate and starts
   /// again when a burst takes at most 0.9 of it. With alwaysSplit() (parallel.h), every
@@ -50,6 +52,17 @@ class ThreadRates {
   Choice choose(int threads);
   /// The evaluation `choose` answered `c` took `seconds` (wall clock).
   void record(Choice c, double seconds);
+  /// Cycle timing, for callers that evaluate over and over with work of their own in between
+  /// (a stepper's stage sums): a measured evaluation's sample is the wall time from its start
+  /// to the start of the next evaluation, so that what a split leaves that work (reading the
+  /// forces other cores wrote, from their caches) counts against it; unless that is over
+  /// kPause times its own time (the caller paused: a frame drawn, a projection, a linear
+  /// solve), when its own time is the sample. startEvaluation (at every evaluation's start,
+  /// `now` in seconds of a steady clock) records the sample the last evaluation left;
+  /// endEvaluation leaves this one's.
+  static constexpr double kPause = 4.0;
+  void startEvaluation(double now);
+  void endEvaluation(Choice c, double start, double seconds);
   /// Whether evaluations currently split (tests and benchmarks read it).
   bool splitting() const { return splitting_.load(std::memory_order_relaxed); }
 
@@ -79,6 +92,10 @@ class ThreadRates {
   std::atomic<double> splitSeconds_{0.0};   ///< the mean of the last window or burst
   std::atomic<double> windowSeconds_{0.0};  ///< split times summed in the current one
   std::atomic<int> windowCount_{0};
+  // The sample the last evaluation left (cycle timing): its choice (-1: none), start and time.
+  std::atomic<int> pendingChoice_{-1};
+  std::atomic<double> pendingStart_{0.0};
+  std::atomic<double> pendingSeconds_{0.0};
 };
 
 }  // namespace a3

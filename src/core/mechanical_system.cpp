@@ -104,10 +104,14 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
   const int threads = threadsFor(n, kMinParticlesPerThread);
   // Split only while other programs leave the cores free and where it is measured to pay
   // (ThreadRates::choose): on a busy machine the other cores may not come when called.
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point t) {
+    return std::chrono::duration<double>(t.time_since_epoch()).count();
+  };
+  const Clock::time_point t0 = threads > 1 ? Clock::now() : Clock::time_point{};
+  if (threads > 1) rates_.startEvaluation(seconds(t0));
   const ThreadRates::Choice choice = threads > 1 ? rates_.choose(threads) : ThreadRates::Choice{};
   rates_.setRanges(choice.split ? threads : 1);
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point t0 = choice.measure ? Clock::now() : Clock::time_point{};
   bool scaled = false;
   if (choice.split) {
     scaled = dxdt && allSplit;
@@ -131,7 +135,8 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
     }
   if (dxdt && !scaled) scaleByInverseMass(f.data(), inverseMass_.data(), 0, n);
   if (choice.measure)
-    rates_.record(choice, std::chrono::duration<double>(Clock::now() - t0).count());
+    rates_.endEvaluation(choice, seconds(t0),
+                         std::chrono::duration<double>(Clock::now() - t0).count());
   if (!J) return;
   // The Jacobians of the effects that split: by rows over the same threads when the forces
   // split and every such effect has the range form (the combined form only), else here.

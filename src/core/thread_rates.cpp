@@ -11,8 +11,12 @@ constexpr auto kRelaxed = std::memory_order_relaxed;
 // While splitting, one serial evaluation in kSerialProbe; while not, a burst of kBurst split
 // ones after kMinSplitProbe evaluations, then twice as many each time they lose, up to
 // kMaxSplitProbe. A burst as long as a window: on a busy machine one split evaluation in a few
-// waits for a core, and a short burst would judge by that one.
-constexpr long kSerialProbe = 64;
+// waits for a core, and a short burst would judge by that one. kSerialProbe is odd, so that
+// the probes of a stepper that evaluates 2 or 4 times a step visit every stage in turn (with
+// cycle timing each stage leaves the caller different work; 64 probed the same stage always),
+// and the serial time measured while splitting is smoothed over kProbeSmoothing probes.
+constexpr long kSerialProbe = 63;
+constexpr double kProbeSmoothing = 4;
 constexpr long kMinSplitProbe = 16;
 constexpr long kMaxSplitProbe = 1024;
 constexpr int kBurst = 16;
@@ -71,9 +75,10 @@ void ThreadRates::record(Choice c, double seconds) {
   const long now = evaluations_.load(kRelaxed) - 1;
   const bool splitting = splitting_.load(kRelaxed);
   if (!c.split) {
-    // T_serial ← a sample, smoothed over about 8 (a serial sample while splitting replaces it).
+    // T_serial ← a sample, smoothed over about 8 (over kProbeSmoothing probes while splitting).
     const double old = serialSeconds_.load(kRelaxed);
-    serialSeconds_.store(c.probe || !(old > 0.0) ? seconds : old + (seconds - old) / 8, kRelaxed);
+    const double weight = c.probe && now >= kWarmUp ? 1.0 / kProbeSmoothing : 1.0 / 8;
+    serialSeconds_.store(old > 0.0 ? old + (seconds - old) * weight : seconds, kRelaxed);
     return;
   }
   if (now < kWarmUp) {
@@ -111,6 +116,22 @@ void ThreadRates::record(Choice c, double seconds) {
     nextProbe_.store(now + kSerialProbe, kRelaxed);
     splitting_.store(true, kRelaxed);
   }
+}
+
+void ThreadRates::startEvaluation(double now) {
+  const int code = pendingChoice_.exchange(-1, kRelaxed);
+  if (code < 0) return;
+  const double own = pendingSeconds_.load(kRelaxed);
+  const double cycle = now - pendingStart_.load(kRelaxed);
+  const Choice c{(code & 1) != 0, true, (code & 2) != 0, false};
+  record(c, cycle >= own && cycle <= kPause * own ? cycle : own);
+}
+
+void ThreadRates::endEvaluation(Choice c, double start, double seconds) {
+  if (!c.measure) return;
+  pendingStart_.store(start, kRelaxed);
+  pendingSeconds_.store(seconds, kRelaxed);
+  pendingChoice_.store((c.split ? 1 : 0) | (c.probe ? 2 : 0), kRelaxed);
 }
 
 void ThreadRates::cut(int n, int threads, int* cut) {

@@ -46,7 +46,7 @@ TEST_F(ThreadChoice, TriesBothKindsFirstAndTimesEachOnceWarm) {
   }
 }
 
-TEST_F(ThreadChoice, KeepsSplittingWhenItPaysAndTimesOneThreadEvery64) {
+TEST_F(ThreadChoice, KeepsSplittingWhenItPaysAndTimesOneThreadEvery63) {
   // A split that pays on the mean, though one in 16 waits for a core.
   ThreadRates bursty;
   long at = 0;
@@ -60,10 +60,10 @@ TEST_F(ThreadChoice, KeepsSplittingWhenItPaysAndTimesOneThreadEvery64) {
   long index = 0;
   const std::vector<long> splits = run(rates, 1000, 0.55e-3, 1e-3, index);
   EXPECT_TRUE(rates.splitting());
-  // After the warm-up (evaluations 0-3), all split but one in 64.
+  // After the warm-up (evaluations 0-3), all split but one in 63.
   long serial = 0;
   for (long k = 4; k < 1000; ++k) serial += !std::binary_search(splits.begin(), splits.end(), k);
-  EXPECT_EQ(serial, (1000 - 4) / 64);
+  EXPECT_EQ(serial, (1000 - 4) / 63);
 }
 
 TEST_F(ThreadChoice, StopsSplittingWhenItIsSlowerAndSamplesItAtGrowingIntervals) {
@@ -122,6 +122,43 @@ TEST_F(ThreadChoice, SplitsAgainWhenTheMachineIsFree) {
   run(close, 200, 3e-3, 1e-3, index);
   run(close, 2000, 0.95e-3, 1e-3, index);
   EXPECT_FALSE(close.splitting());
+}
+
+// Cycle timing: evaluations `count` on `rates` as a system makes them, each followed by the
+// caller's own work (`splitGap` after a split one, `serialGap` after a serial one), on a made-up
+// clock; returns how many split.
+long cycles(ThreadRates& rates, long count, double split, double serial, double splitGap,
+            double serialGap) {
+  double now = 1.0;
+  long splits = 0;
+  for (long k = 0; k < count; ++k) {
+    rates.startEvaluation(now);
+    const ThreadRates::Choice c = rates.choose(2);
+    const double own = c.split ? split : serial;
+    rates.endEvaluation(c, now, own);
+    splits += c.split;
+    now += own + (c.split ? splitGap : serialGap);
+  }
+  return splits;
+}
+
+TEST_F(ThreadChoice, CycleTimingCountsWhatASplitLeavesTheCaller) {
+  // A split evaluation takes half a serial one, but the caller's work after it (reading the
+  // forces from the other core's cache) takes 0.7 ms instead of 0.1: the cycle, 1.2 against
+  // 1.1 ms, says splitting does not pay, where the evaluations alone would say it does.
+  ThreadRates slow;
+  const long slowSplits = cycles(slow, 2000, 0.5e-3, 1e-3, 0.7e-3, 0.1e-3);
+  EXPECT_FALSE(slow.splitting());
+  EXPECT_LT(slowSplits, 2000 / 10);
+  // The same cost of the work after it either way: the split's gain stands.
+  ThreadRates fast;
+  cycles(fast, 2000, 0.5e-3, 1e-3, 0.2e-3, 0.2e-3);
+  EXPECT_TRUE(fast.splitting());
+  // A pause after every evaluation (a gap over kPause times the evaluation: a frame drawn, a
+  // linear solve) leaves the evaluation's own time as its sample, and the split's gain stands.
+  ThreadRates paused;
+  cycles(paused, 2000, 0.5e-3, 1e-3, 20e-3, 5e-3);
+  EXPECT_TRUE(paused.splitting());
 }
 
 TEST_F(ThreadChoice, AlwaysSplitSplitsEveryEvaluation) {
