@@ -159,6 +159,38 @@ double simulationSeconds(char solver, int n, double h, long steps, int threads) 
   return wallSeconds() - t0;
 }
 
+// Wall seconds of `steps` steps of two fresh simulations of the same cloth, as
+// simulationSeconds runs them, one with one thread and one with `threads`, in turns of `chunk`
+// steps (which goes first alternating): {one thread's, the other's}. On a loaded machine the
+// scheduler keeps its placement of the programs on the cores for longer than a run (a3 alone
+// on a core, or sharing one), which moved the ratio of two runs one after the other by up to
+// 30% with the same code on both sides; taking turns, both see the same placements.
+std::pair<double, double> interleavedSeconds(char solver, int n, double h, long steps, int threads,
+                                             long chunk) {
+  a3::Simulation one(unitCloth(n), a3::findStepper(solver)->make(), h);
+  a3::Simulation many(unitCloth(n), a3::findStepper(solver)->make(), h);
+  const long cycle = solver == 'i' ? 120 : 200;
+  double seconds[2] = {0.0, 0.0};
+  long done[2] = {0, 0};
+  auto run = [&](int which, long count) {
+    a3::Simulation& sim = which == 0 ? one : many;
+    a3::setThreadCount(which == 0 ? 1 : threads);
+    const double t0 = wallSeconds();
+    for (long k = 0; k < count; ++k) {
+      if (!sim.step()) throw std::runtime_error(std::string("diverged: ") + solver);
+      if (++done[which] % cycle == 0) sim.reset();
+    }
+    seconds[which] += wallSeconds() - t0;
+  };
+  for (long turn = 0; done[0] < steps; ++turn) {
+    const long count = std::min(chunk, steps - done[0]);
+    const int first = turn % 2;
+    run(first, count);
+    run(1 - first, count);
+  }
+  return {seconds[0], seconds[1]};
+}
+
 std::string fmt(double v, const char* f = "%.3g") {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
@@ -598,8 +630,9 @@ int main(int argc, char** argv) {
 
   // --- 7. threads on a busy machine: the default thread count against one thread ------------
   // Busy loops in 0, 1 and 2 child processes; for each solver and size the same number of steps
-  // of a fresh simulation with the default thread count and with one thread, taking turns
-  // (which goes first alternates), 9 rounds; the median of the rounds' ratios of wall times.
+  // of a fresh simulation with the default thread count and with one thread, taking turns in
+  // chunks of about 25 ms (interleavedSeconds), 9 rounds; the median of the rounds' ratios of
+  // wall times.
   // The steps are as many as take about 0.25 s on one thread (explicit: at least 64, implicit
   // at least 12).
   if (want("load")) {
@@ -618,10 +651,14 @@ int main(int argc, char** argv) {
     constexpr double kRunSeconds = 0.25;
     // Explicit runs of at least 64 steps, so that the choice is made within a run many times
     // over (a run of a few steps would measure the first evaluations' trials alone).
+    // The two runs take turns in chunks of about kTurnSeconds (at least one step).
+    constexpr double kTurnSeconds = 0.025;
+    std::vector<long> chunks;
     for (const Case& c : cases) {
       const double once = simulationSeconds(c.solver, c.n, c.h, 10, 1) / 10;
       const long least = c.solver == 'i' ? 12 : 64;
       steps.push_back(std::clamp(static_cast<long>(kRunSeconds / once), least, 100000L));
+      chunks.push_back(std::max(1L, static_cast<long>(kTurnSeconds / once)));
     }
     constexpr int kRounds = 9;
     const int loads[] = {0, 1, 2};
@@ -636,10 +673,8 @@ int main(int argc, char** argv) {
         // other (the 15 x 15 rows, whose evaluations never split, show that noise).
         std::vector<double> ratios, ones;
         for (int round = 0; round < kRounds; ++round) {
-          const bool oneFirst = round % 2 == 0;
-          const double a = simulationSeconds(c.solver, c.n, c.h, steps[k], oneFirst ? 1 : threads);
-          const double b = simulationSeconds(c.solver, c.n, c.h, steps[k], oneFirst ? threads : 1);
-          const double one = oneFirst ? a : b, dflt = oneFirst ? b : a;
+          const auto [one, dflt] =
+              interleavedSeconds(c.solver, c.n, c.h, steps[k], threads, chunks[k]);
           ratios.push_back(dflt / one);
           ones.push_back(one);
         }
@@ -666,7 +701,7 @@ int main(int argc, char** argv) {
           << ") against one thread, with other programs running\n\n"
              "Wall time of the same steps of a fresh simulation (Simulation::step, as a3-headless "
              "runs it) with the default thread count over that with one thread, the two taking "
-             "turns: the median ratio of "
+             "turns in chunks of about 25 ms of steps: the median ratio of "
           << kRounds
           << " rounds; the load is 0, 1 or 2 child processes spinning in a loop, started by "
              "a3-targets and pinned nowhere. In brackets: one thread's ms per step beside it. "
