@@ -59,12 +59,15 @@ if(A3_BUILD_APPS)
 endif()
 
 # --- a3_core: physics only (Eigen), no GL, no I/O beyond scene parsing ---
-# Every src/core/*.cpp: adding a concept is adding its file.
-file(GLOB A3_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+# Every src/core/<kind>/*.cpp: adding a concept is adding its file to the folder of its kind.
+file(GLOB_RECURSE A3_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
 add_library(a3_core ${A3_CORE_SOURCES})
 add_library(a3::core ALIAS a3_core)
 set_target_properties(a3_core PROPERTIES EXPORT_NAME core)
+# include/ holds the installed API ("a3/…"); src/core the library's own headers ("forces/…"),
+# which the tests, the benchmarks and the front ends of this tree may use too.
 target_include_directories(a3_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                          $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/core>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(a3_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 # No fused multiply-add contraction: the kernels built for several instruction sets (and
@@ -156,7 +159,7 @@ endif()
 if(A3_BUILD_FUZZER)
   set(A3_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined)
   add_executable(scene_fuzzer tests/fuzz/scene_fuzzer.cpp ${A3_CORE_SOURCES})
-  target_include_directories(scene_fuzzer PRIVATE include)
+  target_include_directories(scene_fuzzer PRIVATE include src/core)
   target_compile_options(scene_fuzzer PRIVATE ${A3_CORE_FLAGS} ${A3_FUZZ_FLAGS} -g)
   target_link_options(scene_fuzzer PRIVATE ${A3_FUZZ_FLAGS})
   target_link_libraries(scene_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)

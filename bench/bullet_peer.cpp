@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/divergence.h"
+#include "systems/cloth_system.h"
+#include "system/divergence.h"
 #include "a3/parallel.h"
-#include "a3/springs.h"
+#include "forces/springs.h"
 #include "a3/stepper_registry.h"
 #include "bullet_cloth.h"
 #include "cores.h"

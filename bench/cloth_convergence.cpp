@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/implicit_euler.h"
+#include "systems/cloth_system.h"
+#include "steppers/implicit_euler.h"
 #include "a3/parallel.h"
-#include "a3/preconditioner.h"
+#include "linalg/preconditioner.h"
 #include "a3/simulation.h"
-#include "a3/triangle_stretch_shear.h"
+#include "forces/triangle_stretch_shear.h"
 #include "markdown_report.h"
 
 namespace {

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/implicit_euler.h"
+#include "systems/cloth_system.h"
+#include "steppers/implicit_euler.h"
 #include "a3/parallel.h"
-#include "a3/scene_registry.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "markdown_report.h"
 

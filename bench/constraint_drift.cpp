@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "a3/constrained_systems.h"
+#include "systems/constrained_systems.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

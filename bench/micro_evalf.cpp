@@ -5,9 +5,9 @@
 
 #include <random>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/parallel.h"
-#include "a3/springs.h"
+#include "forces/springs.h"
 #include "scalar_springs.h"
 
 namespace {

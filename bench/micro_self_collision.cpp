@@ -21,11 +21,11 @@
 #include <cmath>
 #include <memory>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/parallel.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
-#include "a3/self_collision.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
+#include "projections/self_collision.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

@@ -8,10 +8,10 @@
 
 #include "a3/mechanical_system.h"
 #include "a3/parallel.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
-#include "a3/sphere_collider.h"
+#include "projections/sphere_collider.h"
 #include "a3/stepper_registry.h"
 
 namespace {

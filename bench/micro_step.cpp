@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/parallel.h"
 #include "a3/stepper_registry.h"
 #include "unit_cloth.h"

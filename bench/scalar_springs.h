@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "a3/springs.h"
+#include "forces/springs.h"
 
 namespace a3::bench {
 

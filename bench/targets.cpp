@@ -30,13 +30,13 @@
 #include <string>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/implicit_euler.h"
+#include "systems/cloth_system.h"
+#include "steppers/implicit_euler.h"
 #include "a3/parallel.h"
 #include "a3/simulation.h"
-#include "a3/springs.h"
+#include "forces/springs.h"
 #include "a3/stepper_registry.h"
-#include "a3/tolerance_control.h"
+#include "steppers/tolerance_control.h"
 #include "cores.h"
 #include "scalar_springs.h"
 #include "unit_cloth.h"

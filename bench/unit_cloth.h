@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 
 namespace a3::bench {
 

@@ -21,15 +21,15 @@
 #include <string>
 #include <vector>
 
-#include "a3/chain_system.h"
-#include "a3/cloth_system.h"
-#include "a3/constrained_systems.h"
-#include "a3/divergence.h"
+#include "systems/chain_system.h"
+#include "systems/cloth_system.h"
+#include "systems/constrained_systems.h"
+#include "system/divergence.h"
 #include "a3/parallel.h"
-#include "a3/pendulum_system.h"
-#include "a3/simple_system.h"
+#include "systems/pendulum_system.h"
+#include "systems/simple_system.h"
 #include "a3/stepper_registry.h"
-#include "a3/tolerance_control.h"
+#include "steppers/tolerance_control.h"
 #include "unit_cloth.h"
 
 namespace odeint = boost::numeric::odeint;

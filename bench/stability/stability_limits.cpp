@@ -28,12 +28,12 @@
 #include <string>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/scene_registry.h"
+#include "systems/cloth_system.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
-#include "a3/springs.h"
+#include "forces/springs.h"
 #include "a3/stepper_registry.h"
-#include "a3/triangle_stretch_shear.h"
+#include "forces/triangle_stretch_shear.h"
 
 namespace {
 

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "a3/constraint.h"
+#include "a3/projection.h"
 #include "a3/effect.h"
 #include "a3/particle_system.h"
-#include "a3/rigid_constraints.h"
+#include "constraints/rigid_constraints.h"
 #include "a3/swing.h"
-#include "a3/thread_rates.h"
+#include "parallel/thread_rates.h"
 
 namespace a3 {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "a3/printable.h"
+#include "scene/printable.h"
 
 namespace a3::app {
 

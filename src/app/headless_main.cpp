@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "a3/implicit_euler.h"
-#include "a3/printable.h"
-#include "a3/scene_json.h"
+#include "steppers/implicit_euler.h"
+#include "scene/printable.h"
+#include "scene/scene_json.h"
 #include "a3/stepper_registry.h"
 #include "antialiased_frame.h"
 #include "arguments.h"

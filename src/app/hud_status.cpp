@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
-#include "a3/implicit_euler.h"
+#include "steppers/implicit_euler.h"
 #include "a3/mechanical_system.h"
-#include "a3/wind.h"
+#include "forces/wind.h"
 #include "simple_lesson.h"
 
 namespace a3::app {

@@ -8,13 +8,13 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "a3/cloth_system.h"
-#include "a3/implicit_euler.h"
+#include "systems/cloth_system.h"
+#include "steppers/implicit_euler.h"
 #include "a3/mechanical_system.h"
-#include "a3/printable.h"
-#include "a3/rk45.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_json.h"
+#include "scene/printable.h"
+#include "steppers/rk45.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_json.h"
 #include "a3/stepper_registry.h"
 #include "arguments.h"
 

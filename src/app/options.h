@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "a3/preconditioner.h"
-#include "a3/scene_registry.h"
-#include "a3/scene_spec.h"
+#include "linalg/preconditioner.h"
+#include "scene/scene_registry.h"
+#include "scene/scene_spec.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

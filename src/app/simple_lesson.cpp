@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "a3/simple_system.h"
+#include "systems/simple_system.h"
 
 namespace a3::app {
 

@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "a3/camera.h"
+#include "scene/camera.h"
 #include "a3/particle_system.h"
 
 namespace a3::app {

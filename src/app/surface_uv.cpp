@@ -1,6 +1,6 @@
 #include "surface_uv.h"
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 
 namespace a3::app {
 

@@ -1,6 +1,6 @@
 #include "view_options.h"
 
-#include "a3/printable.h"
+#include "scene/printable.h"
 #include "arguments.h"
 
 namespace a3::app {

@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "a3/mechanical_system.h"
-#include "a3/mouse_spring.h"
-#include "a3/printable.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
+#include "forces/mouse_spring.h"
+#include "scene/printable.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "arguments.h"
 #include "frame_clock.h"
 #include "hud.h"

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "a3/camera.h"
+#include "scene/camera.h"
 
 namespace a3::render {
 

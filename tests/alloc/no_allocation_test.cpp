@@ -7,16 +7,16 @@
 #include <cstdlib>
 #include <new>
 
-#include "a3/cloth_system.h"
-#include "a3/constrained_systems.h"
-#include "a3/floor_collider.h"
-#include "a3/implicit_euler.h"
+#include "systems/cloth_system.h"
+#include "systems/constrained_systems.h"
+#include "projections/floor_collider.h"
+#include "steppers/implicit_euler.h"
 #include "a3/parallel.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
-#include "a3/self_collision.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
+#include "projections/self_collision.h"
 #include "a3/simulation.h"
-#include "a3/sphere_collider.h"
+#include "projections/sphere_collider.h"
 #include "a3/stepper_registry.h"
 #include "thread_limit.h"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <tuple>
 
-#include "a3/scene_registry.h"
+#include "scene/scene_registry.h"
 #include "a3/stepper_registry.h"
 #include "options.h"
 #include "run_command.h"

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "a3/scene_builder.h"
-#include "a3/scene_json.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_json.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 #include "image.h"

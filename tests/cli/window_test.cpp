@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <set>
 
-#include "a3/scene_registry.h"
+#include "scene/scene_registry.h"
 #include "image.h"
 #include "run_command.h"
 #include "virtual_display.h"

@@ -14,10 +14,10 @@
 #include <thread>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/constrained_systems.h"
-#include "a3/scene_registry.h"
-#include "a3/wind.h"
+#include "systems/cloth_system.h"
+#include "systems/constrained_systems.h"
+#include "scene/scene_registry.h"
+#include "forces/wind.h"
 #include "thread_limit.h"
 
 namespace a3 {

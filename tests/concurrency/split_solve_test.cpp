@@ -15,10 +15,10 @@
 #include <thread>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/core_load.h"
-#include "a3/implicit_euler.h"
-#include "a3/preconditioner.h"
+#include "systems/cloth_system.h"
+#include "parallel/core_load.h"
+#include "steppers/implicit_euler.h"
+#include "linalg/preconditioner.h"
 #include "thread_limit.h"
 
 namespace a3 {

@@ -4,7 +4,7 @@
 // iterations that grow far more slowly with the grid than block Jacobi's, which double as the
 // grid's side doubles.
 
-#include "a3/aggregation_multigrid.h"
+#include "linalg/aggregation_multigrid.h"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 #include <cmath>
 #include <vector>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/force_jacobian.h"
-#include "a3/implicit_euler.h"
-#include "a3/symmetric_block_matrix.h"
+#include "steppers/implicit_euler.h"
+#include "linalg/symmetric_block_matrix.h"
 
 namespace a3 {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "a3/constrained_systems.h"
+#include "systems/constrained_systems.h"
 #include "a3/stepper_registry.h"
 
 namespace a3 {

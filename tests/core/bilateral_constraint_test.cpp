@@ -9,11 +9,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "a3/circle_constraint.h"
-#include "a3/line_constraint.h"
+#include "constraints/circle_constraint.h"
+#include "constraints/line_constraint.h"
 #include "a3/mechanical_system.h"
-#include "a3/plane_constraint.h"
-#include "a3/rod_constraint.h"
+#include "constraints/plane_constraint.h"
+#include "constraints/rod_constraint.h"
 
 namespace a3 {
 namespace {

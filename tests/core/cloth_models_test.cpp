@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/implicit_euler.h"
+#include "systems/cloth_system.h"
+#include "steppers/implicit_euler.h"
 #include "a3/simulation.h"
-#include "a3/springs.h"
-#include "a3/triangle_bend.h"
-#include "a3/triangle_stretch_shear.h"
+#include "forces/springs.h"
+#include "forces/triangle_bend.h"
+#include "forces/triangle_stretch_shear.h"
 
 namespace a3 {
 namespace {

@@ -6,8 +6,8 @@
 #include <set>
 #include <utility>
 
-#include "a3/cloth_system.h"
-#include "a3/springs.h"
+#include "systems/cloth_system.h"
+#include "forces/springs.h"
 
 namespace a3 {
 namespace {

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "a3/cloth_system.h"
-#include "a3/floor_collider.h"
-#include "a3/gravity.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
+#include "systems/cloth_system.h"
+#include "projections/floor_collider.h"
+#include "forces/gravity.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
-#include "a3/sphere_collider.h"
+#include "projections/sphere_collider.h"
 #include "a3/stepper_registry.h"
 
 namespace a3 {

@@ -6,17 +6,17 @@
 
 #include <cmath>
 
-#include "a3/chain_system.h"
-#include "a3/cloth_system.h"
-#include "a3/constrained_systems.h"
-#include "a3/constraint_type.h"
+#include "systems/chain_system.h"
+#include "systems/cloth_system.h"
+#include "systems/constrained_systems.h"
+#include "constraints/constraint_type.h"
 #include "a3/mechanical_system.h"
-#include "a3/rigid_projection.h"
-#include "a3/rk4.h"
-#include "a3/rod_constraint.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_json.h"
-#include "a3/scene_registry.h"
+#include "constraints/rigid_projection.h"
+#include "steppers/rk4.h"
+#include "constraints/rod_constraint.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_json.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "scene_error.h"
 

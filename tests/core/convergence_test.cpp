@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "a3/simple_system.h"
+#include "systems/simple_system.h"
 #include "a3/stepper_registry.h"
 
 namespace a3 {

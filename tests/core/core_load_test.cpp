@@ -2,7 +2,7 @@
 // right, the rule against the online cores, and the real kernel's count seen to rise when
 // threads spin on every core (the choice and the evaluations then stay on one thread).
 
-#include "a3/core_load.h"
+#include "parallel/core_load.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,8 +13,8 @@
 #include <thread>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/thread_rates.h"
+#include "systems/cloth_system.h"
+#include "parallel/thread_rates.h"
 #include "thread_limit.h"
 
 namespace a3 {

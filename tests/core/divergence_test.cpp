@@ -1,12 +1,12 @@
 // Divergence detection: a blown-up step is reported with step and time, never stored.
 
-#include "a3/divergence.h"
+#include "system/divergence.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "a3/constrained_systems.h"
+#include "systems/constrained_systems.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

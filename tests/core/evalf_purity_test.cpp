@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "a3/scene_registry.h"
-#include "a3/simple_system.h"
+#include "scene/scene_registry.h"
+#include "systems/simple_system.h"
 
 namespace a3 {
 namespace {

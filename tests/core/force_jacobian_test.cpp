@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/springs.h"
-#include "a3/viscous_drag.h"
+#include "systems/cloth_system.h"
+#include "forces/springs.h"
+#include "forces/viscous_drag.h"
 #include "effect_derivatives.h"
 
 namespace a3 {

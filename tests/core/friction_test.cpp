@@ -6,14 +6,14 @@
 #include <cmath>
 #include <random>
 
-#include "a3/cloth_system.h"
-#include "a3/collision_geometry.h"
-#include "a3/floor_collider.h"
-#include "a3/gravity.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
+#include "systems/cloth_system.h"
+#include "projections/collision_geometry.h"
+#include "projections/floor_collider.h"
+#include "forces/gravity.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
-#include "a3/sphere_collider.h"
+#include "projections/sphere_collider.h"
 #include "a3/stepper_registry.h"
 #include "scene_error.h"
 

@@ -1,7 +1,7 @@
 // Implicit Euler's contract beyond the oscillator: refusal of first-order systems, pattern
 // rebuilt when effects change, iterations reported.
 
-#include "a3/implicit_euler.h"
+#include "steppers/implicit_euler.h"
 
 #include <gtest/gtest.h>
 
@@ -14,13 +14,13 @@
 #include <utility>
 #include <vector>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/force_jacobian.h"
-#include "a3/pendulum_system.h"
-#include "a3/scene_registry.h"
-#include "a3/simple_system.h"
+#include "systems/pendulum_system.h"
+#include "scene/scene_registry.h"
+#include "systems/simple_system.h"
 #include "a3/stepper_registry.h"
-#include "a3/viscous_drag.h"
+#include "forces/viscous_drag.h"
 #include "dense_jacobian.h"
 #include "thread_limit.h"
 

@@ -7,11 +7,11 @@
 #include <map>
 #include <set>
 
-#include "a3/floor_collider.h"
-#include "a3/jelly_system.h"
-#include "a3/scene_registry.h"
+#include "projections/floor_collider.h"
+#include "systems/jelly_system.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
-#include "a3/springs.h"
+#include "forces/springs.h"
 #include "a3/stepper_registry.h"
 
 namespace a3 {

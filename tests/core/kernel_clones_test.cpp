@@ -4,7 +4,7 @@
 // run the vector and block-matrix kernels, and RK4 steps of the small cloth (its stage
 // arithmetic, gravity, drag and the runs of springs joined across the rows).
 
-#include "a3/kernel_clones.h"
+#include "parallel/kernel_clones.h"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +15,10 @@
 #include <random>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/implicit_euler.h"
-#include "a3/rk4.h"
-#include "a3/springs.h"
+#include "systems/cloth_system.h"
+#include "steppers/implicit_euler.h"
+#include "steppers/rk4.h"
+#include "forces/springs.h"
 
 namespace a3 {
 

@@ -1,10 +1,10 @@
 // The mouse-drag spring: Hooke's law toward the target, its energy, and its life as an effect.
 
-#include "a3/mouse_spring.h"
+#include "forces/mouse_spring.h"
 
 #include <gtest/gtest.h>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

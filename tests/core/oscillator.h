@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "a3/mechanical_system.h"
-#include "a3/springs.h"
+#include "forces/springs.h"
 
 namespace a3::testing {
 

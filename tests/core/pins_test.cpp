@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "a3/constrained_systems.h"
-#include "a3/gravity.h"
-#include "a3/rigid_projection.h"
-#include "a3/rod_constraint.h"
+#include "systems/constrained_systems.h"
+#include "forces/gravity.h"
+#include "constraints/rigid_projection.h"
+#include "constraints/rod_constraint.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

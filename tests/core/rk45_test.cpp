@@ -1,15 +1,15 @@
 // The adaptive Dormand–Prince stepper: exact coverage of h, FSAL, error proportional to tol,
 // and cheaper than RK4 at equal accuracy.
 
-#include "a3/rk45.h"
+#include "steppers/rk45.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "a3/rk4.h"
-#include "a3/simple_system.h"
+#include "steppers/rk4.h"
+#include "systems/simple_system.h"
 
 namespace a3 {
 namespace {

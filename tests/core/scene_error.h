@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "a3/scene_json.h"
+#include "scene/scene_json.h"
 
 namespace a3::test {
 

@@ -1,17 +1,17 @@
 // Scene files: round trips, the shipped files, and a message naming the field for bad ones.
 
-#include "a3/scene_json.h"
+#include "scene/scene_json.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/mechanical_system.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
-#include "a3/springs.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
+#include "forces/springs.h"
 #include "a3/stepper_registry.h"
 
 namespace a3 {

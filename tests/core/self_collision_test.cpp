@@ -3,7 +3,7 @@
 // intersections after every step (and not without the effect), and the same heap bit for bit
 // with any thread count.
 
-#include "a3/self_collision.h"
+#include "projections/self_collision.h"
 
 #include <gtest/gtest.h>
 
@@ -15,12 +15,12 @@
 #include <utility>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/collision_geometry.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
+#include "systems/cloth_system.h"
+#include "projections/collision_geometry.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
-#include "a3/spatial_hash.h"
+#include "projections/spatial_hash.h"
 #include "a3/stepper_registry.h"
 #include "thread_limit.h"
 #include "triangle_intersection.h"

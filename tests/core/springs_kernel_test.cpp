@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/springs.h"
+#include "systems/cloth_system.h"
+#include "forces/springs.h"
 
 namespace a3 {
 namespace {

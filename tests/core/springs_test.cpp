@@ -1,13 +1,13 @@
 // Springs: forces are the energy's negative gradient, conserve momentum, stay finite.
 
-#include "a3/springs.h"
+#include "forces/springs.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "a3/chain_system.h"
-#include "a3/pendulum_system.h"
+#include "systems/chain_system.h"
+#include "systems/pendulum_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

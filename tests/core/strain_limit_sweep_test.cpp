@@ -8,10 +8,10 @@
 #include <cmath>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/springs.h"
+#include "systems/cloth_system.h"
+#include "forces/springs.h"
 #include "a3/stepper_registry.h"
-#include "a3/strain_limit.h"
+#include "projections/strain_limit.h"
 
 namespace a3 {
 namespace {

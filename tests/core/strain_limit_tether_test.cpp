@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/strain_limit.h"
+#include "systems/cloth_system.h"
+#include "projections/strain_limit.h"
 
 namespace a3 {
 namespace {

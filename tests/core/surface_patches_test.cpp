@@ -3,7 +3,7 @@
 // turned through itself within a step does; and the heap, the drape and the swinging cloth step
 // bit for bit as they do with every pair tested.
 
-#include "a3/surface_patches.h"
+#include "projections/surface_patches.h"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 #include <set>
 #include <vector>
 
-#include "a3/cloth_system.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
-#include "a3/self_collision.h"
+#include "systems/cloth_system.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
+#include "projections/self_collision.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

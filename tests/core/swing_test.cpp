@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

@@ -2,14 +2,14 @@
 // product against the dense symmetric matrix it stands for, and its refusal of patterns that
 // are not symmetric.
 
-#include "a3/symmetric_block_matrix.h"
+#include "linalg/symmetric_block_matrix.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/force_jacobian.h"
 
 namespace a3 {

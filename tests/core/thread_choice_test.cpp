@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "a3/thread_rates.h"
+#include "parallel/thread_rates.h"
 #include "thread_limit.h"
 
 namespace a3 {

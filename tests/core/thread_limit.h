@@ -2,7 +2,7 @@
 // Sets the thread limit (and whether evaluations split whenever it allows, or ignore other
 // programs) for one scope and restores it after.
 
-#include "a3/core_load.h"
+#include "parallel/core_load.h"
 #include "a3/parallel.h"
 
 namespace a3 {

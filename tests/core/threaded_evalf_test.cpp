@@ -6,8 +6,8 @@
 #include <memory>
 #include <random>
 
-#include "a3/cloth_system.h"
-#include "a3/wind.h"
+#include "systems/cloth_system.h"
+#include "forces/wind.h"
 #include "thread_limit.h"
 
 namespace a3 {

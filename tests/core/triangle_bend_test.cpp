@@ -2,7 +2,7 @@
 // its gradient is θ's, rigid motions store no energy, a hinge bent by a known angle gives the
 // closed-form moment, and the Gauss-Newton Jacobian is the exact one less the dropped term.
 
-#include "a3/triangle_bend.h"
+#include "forces/triangle_bend.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // store no energy, forces are minus the energy's gradient, the Jacobians are the forces'
 // derivatives, and one triangle stretched or sheared gives the closed form.
 
-#include "a3/triangle_stretch_shear.h"
+#include "forces/triangle_stretch_shear.h"
 
 #include <gtest/gtest.h>
 

@@ -3,13 +3,13 @@
 
 #include <gtest/gtest.h>
 
-#include "a3/cloth_system.h"
-#include "a3/effect_type.h"
+#include "systems/cloth_system.h"
+#include "forces/effect_type.h"
 #include "a3/mechanical_system.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_json.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_json.h"
 #include "a3/system_type.h"
-#include "a3/wind.h"
+#include "forces/wind.h"
 #include "scene_error.h"
 
 namespace a3 {

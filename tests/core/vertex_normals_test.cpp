@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

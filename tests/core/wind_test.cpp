@@ -1,16 +1,16 @@
 // Wind: the force law against a hand computation, reproducibility, and the `d` toggle.
 
-#include "a3/wind.h"
+#include "forces/wind.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/mechanical_system.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "a3/scene_builder.h"
-#include "a3/scene_json.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_json.h"
 #include "a3/stepper_registry.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "a3/constrained_systems.h"
+#include "systems/constrained_systems.h"
 #include "snapshot.h"
 
 namespace a3 {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "a3/scene_registry.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 #include "image.h"

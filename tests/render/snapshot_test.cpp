@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

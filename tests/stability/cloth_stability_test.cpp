@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "a3/implicit_euler.h"
+#include "steppers/implicit_euler.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 #include "hard_cases.h"

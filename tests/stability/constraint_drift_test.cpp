@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <functional>
 
-#include "a3/constrained_systems.h"
+#include "systems/constrained_systems.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "a3/mechanical_system.h"
-#include "a3/scene_builder.h"
-#include "a3/scene_registry.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

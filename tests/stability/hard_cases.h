@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <memory>
 
-#include "a3/cloth_system.h"
-#include "a3/springs.h"
+#include "systems/cloth_system.h"
+#include "forces/springs.h"
 
 namespace a3::testing {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "../core/oscillator.h"
-#include "a3/implicit_euler.h"
+#include "steppers/implicit_euler.h"
 #include "a3/stepper_registry.h"
 
 namespace a3 {

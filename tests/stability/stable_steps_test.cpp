@@ -12,12 +12,12 @@
 #include <vector>
 
 #include "a3/mechanical_system.h"
-#include "a3/scene_registry.h"
-#include "a3/self_collision.h"
+#include "scene/scene_registry.h"
+#include "projections/self_collision.h"
 #include "a3/simulation.h"
-#include "a3/springs.h"
+#include "forces/springs.h"
 #include "a3/stepper_registry.h"
-#include "a3/triangle_stretch_shear.h"
+#include "forces/triangle_stretch_shear.h"
 
 namespace a3 {
 namespace {

@@ -4,7 +4,7 @@
 // cloth at a step runs it at that step with the limit too. And the default cloth's accelerated
 // sweeps keep the hanging cloth as mirror-symmetric as its pins and its grid are.
 
-#include "a3/strain_limit.h"
+#include "projections/strain_limit.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "a3/cloth_system.h"
+#include "systems/cloth_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 

@@ -1,0 +1,407 @@
+#include "projections/strain_limit.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "forces/springs.h"
+#include "parallel/thread_scratch.h"
+
+namespace a3 {
+
+namespace {
+// The tags of the projection's sets of thread scratch (thread_scratch.h): the positions at
+// the start, a sweep's summed corrections and the positions before the last sweep (3n each),
+// and the corrections' summed weights (n).
+struct StartAndDelta;
+struct Count;
+struct ExactParticles;
+struct ExactRows;
+
+// The relative compliance of the exact stage's solve, J W Jᵀ + ε D: the springs held at their
+// limit can be redundant (a quad of four structural and two shear springs is rigid), and
+// their lengths consistent, so ε only keeps the matrix definite.
+constexpr double kCompliance = 1e-12;
+
+thread_local StrainLimit::Stats lastOnThisThread;
+
+// The exact stage's scratch on the calling thread, grown to m springs and n particles: the
+// held springs and a flag per spring; Jᵀ p and the best positions (3n each); per held spring
+// its direction (3), C, δ and CG's r, z, p, q.
+struct ExactScratch {
+  int* held;
+  char* isHeld;
+  std::array<double*, 2> particles;
+  std::array<double*, 7> rows;
+};
+ExactScratch exactScratch(int m, Eigen::Index n) {
+  thread_local std::vector<int> held;
+  thread_local std::vector<char> isHeld;
+  if (static_cast<int>(held.size()) < m) {
+    held.resize(m);
+    isHeld.resize(m);
+  }
+  return {held.data(), isHeld.data(), threadScratch<ExactParticles, 2>(3 * n),
+          threadScratch<ExactRows, 7>(3 * m)};
+}
+}  // namespace
+
+const StrainLimit::Stats& StrainLimit::lastStats() { return lastOnThisThread; }
+
+StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseMasses,
+                         const StrainLimitParams& p)
+    : p_(p) {
+  for (int s = 0; s < springs.size(); ++s) {
+    const SpringKind kind = springs.kind(s);
+    if (kind != SpringKind::kStructural && !(p.shear && kind == SpringKind::kShear)) continue;
+    const int a = springs.first(s), b = springs.second(s);
+    const double wa = inverseMasses[a], wb = inverseMasses[b];
+    if (wa + wb == 0) continue;  // both ends pinned: nothing can move
+    // A spring of rest length 0 has no strain to limit ((|d| - r) / r is undefined); every
+    // length would be beyond its limit of 0, and the sweeps would never end early.
+    if (!(springs.restLength(s) > 0)) continue;
+    addLimited(a, b, springs.restLength(s), wa, wb);
+  }
+  springs_ = static_cast<int>(i_.size());
+  if (p.tethers) addTethers(inverseMasses);
+}
+
+void StrainLimit::addLimited(int a, int b, double rest, double wa, double wb) {
+  i_.push_back(a);
+  j_.push_back(b);
+  rest_.push_back(rest);
+  limit_.push_back((1.0 + p_.max) * rest);
+  limit2_.push_back(limit_.back() * limit_.back());
+  wi_.push_back(wa / (wa + wb));
+  wj_.push_back(wb / (wa + wb));
+  wa_.push_back(wa);
+  wb_.push_back(wb);
+}
+
+// g_i, the length of the shortest path from particle i to a pinned particle (w = 0) through
+// the limited springs at rest, by Dijkstra from every pinned particle at once, and which
+// pinned particles are that near (the ends of the shortest paths, to 1e-9 of g_i: both pins
+// for a particle on a symmetric cloth's mirror line, so that its tethers keep it there). If
+// every limited spring is within its limit, |x_i - x_p| <= Σ |d| <= (1 + max) g_i along the
+// path, so a tether |x_i - x_p| <= (1 + max) g_i forbids nothing the limit allows; but it
+// takes the whole chain's stretch back in one sweep, where the springs' sweeps move it one
+// spring further each (a cloth of n x n particles hanging from its corners needs about n).
+// A tether that would repeat a spring (i joined to p by one spring of that length) is left out.
+void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
+  const int n = static_cast<int>(inverseMasses.size());
+  constexpr int kNearest = 4;    // pinned particles kept per particle, when equally near
+  constexpr double kTie = 1e-9;  // paths this close in length (relative) are equally near
+  struct Edge {
+    int to;
+    double length;
+  };
+  std::vector<std::vector<Edge>> edges(n);
+  for (int s = 0; s < springs_; ++s) {
+    edges[i_[s]].push_back({j_[s], rest_[s]});
+    edges[j_[s]].push_back({i_[s], rest_[s]});
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> g(n, inf);
+  std::vector<std::array<int, kNearest>> nearest(n);
+  std::vector<int> nearestCount(n, 0);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (int i = 0; i < n; ++i)
+    if (inverseMasses[i] == 0 && !edges[i].empty()) {
+      g[i] = 0.0;
+      nearest[i][0] = i;
+      nearestCount[i] = 1;
+      queue.push({0.0, i});
+    }
+  std::vector<char> done(n, 0);
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (done[u]) continue;
+    done[u] = 1;
+    for (const Edge& e : edges[u]) {
+      const int v = e.to;
+      if (done[v] || inverseMasses[v] == 0) continue;
+      const double through = d + e.length;
+      if (through < g[v] * (1 - kTie)) {
+        g[v] = through;
+        nearest[v] = nearest[u];
+        nearestCount[v] = nearestCount[u];
+        queue.push({through, v});
+      } else if (through <= g[v] * (1 + kTie)) {
+        for (int k = 0; k < nearestCount[u]; ++k) {
+          int* const first = nearest[v].data();
+          int* const last = first + nearestCount[v];
+          if (std::find(first, last, nearest[u][k]) == last && nearestCount[v] < kNearest)
+            nearest[v][nearestCount[v]++] = nearest[u][k];
+        }
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (inverseMasses[i] == 0 || !(g[i] < inf)) continue;
+    std::sort(nearest[i].begin(), nearest[i].begin() + nearestCount[i]);
+    for (int k = 0; k < nearestCount[i]; ++k) {
+      const int p = nearest[i][k];
+      const bool oneSpring = std::any_of(edges[i].begin(), edges[i].end(), [&](const Edge& e) {
+        return e.to == p && e.length == g[i];
+      });
+      if (!oneSpring) addLimited(i, p, g[i], inverseMasses[i], 0.0);  // the pin does not move
+    }
+  }
+}
+
+void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) const {
+  const int m = static_cast<int>(i_.size());  // springs, then tethers
+  const Eigen::Index n = x.cols();
+  // x at the start, for the velocity correction (after a step); a sweep's Σ |p_k| p_k and Σ |p_k|
+  // of the corrections p_k proposed to each particle; x before the last sweep, for Chebyshev's
+  // acceleration: the thread's scratch.
+  const auto [startData, deltaData, previousData] = threadScratch<StartAndDelta, 3>(3 * n);
+  Points start(startData, 3, n);
+  double* const previous = previousData;
+  double* const cs = threadScratch<Count, 1>(n)[0];
+  if (h > 0) start = x;
+  // The exact stage's scratch grown now, before the first step that needs it: none later.
+  if (p_.exact) exactScratch(m, n);
+  // Jacobi sweeps: every spring beyond its limit proposes to move its ends (w_a/(w_a+w_b) and
+  // w_b/(w_a+w_b) of its excess), all from the same positions, and each particle moves by
+  // the mean of its proposals p_k weighted by their lengths, Σ |p_k| p_k / Σ |p_k| (over-relaxing
+  // it, as Macklin et al. 2014 do, fed oscillations back through the velocity correction).
+  // The order of the springs does not matter, so a mirror-symmetric cloth stays symmetric (a
+  // Gauss-Seidel sweep would not), and the weights make the move a continuous function of the
+  // positions: a spring that just reaches its limit proposes nothing and weighs nothing (a plain
+  // mean would jump when a proposal appears).
+  // One pass over the springs tests |d|² > L² and corrects only those beyond (a quarter to a
+  // third of them on a hanging cloth), with raw pointers: the test and the correction share
+  // the loads, and no list of the springs beyond is kept (a pass to find them, then a pass over
+  // them, took twice the time). A sweep that finds none changes nothing and ends the projection.
+  double* const xs = x.data();
+  double* const ds = deltaData;
+  const int* const ia = i_.data();
+  const int* const ja = j_.data();
+  const double* const limit = limit_.data();
+  const double* const limit2 = limit2_.data();
+  const double* const wi = wi_.data();
+  const double* const wj = wj_.data();
+  const double beyondFactor = 1.0 + p_.tolerance;
+  // Chebyshev's semi-iterative acceleration (Wang 2015, "A Chebyshev semi-iterative approach
+  // for accelerating projective and position-based dynamics"): after kChebyshevDelay plain
+  // sweeps, x_{k+1} = x_{k-1} + ω_{k+1} (x̂_{k+1} - x_{k-1}), with x̂_{k+1} the plain sweep from
+  // x_k, ω = 2 / (2 - ρ²) first and then ω_{k+1} = 4 / (4 - ρ² ω_k): the polynomial in the
+  // sweep's iteration matrix that is smallest on [-ρ, ρ]. Element-wise, so it maps a
+  // mirror-symmetric cloth to a mirror-symmetric one (though a ρ too near 1 makes the hanging
+  // cloth's symmetric rest unstable: StrainLimitParams::chebyshev); a coordinate the sweeps
+  // have not moved (a pin's) stays bit for bit.
+  const double rho2 = p_.chebyshev * p_.chebyshev;
+  double omega = 1.0;
+  Stats stats;
+  bool clear = false;  // a sweep found no spring beyond its limit
+  for (int sweep = 0; sweep < p_.iterations; ++sweep) {
+    ++stats.sweeps;
+    std::fill(ds, ds + 3 * n, 0.0);
+    std::fill(cs, cs + n, 0.0);
+    bool found = false, beyond = false;
+    for (int s = 0; s < m; ++s) {
+      const int a = 3 * ia[s], b = 3 * ja[s];
+      const double dx = xs[a] - xs[b], dy = xs[a + 1] - xs[b + 1], dz = xs[a + 2] - xs[b + 2];
+      const double len2 = (dx * dx + dy * dy) + dz * dz;
+      if (len2 <= limit2[s]) continue;
+      found = true;
+      // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
+      const double len = std::sqrt(len2);
+      const double e = len - limit[s];  // the excess's length (no second root)
+      const double q = e / len;
+      const double ex = q * dx, ey = q * dy, ez = q * dz;  // the excess, (|d| - L) d/|d|
+      const double pa = wi[s] * e, pb = wj[s] * e;         // |p_a|, |p_b|
+      const double ca = pa * wi[s], cb = pb * wj[s];
+      ds[a] -= ca * ex;
+      ds[a + 1] -= ca * ey;
+      ds[a + 2] -= ca * ez;
+      ds[b] += cb * ex;
+      ds[b + 1] += cb * ey;
+      ds[b + 2] += cb * ez;
+      cs[ia[s]] += pa;
+      cs[ja[s]] += pb;
+      beyond = beyond || len > beyondFactor * limit[s];
+    }
+    if (!found) {
+      clear = true;
+      break;
+    }
+    if (rho2 > 0 && sweep >= kChebyshevDelay)
+      omega = sweep == kChebyshevDelay ? 2.0 / (2.0 - rho2) : 4.0 / (4.0 - rho2 * omega);
+    // The plain sweep x̂ = x + Σ |p_k| p_k / Σ |p_k|, and with the acceleration
+    // x_{k+1} = x_{k-1} + ω (x̂ - x_{k-1}), coordinate by coordinate.
+    const bool accelerated = omega != 1.0;
+    // x_{k-1} for the first accelerated sweep.
+    if (rho2 > 0 && sweep + 1 == kChebyshevDelay) std::copy(xs, xs + 3 * n, previous);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const Eigen::Index k = 3 * i + c;
+        const double plain = cs[i] > 0 ? xs[k] + ds[k] / cs[i] : xs[k];
+        if (!accelerated) {
+          xs[k] = plain;
+          continue;
+        }
+        const double before = previous[k];
+        previous[k] = xs[k];
+        xs[k] = plain == before ? plain : before + omega * (plain - before);
+      }
+    if (!beyond) break;
+  }
+  if (p_.exact && !clear) holdExactly(x, stats);
+  lastOnThisThread = stats;
+  // The velocities the corrected positions imply: v += Δx / h (Provot's inverse dynamics), so
+  // that the velocity which carried a particle beyond the limit does not carry it there again.
+  if (h > 0) v += (x - start) / h;
+}
+
+// Gauss-Newton on C_k(x) = |d_k| - L_k = 0 for the springs k at or beyond their limit:
+//   x ← x + W Jᵀ δ,  (J W Jᵀ + ε D) δ = -C,  J_k = (n_k at x_a, -n_k at x_b), n_k = d_k/|d_k|,
+// the smallest correction in the mass norm, so that pinned ends (w = 0) never move and the
+// momentum is kept. Before each correction the set takes in every spring beyond its limit; a
+// spring once in it stays (held at its limit, as a taut thread: letting go of the springs a
+// correction left short makes the set flicker and Newton stall). J W Jᵀ is never formed:
+// (J W Jᵀ p)_k = n_k · (w_a u_a - w_b u_b) with u = Jᵀ p; conjugate gradients preconditioned by
+// D_k = w_a + w_b (symmetric Gauss-Seidel halved the iterations but not the time). It stops when no
+// spring is beyond its limit by more than kExactTolerance; if it cannot get there within
+// kNewtonIterations corrections and kExactWork (a set no positions satisfy, or too large a cloth
+// stretched too far in one step), it keeps the positions it found with the least excess, never
+// worse than the sweeps'.
+void StrainLimit::holdExactly(Points x, Stats& stats) const {
+  const int m = size();
+  const Eigen::Index n = x.cols();
+  const ExactScratch scratch = exactScratch(m, n);
+  int* const held = scratch.held;
+  char* const isHeld = scratch.isHeld;
+  std::fill(isHeld, isHeld + m, char(0));
+  double* const u = scratch.particles[0];
+  Points best(scratch.particles[1], 3, n);  // the positions with the least excess so far
+  double* const dir = scratch.rows[0];
+  double *const c = scratch.rows[1], *const delta = scratch.rows[2], *const r = scratch.rows[3],
+                *const z = scratch.rows[4], *const p = scratch.rows[5], *const q = scratch.rows[6];
+  int count = 0;
+  auto particle = [&](int i) { return Eigen::Map<Eigen::Vector3d>(u + 3 * i); };
+  auto normal = [&](int k) { return Eigen::Map<Eigen::Vector3d>(dir + 3 * k); };
+  auto diagonal = [&](int k) { return (1.0 + kCompliance) * (wa_[held[k]] + wb_[held[k]]); };
+  // q = (J W Jᵀ + ε D) p over the held springs.
+  auto multiply = [&](const double* in, double* out) {
+    for (int k = 0; k < count; ++k) {
+      particle(i_[held[k]]).setZero();
+      particle(j_[held[k]]).setZero();
+    }
+    for (int k = 0; k < count; ++k) {
+      particle(i_[held[k]]) += in[k] * normal(k);
+      particle(j_[held[k]]) -= in[k] * normal(k);
+    }
+    for (int k = 0; k < count; ++k) {
+      const int s = held[k];
+      out[k] = normal(k).dot(wa_[s] * particle(i_[s]) - wb_[s] * particle(j_[s])) +
+               kCompliance * (wa_[s] + wb_[s]) * in[k];
+    }
+  };
+  double leastExcess = std::numeric_limits<double>::infinity();
+  // The work allowed, in rows times CG iterations: kExactWork per limited spring.
+  const long budget = long(kExactWork) * m;
+  long work = 0;
+  double previous = 0.0;  // the excess and the size of the set before the last correction
+  int previousCount = 0;
+  for (int it = 0;; ++it) {
+    // The set, and the worst excess (|d| - L) / L over every spring.
+    double excess = 0.0;
+    count = 0;
+    for (int s = 0; s < m; ++s) {
+      const double len2 = (x.col(i_[s]) - x.col(j_[s])).squaredNorm();
+      const bool beyond = !(len2 <= limit2_[s]);
+      if (beyond) excess = std::max(excess, std::sqrt(len2) / limit_[s] - 1.0);
+      isHeld[s] = isHeld[s] || beyond;
+      if (isHeld[s]) held[count++] = s;
+    }
+    if (!std::isfinite(excess)) excess = std::numeric_limits<double>::infinity();
+    if (excess < leastExcess) {
+      leastExcess = excess;
+      best = x;
+    }
+    // Outside Newton's basin it stops: an excess beyond kExactReach (where the sweeps are far
+    // from converged, on a large cloth at a large step, a linearization is no guide and its
+    // solve the dearest), or a correction that reduced it no further without taking in more
+    // springs (while the set grows, the springs its corrections stretch raise the excess).
+    const bool grew = count > previousCount;
+    const bool hopeless = excess > kExactReach || (it > 0 && excess >= previous && !grew);
+    previous = excess;
+    previousCount = count;
+    if (excess <= kExactTolerance || hopeless || it == kNewtonIterations || work >= budget) {
+      if (excess > leastExcess) x = best;
+      break;
+    }
+    ++stats.newtonIterations;
+    double rhs2 = 0.0;
+    for (int k = 0; k < count; ++k) {
+      const int s = held[k];
+      const Eigen::Vector3d d = x.col(i_[s]) - x.col(j_[s]);
+      const double len = d.norm();
+      normal(k) = d / len;
+      c[k] = len - limit_[s];
+      rhs2 += c[k] * c[k];
+    }
+    // CG on (J W Jᵀ + ε D) δ = -C from δ = 0.
+    for (int k = 0; k < count; ++k) {
+      delta[k] = 0.0;
+      r[k] = -c[k];
+      z[k] = r[k] / diagonal(k);
+      p[k] = z[k];
+    }
+    double rz = 0.0;
+    for (int k = 0; k < count; ++k) rz += r[k] * z[k];
+    // The residual asked of CG, a share η of |C|: loose (0.1) while the set still grows, as the
+    // next correction starts over with more springs; then η = excess for Newton's quadratic
+    // convergence, but no tighter than the last correction needs (η excess <= tolerance).
+    const double eta = grew ? 0.1 : std::min(0.1, std::max(excess, 0.3 * kExactTolerance / excess));
+    const double target2 = eta * eta * rhs2;
+    for (int cg = 0; cg < 10 * count + 20 && work < budget; ++cg, work += count) {
+      double r2 = 0.0;
+      for (int k = 0; k < count; ++k) r2 += r[k] * r[k];
+      if (r2 <= target2) break;
+      multiply(p, q);
+      double pq = 0.0;
+      for (int k = 0; k < count; ++k) pq += p[k] * q[k];
+      if (!(pq > 0.0)) break;
+      const double alpha = rz / pq;
+      for (int k = 0; k < count; ++k) {
+        delta[k] += alpha * p[k];
+        r[k] -= alpha * q[k];
+        z[k] = r[k] / diagonal(k);
+      }
+      double rzNext = 0.0;
+      for (int k = 0; k < count; ++k) rzNext += r[k] * z[k];
+      const double beta = rzNext / rz;
+      rz = rzNext;
+      for (int k = 0; k < count; ++k) p[k] = z[k] + beta * p[k];
+      ++stats.linearIterations;
+    }
+    // x ← x + W Jᵀ δ.
+    for (int k = 0; k < count; ++k) {
+      const int s = held[k];
+      x.col(i_[s]) += wa_[s] * delta[k] * normal(k);
+      x.col(j_[s]) -= wb_[s] * delta[k] * normal(k);
+    }
+  }
+  stats.held = count;
+  stats.excess = leastExcess;
+}
+
+double StrainLimit::maxStrain(ConstPoints x) const {
+  double worst = 0.0;
+  for (int s = 0; s < size(); ++s)
+    worst = std::max(worst, ((x.col(i_[s]) - x.col(j_[s])).norm() - rest_[s]) / rest_[s]);
+  return worst;
+}
+
+double StrainLimit::violation(ConstPoints x) const { return std::max(0.0, maxStrain(x) - p_.max); }
+
+}  // namespace a3
