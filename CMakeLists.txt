@@ -75,27 +75,9 @@ target_link_libraries(a3_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohma
 # floating-point exception flags, so loops with sqrt and selects vectorize.
 set(A3_CORE_FLAGS -ffp-contract=off -fno-math-errno -fno-trapping-math)
 target_compile_options(a3_core PRIVATE ${A3_CORE_FLAGS})
-# The force kernels split large systems over threads (a3/parallel.h); serial without OpenMP.
-find_package(OpenMP)
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(a3_core PUBLIC OpenMP::OpenMP_CXX)
-endif()
-# ThreadSanitizer does not see the synchronization inside the OpenMP runtime, which is not
-# instrumented, and would report the hand-over of work to a team as races. LLVM's libomp
-# tells it through the Archer tool, which it loads when OMP_TOOL_LIBRARIES names it; libgomp
-# (g++) has nothing of the kind. So a ThreadSanitizer build with OpenMP is clang++'s, and its
-# tests run with Archer (A3_TSAN_TEST_PROPERTIES) and tests/sanitizer/tsan_options.cpp.
-if(A3_TSAN AND OpenMP_CXX_FOUND)
-  if(OpenMP_omp_LIBRARY)
-    get_filename_component(A3_OMP_DIR "${OpenMP_omp_LIBRARY}" DIRECTORY)
-    find_library(A3_ARCHER archer HINTS ${A3_OMP_DIR})
-  endif()
-  if(NOT A3_ARCHER)
-    message(FATAL_ERROR "A3_TSAN with OpenMP needs LLVM's libomp and its Archer tool (clang++ and "
-                        "the package libomp-dev), or -DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON")
-  endif()
-  set(A3_TSAN_TEST_PROPERTIES ENVIRONMENT "OMP_TOOL_LIBRARIES=${A3_ARCHER}")
-endif()
+# The worker threads of parallel/parallel_for.h.
+find_package(Threads REQUIRED)
+target_link_libraries(a3_core PUBLIC Threads::Threads)
 
 install(TARGETS a3_core EXPORT a3Targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
                                          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -104,9 +86,7 @@ install(DIRECTORY include/a3 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(A3_BUILD_APPS)
 # --- output files written whole or not at all (both front ends and the PNG writer) ---
 add_library(a3_io STATIC src/io/output_file.cpp)
-set_target_properties(a3_io PROPERTIES EXPORT_NAME io)
-target_include_directories(a3_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/io>
-                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/a3/render>)
+target_include_directories(a3_io PUBLIC ${PROJECT_SOURCE_DIR}/src/io)
 
 # --- the command line both front ends share ---
 add_library(a3_app STATIC src/app/options.cpp src/app/arguments.cpp src/app/csv_writer.cpp)
@@ -123,15 +103,9 @@ add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/ren
                              src/render/plot.cpp src/render/hud_text.cpp
                              src/render/antialias.cpp)
 add_library(a3::render ALIAS a3_render)
-set_target_properties(a3_render PROPERTIES EXPORT_NAME render)
-target_include_directories(a3_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/render>
-                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/a3/render>)
+target_include_directories(a3_render PUBLIC ${PROJECT_SOURCE_DIR}/src/render)
 target_include_directories(a3_render SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})
 target_link_libraries(a3_render PUBLIC a3_core a3_io PkgConfig::STB)
-install(TARGETS a3_render a3_io EXPORT a3Targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-file(GLOB A3_RENDER_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/render/*.h)
-install(FILES ${A3_RENDER_HEADERS} src/io/output_file.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/a3/render)
 
 # Picture options and HUD text both front ends share.
 add_library(a3_view STATIC src/app/view_options.cpp src/app/hud_status.cpp
@@ -167,7 +141,6 @@ endif()
 
 # --- the package: find_package(a3 CONFIG) gives a3::core (and a3::render when built) ---
 install(EXPORT a3Targets NAMESPACE a3:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/a3)
-set(A3_WITH_RENDER ${A3_BUILD_APPS})
 configure_package_config_file(cmake/a3Config.cmake.in ${PROJECT_BINARY_DIR}/a3Config.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/a3)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/a3ConfigVersion.cmake

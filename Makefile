@@ -10,7 +10,7 @@ endif
 
 # Debian packages the build, the tests and the tools need.
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
-           nlohmann-json3-dev libbenchmark-dev clang clang-format libclang-rt-14-dev libomp-dev \
+           nlohmann-json3-dev libbenchmark-dev clang clang-format libclang-rt-14-dev \
            freeglut3-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev libstb-dev \
            xvfb xauth libboost-dev gnuplot-nox libbullet-dev
 
@@ -133,8 +133,8 @@ sanitize: deps
 	  ctest --output-on-failure -j $(JOBS)
 
 # ThreadSanitizer on the concurrency tests alone (several threads evaluating one system at
-# once): the library and that one test executable, with clang++, whose OpenMP runtime tells the
-# sanitizer about its own synchronization (CMakeLists.txt, A3_TSAN).
+# once, and loops split over the worker threads): the library and that one test executable,
+# with clang++.
 TSAN_BUILD = build-tsan
 tsan: deps
 	cmake -S . -B $(TSAN_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \

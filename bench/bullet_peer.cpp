@@ -21,13 +21,13 @@
 #include <string>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "system/divergence.h"
 #include "a3/parallel.h"
-#include "forces/springs.h"
 #include "a3/stepper_registry.h"
 #include "bullet_cloth.h"
 #include "cores.h"
+#include "forces/springs.h"
+#include "system/divergence.h"
+#include "systems/cloth_system.h"
 
 namespace {
 

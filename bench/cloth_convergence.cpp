@@ -14,13 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "steppers/implicit_euler.h"
 #include "a3/parallel.h"
-#include "linalg/preconditioner.h"
+#include "a3/preconditioner.h"
 #include "a3/simulation.h"
 #include "forces/triangle_stretch_shear.h"
 #include "markdown_report.h"
+#include "steppers/implicit_euler.h"
+#include "systems/cloth_system.h"
 
 namespace {
 

@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "steppers/implicit_euler.h"
 #include "a3/parallel.h"
-#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "markdown_report.h"
+#include "scene/scene_registry.h"
+#include "steppers/implicit_euler.h"
+#include "systems/cloth_system.h"
 
 namespace {
 

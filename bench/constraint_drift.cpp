@@ -14,9 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "systems/constrained_systems.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "constraints/rigid_constraints.h"
+#include "systems/constrained_systems.h"
 
 namespace {
 

@@ -22,7 +22,8 @@ inline std::vector<int> allowedCores() {
 }
 
 /// Runs the calling thread on CPU `cpu` only, for the object's lifetime. Threads the calling
-/// thread creates meanwhile inherit the pin: start OpenMP's threads before pinning.
+/// thread creates meanwhile inherit the pin: start the worker threads (a3::startWorkers) before
+/// pinning.
 class PinnedToCore {
  public:
   explicit PinnedToCore(int cpu) {

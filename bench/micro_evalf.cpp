@@ -5,10 +5,10 @@
 
 #include <random>
 
-#include "systems/cloth_system.h"
 #include "a3/parallel.h"
 #include "forces/springs.h"
 #include "scalar_springs.h"
+#include "systems/cloth_system.h"
 
 namespace {
 

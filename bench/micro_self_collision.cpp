@@ -21,13 +21,13 @@
 #include <cmath>
 #include <memory>
 
-#include "systems/cloth_system.h"
 #include "a3/parallel.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_registry.h"
-#include "projections/self_collision.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "projections/self_collision.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
+#include "systems/cloth_system.h"
 
 namespace {
 
@@ -79,7 +79,7 @@ struct Run {
         sim(std::move(scene.system), a3::findStepper('r')->make(), kStep) {
     sim.system().setState(startState(heap), time);
     auto& sys = static_cast<a3::MechanicalSystem&>(sim.system());
-    collision = sys.findConstraint<a3::SelfCollision>();
+    collision = sys.findProjection<a3::SelfCollision>();
   }
   a3::Scene scene;
   double time;

@@ -8,11 +8,11 @@
 
 #include "a3/mechanical_system.h"
 #include "a3/parallel.h"
+#include "a3/simulation.h"
+#include "a3/stepper_registry.h"
+#include "projections/sphere_collider.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
-#include "a3/simulation.h"
-#include "projections/sphere_collider.h"
-#include "a3/stepper_registry.h"
 
 namespace {
 
@@ -26,7 +26,7 @@ struct Draped {
 Draped drape() {
   a3::Scene scene = a3::findScene("drape")->make({});
   auto& cloth = dynamic_cast<a3::MechanicalSystem&>(*scene.system);
-  auto& sphere = *cloth.findConstraint<a3::SphereCollider>();
+  auto& sphere = *cloth.findProjection<a3::SphereCollider>();
   a3::Simulation sim(std::move(scene.system), a3::findStepper(scene.solver)->make(),
                      scene.stepSize);
   sim.advance(static_cast<long>(6.0 / scene.stepSize));

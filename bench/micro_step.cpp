@@ -9,9 +9,9 @@
 #include <memory>
 #include <string>
 
-#include "systems/cloth_system.h"
 #include "a3/parallel.h"
 #include "a3/stepper_registry.h"
+#include "systems/cloth_system.h"
 #include "unit_cloth.h"
 
 namespace {

@@ -30,15 +30,15 @@
 #include <string>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "steppers/implicit_euler.h"
 #include "a3/parallel.h"
 #include "a3/simulation.h"
-#include "forces/springs.h"
 #include "a3/stepper_registry.h"
-#include "steppers/tolerance_control.h"
 #include "cores.h"
+#include "forces/springs.h"
 #include "scalar_springs.h"
+#include "steppers/implicit_euler.h"
+#include "steppers/tolerance_control.h"
+#include "systems/cloth_system.h"
 #include "unit_cloth.h"
 
 namespace {
@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
   std::string loadTable;
   double kernelRate = 0;  // springs per second of evalF at 128 x 128, one thread, fastest core
   r.md << "| target | measured (one run) | goal | |\n|---|---|---|---|\n";
-  // OpenMP's second thread starts now, before any pinning, so that it may run on every core.
+  // The worker thread starts now, before any pinning, so that it may run on every core.
   {
     a3::setThreadCount(std::max(2, threads));
     auto c = unitCloth(128);
@@ -315,25 +315,13 @@ int main(int argc, char** argv) {
       auto c = unitCloth(n);
       const a3::State X = crumpled(*c);
       a3::State f(X.size());
-      long calls = 0, split = 0;  // of the default's fastest-call run: how many split
-      auto work = [&] {
-        c->evalF(X, 0.0, f);
-        ++calls;
-        split += c->lastRangeCount() > 1;
-      };
+      auto work = [&] { c->evalF(X, 0.0, f); };
       a3::setThreadCount(1);
       const std::vector<double> oneFastest = onEachCore(cores, [&] { return fastestCall(work); });
       const std::vector<double> one = onEachCore(cores, [&] { return perCall(work, true); });
       a3::setThreadCount(2);
-      calls = split = 0;
       const double twoFastest = fastestCall(work);
-      const long twoCalls = calls, twoSplit = split;
       const double two = perCall(work, true);
-      // The same with every call split, whatever the choice would be (on a busy machine the
-      // default runs many calls on one thread).
-      a3::setAlwaysSplit(true);
-      const double twoAlways = perCall(work, true);
-      a3::setAlwaysSplit(false);
       a3::setThreadCount(1);
       auto harmonicMean = [](const std::vector<double>& t) {
         double sum = 0;
@@ -346,12 +334,10 @@ int main(int argc, char** argv) {
       r.target("evalF " + std::to_string(n) + " x " + std::to_string(n) + ", 2 threads vs 1 (wall)",
                fmt(speedup, "%.2f") + " x, fastest call against fastest call: one thread " +
                    eachCore(cores, each) + ", two threads " + fmt(twoFastest * 1e6, "%.0f") +
-                   " us (" + fmt(100 * speedup / 2, "%.0f") + "% of the ideal split; " +
-                   std::to_string(twoSplit) + " of its " + std::to_string(twoCalls) +
-                   " calls split); against the fastest core alone " +
+                   " us (" + fmt(100 * speedup / 2, "%.0f") +
+                   "% of the ideal split); against the fastest core alone " +
                    fmt(oneFastest[fastest(oneFastest)] / twoFastest, "%.2f") +
-                   " x; over blocks of calls " + fmt(harmonicMean(one) / two, "%.2f") +
-                   " x (every call split: " + fmt(harmonicMean(one) / twoAlways, "%.2f") + " x)",
+                   " x; over blocks of calls " + fmt(harmonicMean(one) / two, "%.2f") + " x",
                ">= 1.7 x", speedup >= 1.7);
     }
 

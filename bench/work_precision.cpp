@@ -21,15 +21,16 @@
 #include <string>
 #include <vector>
 
+#include "a3/parallel.h"
+#include "a3/stepper_registry.h"
+#include "constraints/rigid_constraints.h"
+#include "steppers/tolerance_control.h"
+#include "system/divergence.h"
 #include "systems/chain_system.h"
 #include "systems/cloth_system.h"
 #include "systems/constrained_systems.h"
-#include "system/divergence.h"
-#include "a3/parallel.h"
 #include "systems/pendulum_system.h"
 #include "systems/simple_system.h"
-#include "a3/stepper_registry.h"
-#include "steppers/tolerance_control.h"
 #include "unit_cloth.h"
 
 namespace odeint = boost::numeric::odeint;

@@ -30,11 +30,8 @@ file(GLOB A3_CONCURRENCY_TESTS CONFIGURE_DEPENDS
 add_executable(a3_concurrency_tests ${A3_CONCURRENCY_TESTS})
 target_include_directories(a3_concurrency_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(a3_concurrency_tests PRIVATE a3_core GTest::gtest_main Threads::Threads)
-if(A3_TSAN)
-  target_sources(a3_concurrency_tests PRIVATE sanitizer/tsan_options.cpp)
-endif()
 gtest_discover_tests(a3_concurrency_tests DISCOVERY_TIMEOUT 30
-  PROPERTIES LABELS concurrency TIMEOUT 300 ${A3_TSAN_TEST_PROPERTIES})
+  PROPERTIES LABELS concurrency TIMEOUT 300)
 
 # The stability suite: hard cases for every stepper (stiff cloth, huge steps, degenerate
 # geometry, a long run, symmetry). Its own executable, label "stability"; the 100,000-step run
@@ -115,6 +112,7 @@ add_test(NAME InstalledPackage.ConsumerBuildsAndStepsACloth
          COMMAND ${CMAKE_COMMAND} -DA3_BUILD_DIR=${PROJECT_BINARY_DIR}
                  -DA3_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DA3_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DA3_SCENE=${PROJECT_SOURCE_DIR}/scenes/cloth.json
                  -DA3_CXX=${CMAKE_CXX_COMPILER} -DA3_SANITIZE=${A3_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(InstalledPackage.ConsumerBuildsAndStepsACloth PROPERTIES TIMEOUT 600)

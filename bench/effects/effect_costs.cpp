@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include "a3/mechanical_system.h"
+#include "forces/wind.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_json.h"
 #include "scene/scene_registry.h"
-#include "forces/wind.h"
 
 namespace {
 

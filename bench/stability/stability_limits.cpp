@@ -28,12 +28,12 @@
 #include <string>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "scene/scene_registry.h"
 #include "a3/simulation.h"
-#include "forces/springs.h"
 #include "a3/stepper_registry.h"
+#include "forces/springs.h"
 #include "forces/triangle_stretch_shear.h"
+#include "scene/scene_registry.h"
+#include "systems/cloth_system.h"
 
 namespace {
 

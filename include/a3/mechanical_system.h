@@ -6,17 +6,17 @@
 #include <string>
 #include <vector>
 
-#include "a3/projection.h"
+#include "a3/bilateral_constraint.h"
 #include "a3/effect.h"
 #include "a3/particle_system.h"
-#include "constraints/rigid_constraints.h"
+#include "a3/projection.h"
 #include "a3/swing.h"
-#include "parallel/thread_rates.h"
 
 namespace a3 {
 
 class Springs;
 class ForceJacobian;
+class RigidConstraints;
 
 /// A particle held at its anchor (plus the swing's offset when it is on).
 struct Pin {
@@ -30,6 +30,9 @@ struct Pin {
 class MechanicalSystem : public ParticleSystem {
  public:
   explicit MechanicalSystem(std::string name);
+  MechanicalSystem(MechanicalSystem&&) noexcept;
+  MechanicalSystem& operator=(MechanicalSystem&&) noexcept;
+  ~MechanicalSystem() override;
 
   std::string_view name() const override { return name_; }
   /// Names the system after the scene that built it ("drape" rather than "cloth").
@@ -49,19 +52,19 @@ class MechanicalSystem : public ParticleSystem {
     return ref;
   }
   const Eigen::Vector3d& initialPosition(int i) const { return x0_[i]; }
-  /// Adds a collider or other post-step projection; the system owns it.
-  template <class C>
-  C& addConstraint(std::unique_ptr<C> constraint) {
-    C& ref = *constraint;
-    constraints_.push_back(std::move(constraint));
+  /// Adds a collider or other after-step projection (a3/projection.h); the system owns it.
+  template <class P>
+  P& addProjection(std::unique_ptr<P> projection) {
+    P& ref = *projection;
+    projections_.push_back(std::move(projection));
     return ref;
   }
-  const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
-  /// The first constraint of type C, or nullptr (mutable: the arrow keys move the sphere).
-  template <class C>
-  C* findConstraint() {
-    for (const auto& c : constraints_)
-      if (auto* p = dynamic_cast<C*>(c.get())) return p;
+  const std::vector<std::unique_ptr<Projection>>& projections() const { return projections_; }
+  /// The first projection of type P, or nullptr (mutable: the arrow keys move the sphere).
+  template <class P>
+  P* findProjection() {
+    for (const auto& c : projections_)
+      if (auto* p = dynamic_cast<P*>(c.get())) return p;
     return nullptr;
   }
   /// Adds a rigid constraint C(x) = 0 (a rod, a bead's wire), held by the force evalF adds
@@ -70,12 +73,12 @@ class MechanicalSystem : public ParticleSystem {
   template <class C>
   C& addRigidConstraint(std::unique_ptr<C> constraint) {
     C& ref = *constraint;
-    rigid_.add(std::move(constraint), particleCount());
+    addRigid(std::move(constraint));
     return ref;
   }
   /// The rigid constraints, their feedback terms, solver settings and statistics.
-  RigidConstraints& rigidConstraints() { return rigid_; }
-  const RigidConstraints& rigidConstraints() const { return rigid_; }
+  RigidConstraints& rigidConstraints() { return *rigid_; }
+  const RigidConstraints& rigidConstraints() const { return *rigid_; }
   /// Removes (and destroys) an effect at run time, e.g. the mouse-drag spring; false if absent.
   bool removeEffect(const Effect* effect);
   /// Changes whenever the list of effects changes: steppers that cache a sparsity pattern
@@ -103,23 +106,17 @@ class MechanicalSystem : public ParticleSystem {
   PinOffset pinMotion(double t) const { return swing_.at(t); }
 
   /// F(x, v, t): the sum of every effect's force. Effects that evaluate by particle range
-  /// (effect.h) come first, the particles split over threads when there are enough of them
-  /// and splitting is measured to pay (ThreadRates::choose); the result is the same, bit for
-  /// bit, for any thread count. Like evalF, it may run on several threads at once: one call
-  /// at a time shares its ranges with the process's helper threads, the others evaluate
-  /// their ranges alone; the effects keep their scratch per thread, and the one thing calls
-  /// share, the threads' rates and the choice, only moves the cuts (thread_rates.h).
+  /// (effect.h) come first, the particles split over threads when threadCount() allows it and
+  /// there are enough of them (a3/parallel.h); the result is the same, bit for bit, for any
+  /// thread count. Like evalF, it may run on several threads at once.
   void forces(ConstPoints x, ConstPoints v, double t, Points f) const;
-  /// The particle ranges the last forces or evalF call cut the effects that split into: 1 when
-  /// it ran on one thread, else the threads it used (tests check that a split happened).
-  int lastRangeCount() const { return rates_.ranges(); }
   /// Adds every effect's ∂F/∂x and ∂F/∂v at (x, v, t) to J (effects without one add nothing).
   void addForceJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J) const;
   /// forces(x, v, t, f) and addForceJacobians(x, v, t, J) at once (the same f, bit for bit, and
   /// the same J up to the order of its sums): the effects that do not split give both in one
   /// pass (Effect::addForcesAndJacobians), then those that split add their Jacobians: by rows
-  /// over the threads the forces split over, in J's combined form, when each has the range
-  /// form (Effect::addRangeJacobians; the same J, bit for bit, on any thread count).
+  /// over the threads, in J's combined form, when each has the range form
+  /// (Effect::addRangeJacobians; the same J, bit for bit, on any thread count).
   void forcesAndJacobians(ConstPoints x, ConstPoints v, double t, Points f, ForceJacobian& J) const;
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
@@ -148,20 +145,15 @@ class MechanicalSystem : public ParticleSystem {
   Eigen::Matrix3Xd particlePositions(const State& X) const override;
   void geometry(const State& X, Geometry& out) const override;
   void reset() override;
+  MechanicalSystem* mechanical() override { return this; }
+  const MechanicalSystem* mechanical() const override { return this; }
 
  private:
   /// f = F(x, v, t) (forces); with dxdt, evalF but the pins in the same passes over the
   /// particles: dxdt = v and f = M⁻¹F; with J, forcesAndJacobians.
   void evaluate(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt,
                 ForceJacobian* J = nullptr) const;
-  /// The effects that split, in `threads` particle ranges taken by the calling thread and the
-  /// helper threads; with dxdt, dxdt = v too, and with `scale`, f = M⁻¹F; `cold`: each thread
-  /// takes one range (the first split, which sizes every helper's scratch).
-  void splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f, double* dxdt, int threads,
-                        bool scale, bool cold) const;
-  /// The Jacobians of the effects that split (each with its range form) in `threads` equal
-  /// ranges of rows, taken like the forces' ranges.
-  void splitJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J, int threads) const;
+  void addRigid(std::unique_ptr<BilateralConstraint> constraint);
 
   /// Drawn from a process-wide counter on construction, and for both sides of a move.
   class Id {
@@ -186,14 +178,12 @@ class MechanicalSystem : public ParticleSystem {
   Eigen::VectorXd mass_, inverseMass_;
   std::vector<Pin> pins_;
   std::vector<std::unique_ptr<Effect>> effects_;
-  std::vector<std::unique_ptr<Constraint>> constraints_;
-  RigidConstraints rigid_;
+  std::vector<std::unique_ptr<Projection>> projections_;
+  /// Held by pointer, so that this header shows none of their parts.
+  std::unique_ptr<RigidConstraints> rigid_;
   std::vector<Eigen::Vector3i> triangles_;
   Swing swing_;
   unsigned structureVersion_ = 0;
-  /// How fast each thread of a split evaluation works: where the particles are cut (never the
-  /// forces). Learned by const evaluations, and safe for several at once (thread_rates.h).
-  mutable ThreadRates rates_;
 };
 
 }  // namespace a3

@@ -10,6 +10,8 @@
 
 namespace a3 {
 
+class MechanicalSystem;
+
 class ParticleSystem {
  public:
   virtual ~ParticleSystem() = default;
@@ -46,6 +48,18 @@ class ParticleSystem {
 
   /// What to draw for state X.
   virtual void geometry(const State& X, Geometry& out) const = 0;
+
+  /// Texture coordinates of the particles that form a surface (the cloth's grid, in [0, 1]²),
+  /// one column each; no columns when the system has no such surface.
+  virtual Eigen::Matrix2Xd surfaceCoordinates() const { return Eigen::Matrix2Xd(2, 0); }
+  /// The exact positions of the particles at time t from the initial state, for a system
+  /// whose solution is known in closed form (the simple system); else nothing.
+  virtual std::optional<Eigen::Matrix3Xd> exactPositions(double /*t*/) const {
+    return std::nullopt;
+  }
+  /// The system as a MechanicalSystem (masses, forces, effects), or nullptr if it is not one.
+  virtual MechanicalSystem* mechanical() { return nullptr; }
+  virtual const MechanicalSystem* mechanical() const { return nullptr; }
 
   const State& state() const { return state_; }
   double time() const { return time_; }

@@ -8,9 +8,9 @@
 
 namespace a3 {
 
-class Constraint {
+class Projection {
  public:
-  virtual ~Constraint() = default;
+  virtual ~Projection() = default;
   virtual std::string_view name() const = 0;
   /// Maps positions x and velocities v at time t back onto the allowed set; h is the step just
   /// taken (0 when the projection follows no step, as at the start), for constraints whose

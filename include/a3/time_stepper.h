@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "a3/particle_system.h"
+#include "a3/preconditioner.h"
 
 namespace a3 {
 
@@ -35,9 +36,21 @@ struct StepStats {
   std::string message() const;
 };
 
+/// Settings that some steppers take and the others ignore: the front ends give them through
+/// TimeStepper::configure, whatever the stepper is.
+struct StepperOptions {
+  double tolerance = 1e-6;  ///< the adaptive stepper's relative and absolute error per step
+  Preconditioner preconditioner = Preconditioner::kBlockJacobi;  ///< implicit Euler's CG
+};
+
 class TimeStepper {
  public:
   virtual ~TimeStepper() = default;
+  /// Takes the options that concern this stepper (the default takes none).
+  virtual void configure(const StepperOptions& /*options*/) {}
+  /// The preconditioner of the linear solves its steps make, for reports ("block-jacobi");
+  /// empty when it makes none.
+  virtual std::string_view preconditionerName() const { return {}; }
 
   /// Advances system by h; the stored state changes only at the end, in one setState.
   virtual void takeStep(ParticleSystem& system, double h) = 0;

@@ -9,7 +9,7 @@ CsvWriter::CsvWriter(const std::string& path) : file_(path, "CSV file") {}
 void CsvWriter::write(long step, const ParticleSystem& system) {
   std::FILE* out = file_.stream();
   const State& X = system.state();
-  const bool secondOrder = dynamic_cast<const MechanicalSystem*>(&system) != nullptr;
+  const bool secondOrder = system.mechanical() != nullptr;
   if (!headerDone_) {
     std::fputs(secondOrder ? "step,t,particle,x,y,z,vx,vy,vz\n" : "step,t,particle,x,y,z\n", out);
     headerDone_ = true;

@@ -10,9 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "steppers/implicit_euler.h"
-#include "scene/printable.h"
-#include "scene/scene_json.h"
 #include "a3/stepper_registry.h"
 #include "antialiased_frame.h"
 #include "arguments.h"
@@ -26,7 +23,10 @@
 #include "output_file.h"
 #include "picture_state.h"
 #include "renderer.h"
+#include "scene/printable.h"
+#include "scene/scene_json.h"
 #include "simple_lesson.h"
+#include "steppers/implicit_euler.h"
 #include "surface_uv.h"
 #include "view_options.h"
 
@@ -307,8 +307,8 @@ int main(int argc, char** argv) {
     }
     // Implicit Euler's preconditioner beside it: what its CG iterations and time depend on.
     std::string preconditioner;
-    if (const auto* implicit = dynamic_cast<const ImplicitEuler*>(&sim.stepper()))
-      preconditioner = " preconditioner=" + std::string(toString(implicit->preconditioner()));
+    if (const std::string_view name = sim.stepper().preconditionerName(); !name.empty())
+      preconditioner = " preconditioner=" + std::string(name);
     std::printf("system=%s solver=%c (%s)%s h=%g steps=%ld t=%.6g wall=%.4fs\n",
                 sceneLabel(opts.spec).c_str(), opts.solver,
                 std::string(sim.stepper().name()).c_str(), preconditioner.c_str(), opts.h,

@@ -2,10 +2,10 @@
 
 #include <cstdio>
 
-#include "steppers/implicit_euler.h"
 #include "a3/mechanical_system.h"
 #include "forces/wind.h"
 #include "simple_lesson.h"
+#include "steppers/implicit_euler.h"
 
 namespace a3::app {
 
@@ -41,14 +41,14 @@ std::vector<std::string> hudStatus(const Simulation& sim, char solver, const Fra
   // The stepper's statistics where they mean something: CG iterations for implicit Euler,
   // accepted and rejected sub-steps for the adaptive RK45.
   const StepStats& st = sim.stepper().lastStep();
-  const auto* implicit = dynamic_cast<const ImplicitEuler*>(&sim.stepper());
-  if (implicit && sim.steps() > 0)
+  const std::string_view preconditioner = sim.stepper().preconditionerName();
+  if (!preconditioner.empty() && sim.steps() > 0)
     lines.push_back("last step: " + std::to_string(st.linearIterations) + " CG iterations (" +
-                    std::string(toString(implicit->preconditioner())) + ")");
+                    std::string(preconditioner) + ")");
   else if (solver == 'a' && sim.steps() > 0)
     lines.push_back("last step: " + std::to_string(st.substeps) + " sub-steps, " +
                     std::to_string(st.rejections) + " rejected");
-  if (const auto* mech = dynamic_cast<const MechanicalSystem*>(&sys)) {
+  if (const MechanicalSystem* mech = sys.mechanical()) {
     const bool swinging = mech->swing().activeAt(sys.time());
     const bool wind = mech->find<Wind>() != nullptr;
     lines.push_back(std::string("swing ") + (swinging ? "ON" : "off") + "   wind " +

@@ -8,15 +8,15 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "systems/cloth_system.h"
-#include "steppers/implicit_euler.h"
 #include "a3/mechanical_system.h"
-#include "scene/printable.h"
-#include "steppers/rk45.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_json.h"
+#include "a3/parallel.h"
 #include "a3/stepper_registry.h"
 #include "arguments.h"
+#include "constraints/rigid_constraints.h"
+#include "scene/printable.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_json.h"
+#include "systems/cloth_system.h"
 
 namespace a3::app {
 
@@ -131,7 +131,8 @@ std::string optionNames(const CLI::App& app) {
 std::string oneLine(const CLI::ParseError& e, const CLI::App& app) {
   const std::string prog = app.get_name();
   const std::string help = "run '" + prog + " --help' for the accepted arguments";
-  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+  const auto kind = static_cast<CLI::ExitCodes>(e.get_exit_code());
+  if (kind == CLI::ExitCodes::ExtrasError) {
     std::string options, others;
     for (const std::string& a : app.remaining()) {
       std::string& list = a.size() > 1 && a[0] == '-' && a != "--" ? options : others;
@@ -149,10 +150,10 @@ std::string oneLine(const CLI::ParseError& e, const CLI::App& app) {
   for (char& c : what)
     if (c == '\n') c = ' ';
   // "--size: 1 required TEXT missing": say what the value is.
-  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e))
+  if (kind == CLI::ExitCodes::ArgumentMismatch)
     if (const CLI::Option* o = app.get_option_no_throw(what.substr(0, what.find(':'))))
       return o->get_name() + ": a value is missing; expected " + describe(*o) + " (" + help + ")";
-  if (dynamic_cast<const CLI::RequiredError*>(&e) && what.rfind("solver", 0) == 0)
+  if (kind == CLI::ExitCodes::RequiredError && what.rfind("solver", 0) == 0)
     return what + "; expected a solver letter: " + stepperLetters() + " (" + help + ")";
   return what + "; " + help;
 }
@@ -202,6 +203,10 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg, std:
                  "implicit Euler's preconditioner: " + preconditionerNames() +
                      " (default: the scene's own; multigrid on the triangle scenes from "
                      "--size 48 on, else block-jacobi)");
+  app.add_option("--threads", opts.threadsArg,
+                 "threads the physics may use (1.." + std::to_string(kMaxThreads) +
+                     "; default 1, or the A3_THREADS environment variable); any count gives the "
+                     "same results");
 }
 
 void addRunOptions(CLI::App& app, Options& opts, bool honoured) {
@@ -273,6 +278,9 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
         throw BadArgument("--preconditioner must be one of " + preconditionerNames() + "; found '" +
                           printable(opts.preconditionerArg, 40) + "'");
     }
+    if (app.count("--threads"))
+      setThreadCount(static_cast<int>(
+          parseWhole("--threads", opts.threadsArg, 1, kMaxThreads, "a whole number of threads")));
     if (opts.runOptions) {
       if (app.count("--every"))
         opts.every = parseWhole("--every", opts.everyArg, 1, kMaxSteps, "a whole number of steps");
@@ -346,9 +354,10 @@ std::unique_ptr<TimeStepper> makeStepper(const Options& opts) {
   const StepperInfo* stepper = findStepper(opts.solver);
   if (!stepper) throw std::invalid_argument("unknown solver");
   std::unique_ptr<TimeStepper> solver = stepper->make();
-  if (auto* adaptive = dynamic_cast<RK45*>(solver.get())) adaptive->setTolerance(opts.tol);
-  if (auto* implicit = dynamic_cast<ImplicitEuler*>(solver.get()))
-    implicit->setPreconditioner(opts.preconditioner.value_or(opts.spec.preconditioner));
+  StepperOptions options;
+  options.tolerance = opts.tol;
+  options.preconditioner = opts.preconditioner.value_or(opts.spec.preconditioner);
+  solver->configure(options);
   return solver;
 }
 
@@ -368,13 +377,13 @@ Simulation makeSimulation(const Options& opts, CameraSpec* camera) {
   std::unique_ptr<TimeStepper> solver = makeStepper(opts);
   Scene made = makeScene(opts);
   // Refused here, before any window or file exists, rather than by the first step.
-  if (stepper->mechanicalOnly && !dynamic_cast<const MechanicalSystem*>(made.system.get()))
+  const MechanicalSystem* mech = made.system->mechanical();
+  if (stepper->mechanicalOnly && !mech)
     throw std::invalid_argument("solver " + std::string(1, stepper->letter) + " (" +
                                 std::string(stepper->name) +
                                 ") needs a mechanical system (particles with masses and "
                                 "forces); system '" +
                                 std::string(made.system->name()) + "' is not one");
-  const auto* mech = dynamic_cast<const MechanicalSystem*>(made.system.get());
   if (!stepper->rigidConstraints && mech && !mech->rigidConstraints().empty())
     throw std::invalid_argument("solver " + std::string(1, stepper->letter) + " (" +
                                 std::string(stepper->name) +

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "linalg/preconditioner.h"
-#include "scene/scene_registry.h"
-#include "scene/scene_spec.h"
+#include "a3/preconditioner.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "scene/scene_registry.h"
+#include "scene/scene_spec.h"
 
 namespace a3::app {
 
@@ -45,7 +45,7 @@ struct Options {
   /// --preconditioner: implicit Euler's, for every scene; else each scene's own.
   std::optional<Preconditioner> preconditioner;
   /// The raw text of the numeric options, converted and checked by parse.
-  std::string stepsArg, untilArg, everyArg, tolArg, preconditionerArg;
+  std::string stepsArg, untilArg, everyArg, tolArg, preconditionerArg, threadsArg;
 };
 
 /// Adds the shared positionals and options to app, writing into opts.

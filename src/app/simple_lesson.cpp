@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "systems/simple_system.h"
-
 namespace a3::app {
 
 namespace {
@@ -13,18 +11,18 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::vector<Eigen::Vector3d> exactOrbit(const ParticleSystem& system) {
   std::vector<Eigen::Vector3d> orbit;
-  const auto* simple = dynamic_cast<const SimpleSystem*>(&system);
-  if (!simple) return orbit;
+  if (!system.exactPositions(0.0)) return orbit;
   const int segments = 128;
-  for (int k = 0; k < segments; ++k) orbit.push_back(simple->exact(2 * kPi * k / segments));
+  for (int k = 0; k < segments; ++k)
+    orbit.push_back(system.exactPositions(2 * kPi * k / segments)->col(0));
   return orbit;
 }
 
 std::optional<double> radiusDrift(const ParticleSystem& system) {
-  const auto* simple = dynamic_cast<const SimpleSystem*>(&system);
-  if (!simple) return std::nullopt;
-  const Eigen::Vector3d x = simple->particlePositions(simple->state()).col(0);
-  const Eigen::Vector3d x0 = simple->exact(0.0);
+  const std::optional<Eigen::Matrix3Xd> exact = system.exactPositions(0.0);
+  if (!exact) return std::nullopt;
+  const Eigen::Vector3d x = system.particlePositions(system.state()).col(0);
+  const Eigen::Vector3d x0 = exact->col(0);
   // The radius about the z axis (the flow rotates about it).
   return x.head<2>().norm() - x0.head<2>().norm();
 }

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "scene/camera.h"
 #include "a3/particle_system.h"
+#include "scene/camera.h"
 
 namespace a3::app {
 

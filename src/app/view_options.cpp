@@ -1,7 +1,7 @@
 #include "view_options.h"
 
-#include "scene/printable.h"
 #include "arguments.h"
+#include "scene/printable.h"
 
 namespace a3::app {
 

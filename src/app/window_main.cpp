@@ -19,11 +19,8 @@
 #include <vector>
 
 #include "a3/mechanical_system.h"
-#include "forces/mouse_spring.h"
-#include "scene/printable.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_registry.h"
 #include "arguments.h"
+#include "forces/mouse_spring.h"
 #include "frame_clock.h"
 #include "hud.h"
 #include "hud_status.h"
@@ -32,6 +29,9 @@
 #include "output_file.h"
 #include "picture_state.h"
 #include "renderer.h"
+#include "scene/printable.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "simple_lesson.h"
 #include "view_options.h"
 
@@ -331,9 +331,7 @@ class Window {
     return std::min(89.0, a3::render::lowestPitch(camera_, floorY));
   }
 
-  a3::MechanicalSystem* mechanical() {
-    return dynamic_cast<a3::MechanicalSystem*>(&sim_->system());
-  }
+  a3::MechanicalSystem* mechanical() { return sim_->system().mechanical(); }
 
   /// The scene of sceneIndex_ with the solver and step the user chose, unless that solver
   /// cannot run it or is known to explode on it: then with the scene's own, and a notice.

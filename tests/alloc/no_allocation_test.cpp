@@ -7,17 +7,18 @@
 #include <cstdlib>
 #include <new>
 
-#include "systems/cloth_system.h"
-#include "systems/constrained_systems.h"
-#include "projections/floor_collider.h"
-#include "steppers/implicit_euler.h"
 #include "a3/parallel.h"
+#include "a3/simulation.h"
+#include "a3/stepper_registry.h"
+#include "parallel/parallel_for.h"
+#include "projections/floor_collider.h"
+#include "projections/self_collision.h"
+#include "projections/sphere_collider.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
-#include "projections/self_collision.h"
-#include "a3/simulation.h"
-#include "projections/sphere_collider.h"
-#include "a3/stepper_registry.h"
+#include "steppers/implicit_euler.h"
+#include "systems/cloth_system.h"
+#include "systems/constrained_systems.h"
 #include "thread_limit.h"
 
 namespace {
@@ -131,43 +132,24 @@ TEST(NoAllocation, InImplicitEulerWithTheMultigridPreconditioner) {
 }
 
 TEST_P(NoAllocation, InTakeStepSplitOverThreads) {
-  // 64 × 64: enough particles for the evaluation to split over two threads, each with its own
-  // scratch (sized in the first steps) and the cuts on the stack.
-  ClothParams p = ClothParams::classic();
-  p.n = 64;
-  ClothSystem cloth(p);
-  const int threads = threadCount();
-  setThreadCount(2);
-  setAlwaysSplit(true);
-  auto stepper = findStepper(GetParam())->make();
-  const double h = 1e-4;
-  for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);
-  const long before = gAllocations.load();
-  for (int k = 0; k < 5; ++k) stepper->takeStep(cloth, h);
-  const long allocations = gAllocations.load() - before;
-  setThreadCount(threads);
-  setAlwaysSplit(false);
-  EXPECT_EQ(allocations, 0) << "allocations in 5 steps";
-}
-
-TEST_P(NoAllocation, InTakeStepChoosingWhetherToSplit) {
-  // The default: evaluations split or not as measured (ThreadRates::choose); the first ones try
-  // both, so the scratch of both kinds is sized in the first steps. The cores count as free:
-  // with other tests running beside this one, the load check could keep every warm-up
-  // evaluation on one thread, and the first split (which starts the helper threads) would fall
-  // among the counted steps.
-  const IgnoreLoad quiet;
+  // 64 × 64: enough particles for the evaluation to split over two threads; the worker starts
+  // when the cloth is finalized, and sizes its scratch in its first blocks: the warm-up lasts
+  // until it has taken a few dozen (on a busy machine the caller may take them all for a while).
   const ThreadLimit two(2);
   ClothParams p = ClothParams::classic();
   p.n = 64;
   ClothSystem cloth(p);
   auto stepper = findStepper(GetParam())->make();
   const double h = 1e-4;
-  for (int k = 0; k < 3; ++k) stepper->takeStep(cloth, h);
+  const std::uint64_t start = workerBlocks();
+  for (int k = 0; k < 10 || (workerBlocks() < start + 40 && k < 2000); ++k)
+    stepper->takeStep(cloth, h);
   const long before = gAllocations.load();
+  const std::uint64_t splits = splitLoops();
   for (int k = 0; k < 50; ++k) stepper->takeStep(cloth, h);
   const long allocations = gAllocations.load() - before;
   EXPECT_EQ(allocations, 0) << "allocations in 50 steps";
+  EXPECT_GT(splitLoops(), splits) << "the steps split";
 }
 
 // Every constrained system, with the projection and the feedback terms on, under every
@@ -202,7 +184,7 @@ TEST_P(NoAllocation, InASimulationStepOfEveryConstrainedSystem) {
 TEST(NoAllocation, InASimulationStepOfTheHeapWhileItCollidesWithItself) {
   Scene scene = findScene("heap")->make(SceneOptions{});
   auto& sys = dynamic_cast<MechanicalSystem&>(*scene.system);
-  const SelfCollision* sc = sys.findConstraint<SelfCollision>();
+  const SelfCollision* sc = sys.findProjection<SelfCollision>();
   ASSERT_NE(sc, nullptr);
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
   // Until it lands and folds (its lower edge reaches the floor after about 0.6 s).

@@ -8,10 +8,10 @@
 #include <string>
 #include <tuple>
 
-#include "scene/scene_registry.h"
 #include "a3/stepper_registry.h"
 #include "options.h"
 #include "run_command.h"
+#include "scene/scene_registry.h"
 
 namespace {
 

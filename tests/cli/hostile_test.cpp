@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene_builder.h"
-#include "scene/scene_json.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 #include "image.h"
 #include "run_command.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_json.h"
 
 namespace a3 {
 namespace {

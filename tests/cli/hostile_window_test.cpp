@@ -8,10 +8,10 @@
 #include <fstream>
 #include <string>
 
-#include "scene/scene_registry.h"
 #include "a3/stepper_registry.h"
 #include "image.h"
 #include "run_command.h"
+#include "scene/scene_registry.h"
 #include "virtual_display.h"
 
 namespace a3 {

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <set>
 
-#include "scene/scene_registry.h"
 #include "image.h"
 #include "run_command.h"
+#include "scene/scene_registry.h"
 #include "virtual_display.h"
 
 namespace a3 {

@@ -14,10 +14,10 @@
 #include <thread>
 #include <vector>
 
+#include "forces/wind.h"
+#include "scene/scene_registry.h"
 #include "systems/cloth_system.h"
 #include "systems/constrained_systems.h"
-#include "scene/scene_registry.h"
-#include "forces/wind.h"
 #include "thread_limit.h"
 
 namespace a3 {
@@ -148,7 +148,7 @@ TEST(ConcurrentProject, EveryCallerGetsTheSerialBits) {
   ClothParams p;
   p.n = 12;
   const ClothSystem cloth(p);
-  ASSERT_NE(cloth.constraints().size(), 0u);
+  ASSERT_NE(cloth.projections().size(), 0u);
   std::vector<State> X(kCallers), expected(kCallers);
   for (int k = 0; k < kCallers; ++k) {
     X[k] = perturbed(cloth, 7 + k);

@@ -1,12 +1,11 @@
-// Implicit Euler's step split over the helper threads (filling A and b, the warm start's
+// Implicit Euler's step split over the worker threads (filling A and b, the warm start's
 // products and conjugate gradients, in blocks of particles; tests/core/implicit_euler_test.cpp
 // checks the solve's bits), here where threads meet:
 // one solve split over two threads, and two callers that each step a cloth of their own with
-// split solves at once (the helpers serve one of them at a time; the other runs its ranges
+// split solves at once (the workers serve one of them at a time; the other runs its loops
 // itself). Each gets, bit for bit, what one thread alone gets. `make tsan` runs these under
-// ThreadSanitizer, which reports a range written by two threads or a sum read before its
-// helper has written it, even when the bits come out right. The check whether other programs
-// take the cores is asked from several threads at once along the way.
+// ThreadSanitizer, which reports a block written by two threads or a sum read before its
+// worker has written it, even when the bits come out right.
 
 #include <gtest/gtest.h>
 
@@ -15,16 +14,16 @@
 #include <thread>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "parallel/core_load.h"
+#include "a3/preconditioner.h"
+#include "parallel/parallel_for.h"
 #include "steppers/implicit_euler.h"
-#include "linalg/preconditioner.h"
+#include "systems/cloth_system.h"
 #include "thread_limit.h"
 
 namespace a3 {
 namespace {
 
-// 50 x 50 = 2,500 particles: just enough for two threads of at least 1,200 each. With
+// 50 x 50 = 2,500 particles: just enough for two blocks of at least 1,200 each. With
 // `clips`, besides the corners of row 0, every other particle of rows 30 and 31 is pinned:
 // particles there sit beside several pins, on both sides of where the two threads' rows meet
 // (particle 1,536, in row 30), and the pins swing.
@@ -40,16 +39,14 @@ ClothParams cloth(bool triangles, bool clips = false) {
   return triangles ? withTriangles(p) : p;
 }
 
-// The state after `steps` steps of implicit Euler at 1/60, and the threads its last solve used;
-// with `swinging`, the pins swing (their prescribed Δv moves to the right-hand side).
-State run(const ClothParams& params, Preconditioner pre, int steps, int* threadsUsed,
-          bool swinging = false) {
+// The state after `steps` steps of implicit Euler at 1/60; with `swinging`, the pins swing
+// (their prescribed Δv moves to the right-hand side).
+State run(const ClothParams& params, Preconditioner pre, int steps, bool swinging = false) {
   ClothSystem sys(params);
   if (swinging) sys.swing().start(0.0);
   ImplicitEuler stepper;
   stepper.setPreconditioner(pre);
   for (int k = 0; k < steps; ++k) stepper.takeStep(sys, 1.0 / 60.0);
-  if (threadsUsed) *threadsUsed = stepper.solveThreads();
   return sys.state();
 }
 
@@ -65,17 +62,16 @@ constexpr int kSteps = 3;
 
 State onOneThread(const Case& c) {
   const ThreadLimit limit(1);
-  return run(cloth(c.triangles, c.clips), c.pre, kSteps, nullptr, c.clips);
+  return run(cloth(c.triangles, c.clips), c.pre, kSteps, c.clips);
 }
 
 TEST(SplitSolve, TwoThreadsGiveTheBitsOfOne) {
   for (const Case& c : kCases) {
     const State one = onOneThread(c);
     const ThreadLimit limit(2);
-    const AlwaysSplit split;
-    int used = 0;
-    const State two = run(cloth(c.triangles, c.clips), c.pre, kSteps, &used, c.clips);
-    EXPECT_EQ(used, 2);
+    const std::uint64_t before = splitLoops();
+    const State two = run(cloth(c.triangles, c.clips), c.pre, kSteps, c.clips);
+    EXPECT_GT(splitLoops(), before) << "the step split";
     EXPECT_EQ((one.array() != two.array()).count(), 0) << toString(c.pre);
   }
 }
@@ -84,23 +80,19 @@ TEST(SplitSolve, TwoCallersAtOnceEachGetTheBitsOfOneThread) {
   for (const Case& c : kCases) {
     const State one = onOneThread(c);
     const ThreadLimit limit(2);
-    const AlwaysSplit split;
     std::atomic<int> arrived{0};
     std::vector<State> got(2);
-    std::vector<int> free(2, 0);
     std::vector<std::thread> callers;
     for (int k = 0; k < 2; ++k)
       callers.emplace_back([&, k] {
         arrived.fetch_add(1);
         while (arrived.load() < 2) std::this_thread::yield();
-        got[k] = run(cloth(c.triangles, c.clips), c.pre, kSteps, nullptr, c.clips);
-        for (int q = 0; q < 100; ++q) free[k] += coresFreeFor(2);
+        got[k] = run(cloth(c.triangles, c.clips), c.pre, kSteps, c.clips);
       });
     for (std::thread& t : callers) t.join();
     for (int k = 0; k < 2; ++k) {
       EXPECT_EQ((one.array() != got[k].array()).count(), 0)
           << "caller " << k << ", " << toString(c.pre);
-      EXPECT_EQ(free[k], 100) << "AlwaysSplit: the cores count as free";
     }
   }
 }

@@ -17,4 +17,11 @@ run("configuring the consumer" ${CMAKE_COMMAND} -S ${A3_CONSUMER_SOURCE} -B ${A3
     -DCMAKE_PREFIX_PATH=${A3_WORK_DIR}/prefix -DCMAKE_CXX_COMPILER=${A3_CXX}
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}")
 run("building the consumer" ${CMAKE_COMMAND} --build ${A3_WORK_DIR}/build)
-run("running the consumer" ${A3_WORK_DIR}/build/step_cloth)
+# Only the installed headers: a3/ under the prefix, at most 20 of them.
+file(GLOB installed RELATIVE ${A3_WORK_DIR}/prefix/include ${A3_WORK_DIR}/prefix/include/a3/*)
+list(LENGTH installed count)
+message("installed headers (${count}): ${installed}")
+if(count GREATER 20)
+  message(FATAL_ERROR "${count} headers installed; the public API is at most 20")
+endif()
+run("running the consumer" ${A3_WORK_DIR}/build/step_cloth ${A3_SCENE})

@@ -13,10 +13,10 @@
 #include <cmath>
 #include <vector>
 
-#include "systems/cloth_system.h"
 #include "a3/force_jacobian.h"
-#include "steppers/implicit_euler.h"
 #include "linalg/symmetric_block_matrix.h"
+#include "steppers/implicit_euler.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

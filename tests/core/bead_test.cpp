@@ -7,8 +7,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "systems/constrained_systems.h"
 #include "a3/stepper_registry.h"
+#include "constraints/rigid_constraints.h"
+#include "systems/constrained_systems.h"
 
 namespace a3 {
 namespace {

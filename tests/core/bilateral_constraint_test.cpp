@@ -9,10 +9,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "a3/mechanical_system.h"
 #include "constraints/circle_constraint.h"
 #include "constraints/line_constraint.h"
-#include "a3/mechanical_system.h"
 #include "constraints/plane_constraint.h"
+#include "constraints/rigid_constraints.h"
 #include "constraints/rod_constraint.h"
 
 namespace a3 {

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "steppers/implicit_euler.h"
 #include "a3/simulation.h"
 #include "forces/springs.h"
 #include "forces/triangle_bend.h"
 #include "forces/triangle_stretch_shear.h"
+#include "steppers/implicit_euler.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

@@ -6,8 +6,8 @@
 #include <set>
 #include <utility>
 
-#include "systems/cloth_system.h"
 #include "forces/springs.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

@@ -4,14 +4,14 @@
 
 #include <cmath>
 
-#include "systems/cloth_system.h"
-#include "projections/floor_collider.h"
+#include "a3/simulation.h"
+#include "a3/stepper_registry.h"
 #include "forces/gravity.h"
+#include "projections/floor_collider.h"
+#include "projections/sphere_collider.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
-#include "a3/simulation.h"
-#include "projections/sphere_collider.h"
-#include "a3/stepper_registry.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {
@@ -19,8 +19,8 @@ namespace {
 TEST(Colliders, DrapeNeverLeavesAParticleInsideTheSphereOrBelowTheFloor) {
   Scene drape = findScene("drape")->make({});
   auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
-  const auto* sphere = cloth.findConstraint<SphereCollider>();
-  const auto* floor = cloth.findConstraint<FloorCollider>();
+  const auto* sphere = cloth.findProjection<SphereCollider>();
+  const auto* floor = cloth.findProjection<FloorCollider>();
   ASSERT_TRUE(sphere && floor);
   Simulation sim(std::move(drape.system), findStepper('r')->make(), 0.005);
   double touched = 0.0;
@@ -82,7 +82,7 @@ TEST(Colliders, TheDrapeOfTrianglesComesToRestOnTheSphere) {
 #endif
   Scene drape = findScene("drape-bw")->make({});
   auto& cloth = dynamic_cast<ClothSystem&>(*drape.system);
-  const auto* sphere = cloth.findConstraint<SphereCollider>();
+  const auto* sphere = cloth.findProjection<SphereCollider>();
   ASSERT_NE(sphere, nullptr);
   Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
   const long steps = std::lround(20.0 / drape.stepSize);
@@ -99,8 +99,8 @@ TEST(Colliders, ParticlesRestingOnTheSphereAndTheFloorGainNoEnergy) {
     sys.addParticle(Eigen::Vector3d(0, 0.5, 0), 1.0);   // on top of the sphere
     sys.addParticle(Eigen::Vector3d(2, -0.5, 1), 1.0);  // on the floor
     sys.addEffect(std::make_unique<Gravity>(sys.masses(), Eigen::Vector3d(0, -9.8, 0)));
-    sys.addConstraint(std::make_unique<SphereCollider>(Eigen::Vector3d::Zero(), 0.5, 0.0));
-    sys.addConstraint(std::make_unique<FloorCollider>(-0.5));
+    sys.addProjection(std::make_unique<SphereCollider>(Eigen::Vector3d::Zero(), 0.5, 0.0));
+    sys.addProjection(std::make_unique<FloorCollider>(-0.5));
     sys.finalize();
     sys.projectState();
     auto stepper = findStepper(letter)->make();
@@ -121,7 +121,7 @@ TEST(Colliders, FloorStopsAFallingParticleAndKeepsItThere) {
   MechanicalSystem sys("ball");
   sys.addParticle(Eigen::Vector3d(0, 1, 0), 1.0, Eigen::Vector3d(0.5, 0, 0));
   sys.addEffect(std::make_unique<Gravity>(sys.masses(), Eigen::Vector3d(0, -9.8, 0)));
-  const auto& floor = sys.addConstraint(std::make_unique<FloorCollider>(-1.0));
+  const auto& floor = sys.addProjection(std::make_unique<FloorCollider>(-1.0));
   sys.finalize();
   auto rk4 = findStepper('r')->make();
   for (int k = 0; k < 3000; ++k) {
@@ -139,7 +139,7 @@ TEST(Colliders, MovingTheSpherePushesParticlesOut) {
   auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
   ASSERT_TRUE(moveSphere(*drape.system, Eigen::Vector3d(0, 0.8, 0)));  // into the cloth
   cloth.projectState();
-  EXPECT_LE(cloth.findConstraint<SphereCollider>()->violation(positions(cloth.state())), 1e-12);
+  EXPECT_LE(cloth.findProjection<SphereCollider>()->violation(positions(cloth.state())), 1e-12);
   Scene plain = findScene("cloth")->make({});
   EXPECT_FALSE(moveSphere(*plain.system, Eigen::Vector3d(1, 0, 0)));
 }

@@ -6,19 +6,20 @@
 
 #include <cmath>
 
-#include "systems/chain_system.h"
-#include "systems/cloth_system.h"
-#include "systems/constrained_systems.h"
-#include "constraints/constraint_type.h"
 #include "a3/mechanical_system.h"
+#include "a3/simulation.h"
+#include "constraints/constraint_type.h"
+#include "constraints/rigid_constraints.h"
 #include "constraints/rigid_projection.h"
-#include "steppers/rk4.h"
 #include "constraints/rod_constraint.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_json.h"
 #include "scene/scene_registry.h"
-#include "a3/simulation.h"
 #include "scene_error.h"
+#include "steppers/rk4.h"
+#include "systems/chain_system.h"
+#include "systems/cloth_system.h"
+#include "systems/constrained_systems.h"
 
 namespace a3 {
 namespace {
@@ -70,7 +71,7 @@ TEST(ConstraintRegistry, EveryTypeReadsPrintsAndAddsOneConstraintToTheSystem) {
     ASSERT_EQ(s.rigidConstraints().list().size(), 1u) << t->name;
     EXPECT_EQ(s.rigidConstraints().list()[0]->name(), t->name);
     // The default drift control projects the start onto the constraint.
-    EXPECT_NE(s.findConstraint<RigidProjection>(), nullptr);
+    EXPECT_NE(s.findProjection<RigidProjection>(), nullptr);
     EXPECT_LT(violation(s), 1e-12) << t->name;
   }
   EXPECT_THROW(constraintTypeOf(typeid(int)), std::logic_error);
@@ -83,7 +84,7 @@ TEST(ConstraintRegistry, ASystemWithoutConstraintsHasNoneAndPrintsNoDrift) {
   EXPECT_EQ(sceneToJson(spec).find("constraints"), std::string::npos);
   Scene scene = buildScene(spec);
   EXPECT_TRUE(mechanical(scene).rigidConstraints().empty());
-  EXPECT_EQ(mechanical(scene).findConstraint<RigidProjection>(), nullptr);
+  EXPECT_EQ(mechanical(scene).findProjection<RigidProjection>(), nullptr);
 }
 
 TEST(ConstraintRegistry, ARodWithoutALengthTakesTheDistanceAtTheStart) {
@@ -118,7 +119,7 @@ TEST(ConstraintRegistry, ListedConstraintsHoldWithTheProjectionAndDriftWithout) 
     spec.drift.project = project;
     Scene scene = buildScene(spec);
     auto& s = mechanical(scene);
-    EXPECT_EQ(s.findConstraint<RigidProjection>() != nullptr, project);
+    EXPECT_EQ(s.findProjection<RigidProjection>() != nullptr, project);
     Simulation sim(std::move(scene.system), std::make_unique<RK4>(), 0.005);
     for (int k = 0; k < 400; ++k) ASSERT_TRUE(sim.step()) << *sim.divergence();
     EXPECT_TRUE(s.state().allFinite());
@@ -143,7 +144,7 @@ TEST(ConstraintRegistry, TheDriftControlReadsPrintsAndReachesTheConstraints) {
   MechanicalSystem& s = mechanical(scene);
   EXPECT_EQ(s.rigidConstraints().stiffness(), 50);
   EXPECT_EQ(s.rigidConstraints().damping(), 10);
-  EXPECT_EQ(s.findConstraint<RigidProjection>(), nullptr);
+  EXPECT_EQ(s.findProjection<RigidProjection>(), nullptr);
 }
 
 TEST(ConstraintRegistry, BadEntriesNameTheFileTheFieldAndWhatWasExpected) {
@@ -222,7 +223,7 @@ TEST(ConstraintRegistry, TheDemonstrationScenesAreTheirMakeFunctions) {
     MechanicalSystem& s = mechanical(scene);
     ASSERT_EQ(s.particleCount(), c.made->particleCount()) << c.scene;
     ASSERT_EQ(s.rigidConstraints().rows(), c.made->rigidConstraints().rows()) << c.scene;
-    ASSERT_NE(s.findConstraint<RigidProjection>(), nullptr);
+    ASSERT_NE(s.findProjection<RigidProjection>(), nullptr);
     RK4 a, b;
     for (int k = 0; k < 50; ++k) {
       a.takeStep(s, spec.stepSize);

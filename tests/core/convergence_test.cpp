@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "systems/simple_system.h"
 #include "a3/stepper_registry.h"
+#include "systems/simple_system.h"
 
 namespace a3 {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <limits>
 
-#include "systems/cloth_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "systems/constrained_systems.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "systems/constrained_systems.h"
 
 namespace a3 {
 namespace {

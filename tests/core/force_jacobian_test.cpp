@@ -10,10 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include "systems/cloth_system.h"
+#include "effect_derivatives.h"
 #include "forces/springs.h"
 #include "forces/viscous_drag.h"
-#include "effect_derivatives.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

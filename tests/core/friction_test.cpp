@@ -6,16 +6,16 @@
 #include <cmath>
 #include <random>
 
-#include "systems/cloth_system.h"
+#include "a3/simulation.h"
+#include "a3/stepper_registry.h"
+#include "forces/gravity.h"
 #include "projections/collision_geometry.h"
 #include "projections/floor_collider.h"
-#include "forces/gravity.h"
+#include "projections/sphere_collider.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
-#include "a3/simulation.h"
-#include "projections/sphere_collider.h"
-#include "a3/stepper_registry.h"
 #include "scene_error.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {
@@ -29,7 +29,7 @@ std::unique_ptr<MechanicalSystem> bead(const Eigen::Vector3d& x, const Eigen::Ve
   auto sys = std::make_unique<MechanicalSystem>("bead");
   sys->addParticle(x, 1.0, v);
   sys->addEffect(std::make_unique<Gravity>(sys->masses(), Eigen::Vector3d(0, -kG, 0)));
-  sys->addConstraint(std::move(collider));
+  sys->addProjection(std::move(collider));
   sys->finalize();
   return sys;
 }
@@ -192,16 +192,16 @@ TEST(Friction, IsAFieldOfBothCollidersInSceneFiles) {
       "t.json");
   Scene scene = buildScene(spec);
   auto& sys = dynamic_cast<MechanicalSystem&>(*scene.system);
-  EXPECT_EQ(sys.findConstraint<SphereCollider>()->friction(), 0.4);
-  EXPECT_EQ(sys.findConstraint<FloorCollider>()->friction(), 0.7);
+  EXPECT_EQ(sys.findProjection<SphereCollider>()->friction(), 0.4);
+  EXPECT_EQ(sys.findProjection<FloorCollider>()->friction(), 0.7);
   EXPECT_EQ(sceneToJson(parseScene(sceneToJson(spec), "p.json")), sceneToJson(spec));
   // Absent: frictionless.
   Scene plain = buildScene(parseScene(
       R"({"system": {"type": "cloth", "n": 4}, "effects": [{"type": "sphere"}, {"type": "floor"}]})",
       "t.json"));
   auto& p = dynamic_cast<MechanicalSystem&>(*plain.system);
-  EXPECT_EQ(p.findConstraint<SphereCollider>()->friction(), 0.0);
-  EXPECT_EQ(p.findConstraint<FloorCollider>()->friction(), 0.0);
+  EXPECT_EQ(p.findProjection<SphereCollider>()->friction(), 0.0);
+  EXPECT_EQ(p.findProjection<FloorCollider>()->friction(), 0.0);
   for (const char* type : {"sphere", "floor"}) {
     const std::string error =
         test::sceneErrorOf(std::string(R"({"system": {"type": "cloth"}, "effects": [{"type": ")") +
@@ -272,7 +272,7 @@ double deepestOfAFallingTriangle(bool keepOut) {
   const std::vector<Eigen::Vector3i> triangles = {{0, 1, 2}};
   sys->setSurface(triangles);
   auto& sphere =
-      sys->addConstraint(std::make_unique<SphereCollider>(Eigen::Vector3d::Zero(), 0.5, 0.03, 0.0));
+      sys->addProjection(std::make_unique<SphereCollider>(Eigen::Vector3d::Zero(), 0.5, 0.03, 0.0));
   sys->finalize();
   if (keepOut) sphere.keepOut(triangles, sys->inverseMasses());
   Simulation sim(std::move(sys), findStepper('r')->make(), 0.01);
@@ -296,7 +296,7 @@ double deepestOfTheCoarseDrape(bool keepOut) {
   o.clothSize = 4;
   Scene drape = findScene("drape")->make(o);
   auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
-  SphereCollider& sphere = *cloth.findConstraint<SphereCollider>();
+  SphereCollider& sphere = *cloth.findProjection<SphereCollider>();
   if (!keepOut) sphere.keepOut({}, {});
   Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
   double worst = std::numeric_limits<double>::infinity();
@@ -322,7 +322,7 @@ TEST(TrianglesAndTheSphere, NoPointOfTheDrapedClothIsInsideTheSphere) {
 #endif
   Scene drape = findScene("drape")->make({});
   auto& cloth = dynamic_cast<MechanicalSystem&>(*drape.system);
-  const SphereCollider& sphere = *cloth.findConstraint<SphereCollider>();
+  const SphereCollider& sphere = *cloth.findProjection<SphereCollider>();
   ASSERT_EQ(sphere.keptOut().size(), cloth.surface().size());
   Simulation sim(std::move(drape.system), findStepper(drape.solver)->make(), drape.stepSize);
   for (int k = 0; k * drape.stepSize < duration; ++k) {

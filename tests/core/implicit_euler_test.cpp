@@ -14,14 +14,15 @@
 #include <utility>
 #include <vector>
 
-#include "systems/cloth_system.h"
 #include "a3/force_jacobian.h"
-#include "systems/pendulum_system.h"
-#include "scene/scene_registry.h"
-#include "systems/simple_system.h"
 #include "a3/stepper_registry.h"
-#include "forces/viscous_drag.h"
 #include "dense_jacobian.h"
+#include "forces/viscous_drag.h"
+#include "parallel/parallel_for.h"
+#include "scene/scene_registry.h"
+#include "systems/cloth_system.h"
+#include "systems/pendulum_system.h"
+#include "systems/simple_system.h"
 #include "thread_limit.h"
 
 namespace a3 {
@@ -325,13 +326,13 @@ TEST(ImplicitEuler, TheSolveGivesTheSameBitsOnAnyThreadCount) {
     for (const Preconditioner pre : {Preconditioner::kBlockJacobi, Preconditioner::kMultigrid}) {
       const auto run = [&](int threads) {
         const ThreadLimit limit(threads);
-        const AlwaysSplit split;
         ClothSystem cloth(params);
         ImplicitEuler stepper;
         stepper.setPreconditioner(pre);
         for (int k = 0; k < 8; ++k) {
+          const std::uint64_t before = splitLoops();
           stepper.takeStep(cloth, 1.0 / 60.0);
-          EXPECT_EQ(stepper.solveThreads(), threads) << "step " << k;
+          EXPECT_EQ(splitLoops() > before, threads > 1) << "step " << k;
         }
         return State(cloth.state());
       };

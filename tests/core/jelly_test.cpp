@@ -7,12 +7,12 @@
 #include <map>
 #include <set>
 
-#include "projections/floor_collider.h"
-#include "systems/jelly_system.h"
-#include "scene/scene_registry.h"
 #include "a3/simulation.h"
-#include "forces/springs.h"
 #include "a3/stepper_registry.h"
+#include "forces/springs.h"
+#include "projections/floor_collider.h"
+#include "scene/scene_registry.h"
+#include "systems/jelly_system.h"
 
 namespace a3 {
 namespace {
@@ -102,7 +102,7 @@ TEST(Jelly, SurfaceNormalsPointOutward) {
 TEST(Jelly, SettlesOnTheFloorWithoutPassingThroughIt) {
   Scene scene = findScene("jelly")->make({});
   auto& jelly = dynamic_cast<MechanicalSystem&>(*scene.system);
-  const auto* floor = jelly.findConstraint<FloorCollider>();
+  const auto* floor = jelly.findProjection<FloorCollider>();
   ASSERT_TRUE(floor);
   Simulation sim(std::move(scene.system), findStepper('r')->make(), scene.stepSize);
   const double h = sim.stepSize();

@@ -15,10 +15,10 @@
 #include <random>
 #include <vector>
 
-#include "systems/cloth_system.h"
+#include "forces/springs.h"
 #include "steppers/implicit_euler.h"
 #include "steppers/rk4.h"
-#include "forces/springs.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 

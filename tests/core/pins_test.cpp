@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "systems/cloth_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

@@ -1,18 +1,20 @@
 // The rigid constraints' force and projection: redundant and conflicting sets, the solvers
 // that step them and the one that refuses, the projection, pins, and bad parameters.
 
+#include "constraints/rigid_constraints.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "systems/constrained_systems.h"
-#include "forces/gravity.h"
-#include "constraints/rigid_projection.h"
-#include "constraints/rod_constraint.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "constraints/rigid_projection.h"
+#include "constraints/rod_constraint.h"
+#include "forces/gravity.h"
+#include "systems/constrained_systems.h"
 
 namespace a3 {
 namespace {
@@ -241,7 +243,7 @@ TEST(RigidProjection, PutsAPerturbedStateBackOnCAndCdotWithoutMovingPins) {
   EXPECT_EQ(pv.col(0), Eigen::Vector3d::Zero());
   const RigidConstraints& rc = s->rigidConstraints();
   EXPECT_LT(rc.rateViolation(px, pv), 1e-12);
-  const auto* projection = s->findConstraint<RigidProjection>();
+  const auto* projection = s->findProjection<RigidProjection>();
   ASSERT_NE(projection, nullptr);
   EXPECT_TRUE(projection->lastProjection().converged);
   EXPECT_LE(projection->lastProjection().newtonIterations, 6);

@@ -7,12 +7,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "systems/cloth_system.h"
 #include "a3/mechanical_system.h"
+#include "a3/stepper_registry.h"
+#include "forces/springs.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
-#include "forces/springs.h"
-#include "a3/stepper_registry.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

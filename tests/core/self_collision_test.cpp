@@ -15,13 +15,13 @@
 #include <utility>
 #include <vector>
 
-#include "systems/cloth_system.h"
+#include "a3/simulation.h"
+#include "a3/stepper_registry.h"
 #include "projections/collision_geometry.h"
+#include "projections/spatial_hash.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
-#include "a3/simulation.h"
-#include "projections/spatial_hash.h"
-#include "a3/stepper_registry.h"
+#include "systems/cloth_system.h"
 #include "thread_limit.h"
 #include "triangle_intersection.h"
 
@@ -215,7 +215,7 @@ TEST(SelfCollision, KeepsLinearMomentumOfAFoldedSheetThrownOntoItself) {
       v.col(k) = Vector3d(0.4, upper ? -3.0 : 3.0, -0.2);
     }
   cloth->setState(X, 0);
-  const SelfCollision& sc = cloth->addConstraint(std::make_unique<SelfCollision>(
+  const SelfCollision& sc = cloth->addProjection(std::make_unique<SelfCollision>(
       cloth->surface(), cloth->inverseMasses(), SelfCollisionParams{}));
   const Vector3d p0 = momentum(*cloth);
   Simulation sim(std::move(cloth), findStepper('r')->make(), 0.005);
@@ -298,7 +298,7 @@ void expectNoSelfIntersection(const std::string& name) {
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
   auto& sys = static_cast<MechanicalSystem&>(sim.system());
   const long steps = std::lround(kHeapSeconds / scene.stepSize);
-  const auto* sc = sys.findConstraint<SelfCollision>();
+  const auto* sc = sys.findProjection<SelfCollision>();
   ASSERT_NE(sc, nullptr);
   double closest = INFINITY;
   for (long k = 1; k <= steps; ++k) {
@@ -472,11 +472,9 @@ TEST(SelfCollision, PinnedParticlesNeverMove) {
 
 /// The heap at 61 x 61 (RK4, h = 0.0025; enough particles for the springs' evaluation to split
 /// over 3 threads), dropped from 0.1 m instead of 2 m so that it buckles onto itself (from about
-/// step 160) within its first 180 steps, with at most `threads` threads, every evaluation split
-/// as far as that allows: the end state.
+/// step 160) within its first 180 steps, on `threads` threads: the end state.
 State heapAfterLanding(int threads) {
   const ThreadLimit limit(threads);
-  const AlwaysSplit split;
   SceneOptions o;
   o.clothSize = 61;
   SceneSpec spec = findScene("heap")->spec(o);
@@ -484,7 +482,7 @@ State heapAfterLanding(int threads) {
   Scene scene = buildScene(spec);
   Simulation sim(std::move(scene.system), findStepper('r')->make(), 0.0025);
   const SelfCollision* sc =
-      static_cast<MechanicalSystem&>(sim.system()).findConstraint<SelfCollision>();
+      static_cast<MechanicalSystem&>(sim.system()).findProjection<SelfCollision>();
   int contacts = 0;
   for (int step = 0; step < 180; ++step) {
     EXPECT_TRUE(sim.step()) << sim.divergence().value_or("");

@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "systems/cloth_system.h"
 #include "forces/springs.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "systems/chain_system.h"
-#include "systems/pendulum_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "systems/chain_system.h"
+#include "systems/pendulum_system.h"
 
 namespace a3 {
 namespace {

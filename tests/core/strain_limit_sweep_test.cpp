@@ -8,10 +8,10 @@
 #include <cmath>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "forces/springs.h"
 #include "a3/stepper_registry.h"
+#include "forces/springs.h"
 #include "projections/strain_limit.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {
@@ -89,7 +89,7 @@ TEST_P(StrainLimitSweep, SameBitsAsTheSweepOverEverySpring) {
   params.strainLimit->exact = false;
   params.strainLimit->chebyshev = GetParam();
   ClothSystem cloth(params);
-  const StrainLimit* limit = cloth.findConstraint<StrainLimit>();
+  const StrainLimit* limit = cloth.findProjection<StrainLimit>();
   ASSERT_NE(limit, nullptr);
   ASSERT_GT(limit->tethers(), 0);
   const Springs& springs = *cloth.find<Springs>();

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "systems/cloth_system.h"
 #include "projections/strain_limit.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {
@@ -31,7 +31,7 @@ TEST(StrainLimitTethers, TieEachParticleToItsNearestPinsAtTheirDistanceThroughTh
     ClothParams p;
     p.n = n;
     ClothSystem cloth(p);
-    const StrainLimit& limit = *cloth.findConstraint<StrainLimit>();
+    const StrainLimit& limit = *cloth.findProjection<StrainLimit>();
     const double r = p.width / (n - 1);
     // expected[i]: the pins (particle indices) particle i is tied to, and g.
     std::vector<std::vector<int>> expected(cloth.particleCount());
@@ -71,7 +71,7 @@ TEST(StrainLimitTethers, BindNothingTheSpringsAllow) {
   ClothParams p;
   p.n = 15;
   ClothSystem cloth(p);
-  const StrainLimit& limit = *cloth.findConstraint<StrainLimit>();
+  const StrainLimit& limit = *cloth.findProjection<StrainLimit>();
   ASSERT_GT(limit.tethers(), 0);
   const double stretch = (1 + limit.params().max) * (1 - 1e-9);
   State s = cloth.state();

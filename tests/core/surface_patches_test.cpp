@@ -13,12 +13,12 @@
 #include <set>
 #include <vector>
 
-#include "systems/cloth_system.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_registry.h"
-#include "projections/self_collision.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "projections/self_collision.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {
@@ -187,7 +187,7 @@ State runWithCulling(const std::string& name, bool cull, double seconds) {
   spec.add(p);
   Scene scene = buildScene(spec);
   Simulation sim(std::move(scene.system), findStepper(scene.solver)->make(), scene.stepSize);
-  const auto* sc = static_cast<MechanicalSystem&>(sim.system()).findConstraint<SelfCollision>();
+  const auto* sc = static_cast<MechanicalSystem&>(sim.system()).findProjection<SelfCollision>();
   long contacts = 0, culled = 0, steps = 0;
   for (long k = 0; k < std::lround(seconds / scene.stepSize); ++k, ++steps) {
     EXPECT_TRUE(sim.step()) << sim.divergence().value_or("");

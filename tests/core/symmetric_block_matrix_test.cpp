@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "systems/cloth_system.h"
 #include "a3/force_jacobian.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

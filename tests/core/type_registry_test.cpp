@@ -3,14 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include "systems/cloth_system.h"
-#include "forces/effect_type.h"
 #include "a3/mechanical_system.h"
+#include "a3/system_type.h"
+#include "forces/effect_type.h"
+#include "forces/wind.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_json.h"
-#include "a3/system_type.h"
-#include "forces/wind.h"
 #include "scene_error.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {
@@ -88,8 +88,8 @@ TEST(EffectRegistry, EveryEffectTypeReadsPrintsAndIsAddedToTheSystem) {
     Scene without = buildScene(bare);
     auto& a = dynamic_cast<MechanicalSystem&>(*with.system);
     auto& b = dynamic_cast<MechanicalSystem&>(*without.system);
-    EXPECT_EQ(a.effects().size() + a.constraints().size(),
-              b.effects().size() + b.constraints().size() + 1)
+    EXPECT_EQ(a.effects().size() + a.projections().size(),
+              b.effects().size() + b.projections().size() + 1)
         << name;
   }
   EXPECT_THROW(effectTypeOf(typeid(int)), std::logic_error);

@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "systems/cloth_system.h"
 #include "a3/mechanical_system.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {

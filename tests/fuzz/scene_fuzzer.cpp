@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <string>
 
+#include "a3/stepper_registry.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_json.h"
-#include "a3/stepper_registry.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "systems/constrained_systems.h"
 #include "snapshot.h"
+#include "systems/constrained_systems.h"
 
 namespace a3 {
 namespace {

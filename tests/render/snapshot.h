@@ -3,12 +3,12 @@
 
 #include <string>
 
-#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 #include "image.h"
 #include "offscreen_context.h"
 #include "renderer.h"
+#include "scene/scene_registry.h"
 #include "view.h"
 
 namespace a3::test {

@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <string>
 
-#include "steppers/implicit_euler.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 #include "hard_cases.h"
+#include "steppers/implicit_euler.h"
 
 namespace a3 {
 namespace {

@@ -7,9 +7,10 @@
 #include <cstdio>
 #include <functional>
 
-#include "systems/constrained_systems.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "constraints/rigid_constraints.h"
+#include "systems/constrained_systems.h"
 
 namespace a3 {
 namespace {

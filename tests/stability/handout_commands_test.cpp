@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "a3/mechanical_system.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_registry.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 
 namespace a3 {
 namespace {

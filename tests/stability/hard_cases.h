@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <memory>
 
-#include "systems/cloth_system.h"
 #include "forces/springs.h"
+#include "systems/cloth_system.h"
 
 namespace a3::testing {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "../core/oscillator.h"
-#include "steppers/implicit_euler.h"
 #include "a3/stepper_registry.h"
+#include "steppers/implicit_euler.h"
 
 namespace a3 {
 namespace {

@@ -12,12 +12,12 @@
 #include <vector>
 
 #include "a3/mechanical_system.h"
-#include "scene/scene_registry.h"
-#include "projections/self_collision.h"
 #include "a3/simulation.h"
-#include "forces/springs.h"
 #include "a3/stepper_registry.h"
+#include "forces/springs.h"
 #include "forces/triangle_stretch_shear.h"
+#include "projections/self_collision.h"
+#include "scene/scene_registry.h"
 
 namespace a3 {
 namespace {

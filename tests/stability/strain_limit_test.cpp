@@ -14,9 +14,9 @@
 #include <memory>
 #include <string>
 
-#include "systems/cloth_system.h"
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "systems/cloth_system.h"
 
 namespace a3 {
 namespace {
@@ -54,7 +54,7 @@ TEST_P(StrainLimitRun, NoSpringBeyondTheLimitAfterAnyStepOfASwing) {
   provot.strainLimit->chebyshev = 0.0;
   Simulation sim(std::make_unique<ClothSystem>(provot), findStepper(solver)->make(), h);
   auto& cloth = static_cast<ClothSystem&>(sim.system());
-  const StrainLimit* limit = cloth.findConstraint<StrainLimit>();
+  const StrainLimit* limit = cloth.findProjection<StrainLimit>();
   ASSERT_NE(limit, nullptr);
   const double max = limit->params().max;
   double worst = 0.0, worstPin = 0.0;

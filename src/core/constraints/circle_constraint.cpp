@@ -6,8 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "constraints/constraint_type.h"
 #include "a3/mechanical_system.h"
+#include "constraints/constraint_type.h"
 
 namespace a3 {
 

@@ -1,5 +1,6 @@
 #include "constraints/drift_control.h"
 
+#include "constraints/rigid_constraints.h"
 #include "constraints/rigid_projection.h"
 
 namespace a3 {
@@ -7,8 +8,8 @@ namespace a3 {
 void controlDrift(MechanicalSystem& system, const DriftControl& drift) {
   system.rigidConstraints().setFeedback(drift.stiffness, drift.damping);
   if (drift.project && !system.rigidConstraints().empty() &&
-      !system.findConstraint<RigidProjection>())
-    system.addConstraint(std::make_unique<RigidProjection>(system));
+      !system.findProjection<RigidProjection>())
+    system.addProjection(std::make_unique<RigidProjection>(system));
 }
 
 }  // namespace a3

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "a3/mechanical_system.h"
+#include "constraints/rigid_constraints.h"
 
 namespace a3 {
 

@@ -34,7 +34,7 @@ struct RigidProjectionStats {
 /// measured from where they will be. Both solves are those of RigidConstraints (conjugate
 /// gradients, no allocation). It reads the system it is made for through the reference it
 /// holds: that system must outlive it (as it does when it owns it, by addConstraint).
-class RigidProjection final : public Constraint {
+class RigidProjection final : public Projection {
  public:
   /// Throws std::invalid_argument unless tolerance > 0 and iterations >= 1.
   explicit RigidProjection(const MechanicalSystem& system, double tolerance = 1e-13,

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "constraints/constraint_type.h"
 #include "a3/mechanical_system.h"
+#include "constraints/constraint_type.h"
 
 namespace a3 {
 

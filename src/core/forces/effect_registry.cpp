@@ -1,10 +1,10 @@
 #include <stdexcept>
 
 #include "forces/effect_type.h"
+#include "forces/wind.h"
 #include "projections/floor_collider.h"
 #include "projections/self_collision.h"
 #include "projections/sphere_collider.h"
-#include "forces/wind.h"
 
 namespace a3 {
 

@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <numeric>
 
-#include "system/divergence.h"
 #include "a3/force_jacobian.h"
 #include "parallel/kernel_clones.h"
 #include "parallel/thread_scratch.h"
+#include "system/divergence.h"
 
 namespace a3 {
 

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "system/divergence.h"
 #include "a3/force_jacobian.h"
+#include "system/divergence.h"
 
 namespace a3 {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "forces/effect_type.h"
 #include "a3/mechanical_system.h"
+#include "forces/effect_type.h"
 
 namespace a3 {
 

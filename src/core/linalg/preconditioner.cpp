@@ -1,4 +1,4 @@
-#include "linalg/preconditioner.h"
+#include "a3/preconditioner.h"
 
 namespace a3 {
 namespace {

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "projections/coulomb_friction.h"
-#include "forces/effect_type.h"
 #include "a3/mechanical_system.h"
+#include "forces/effect_type.h"
+#include "projections/coulomb_friction.h"
 
 namespace a3 {
 
@@ -45,7 +45,7 @@ const EffectType& floorEffectType() {
       },
       [](MechanicalSystem& s, const std::any& a) {
         const auto& p = paramsOf<FloorParams>(a);
-        s.addConstraint(std::make_unique<FloorCollider>(p.height, p.friction));
+        s.addProjection(std::make_unique<FloorCollider>(p.height, p.friction));
       },
   };
   return type;

@@ -15,7 +15,7 @@ struct FloorParams {
 /// (y ← height) and its downward velocity removed (v_y ← max(v_y, 0)); with friction μ > 0,
 /// Coulomb friction then slows its horizontal velocity (a3/coulomb_friction.h), and one that
 /// friction stops goes back to the horizontal position it began the step from.
-class FloorCollider final : public Constraint {
+class FloorCollider final : public Projection {
  public:
   explicit FloorCollider(double height, double friction = 0.0)
       : height_(height), friction_(friction) {}

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "projections/collision_geometry.h"
-#include "forces/effect_type.h"
 #include "a3/mechanical_system.h"
+#include "forces/effect_type.h"
+#include "projections/collision_geometry.h"
 
 namespace a3 {
 
@@ -483,7 +483,7 @@ const EffectType& selfCollisionEffectType() {
                         p.thickness, least);
           throw std::invalid_argument(buf);
         }
-        s.addConstraint(std::make_unique<SelfCollision>(s.surface(), s.inverseMasses(), p));
+        s.addProjection(std::make_unique<SelfCollision>(s.surface(), s.inverseMasses(), p));
       },
   };
   return type;

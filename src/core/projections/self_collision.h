@@ -41,7 +41,7 @@ struct SelfCollisionParams {
 /// (surface_patches.h): only elements of patches that may touch themselves or each other go
 /// into the broad phase, a spatial hash (spatial_hash.h). Both are sized at construction: no
 /// allocation in a step. Projections of one object run one at a time.
-class SelfCollision final : public Constraint {
+class SelfCollision final : public Projection {
  public:
   SelfCollision(const std::vector<Eigen::Vector3i>& triangles, const Eigen::VectorXd& inverseMasses,
                 const SelfCollisionParams& p);

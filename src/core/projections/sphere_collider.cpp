@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "a3/mechanical_system.h"
+#include "forces/effect_type.h"
 #include "projections/collision_geometry.h"
 #include "projections/coulomb_friction.h"
-#include "forces/effect_type.h"
-#include "a3/mechanical_system.h"
 
 namespace a3 {
 
@@ -137,7 +137,7 @@ const EffectType& sphereEffectType() {
       },
       [](MechanicalSystem& s, const std::any& a) {
         const auto& p = paramsOf<SphereParams>(a);
-        auto& sphere = s.addConstraint(
+        auto& sphere = s.addProjection(
             std::make_unique<SphereCollider>(p.center, p.radius, p.thickness, p.friction));
         if (!s.surface().empty()) sphere.keepOut(s.surface(), s.inverseMasses());
       },

@@ -22,7 +22,7 @@ struct SphereParams {
 /// back to where it began the step, projected onto the surface. With a surface (keepOut), the
 /// surface's triangles are then pushed out of r + δ/2 (sphere_collider.cpp), so that no point
 /// of the drawn surface is inside the sphere.
-class SphereCollider final : public Constraint {
+class SphereCollider final : public Projection {
  public:
   SphereCollider(const Eigen::Vector3d& center, double radius, double thickness,
                  double friction = 0.0);

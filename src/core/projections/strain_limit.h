@@ -57,7 +57,7 @@ struct StrainLimitParams {
 /// Provot does, so that a correction is not undone by the velocity that caused it. Projections may
 /// run at once on any threads: the sweeps' and the exact stage's scratch is the calling thread's
 /// own (no allocation once it has grown to the system).
-class StrainLimit final : public Constraint {
+class StrainLimit final : public Projection {
  public:
   /// Limits the structural (and shear) springs of `springs`; inverseMasses as the system's.
   StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseMasses,

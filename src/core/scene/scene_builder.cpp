@@ -2,10 +2,10 @@
 
 #include <string>
 
-#include "constraints/drift_control.h"
 #include "a3/mechanical_system.h"
-#include "projections/sphere_collider.h"
+#include "constraints/drift_control.h"
 #include "forces/wind.h"
+#include "projections/sphere_collider.h"
 
 namespace a3 {
 
@@ -55,7 +55,7 @@ bool toggleWind(ParticleSystem& system, const SceneSpec& spec) {
 
 bool moveSphere(ParticleSystem& system, const Eigen::Vector3d& delta) {
   auto* mech = dynamic_cast<MechanicalSystem*>(&system);
-  SphereCollider* sphere = mech ? mech->findConstraint<SphereCollider>() : nullptr;
+  SphereCollider* sphere = mech ? mech->findProjection<SphereCollider>() : nullptr;
   if (!sphere) return false;
   sphere->setCenter(sphere->center() + delta);
   return true;

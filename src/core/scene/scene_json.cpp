@@ -13,8 +13,8 @@
 #include <sstream>
 #include <vector>
 
-#include "scene/printable.h"
 #include "a3/stepper_registry.h"
+#include "scene/printable.h"
 
 namespace a3 {
 

@@ -2,18 +2,18 @@
 
 #include <algorithm>
 
+#include "constraints/rod_constraint.h"
+#include "forces/wind.h"
+#include "projections/floor_collider.h"
+#include "projections/self_collision.h"
+#include "projections/sphere_collider.h"
+#include "scene/scene_builder.h"
 #include "systems/chain_system.h"
 #include "systems/cloth_system.h"
 #include "systems/constrained_systems.h"
-#include "projections/floor_collider.h"
 #include "systems/jelly_system.h"
 #include "systems/pendulum_system.h"
-#include "constraints/rod_constraint.h"
-#include "scene/scene_builder.h"
-#include "projections/self_collision.h"
 #include "systems/simple_system.h"
-#include "projections/sphere_collider.h"
-#include "forces/wind.h"
 
 namespace a3 {
 

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "scene/camera.h"
 #include "a3/particle_system.h"
+#include "scene/camera.h"
 #include "scene/scene_spec.h"
 
 namespace a3 {

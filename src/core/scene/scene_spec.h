@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "scene/camera.h"
+#include "a3/preconditioner.h"
+#include "a3/system_type.h"
 #include "constraints/constraint_type.h"
 #include "constraints/drift_control.h"
 #include "forces/effect_type.h"
-#include "linalg/preconditioner.h"
-#include "a3/system_type.h"
+#include "scene/camera.h"
 
 namespace a3 {
 

@@ -3,17 +3,15 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "parallel/core_load.h"
-#include "parallel/kernel_clones.h"
 #include "a3/mechanical_system.h"
-#include "a3/parallel.h"
-#include "parallel/helper_threads.h"
+#include "constraints/rigid_constraints.h"
+#include "parallel/kernel_clones.h"
+#include "parallel/parallel_for.h"
 
 namespace a3 {
 
@@ -113,12 +111,12 @@ double sumInOrder(const std::vector<double>& part) {
   return sum;
 }
 
-// Runs phase(kb, ke) on the blocks [kb, ke) of n particles: all of them on the calling thread
-// when threads is 1, else cut into `threads` shares taken by it and the helpers
-// (helper_threads.h; a helper that comes late finds its share done).
+// Runs phase(kb, ke) on the blocks [kb, ke) of n particles, split over the threads
+// (parallel_for.h) when there are enough of them.
 template <class Phase>
-void forBlocks(int n, int threads, Phase& phase) {
-  runShares((n + kSumBlock - 1) / kSumBlock, threads, phase);
+void forBlocks(int n, Phase& phase) {
+  const int blocks = (n + kSumBlock - 1) / kSumBlock;
+  parallelFor(blocks, grainFor(blocks, (kMinParticlesPerBlock + kSumBlock - 1) / kSumBlock), phase);
 }
 }  // namespace
 
@@ -147,24 +145,17 @@ void ImplicitEuler::rebuildPattern(const MechanicalSystem& ms) {
     lastA_[k].setZero(3 * n);
   }
   history_ = 0;  // the first step starts from Δv = 0
-  solveThreads_ = 1;
   seenSystem_ = ms.id();
   seenVersion_ = ms.structureVersion();
   seenParticles_ = n;
 }
 
-int ImplicitEuler::passThreads() const {
-  // The threads the last step's last iteration split over: that split started the helpers,
-  // so these passes never start them (which allocates) in the middle of a run.
-  return solveThreads_ > 1 && coresFreeFor(solveThreads_) ? solveThreads_ : 1;
-}
-
-void ImplicitEuler::multiply(const double* p, double* q, int threads) {
+void ImplicitEuler::multiply(const double* p, double* q) {
   const int n = A_.blockRows();
   auto rows = [&](int kb, int ke) {
     A_.multiply(p, q, blockOf(kb, n).begin, blockOf(ke - 1, n).begin + blockOf(ke - 1, n).count);
   };
-  forBlocks(n, threads, rows);
+  forBlocks(n, rows);
 }
 
 // A's row i: A_ii = M_i - [h ∂F/∂v + h² ∂F/∂x]_ii (the identity if i is pinned) and its inverse,
@@ -195,20 +186,15 @@ void ImplicitEuler::fillRows(int begin, int end, const Eigen::VectorXd& m, doubl
   }
 }
 
-// One iteration is three passes over the blocks, each split over the threads when the
-// iteration splits: q = A p with p·q; Δv and r updated with r·r, and s = B r with r·s (block
-// Jacobi; the multigrid cycle runs on the calling thread, then r·s); p = s + β p.
+// One iteration is three passes over the blocks, each split over the threads: q = A p with p·q; Δv
+// and r updated with r·r, and s = B r with r·s (block Jacobi; the multigrid cycle runs on the
+// calling thread, then r·s); p = s + β p.
 int ImplicitEuler::solve(double target) {
   const int n = A_.blockRows(), m = 3 * n;
   const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m;
   double *dv = dv_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data(), *s = s_.data();
   const double* P = blockInverse_.data();
   const bool multigrid = preconditioner_ == Preconditioner::kMultigrid;
-  // Each iteration splits over `threads` or runs on this thread alone, as the thread choice
-  // says (ThreadRates::choose, judged by the iteration's wall time): within the first
-  // iterations of a step on a busy machine, where a helper may not come when called.
-  const int most = threadsFor(n, kMinParticlesPerThread);
-  int threads = 1;
   double alpha = 0.0, beta = 0.0;
   bool updating = false;  // the second pass also updates Δv and r (not at the start)
   // s = B r and its r·s per block, after (when updating) Δv += α p, r -= α q and r·r.
@@ -245,11 +231,11 @@ int ImplicitEuler::solve(double target) {
   };
   // rr = r·r, rs = r·s with s = B r.
   auto precondition = [&](double& rr) {
-    forBlocks(n, threads, update);
+    forBlocks(n, update);
     rr = sumInOrder(rrPart_);
     if (multigrid) {
       multigrid_.apply(A_, r, s);
-      forBlocks(n, threads, rsAfterCycle);
+      forBlocks(n, rsAfterCycle);
     }
     return sumInOrder(rsPart_);
   };
@@ -258,30 +244,23 @@ int ImplicitEuler::solve(double target) {
   p_ = s_;
   updating = true;
   int it = 0;
-  using Clock = std::chrono::steady_clock;
   while (it < limit && std::sqrt(rr) > target) {
-    const ThreadRates::Choice choice = most > 1 ? rates_.choose(most) : ThreadRates::Choice{};
-    threads = choice.split ? most : 1;
-    const Clock::time_point start = choice.measure ? Clock::now() : Clock::time_point{};
     // q = A p, α = (r·s)/(p·q), dv += α p, r -= α q
-    forBlocks(n, threads, product);
+    forBlocks(n, product);
     const double pq = sumInOrder(pqPart_);
     if (!(pq > 0.0)) break;  // not positive definite along p (or NaN): give up
     alpha = rs / pq;
     // s = B r, β = (r·s)_new / (r·s)_old, p = s + β p
     const double rsNew = precondition(rr);
     beta = rsNew / rs;
-    forBlocks(n, threads, direction);
+    forBlocks(n, direction);
     rs = rsNew;
     ++it;
-    if (choice.measure)
-      rates_.record(choice, std::chrono::duration<double>(Clock::now() - start).count());
   }
-  solveThreads_ = threads;
   return it;
 }
 
-void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h, int threads) {
+void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
   const int n = A_.blockRows(), m = 3 * n;
   // A jump in time (a reset) or a new h starts the history again.
   if (t != historyEnd_ || h != historyStep_) history_ = 0;
@@ -309,7 +288,7 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h, in
   for (int a = 0; a < k; ++a) {
     for (const Pin& pin : ms.pins())
       for (int c = 0; c < 3; ++c) last_[a][c * n + pin.particle] = 0.0;
-    multiply(last_[a].data(), lastA_[a].data(), threads);
+    multiply(last_[a].data(), lastA_[a].data());
   }
   for (int a = 0; a < k; ++a) {
     rhs[a] = dot(last_[a].data(), b_.data(), m);
@@ -327,7 +306,7 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h, in
   // r = b - A dv, from the product rather than from A V c: nearly dependent columns of V (a
   // cloth at rest) make c large and that shortcut inexact. Where round-off has spoilt the
   // guess, it is worse than none: start from Δv = 0 instead.
-  multiply(dv_.data(), r_.data(), threads);
+  multiply(dv_.data(), r_.data());
   r_ = b_ - r_;
   double fromZero = b_.squaredNorm();  // |r|² from Δv = 0: b's without the pins' entries
   for (const Pin& pin : ms.pins())
@@ -403,11 +382,10 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
         moved_.col(j).noalias() += Ak * z_.col(p);
     }
   }
-  const int threads = passThreads();
   auto fill = [&](int kb, int ke) {
     fillRows(blockOf(kb, n).begin, blockOf(ke - 1, n).begin + blockOf(ke - 1, n).count, m, h);
   };
-  forBlocks(n, threads, fill);
+  forBlocks(n, fill);
 
   stats_ = StepStats{};
   // A force so large that |b| overflows would make the target infinite and "converge" at
@@ -427,7 +405,7 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
       multigridBuilt_ = true;
     }
   }
-  warmStart(ms, t, h, threads);
+  warmStart(ms, t, h);
   const double target = std::max(relTol_ * bNorm, absTol_ * m.sum());
   const int iterations = solve(target);
   const double residual = r_.norm();

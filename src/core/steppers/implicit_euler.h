@@ -7,12 +7,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "linalg/aggregation_multigrid.h"
 #include "a3/force_jacobian.h"
-#include "linalg/preconditioner.h"
-#include "linalg/symmetric_block_matrix.h"
-#include "parallel/thread_rates.h"
+#include "a3/preconditioner.h"
 #include "a3/time_stepper.h"
+#include "linalg/aggregation_multigrid.h"
+#include "linalg/symmetric_block_matrix.h"
 
 namespace a3 {
 
@@ -25,8 +24,8 @@ class MechanicalSystem;
 /// triangle of 3×3 blocks) whose pattern is built once per structure of the system
 /// (MechanicalSystem::id and structureVersion) and refilled each step; Δv is found by conjugate
 /// gradients preconditioned with the inverses of the diagonal 3×3 blocks (block Jacobi),
-/// warm-started from the best combination of the last steps' Δv (setWarmStartHistory), its
-/// passes split over threads where that pays (solveThreads); so are the force Jacobians
+/// warm-started from the best combination of the last steps' Δv (setWarmStartHistory). Its
+/// passes split over the threads a3/parallel.h allows; so do the force Jacobians
 /// (MechanicalSystem::forcesAndJacobians), the filling of A and b, and the warm start's
 /// products, with the same bits on any thread count. Pinned particles are eliminated exactly: their
 /// Δv is the one their prescribed trajectory gives, their rows and columns become identity and move
@@ -65,28 +64,23 @@ class ImplicitEuler final : public TimeStepper {
   /// (docs/performance.md compares them).
   using Preconditioner = a3::Preconditioner;
   void setPreconditioner(Preconditioner p) { preconditioner_ = p; }
+  void configure(const StepperOptions& options) override {
+    setPreconditioner(options.preconditioner);
+  }
+  std::string_view preconditionerName() const override { return toString(preconditioner_); }
   Preconditioner preconditioner() const { return preconditioner_; }
   /// The multigrid hierarchy of the last step (empty before one under kMultigrid).
   const AggregationMultigrid& multigrid() const { return multigrid_; }
-  /// Threads the last iteration of the last step's conjugate gradients ran on (1 below 2,400
-  /// particles, or when splitting an iteration was measured not to pay: a3/thread_rates.h).
-  /// The cycle of the multigrid preconditioner runs on the calling thread. Any thread count
-  /// gives the same bits.
-  int solveThreads() const { return solveThreads_; }
 
  private:
   void rebuildPattern(const MechanicalSystem& ms);
-  /// Threads for the passes of a step outside CG's iterations (filling A and b, the warm
-  /// start's products): those the last step's last iteration split over while the cores are
-  /// free, else 1.
-  int passThreads() const;
   /// Rows [begin, end) of A, of its block inverses and of b, the pins eliminated (their share
   /// of b, moved_, already summed).
   void fillRows(int begin, int end, const Eigen::VectorXd& m, double h);
-  /// q = A p, its rows split over `threads`.
-  void multiply(const double* p, double* q, int threads);
+  /// q = A p, its rows split over the threads.
+  void multiply(const double* p, double* q);
   /// dv = the warm start (setWarmStartHistory) and r = b - A dv, the pins' entries prescribed.
-  void warmStart(const MechanicalSystem& ms, double t, double h, int threads);
+  void warmStart(const MechanicalSystem& ms, double t, double h);
   /// Preconditioned CG on A dv = b, starting from dv with residual r; returns the iterations
   /// taken.
   int solve(double target);
@@ -109,11 +103,8 @@ class ImplicitEuler final : public TimeStepper {
   Eigen::VectorXd last_[kHistory], lastA_[kHistory];
   int history_ = 0;
   double historyEnd_ = 0.0, historyStep_ = 0.0;
-  // The solve's sums per block of particles (implicit_euler.cpp), the threads of its last
-  // iteration and whether splitting an iteration pays.
+  // The solve's sums per block of particles (implicit_euler.cpp).
   std::vector<double> pqPart_, rrPart_, rsPart_;
-  int solveThreads_ = 1;
-  ThreadRates rates_;
   Eigen::VectorXd blockInverse_;  // block Jacobi: A_ii⁻¹, entry (a, c) at (3a + c) n + i
   AggregationMultigrid multigrid_;
   bool multigridBuilt_ = false;  // for the current pattern

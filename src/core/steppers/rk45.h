@@ -25,6 +25,7 @@ class RK45 final : public TimeStepper, public ToleranceControl {
     atol_ = atol;
   }
   void setTolerance(double tol) override { setTolerance(tol, tol); }
+  void configure(const StepperOptions& options) override { setTolerance(options.tolerance); }
   double relativeTolerance() const { return rtol_; }
   double absoluteTolerance() const { return atol_; }
 

@@ -1,16 +1,14 @@
 #include "a3/mechanical_system.h"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
-#include <chrono>
 #include <stdexcept>
 
 #include "a3/force_jacobian.h"
-#include "parallel/kernel_clones.h"
-#include "a3/parallel.h"
+#include "constraints/rigid_constraints.h"
 #include "forces/springs.h"
-#include "parallel/helper_threads.h"
+#include "parallel/kernel_clones.h"
+#include "parallel/parallel_for.h"
 
 namespace a3 {
 
@@ -38,7 +36,16 @@ std::uint64_t MechanicalSystem::Id::next() {
 }
 
 MechanicalSystem::MechanicalSystem(std::string name)
-    : name_(std::move(name)), swing_(Eigen::Vector3d::UnitZ(), 0.6, 2.0) {}
+    : name_(std::move(name)),
+      rigid_(std::make_unique<RigidConstraints>()),
+      swing_(Eigen::Vector3d::UnitZ(), 0.6, 2.0) {}
+MechanicalSystem::MechanicalSystem(MechanicalSystem&&) noexcept = default;
+MechanicalSystem& MechanicalSystem::operator=(MechanicalSystem&&) noexcept = default;
+MechanicalSystem::~MechanicalSystem() = default;
+
+void MechanicalSystem::addRigid(std::unique_ptr<BilateralConstraint> constraint) {
+  rigid_->add(std::move(constraint), particleCount());
+}
 
 int MechanicalSystem::addParticle(const Eigen::Vector3d& x, double mass, const Eigen::Vector3d& v) {
   if (!(mass > 0.0)) throw std::invalid_argument("particle mass must be positive");
@@ -81,6 +88,7 @@ void MechanicalSystem::finalize() {
     v.col(i) = v0_[i];
   }
   setInitialState(X, 0.0);
+  startWorkers();  // here rather than in a step: starting a thread allocates
 }
 
 Eigen::Vector3d MechanicalSystem::pinPosition(int k, double t) const {
@@ -101,31 +109,21 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
   const int n = static_cast<int>(x.cols());
   bool allSplit = true;
   for (const auto& effect : effects_) allSplit = allSplit && effect->splitsByParticle();
-  const int threads = threadsFor(n, kMinParticlesPerThread);
-  // Split only while other programs leave the cores free and where it is measured to pay
-  // (ThreadRates::choose): on a busy machine the other cores may not come when called.
-  using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point t) {
-    return std::chrono::duration<double>(t.time_since_epoch()).count();
-  };
-  const Clock::time_point t0 = threads > 1 ? Clock::now() : Clock::time_point{};
-  if (threads > 1) rates_.startEvaluation(seconds(t0));
-  const ThreadRates::Choice choice = threads > 1 ? rates_.choose(threads) : ThreadRates::Choice{};
-  rates_.setRanges(choice.split ? threads : 1);
-  bool scaled = false;
-  if (choice.split) {
-    scaled = dxdt && allSplit;
-    splitOverThreads(x, v, t, f, dxdt, threads, scaled, choice.cold);
-  } else {
-    // One thread: each effect over every particle (Springs gathers the positions right before
-    // its kernel, while they are in the cache); the same bits as any cut into ranges.
-    if (dxdt) std::copy(v.data(), v.data() + 3 * n, dxdt);
-    std::fill(f.data(), f.data() + 3 * n, 0.0);
+  // With every effect splitting, a = M⁻¹F is taken range by range, while the forces are in
+  // the cache.
+  const bool scaleInRanges = dxdt && allSplit;
+  const double* w = inverseMass_.data();
+  // Particles [begin, end): dx/dt = v; F = the effects that split, in list order; a = M⁻¹F.
+  auto range = [&](int begin, int end) {
+    if (dxdt) std::copy(v.data() + 3 * begin, v.data() + 3 * end, dxdt + 3 * begin);
+    std::fill(f.data() + 3 * begin, f.data() + 3 * end, 0.0);
     for (const auto& effect : effects_)
-      if (effect->splitsByParticle()) effect->addForces(x, v, t, f);
-  }
-  // The effects that do not split, on every particle (with J, each with its Jacobians: the
-  // thread choice then times those too, the same work on this thread whether it split or not).
+      if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end);
+    if (scaleInRanges) scaleByInverseMass(f.data(), w, begin, end);
+  };
+  const int grain = grainFor(n, kMinParticlesPerBlock);
+  parallelFor(n, grain, range);
+  // The effects that do not split, on every particle (with J, each with its Jacobians).
   for (const auto& effect : effects_)
     if (!effect->splitsByParticle()) {
       if (J)
@@ -133,73 +131,25 @@ void MechanicalSystem::evaluate(ConstPoints x, ConstPoints v, double t, Points f
       else
         effect->addForces(x, v, t, f);
     }
-  if (dxdt && !scaled) scaleByInverseMass(f.data(), inverseMass_.data(), 0, n);
-  if (choice.measure)
-    rates_.endEvaluation(choice, seconds(t0),
-                         std::chrono::duration<double>(Clock::now() - t0).count());
+  if (dxdt && !scaleInRanges) scaleByInverseMass(f.data(), w, 0, n);
   if (!J) return;
-  // The Jacobians of the effects that split: by rows over the same threads when the forces
-  // split and every such effect has the range form (the combined form only), else here.
-  bool rowsSplit = choice.split && J->form() == JacobianForm::kCombined && J->hasCombination();
+  // The Jacobians of the effects that split: by rows over the threads (J's combined form, when
+  // every such effect has the range form), else on this thread.
+  bool byRows = J->form() == JacobianForm::kCombined && J->hasCombination();
   for (const auto& effect : effects_)
-    rowsSplit = rowsSplit && (!effect->splitsByParticle() || effect->splitsJacobiansByParticle());
-  if (rowsSplit) {
-    splitJacobians(x, v, t, *J, threads);
+    byRows = byRows && (!effect->splitsByParticle() || effect->splitsJacobiansByParticle());
+  if (!byRows) {
+    for (const auto& effect : effects_)
+      if (effect->splitsByParticle()) effect->addJacobians(x, v, t, *J);
     return;
   }
-  for (const auto& effect : effects_)
-    if (effect->splitsByParticle()) effect->addJacobians(x, v, t, *J);
-}
-
-void MechanicalSystem::splitJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J,
-                                      int threads) const {
-  const int n = static_cast<int>(x.cols());
-  // Equal shares of the rows, each effect in list order on each: every block gets its terms
-  // in the order one thread gives them.
+  // Each block of rows takes every effect in list order: a block gets its terms in the order
+  // one thread gives them.
   auto rows = [&](int begin, int end) {
     for (const auto& effect : effects_)
-      if (effect->splitsByParticle()) effect->addRangeJacobians(x, v, t, J, begin, end);
+      if (effect->splitsByParticle()) effect->addRangeJacobians(x, v, t, *J, begin, end);
   };
-  runShares(n, threads, rows);
-}
-
-void MechanicalSystem::splitOverThreads(ConstPoints x, ConstPoints v, double t, Points f,
-                                        double* dxdt, int threads, bool scale, bool cold) const {
-  const int n = static_cast<int>(x.cols());
-  const double* w = inverseMass_.data();
-  using Clock = std::chrono::steady_clock;
-  // One thread's particles [begin, end), each phase on the same ones (they stay in its cache):
-  // dx/dt = v; F = the effects that split, in list order; a = M⁻¹F if `scale`. No thread waits
-  // for another until the end. Returns the seconds it worked.
-  auto range = [&](int begin, int end) {
-    const Clock::time_point t0 = Clock::now();
-    if (dxdt) std::copy(v.data() + 3 * begin, v.data() + 3 * end, dxdt + 3 * begin);
-    std::fill(f.data() + 3 * begin, f.data() + 3 * end, 0.0);
-    for (const auto& effect : effects_)
-      if (effect->splitsByParticle()) effect->addRangeForces(x, v, t, f, begin, end);
-    if (scale) scaleByInverseMass(f.data(), w, begin, end);
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  // Range k gets particles in proportion to its thread's rate (ThreadRates). The cuts are
-  // fixed before the threads start, in this evaluation's own array.
-  std::array<int, kMaxThreads + 1> cut;
-  rates_.cut(n, threads, cut.data());
-  // The calling thread and the helpers take the ranges in turn (helper_threads.h): a helper
-  // that comes late finds them done. If another evaluation holds the helpers, this thread
-  // evaluates every range itself (the same bits).
-  struct Job {
-    const decltype(range)& evaluate;
-    const int* cut;
-    int threads;
-    ThreadRates& rates;
-    static void run(void* context, int k) {
-      const Job& job = *static_cast<const Job*>(context);
-      const double seconds = job.evaluate(job.cut[k], job.cut[k + 1]);
-      job.rates.record(k, job.threads, job.cut[k + 1] - job.cut[k], seconds);
-    }
-  } job{range, cut.data(), threads, rates_};
-  if (!runOnHelpers(threads, threads, &Job::run, &job, cold))
-    for (int k = 0; k < threads; ++k) range(cut[k], cut[k + 1]);
+  parallelFor(n, grain, rows);
 }
 
 void MechanicalSystem::addForceJacobians(ConstPoints x, ConstPoints v, double t,
@@ -225,7 +175,7 @@ void MechanicalSystem::evalF(const State& X, double t, State& dXdt) const {
   }
   // dv/dt += M⁻¹ Jᵀ λ, the force that holds the rigid constraints, last: it cancels what the
   // accelerations above would do to C.
-  if (!rigid_.empty()) rigid_.addForces(x, v, inverseMass_, dv);
+  if (!rigid_->empty()) rigid_->addForces(x, v, inverseMass_, dv);
 }
 
 void MechanicalSystem::project(State& X, const State& start, double t, double h) const {
@@ -243,7 +193,7 @@ void MechanicalSystem::project(State& X, const State& start, double t, double h)
     }
   };
   placePins();
-  for (const auto& c : constraints_) c->project(x, v, x0, t, h);
+  for (const auto& c : projections_) c->project(x, v, x0, t, h);
   placePins();
 }
 
@@ -252,7 +202,7 @@ std::optional<std::string> MechanicalSystem::findDivergence(const State& X) cons
   const ConstPoints x = positions(X);
   for (const auto& effect : effects_)
     if (auto why = effect->findDivergence(x)) return why;
-  if (!rigid_.empty()) return rigid_.findDivergence(x, inverseMass_);
+  if (!rigid_->empty()) return rigid_->findDivergence(x, inverseMass_);
   return std::nullopt;
 }
 
@@ -281,8 +231,8 @@ void MechanicalSystem::geometry(const State& X, Geometry& out) const {
   out.spheres.clear();
   out.floorHeight.reset();
   out.guides.clear();
-  for (const auto& c : constraints_) c->describe(out);
-  rigid_.draw(positions(X), out);
+  for (const auto& c : projections_) c->describe(out);
+  rigid_->draw(positions(X), out);
   out.triangles = triangles_;
   if (triangles_.empty())
     out.normals.resize(3, 0);
@@ -292,7 +242,7 @@ void MechanicalSystem::geometry(const State& X, Geometry& out) const {
 
 void MechanicalSystem::reset() {
   swing_.clear();
-  rigid_.restart();
+  rigid_->restart();
   ParticleSystem::reset();
 }
 

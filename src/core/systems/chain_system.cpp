@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
+#include "a3/system_type.h"
 #include "forces/gravity.h"
 #include "forces/springs.h"
-#include "a3/system_type.h"
 #include "forces/viscous_drag.h"
 
 namespace a3 {

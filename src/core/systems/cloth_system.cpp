@@ -5,9 +5,9 @@
 #include <string>
 #include <utility>
 
+#include "a3/system_type.h"
 #include "forces/gravity.h"
 #include "forces/springs.h"
-#include "a3/system_type.h"
 #include "forces/triangle_bend.h"
 #include "forces/triangle_stretch_shear.h"
 #include "forces/viscous_drag.h"
@@ -106,7 +106,7 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
   if (springs->size() > 0) {
     const Springs& added = addEffect(std::move(springs));
     if (p.strainLimit)
-      addConstraint(std::make_unique<StrainLimit>(added, inverseMasses(), *p.strainLimit));
+      addProjection(std::make_unique<StrainLimit>(added, inverseMasses(), *p.strainLimit));
   }
 
   // Two triangles per cell, split along the (i, j)–(i+1, j+1) diagonal.
@@ -129,7 +129,7 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
                                     std::to_string(value) + ", expected a finite number >= 0");
     // The rest (u, v) of particle (i, j) is (j, i) × spacing: the grid as it was woven (not
     // scaled by restLengthScale, which belongs to the springs).
-    Eigen::Matrix2Xd uv(2, n * n);
+    Eigen::Matrix2Xd uv = Eigen::Matrix2Xd::Zero(2, particleCount());
     Eigen::Matrix3Xd rest(3, n * n);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
@@ -207,6 +207,15 @@ const SystemType& clothSystemType() {
       false,
   };
   return type;
+}
+
+Eigen::Matrix2Xd ClothSystem::surfaceCoordinates() const {
+  const int n = params_.n;
+  if (n < 2) return Eigen::Matrix2Xd(2, 0);
+  Eigen::Matrix2Xd uv = Eigen::Matrix2Xd::Zero(2, particleCount());
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) uv.col(indexOf(i, j)) << double(j) / (n - 1), double(i) / (n - 1);
+  return uv;
 }
 
 }  // namespace a3

@@ -101,6 +101,8 @@ class ClothSystem final : public MechanicalSystem {
   /// Particle index of grid row i, column j.
   int indexOf(int i, int j) const { return i * params_.n + j; }
   int n() const { return params_.n; }
+  /// The grid's (column, row) / (n - 1) of each particle.
+  Eigen::Matrix2Xd surfaceCoordinates() const override;
   const ClothParams& params() const { return params_; }
 
  private:

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "constraints/circle_constraint.h"
-#include "forces/gravity.h"
-#include "constraints/rod_constraint.h"
 #include "a3/system_type.h"
+#include "constraints/circle_constraint.h"
+#include "constraints/rod_constraint.h"
+#include "forces/gravity.h"
 #include "forces/viscous_drag.h"
 
 namespace a3 {

@@ -5,8 +5,8 @@
 
 #include <memory>
 
-#include "constraints/drift_control.h"
 #include "a3/mechanical_system.h"
+#include "constraints/drift_control.h"
 
 namespace a3 {
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "a3/system_type.h"
 #include "forces/gravity.h"
 #include "forces/springs.h"
-#include "a3/system_type.h"
 #include "forces/viscous_drag.h"
 #include "systems/lattice_springs_effect.h"
 

@@ -1,8 +1,8 @@
 #include "systems/pendulum_system.h"
 
+#include "a3/system_type.h"
 #include "forces/gravity.h"
 #include "forces/springs.h"
-#include "a3/system_type.h"
 #include "forces/viscous_drag.h"
 
 namespace a3 {

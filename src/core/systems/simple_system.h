@@ -24,6 +24,9 @@ class SimpleSystem final : public ParticleSystem {
   void geometry(const State& X, Geometry& out) const override;
   /// The exact solution at time t.
   Eigen::Vector3d exact(double t) const;
+  std::optional<Eigen::Matrix3Xd> exactPositions(double t) const override {
+    return Eigen::Matrix3Xd(exact(t));
+  }
 
  private:
   Eigen::Vector3d start_;

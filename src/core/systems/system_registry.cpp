@@ -1,10 +1,10 @@
+#include "a3/system_type.h"
 #include "systems/chain_system.h"
 #include "systems/cloth_system.h"
 #include "systems/constrained_systems.h"
 #include "systems/jelly_system.h"
 #include "systems/pendulum_system.h"
 #include "systems/simple_system.h"
-#include "a3/system_type.h"
 
 namespace a3 {
 

@@ -9,7 +9,7 @@
 namespace a3 {
 
 /// kBlockJacobi: the inverses of the matrix's diagonal 3×3 blocks, cheap per iteration, the
-/// default. kMultigrid: one V-cycle of aggregation multigrid (a3/aggregation_multigrid.h), a
+/// default. kMultigrid: one V-cycle of aggregation multigrid (linalg/aggregation_multigrid.h), a
 /// few products with the matrix per iteration but far fewer iterations on a stiff or fine cloth.
 enum class Preconditioner { kBlockJacobi, kMultigrid };
 

@@ -6,8 +6,9 @@
 #include <memory>
 #include <random>
 
-#include "systems/cloth_system.h"
 #include "forces/wind.h"
+#include "parallel/parallel_for.h"
+#include "systems/cloth_system.h"
 #include "thread_limit.h"
 
 namespace a3 {
@@ -43,29 +44,27 @@ struct Fixture {
   State X;
 };
 
-// The 128 × 128 cloth has 16,384 particles, enough for 13 threads: a limit of 2 cuts it into 2
-// ranges, a limit of 3 into 3 uneven ones (5461, 5461 and 5462 particles, cut inside rows of 128).
-// The first evaluation after a change of limit cuts in equal shares, the later ones where the
-// threads' measured speeds put the cuts; every one gives the serial bits.
+// The 128 × 128 cloth has 16,384 particles: on 2 threads its evaluation is cut into 8 blocks of
+// 2,048, on 3 into 12 blocks of 1,366 (the last shorter, cut inside rows of 128), which the
+// threads claim as they come; every evaluation gives the serial bits, and every one splits.
 TEST(ThreadedEvalF, SameBitsForOneTwoAndThreeThreads) {
-  const AlwaysSplit split;
   for (bool wind : {false, true}) {
     const Fixture fx(wind);
+    const std::uint64_t before = splitLoops();
     const State one = fx.evalF(1);
-    ASSERT_EQ(fx.cloth.lastRangeCount(), 1) << "wind " << wind;
     const Eigen::Matrix3Xd f = fx.forces(1);
+    ASSERT_EQ(splitLoops(), before) << "one thread never splits; wind " << wind;
     for (int threads : {2, 3})
       for (int k = 0; k < 4; ++k) {
+        const std::uint64_t start = splitLoops();
         EXPECT_TRUE(one == fx.evalF(threads)) << threads << " threads, wind " << wind;
-        ASSERT_EQ(fx.cloth.lastRangeCount(), threads) << "wind " << wind;
         EXPECT_TRUE(f == fx.forces(threads)) << threads << " threads, wind " << wind;
-        ASSERT_EQ(fx.cloth.lastRangeCount(), threads) << "wind " << wind;
+        ASSERT_EQ(splitLoops(), start + 2) << threads << " threads, wind " << wind;
       }
   }
 }
 
 TEST(ThreadedEvalF, ForcesAreTheSumOfTheEffects) {
-  const AlwaysSplit split;
   for (bool wind : {false, true}) {
     const Fixture fx(wind);
     const ConstPoints x = positions(fx.X), v = velocities(fx.X);
@@ -84,26 +83,6 @@ TEST(ThreadedEvalF, ForcesAreTheSumOfTheEffects) {
       EXPECT_TRUE(dx.col(i) == v.col(i)) << "particle " << i;
       EXPECT_TRUE(dv.col(i) == f.col(i) * w[i]) << "particle " << i;
     }
-  }
-}
-
-// By default an evaluation splits only when splitting is measured to pay, and otherwise runs on
-// the calling thread (ThreadRates::choose): the first evaluations try both kinds, later ones
-// sample the other kind now and then. Whichever ran, the serial bits.
-TEST(ThreadedEvalF, SameBitsWhetherTheChoiceSplitsOrNot) {
-  const IgnoreLoad quiet;
-  for (bool wind : {false, true}) {
-    const Fixture fx(wind);
-    const State one = fx.evalF(1);
-    const Eigen::Matrix3Xd f = fx.forces(1);
-    bool seen[2] = {false, false};
-    for (int k = 0; k < 80; ++k) {
-      EXPECT_TRUE(one == fx.evalF(2)) << "evaluation " << k << ", wind " << wind;
-      seen[fx.cloth.lastRangeCount() == 2] = true;
-      EXPECT_TRUE(f == fx.forces(2)) << "evaluation " << k << ", wind " << wind;
-      seen[fx.cloth.lastRangeCount() == 2] = true;
-    }
-    EXPECT_TRUE(seen[0] && seen[1]) << "serial and split evaluations, wind " << wind;
   }
 }
 
