@@ -44,9 +44,9 @@ struct Fixture {
   State X;
 };
 
-// The 128 × 128 cloth has 16,384 particles: on 2 threads its evaluation is cut into 8 blocks of
-// 2,048, on 3 into 12 blocks of 1,366 (the last shorter, cut inside rows of 128), which the
-// threads claim as they come; every evaluation gives the serial bits, and every one splits.
+// The 128 × 128 cloth has 16,384 particles: on 2 threads its evaluation is cut into 2 blocks of
+// 8,192, on 3 into blocks of 5,462 (the last shorter, cut inside rows of 128), which the threads
+// claim as they come; every evaluation gives the serial bits, and every one splits.
 TEST(ThreadedEvalF, SameBitsForOneTwoAndThreeThreads) {
   for (bool wind : {false, true}) {
     const Fixture fx(wind);

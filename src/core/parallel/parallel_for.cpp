@@ -8,6 +8,10 @@
 #include <thread>
 #include <vector>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace a3 {
 
 namespace {
@@ -19,7 +23,9 @@ int initialThreads() {
   if (!env) return 1;
   char* end = nullptr;
   const long n = std::strtol(env, &end, 10);
-  return end != env && *end == '\0' && n >= 1 ? clampThreads(static_cast<int>(std::min<long>(n, kMaxThreads))) : 1;
+  return end != env && *end == '\0' && n >= 1
+             ? clampThreads(static_cast<int>(std::min<long>(n, kMaxThreads)))
+             : 1;
 }
 
 // Relaxed: the count orders nothing else; it only has to be read whole while another thread
@@ -27,6 +33,13 @@ int initialThreads() {
 std::atomic<int>& limit() {
   static std::atomic<int> n{initialThreads()};
   return n;
+}
+
+// A spinning thread's pause: it lets the core's other hardware thread run and saves power.
+void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
 }
 
 std::atomic<std::uint64_t> gSplitLoops{0};
@@ -68,15 +81,22 @@ class Workers {
       wake_.notify_all();
     }
     claim(generation_);
-    // Wait for the blocks a worker took.
-    for (int spin = 0; done_.load(std::memory_order_acquire) < blocks; ++spin)
-      if (spin > kSpins) std::this_thread::yield();
+    // Wait for the blocks a worker took; yield the core after a while (the worker may have been
+    // preempted on this very core).
+    for (int spin = 0; done_.load(std::memory_order_acquire) < blocks; ++spin) {
+      relax();
+      if (spin > kCallerSpins) std::this_thread::yield();
+    }
     busy_.store(false, std::memory_order_release);
     return true;
   }
 
  private:
-  static constexpr int kSpins = 20000;
+  // How long an idle worker watches for the next job before it sleeps (some hundred
+  // microseconds: the gap between a step's evaluations, and between steps, is shorter), and how
+  // long the caller spins on a block a worker runs before it yields its core.
+  static constexpr int kSpins = 1 << 14;
+  static constexpr int kCallerSpins = 1 << 10;
 
   static unsigned generationOf(std::uint64_t job) { return unsigned(job >> 32); }
 
@@ -103,13 +123,14 @@ class Workers {
     for (;;) {
       std::uint64_t job = job_.load(std::memory_order_acquire);
       for (int spin = 0; generationOf(job) == seen && spin < kSpins; ++spin) {
-        std::this_thread::yield();
+        relax();
         job = job_.load(std::memory_order_acquire);
       }
       if (generationOf(job) == seen) {
         std::unique_lock<std::mutex> lock(sleepLock_);
         sleeping_.fetch_add(1, std::memory_order_seq_cst);
-        wake_.wait(lock, [&] { return generationOf(job_.load(std::memory_order_seq_cst)) != seen; });
+        wake_.wait(lock,
+                   [&] { return generationOf(job_.load(std::memory_order_seq_cst)) != seen; });
         sleeping_.fetch_sub(1, std::memory_order_relaxed);
         job = job_.load(std::memory_order_acquire);
       }
@@ -153,9 +174,8 @@ std::uint64_t splitLoops() { return gSplitLoops.load(std::memory_order_relaxed);
 std::uint64_t workerBlocks() { return gWorkerBlocks.load(std::memory_order_relaxed); }
 
 int grainFor(int count, int least) {
-  const long perBlock = (long(count) + long(kBlocksPerThread) * threadCount() - 1) /
-                        (long(kBlocksPerThread) * threadCount());
-  return static_cast<int>(std::max<long>({perBlock, least, 1}));
+  const long perThread = (long(count) + threadCount() - 1) / threadCount();
+  return static_cast<int>(std::max<long>({perThread, least, 1}));
 }
 
 namespace detail {

@@ -22,10 +22,12 @@ std::uint64_t splitLoops();
 /// until the workers have taken some. Safe from any thread.
 std::uint64_t workerBlocks();
 
-/// A block size for `count` items: about kBlocksPerThread blocks a thread, none smaller than
-/// `least` items (below about 2 * least items the loop stays on the calling thread).
+/// A block size for `count` items: one block a thread, none smaller than `least` items (below
+/// 2 * least items the loop stays on the calling thread). Smaller blocks would balance a busy
+/// machine better, but each block of the springs re-reads the positions within reach of it and
+/// each block of Jacobian rows scans every spring: two or four blocks a thread were measured
+/// slower on a quiet machine.
 int grainFor(int count, int least);
-constexpr int kBlocksPerThread = 4;
 /// Particles a block of a system's evaluation or of implicit Euler's solve holds at least:
 /// waking a worker costs about as much as a thousand particles' forces.
 constexpr int kMinParticlesPerBlock = 1200;
