@@ -24,102 +24,56 @@ constexpr int kChunk = 512;
 // summed.
 constexpr int kBand = 8192;
 
+// The four forms of the spring kernel: with or without a damper, with parameters per spring or
+// one set for a whole run (the cloth's runs all share theirs: two or three loads fewer per
+// spring, the same arithmetic, the same bits).
+enum class SpringForm { kEach, kShared, kDampedEach, kDampedShared };
+
 // g_q = F_a = -k_q (|d| - r_q) d/|d| = -k_q (1 - r_q/|d|) d with d = x_a - x_b, for the `count`
-// springs of one run (a = a0 + q, b = b0 + q); r/|d| is taken as 0 when |d| <= kTinyLength
-// (computed for every lane, then selected, so that the loop vectorizes).
+// springs of one run (a = a0 + q, b = b0 + q); damped, g_q -= c_q ((w·d)/|d|²) d with
+// w = v_a - v_b, i.e. F = -c ((v_a - v_b)·u) u with u = d/|d|. r/|d| (and the damping) is taken
+// as 0 when |d| <= kTinyLength, computed for every lane, then selected, so that the loop
+// vectorizes. Shared parameters are rest[0], k[0] and damping[0]; the velocities are read only
+// by the damped forms.
+template <SpringForm kForm>
 A3_KERNEL_BODY void springSegmentBody(const double* __restrict ax, const double* __restrict ay,
                                       const double* __restrict az, const double* __restrict bx,
                                       const double* __restrict by, const double* __restrict bz,
+                                      const double* __restrict avx, const double* __restrict avy,
+                                      const double* __restrict avz, const double* __restrict bvx,
+                                      const double* __restrict bvy, const double* __restrict bvz,
                                       const double* __restrict rest, const double* __restrict k,
-                                      double* __restrict gx, double* __restrict gy,
-                                      double* __restrict gz, int count) {
+                                      const double* __restrict damping, double* __restrict gx,
+                                      double* __restrict gy, double* __restrict gz, int count) {
+  constexpr bool kDamped = kForm == SpringForm::kDampedEach || kForm == SpringForm::kDampedShared;
+  constexpr bool kShared = kForm == SpringForm::kShared || kForm == SpringForm::kDampedShared;
   for (int q = 0; q < count; ++q) {
+    const int p = kShared ? 0 : q;
     const double dx = ax[q] - bx[q];
     const double dy = ay[q] - by[q];
     const double dz = az[q] - bz[q];
     const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double ratio = rest[q] / std::max(len, kTinyLength);
-    const double restOverLen = len > kTinyLength ? ratio : 0.0;
-    const double c = -k[q] * (1.0 - restOverLen);
+    double c;
+    if constexpr (kDamped) {
+      const double wd = (avx[q] - bvx[q]) * dx + (avy[q] - bvy[q]) * dy + (avz[q] - bvz[q]) * dz;
+      const double inv = 1.0 / std::max(len, kTinyLength);
+      const double restOverLen = len > kTinyLength ? rest[p] * inv : 0.0;
+      const double inv2 = len > kTinyLength ? inv * inv : 0.0;
+      c = -k[p] * (1.0 - restOverLen) - damping[p] * wd * inv2;
+    } else {
+      const double ratio = rest[p] / std::max(len, kTinyLength);
+      const double restOverLen = len > kTinyLength ? ratio : 0.0;
+      c = -k[p] * (1.0 - restOverLen);
+    }
     gx[q] = c * dx;
     gy[q] = c * dy;
     gz[q] = c * dz;
   }
 }
-A3_KERNEL_CLONES(springSegment, springSegmentBody)
-
-// The same for a run whose springs share one rest length r and stiffness k (the cloth's runs
-// all do): two loads fewer per spring, the same arithmetic, the same bits.
-A3_KERNEL_BODY void uniformSpringSegmentBody(
-    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
-    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
-    double rest, double k, double* __restrict gx, double* __restrict gy, double* __restrict gz,
-    int count) {
-  for (int q = 0; q < count; ++q) {
-    const double dx = ax[q] - bx[q];
-    const double dy = ay[q] - by[q];
-    const double dz = az[q] - bz[q];
-    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double ratio = rest / std::max(len, kTinyLength);
-    const double restOverLen = len > kTinyLength ? ratio : 0.0;
-    const double c = -k * (1.0 - restOverLen);
-    gx[q] = c * dx;
-    gy[q] = c * dy;
-    gz[q] = c * dz;
-  }
-}
-A3_KERNEL_CLONES(uniformSpringSegment, uniformSpringSegmentBody)
-
-// With a damper along the spring: g_q = -k_q (1 - r_q/|d|) d - c_q ((w·d)/|d|²) d, where
-// w = v_a - v_b, i.e. F = -c ((v_a - v_b)·u) u with u = d/|d| (no damping when |d| <= kTinyLength).
-A3_KERNEL_BODY void dampedSpringSegmentBody(
-    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
-    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
-    const double* __restrict avx, const double* __restrict avy, const double* __restrict avz,
-    const double* __restrict bvx, const double* __restrict bvy, const double* __restrict bvz,
-    const double* __restrict rest, const double* __restrict k, const double* __restrict damping,
-    double* __restrict gx, double* __restrict gy, double* __restrict gz, int count) {
-  for (int q = 0; q < count; ++q) {
-    const double dx = ax[q] - bx[q];
-    const double dy = ay[q] - by[q];
-    const double dz = az[q] - bz[q];
-    const double wd = (avx[q] - bvx[q]) * dx + (avy[q] - bvy[q]) * dy + (avz[q] - bvz[q]) * dz;
-    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double inv = 1.0 / std::max(len, kTinyLength);
-    const double restOverLen = len > kTinyLength ? rest[q] * inv : 0.0;
-    const double inv2 = len > kTinyLength ? inv * inv : 0.0;
-    const double c = -k[q] * (1.0 - restOverLen) - damping[q] * wd * inv2;
-    gx[q] = c * dx;
-    gy[q] = c * dy;
-    gz[q] = c * dz;
-  }
-}
-A3_KERNEL_CLONES(dampedSpringSegment, dampedSpringSegmentBody)
-
-// The damped force for a run that shares one r, k and c.
-A3_KERNEL_BODY void uniformDampedSpringSegmentBody(
-    const double* __restrict ax, const double* __restrict ay, const double* __restrict az,
-    const double* __restrict bx, const double* __restrict by, const double* __restrict bz,
-    const double* __restrict avx, const double* __restrict avy, const double* __restrict avz,
-    const double* __restrict bvx, const double* __restrict bvy, const double* __restrict bvz,
-    double rest, double k, double damping, double* __restrict gx, double* __restrict gy,
-    double* __restrict gz, int count) {
-  for (int q = 0; q < count; ++q) {
-    const double dx = ax[q] - bx[q];
-    const double dy = ay[q] - by[q];
-    const double dz = az[q] - bz[q];
-    const double wd = (avx[q] - bvx[q]) * dx + (avy[q] - bvy[q]) * dy + (avz[q] - bvz[q]) * dz;
-    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double inv = 1.0 / std::max(len, kTinyLength);
-    const double restOverLen = len > kTinyLength ? rest * inv : 0.0;
-    const double inv2 = len > kTinyLength ? inv * inv : 0.0;
-    const double c = -k * (1.0 - restOverLen) - damping * wd * inv2;
-    gx[q] = c * dx;
-    gy[q] = c * dy;
-    gz[q] = c * dz;
-  }
-}
-A3_KERNEL_CLONES(uniformDampedSpringSegment, uniformDampedSpringSegmentBody)
+A3_KERNEL_CLONES(springsEach, springSegmentBody<SpringForm::kEach>)
+A3_KERNEL_CLONES(springsShared, springSegmentBody<SpringForm::kShared>)
+A3_KERNEL_CLONES(dampedSpringsEach, springSegmentBody<SpringForm::kDampedEach>)
+A3_KERNEL_CLONES(dampedSpringsShared, springSegmentBody<SpringForm::kDampedShared>)
 
 // f_q += sign g_q for q in [0, count): sign = +1 on the a-ends of a run, -1 on the b-ends.
 template <bool kAdd>
@@ -204,25 +158,24 @@ struct Work {
   // g of plan springs [s, s + count) of run `run`, into (gx, gy, gz)[0, count).
   void forces(const SpringRun& run, int s, int count, double* ox, double* oy, double* oz) const {
     const int a = run.first + (s - run.spring) - xBegin, b = a + run.offset;
-    if (damping && run.uniform) {
-      uniformDampedSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, svx + a, svy + a,
-                                 svz + a, svx + b, svy + b, svz + b, rest[run.spring],
-                                 k[run.spring], damping[run.spring], ox, oy, oz, count);
-      return;
-    }
-    if (damping) {
-      dampedSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, svx + a, svy + a, svz + a,
-                          svx + b, svy + b, svz + b, rest + s, k + s, damping + s, ox, oy, oz,
-                          count);
-      return;
-    }
-    if (run.uniform) {
-      uniformSpringSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, rest[run.spring],
-                           k[run.spring], ox, oy, oz, count);
-      return;
-    }
-    springSegment(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, rest + s, k + s, ox, oy, oz,
-                  count);
+    const int p = run.uniform ? run.spring : s;  // the run's shared parameters, or their own
+    const bool damped = damping != nullptr;
+    const double* none = nullptr;
+    const double *avx = damped ? svx + a : none, *avy = damped ? svy + a : none;
+    const double *avz = damped ? svz + a : none, *bvx = damped ? svx + b : none;
+    const double *bvy = damped ? svy + b : none, *bvz = damped ? svz + b : none;
+    auto call = [&](auto kernel) {
+      kernel(sx + a, sy + a, sz + a, sx + b, sy + b, sz + b, avx, avy, avz, bvx, bvy, bvz, rest + p,
+             k + p, damped ? damping + p : none, ox, oy, oz, count);
+    };
+    if (damped && run.uniform)
+      call([](auto... x) { dampedSpringsShared(x...); });
+    else if (damped)
+      call([](auto... x) { dampedSpringsEach(x...); });
+    else if (run.uniform)
+      call([](auto... x) { springsShared(x...); });
+    else
+      call([](auto... x) { springsEach(x...); });
   }
   // Sums the chunk [s, s + count) of run `run` (forces at ox, oy, oz) onto the particles in
   // [p0, p1): +g on a-ends, then -g on b-ends (the other way round if run.bEndsFirst). A
