@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "linalg/conjugate_gradients.h"
+
 namespace a3 {
 
 namespace {
@@ -121,33 +123,33 @@ RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::V
   } else {
     fromZero();
   }
-  // z = P⁻¹ r, p = z, ρ = r·z
+  // z = P⁻¹ r, p = z
   for (int k = 0; k < m; ++k) z_[k] = inverse_[k] * r_[k];
   p_ = z_;
-  double rho = dot(r_.data(), z_.data(), m);
   const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m + 20;
-  int it = 0;
-  while (it < limit && std::sqrt(rr) > stats.target) {
-    // q = A p, α = ρ / (p·q), y += α p, r -= α q
-    multiply(w, p_.data(), q_.data());
-    const double pq = dot(p_.data(), q_.data(), m);
-    if (!(pq > 0.0)) break;  // no curvature along p (round-off on a singular set) or NaN
-    const double alpha = rho / pq;
-    rr = 0.0;
-    for (int k = 0; k < m; ++k) {
-      y[k] += alpha * p_[k];
-      r_[k] -= alpha * q_[k];
-      rr += r_[k] * r_[k];
-    }
-    // z = P⁻¹ r, β = ρ_new / ρ, p = z + β p
-    for (int k = 0; k < m; ++k) z_[k] = inverse_[k] * r_[k];
-    const double rhoNew = dot(r_.data(), z_.data(), m);
-    const double beta = rhoNew / rho;
-    for (int k = 0; k < m; ++k) p_[k] = z_[k] + beta * p_[k];
-    rho = rhoNew;
-    ++it;
-  }
-  stats.iterations = it;
+  const ConjugateGradientsResult result = conjugateGradients(
+      Residual{rr, dot(r_.data(), z_.data(), m)},
+      [&] {  // q = A p, p·q
+        multiply(w, p_.data(), q_.data());
+        return dot(p_.data(), q_.data(), m);
+      },
+      [&](double alpha) {  // y += α p, r -= α q, z = P⁻¹ r
+        Residual next;
+        for (int k = 0; k < m; ++k) {
+          y[k] += alpha * p_[k];
+          r_[k] -= alpha * q_[k];
+          next.rr += r_[k] * r_[k];
+        }
+        for (int k = 0; k < m; ++k) z_[k] = inverse_[k] * r_[k];
+        next.rz = dot(r_.data(), z_.data(), m);
+        return next;
+      },
+      [&](double beta) {  // p = z + β p
+        for (int k = 0; k < m; ++k) p_[k] = z_[k] + beta * p_[k];
+      },
+      [&](int it, double r2) { return it >= limit || !(std::sqrt(r2) > stats.target); });
+  rr = result.rr;
+  stats.iterations = result.iterations;
   stats.residual = std::sqrt(rr);
   stats.finite = std::isfinite(stats.residual) && y.allFinite();
   if (!stats.finite) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "forces/springs.h"
+#include "linalg/conjugate_gradients.h"
 #include "parallel/thread_scratch.h"
 
 namespace a3 {
@@ -350,40 +351,47 @@ void StrainLimit::holdExactly(Points x, Stats& stats) const {
       rhs2 += c[k] * c[k];
     }
     // CG on (J W Jᵀ + ε D) δ = -C from δ = 0.
+    Residual start;
     for (int k = 0; k < count; ++k) {
       delta[k] = 0.0;
       r[k] = -c[k];
       z[k] = r[k] / diagonal(k);
       p[k] = z[k];
+      start.rr += r[k] * r[k];
     }
-    double rz = 0.0;
-    for (int k = 0; k < count; ++k) rz += r[k] * z[k];
+    for (int k = 0; k < count; ++k) start.rz += r[k] * z[k];
     // The residual asked of CG, a share η of |C|: loose (0.1) while the set still grows, as the
     // next correction starts over with more springs; then η = excess for Newton's quadratic
     // convergence, but no tighter than the last correction needs (η excess <= tolerance).
     const double eta = grew ? 0.1 : std::min(0.1, std::max(excess, 0.3 * kExactTolerance / excess));
     const double target2 = eta * eta * rhs2;
-    for (int cg = 0; cg < 10 * count + 20 && work < budget; ++cg, work += count) {
-      double r2 = 0.0;
-      for (int k = 0; k < count; ++k) r2 += r[k] * r[k];
-      if (r2 <= target2) break;
-      multiply(p, q);
-      double pq = 0.0;
-      for (int k = 0; k < count; ++k) pq += p[k] * q[k];
-      if (!(pq > 0.0)) break;
-      const double alpha = rz / pq;
-      for (int k = 0; k < count; ++k) {
-        delta[k] += alpha * p[k];
-        r[k] -= alpha * q[k];
-        z[k] = r[k] / diagonal(k);
-      }
-      double rzNext = 0.0;
-      for (int k = 0; k < count; ++k) rzNext += r[k] * z[k];
-      const double beta = rzNext / rz;
-      rz = rzNext;
-      for (int k = 0; k < count; ++k) p[k] = z[k] + beta * p[k];
-      ++stats.linearIterations;
-    }
+    const ConjugateGradientsResult solved = conjugateGradients(
+        start,
+        [&] {  // q = (J W Jᵀ + ε D) p, p·q
+          multiply(p, q);
+          double pq = 0.0;
+          for (int k = 0; k < count; ++k) pq += p[k] * q[k];
+          return pq;
+        },
+        [&](double alpha) {  // δ += α p, r -= α q, z = D⁻¹ r
+          Residual next;
+          for (int k = 0; k < count; ++k) {
+            delta[k] += alpha * p[k];
+            r[k] -= alpha * q[k];
+            z[k] = r[k] / diagonal(k);
+          }
+          for (int k = 0; k < count; ++k) next.rz += r[k] * z[k];
+          for (int k = 0; k < count; ++k) next.rr += r[k] * r[k];
+          return next;
+        },
+        [&](double beta) {  // p = z + β p
+          for (int k = 0; k < count; ++k) p[k] = z[k] + beta * p[k];
+        },
+        [&](int it, double rr) {  // each iteration's work counts against the budget
+          if (it > 0) work += count;
+          return it >= 10 * count + 20 || work >= budget || rr <= target2;
+        });
+    stats.linearIterations += solved.iterations;
     // x ← x + W Jᵀ δ.
     for (int k = 0; k < count; ++k) {
       const int s = held[k];

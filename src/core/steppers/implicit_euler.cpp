@@ -10,6 +10,7 @@
 
 #include "a3/mechanical_system.h"
 #include "constraints/rigid_constraints.h"
+#include "linalg/conjugate_gradients.h"
 #include "parallel/kernel_clones.h"
 #include "parallel/parallel_for.h"
 
@@ -229,35 +230,37 @@ int ImplicitEuler::solve(double target) {
         stepDirection(beta, s + a * n + b.begin, p + a * n + b.begin, b.count);
     }
   };
-  // rr = r·r, rs = r·s with s = B r.
-  auto precondition = [&](double& rr) {
+  // r·r and r·s with s = B r (after the update, when updating).
+  auto precondition = [&] {
+    Residual next;
     forBlocks(n, update);
-    rr = sumInOrder(rrPart_);
+    next.rr = sumInOrder(rrPart_);
     if (multigrid) {
       multigrid_.apply(A_, r, s);
       forBlocks(n, rsAfterCycle);
     }
-    return sumInOrder(rsPart_);
+    next.rz = sumInOrder(rsPart_);
+    return next;
   };
-  double rr = 0.0;
-  double rs = precondition(rr);
+  const Residual start = precondition();
   p_ = s_;
   updating = true;
-  int it = 0;
-  while (it < limit && std::sqrt(rr) > target) {
-    // q = A p, α = (r·s)/(p·q), dv += α p, r -= α q
-    forBlocks(n, product);
-    const double pq = sumInOrder(pqPart_);
-    if (!(pq > 0.0)) break;  // not positive definite along p (or NaN): give up
-    alpha = rs / pq;
-    // s = B r, β = (r·s)_new / (r·s)_old, p = s + β p
-    const double rsNew = precondition(rr);
-    beta = rsNew / rs;
-    forBlocks(n, direction);
-    rs = rsNew;
-    ++it;
-  }
-  return it;
+  const ConjugateGradientsResult result = conjugateGradients(
+      start,
+      [&] {  // q = A p, p·q
+        forBlocks(n, product);
+        return sumInOrder(pqPart_);
+      },
+      [&](double a) {  // Δv += α p, r -= α q, s = B r
+        alpha = a;
+        return precondition();
+      },
+      [&](double b) {  // p = s + β p
+        beta = b;
+        forBlocks(n, direction);
+      },
+      [&](int it, double rr) { return it >= limit || !(std::sqrt(rr) > target); });
+  return result.iterations;
 }
 
 void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
