@@ -614,7 +614,10 @@ int main(int argc, char** argv) {
       }
   }
 
-  // --- 7. threads on a busy machine: the default thread count against one thread ------------
+  // --- 7. threads on a busy machine: two threads against one ----------------------------------
+  // The library's default is one thread (a busy machine cannot slow a default run); this
+  // measures what asking for two (--threads 2) gives and costs, quiet and with other programs
+  // running.
   // Busy loops in 0, 1 and 2 child processes; for each solver and size the same number of steps
   // of a fresh simulation with the default thread count and with one thread, taking turns in
   // chunks of about 25 ms (interleavedSeconds), 9 rounds; the median of the rounds' ratios of
@@ -647,6 +650,7 @@ int main(int argc, char** argv) {
       chunks.push_back(std::max(1L, static_cast<long>(kTurnSeconds / once)));
     }
     constexpr int kRounds = 9;
+    constexpr int kTwo = 2;
     const int loads[] = {0, 1, 2};
     // ratio[case][load], and one thread's ms per step beside it
     std::vector<std::array<double, 3>> ratio(cases.size()), oneMs(cases.size());
@@ -660,7 +664,7 @@ int main(int argc, char** argv) {
         std::vector<double> ratios, ones;
         for (int round = 0; round < kRounds; ++round) {
           const auto [one, dflt] =
-              interleavedSeconds(c.solver, c.n, c.h, steps[k], threads, chunks[k]);
+              interleavedSeconds(c.solver, c.n, c.h, steps[k], kTwo, chunks[k]);
           ratios.push_back(dflt / one);
           ones.push_back(one);
         }
@@ -676,17 +680,16 @@ int main(int argc, char** argv) {
                   << std::flush;
       }
     }
-    r.target("default threads (" + std::to_string(threads) +
-                 ") / one thread, wall time, busy loops on 1 and 2 cores, solvers e t r i, "
-                 "n = 15 64 128",
-             "worst " + fmt(worst, "%.3f") + " under load; quiet machine, 128 x 128: at most " +
-                 fmt(quiet128, "%.3f") + " (table below)",
-             "<= 1.10 under load", worst <= 1.10);
+    r.target(
+        "two threads / one thread, wall time, solvers e t r i at 128 x 128 on a quiet "
+        "machine",
+        "at most " + fmt(quiet128, "%.3f") + "; under load at worst " + fmt(worst, "%.3f") +
+            " (table below; the default is one thread)",
+        "< 1 (a speedup)", quiet128 < 1.0);
     std::ostringstream table;
-    table << "\n### The default thread count (" << threads
-          << ") against one thread, with other programs running\n\n"
+    table << "\n### Two threads against one, with other programs running\n\n"
              "Wall time of the same steps of a fresh simulation (Simulation::step, as a3-headless "
-             "runs it) with the default thread count over that with one thread, the two taking "
+             "runs it) with two threads over that with one thread, the two taking "
              "turns in chunks of about 25 ms of steps: the median ratio of "
           << kRounds
           << " rounds; the load is 0, 1 or 2 child processes spinning in a loop, started by "

@@ -40,6 +40,11 @@ struct FrameOptions {
   double fps = 30.0;       ///< frames per simulated second in the series
   bool overwrite = false;  ///< --frames may replace the frames a folder already holds
   bool hud = false;        ///< draw the status text into the pictures
+  std::string fpsArg;      ///< --fps as given, read by checkFrameOptions
+  bool fpsGiven = false;   ///< --fps was on the command line
+
+  /// Whether a numbered series (--frames, --obj) is written.
+  bool series() const { return !frames.empty() || !obj.empty(); }
 };
 
 /// Draws the current state into the offscreen context and returns the picture.
@@ -179,31 +184,18 @@ long prepareSeries(const std::string& folder, const SeriesKind& kind, bool overw
   return static_cast<long>(old.size());
 }
 
-}  // namespace
+const char kProg[] = "a3-headless";
 
-int main(int argc, char** argv) {
-  using namespace a3;
-  const std::string prog = "a3-headless";
-  // An interrupted run removes its unfinished files and leaves the named ones untouched.
-  io::removeTemporariesOnSignals();
-  CLI::App cli("a3-headless: particle systems and cloth without a window", prog);
-  app::Options opts;
-  std::string solverArg, stepArg;
-  app::addCommonOptions(cli, opts, solverArg, stepArg);
-  app::addRunOptions(cli, opts, true);
-  app::ViewOptions view;
-  app::addViewOptions(cli, view);
-  FrameOptions frames;
-  std::string fpsArg;
+/// Adds the options only a3-headless has to cli: the pictures, the meshes and their rate.
+void addFrameOptions(CLI::App& cli, FrameOptions& frames) {
   cli.add_option("--png", frames.png, "render the final frame to this PNG file (size: --size WxH)");
-  auto* dir = cli.add_option("--frames", frames.frames,
-                             "write a numbered PNG series frame_00000.png ... into this "
-                             "directory, at --fps frames per simulated second");
-  (void)dir;
+  cli.add_option("--frames", frames.frames,
+                 "write a numbered PNG series frame_00000.png ... into this "
+                 "directory, at --fps frames per simulated second");
   cli.add_option("--obj", frames.obj,
                  "write a numbered series of Wavefront OBJ meshes mesh_00000.obj ... (positions, "
                  "normals, (u, v), faces) into this directory, at the frames' times");
-  cli.add_option("--fps", fpsArg,
+  cli.add_option("--fps", frames.fpsArg,
                  "frames per simulated second of the --frames and --obj series (0 < F <= 1000, "
                  "default 30)");
   cli.add_flag("--overwrite", frames.overwrite,
@@ -212,118 +204,203 @@ int main(int argc, char** argv) {
   cli.add_flag("--hud", frames.hud,
                "draw the status text (system, solver, h, t, energy) and "
                "the energy plot into the pictures");
-  if (auto status = app::parse(cli, argc, argv, opts, solverArg, stepArg)) return *status;
+}
+
+/// Parses the command line into opts, view and frames; returns an exit status when the program
+/// ends there (--help, a bad argument).
+std::optional<int> parseCommandLine(int argc, char** argv, a3::app::Options& opts,
+                                    a3::app::ViewOptions& view, FrameOptions& frames) {
+  CLI::App cli("a3-headless: particle systems and cloth without a window", kProg);
+  std::string solverArg, stepArg;
+  a3::app::addCommonOptions(cli, opts, solverArg, stepArg);
+  a3::app::addRunOptions(cli, opts, true);
+  a3::app::addViewOptions(cli, view);
+  addFrameOptions(cli, frames);
+  if (auto status = a3::app::parse(cli, argc, argv, opts, solverArg, stepArg)) return status;
+  frames.fpsGiven = cli.count("--fps") > 0;
+  return std::nullopt;
+}
+
+/// Checks --fps and --overwrite, which need a series, and reads --fps into frames.fps.
+void checkFrameOptions(FrameOptions& frames) {
+  if (!frames.series() && (frames.fpsGiven || frames.overwrite))
+    throw a3::app::BadArgument(std::string(frames.fpsGiven ? "--fps" : "--overwrite") +
+                               " needs --frames DIR or --obj DIR");
+  if (frames.fpsGiven) {
+    const std::string expected = "a number of frames per simulated second from above 0 to 1000";
+    frames.fps = a3::app::parseFinite("--fps", frames.fpsArg, expected);
+    if (!(frames.fps > 0.0) || frames.fps > 1000.0)
+      throw a3::app::BadArgument("--fps " + frames.fpsArg + ": expected " + expected);
+  }
+}
+
+/// The run's outputs: the CSV trajectory, the final PNG, and the PNG and OBJ series.
+class Outputs {
+ public:
+  /// Opens (or probes) every output, and makes the series' folders ready.
+  Outputs(const a3::app::Options& opts, const FrameOptions& frames,
+          const a3::app::ViewOptions& view, const a3::CameraSpec& camera,
+          const a3::ParticleSystem& system)
+      : opts_(opts), frames_(frames) {
+    // Every output is checked before the run: an error is found at once, not after it.
+    checkDistinct(opts, frames);
+    if (!opts.csv.empty()) csv_ = std::make_unique<a3::app::CsvWriter>(opts.csv);
+    if (!frames.png.empty()) a3::io::OutputFile probe(frames.png, "PNG file");
+    replaced_ =
+        frames.frames.empty() ? 0 : prepareSeries(frames.frames, kPngSeries, frames.overwrite);
+    replacedMeshes_ =
+        frames.obj.empty() ? 0 : prepareSeries(frames.obj, kObjSeries, frames.overwrite);
+    if (!frames.png.empty() || !frames.frames.empty())
+      pictures_ = std::make_unique<FrameRenderer>(opts.imageWidth, opts.imageHeight, camera, view,
+                                                  frames.hud, system);
+    uv_ = a3::app::surfaceCoordinates(system);
+  }
+
+  /// Before the first step: the series' frames due at t = 0, the trajectory's first row.
+  void begin(const a3::Simulation& sim) {
+    if (frames_.series()) writeSeries(sim);
+    if (csv_) csv_->write(0, sim.system());
+  }
+
+  /// After step k: the trajectory every --every steps and at the last, the trail, the series.
+  void afterStep(long k, const a3::Simulation& sim) {
+    if (csv_ && (k % opts_.every == 0 || k == opts_.steps)) csv_->write(k, sim.system());
+    if (pictures_) pictures_->record(sim.system());
+    if (frames_.series()) writeSeries(sim);
+  }
+
+  /// After the run: the trajectory completed, the final PNG written.
+  void end(const a3::Simulation& sim) {
+    if (csv_) csv_->close();
+    // The last sane state, also after a divergence (it shows where things went wrong).
+    if (!frames_.png.empty())
+      a3::render::savePng(frames_.png, pictures_->render(sim, opts_.solver));
+  }
+
+  /// The summary's "wrote ..." lines: the final PNG and the series.
+  void printWritten() const {
+    if (!frames_.png.empty()) std::printf("wrote %s\n", a3::printable(frames_.png, 1024).c_str());
+    if (!frames_.frames.empty()) {
+      std::printf("wrote %ld frames to %s", nextFrame_,
+                  a3::printable(frames_.frames, 1024).c_str());
+      if (replaced_ > 0) std::printf(" (removed %ld older frames first)", replaced_);
+      std::printf("\n");
+    }
+    if (!frames_.obj.empty()) {
+      std::printf("wrote %ld meshes to %s", nextFrame_, a3::printable(frames_.obj, 1024).c_str());
+      if (replacedMeshes_ > 0) std::printf(" (removed %ld older meshes first)", replacedMeshes_);
+      std::printf("\n");
+    }
+  }
+
+ private:
+  /// Whether the series' next frame is due. The series samples the state at t_k = k / fps:
+  /// frame k is the first state with t >= t_k (up to round-off), so its rate does not depend on h.
+  bool frameDue(const a3::Simulation& sim) const {
+    return sim.system().time() >= nextFrame_ / frames_.fps - 1e-9 * (1.0 + sim.system().time());
+  }
+
+  /// Writes every frame (PNG) and mesh (OBJ) of the series that is due.
+  void writeSeries(const a3::Simulation& sim) {
+    while (frameDue(sim)) {
+      if (!frames_.frames.empty())
+        a3::render::savePng(
+            (std::filesystem::path(frames_.frames) / seriesName(kPngSeries, nextFrame_)).string(),
+            pictures_->render(sim, opts_.solver), "frame");
+      if (!frames_.obj.empty()) {
+        sim.system().geometry(sim.system().state(), mesh_);
+        a3::app::writeObj(
+            (std::filesystem::path(frames_.obj) / seriesName(kObjSeries, nextFrame_)).string(),
+            mesh_, uv_ ? &*uv_ : nullptr);
+      }
+      ++nextFrame_;
+    }
+  }
+
+  const a3::app::Options& opts_;
+  const FrameOptions& frames_;
+  std::unique_ptr<a3::app::CsvWriter> csv_;
+  std::unique_ptr<FrameRenderer> pictures_;
+  std::optional<Eigen::Matrix2Xd> uv_;
+  a3::Geometry mesh_;
+  long replaced_ = 0, replacedMeshes_ = 0;  ///< older files --overwrite removed
+  long nextFrame_ = 0;                      ///< the next frame (and mesh) of the series
+};
+
+/// Runs opts.steps steps, or until a divergence (then in `divergence`), feeding the outputs;
+/// says on stderr how many inner solves did not converge. Returns the wall time of the run.
+double runSteps(a3::Simulation& sim, const a3::app::Options& opts, Outputs& out,
+                std::optional<std::string>& divergence) {
+  out.begin(sim);
+  const auto start = std::chrono::steady_clock::now();
+  long warned = 0;  // steps whose inner solve did not converge
+  std::string firstWarning;
+  for (long k = 1; k <= opts.steps; ++k) {
+    if (!sim.step()) {
+      divergence = *sim.divergence();
+      break;
+    }
+    if (sim.hasWarning() && warned++ == 0) firstWarning = *sim.warning();
+    out.afterStep(k, sim);
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (warned > 0)
+    std::fprintf(stderr, "a3-headless: warning: %ld step(s) did not converge; the first: %s\n",
+                 warned, firstWarning.c_str());
+  return wall;
+}
+
+/// The divergence on stderr, with the scene, the solver and what to try instead.
+void reportDivergence(const std::string& divergence, const a3::app::Options& opts) {
+  const std::string advice = a3::app::stabilityAdvice(opts.solver, opts.spec);
+  std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)%s%s\n", divergence.c_str(),
+               sceneLabel(opts.spec).c_str(), opts.solver, advice.empty() ? "" : "; ",
+               advice.c_str());
+}
+
+/// The summary line on stdout: scene, solver, h, steps, simulated and wall time.
+void printSummary(const a3::app::Options& opts, const a3::Simulation& sim, double wall) {
+  // Implicit Euler's preconditioner beside it: what its CG iterations and time depend on.
+  std::string preconditioner;
+  if (const std::string_view name = sim.stepper().preconditionerName(); !name.empty())
+    preconditioner = " preconditioner=" + std::string(name);
+  std::printf("system=%s solver=%c (%s)%s h=%g steps=%ld t=%.6g wall=%.4fs\n",
+              sceneLabel(opts.spec).c_str(), opts.solver, std::string(sim.stepper().name()).c_str(),
+              preconditioner.c_str(), opts.h, sim.steps(), sim.system().time(), wall);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace a3;
+  // An interrupted run removes its unfinished files and leaves the named ones untouched.
+  io::removeTemporariesOnSignals();
+  app::Options opts;
+  app::ViewOptions view;
+  FrameOptions frames;
+  if (auto status = parseCommandLine(argc, argv, opts, view, frames)) return *status;
   if (opts.printScene) {
     std::fputs(sceneToJson(opts.spec).c_str(), stdout);
-    return app::finishOutput(prog, 0);
+    return app::finishOutput(kProg, 0);
   }
 
   std::optional<std::string> divergence;
   try {
-    const bool series = !frames.frames.empty() || !frames.obj.empty();
-    if (!series && (cli.count("--fps") || frames.overwrite))
-      throw app::BadArgument(std::string(cli.count("--fps") ? "--fps" : "--overwrite") +
-                             " needs --frames DIR or --obj DIR");
-    if (cli.count("--fps")) {
-      const std::string expected = "a number of frames per simulated second from above 0 to 1000";
-      frames.fps = app::parseFinite("--fps", fpsArg, expected);
-      if (!(frames.fps > 0.0) || frames.fps > 1000.0)
-        throw app::BadArgument("--fps " + fpsArg + ": expected " + expected);
-    }
+    checkFrameOptions(frames);
     CameraSpec camera;
     Simulation sim = app::makeSimulation(opts, &camera);
     if (auto bad = app::checkViewOptions(view, sim.system().particleCount()))
       throw app::BadArgument(*bad);
-
-    // Every output is checked before the run: an error is found at once, not after it.
-    checkDistinct(opts, frames);
-    std::unique_ptr<app::CsvWriter> csv;
-    if (!opts.csv.empty()) csv = std::make_unique<app::CsvWriter>(opts.csv);
-    if (!frames.png.empty()) io::OutputFile probe(frames.png, "PNG file");
-    const long replaced =
-        frames.frames.empty() ? 0 : prepareSeries(frames.frames, kPngSeries, frames.overwrite);
-    const long replacedMeshes =
-        frames.obj.empty() ? 0 : prepareSeries(frames.obj, kObjSeries, frames.overwrite);
-
-    std::unique_ptr<FrameRenderer> pictures;
-    if (!frames.png.empty() || !frames.frames.empty())
-      pictures = std::make_unique<FrameRenderer>(opts.imageWidth, opts.imageHeight, camera, view,
-                                                 frames.hud, sim.system());
-    const std::optional<Eigen::Matrix2Xd> uv = app::surfaceCoordinates(sim.system());
-    Geometry mesh;
-    // The series samples the state at t_k = k / fps: frame k is the first state with t >= t_k
-    // (up to round-off), so its rate does not depend on h.
-    long nextFrame = 0;
-    auto frameDue = [&] {
-      return sim.system().time() >= nextFrame / frames.fps - 1e-9 * (1.0 + sim.system().time());
-    };
-    auto writeFrames = [&] {
-      while (frameDue()) {
-        if (!frames.frames.empty())
-          render::savePng(
-              (std::filesystem::path(frames.frames) / seriesName(kPngSeries, nextFrame)).string(),
-              pictures->render(sim, opts.solver), "frame");
-        if (!frames.obj.empty()) {
-          sim.system().geometry(sim.system().state(), mesh);
-          app::writeObj(
-              (std::filesystem::path(frames.obj) / seriesName(kObjSeries, nextFrame)).string(),
-              mesh, uv ? &*uv : nullptr);
-        }
-        ++nextFrame;
-      }
-    };
-    if (series) writeFrames();
-
-    const long total = opts.steps;
-    if (csv) csv->write(0, sim.system());
-    const auto start = std::chrono::steady_clock::now();
-    long warned = 0;  // steps whose inner solve did not converge
-    std::string firstWarning;
-    for (long k = 1; k <= total; ++k) {
-      if (!sim.step()) {
-        divergence = *sim.divergence();
-        break;
-      }
-      if (sim.hasWarning() && warned++ == 0) firstWarning = *sim.warning();
-      if (csv && (k % opts.every == 0 || k == total)) csv->write(k, sim.system());
-      if (pictures) pictures->record(sim.system());
-      if (series) writeFrames();
-    }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (warned > 0)
-      std::fprintf(stderr, "a3-headless: warning: %ld step(s) did not converge; the first: %s\n",
-                   warned, firstWarning.c_str());
-    if (csv) csv->close();
-    // The last sane state, also after a divergence (it shows where things went wrong).
-    if (!frames.png.empty()) render::savePng(frames.png, pictures->render(sim, opts.solver));
-
+    Outputs out(opts, frames, view, camera, sim.system());
+    const double wall = runSteps(sim, opts, out, divergence);
+    out.end(sim);
     if (divergence) {
-      const std::string advice = app::stabilityAdvice(opts.solver, opts.spec);
-      std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)%s%s\n", divergence->c_str(),
-                   sceneLabel(opts.spec).c_str(), opts.solver, advice.empty() ? "" : "; ",
-                   advice.c_str());
-      return app::finishOutput(prog, 3);
+      reportDivergence(*divergence, opts);
+      return app::finishOutput(kProg, 3);
     }
-    // Implicit Euler's preconditioner beside it: what its CG iterations and time depend on.
-    std::string preconditioner;
-    if (const std::string_view name = sim.stepper().preconditionerName(); !name.empty())
-      preconditioner = " preconditioner=" + std::string(name);
-    std::printf("system=%s solver=%c (%s)%s h=%g steps=%ld t=%.6g wall=%.4fs\n",
-                sceneLabel(opts.spec).c_str(), opts.solver,
-                std::string(sim.stepper().name()).c_str(), preconditioner.c_str(), opts.h,
-                sim.steps(), sim.system().time(), wall);
-    if (!frames.png.empty()) std::printf("wrote %s\n", printable(frames.png, 1024).c_str());
-    if (!frames.frames.empty()) {
-      std::printf("wrote %ld frames to %s", nextFrame, printable(frames.frames, 1024).c_str());
-      if (replaced > 0) std::printf(" (removed %ld older frames first)", replaced);
-      std::printf("\n");
-    }
-    if (!frames.obj.empty()) {
-      std::printf("wrote %ld meshes to %s", nextFrame, printable(frames.obj, 1024).c_str());
-      if (replacedMeshes > 0) std::printf(" (removed %ld older meshes first)", replacedMeshes);
-      std::printf("\n");
-    }
+    printSummary(opts, sim, wall);
+    out.printWritten();
   } catch (const std::exception& e) {
     // Bad arguments found late, unwritable outputs, scenes a builder refuses: exit 2, and a
     // divergence that happened before the error is still told.
@@ -331,7 +408,7 @@ int main(int argc, char** argv) {
     if (divergence)
       std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)\n", divergence->c_str(),
                    sceneLabel(opts.spec).c_str(), opts.solver);
-    return app::finishOutput(prog, divergence ? 3 : 2);
+    return app::finishOutput(kProg, divergence ? 3 : 2);
   }
-  return app::finishOutput(prog, 0);
+  return app::finishOutput(kProg, 0);
 }

@@ -48,9 +48,11 @@ constexpr unsigned kFrameTimerMs = 100;  // a frame at least this often, even wi
 
 /// The options only the window has: scripted runs.
 struct WindowOptions {
-  std::string keys;        ///< keys fed one per frame, e.g. "t t s w"
-  long quitAfter = -1;     ///< frames to run before quitting, or -1
-  std::string screenshot;  ///< PNG of the last frame, written when quitting
+  std::string keys;             ///< keys fed one per frame, e.g. "t t s w"
+  long quitAfter = -1;          ///< frames to run before quitting, or -1
+  std::string screenshot;       ///< PNG of the last frame, written when quitting
+  std::string quitAfterArg;     ///< --quit-after as given, read by checkBeforeOpening
+  bool quitAfterGiven = false;  ///< --quit-after was on the command line
 };
 
 const char* const kHint =
@@ -156,7 +158,7 @@ class Window {
     glutSwapBuffers();
   }
 
-  /// Whether display ran since the last call (see the frame timer in main).
+  /// Whether display ran since the last call (see the frame timer in setCallbacks).
   bool displayedSinceLastAsked() {
     const bool d = displayed_;
     displayed_ = false;
@@ -588,73 +590,72 @@ class Window {
 
 Window* window = nullptr;  // GLUT's callbacks are plain functions
 
-}  // namespace
+const char kProg[] = "a3";
 
-int main(int argc, char** argv) {
-  using namespace a3;
-  const std::string prog = "a3";
-  io::removeTemporariesOnSignals();
-  CLI::App cli("a3: particle systems and cloth in a window", prog);
-  app::Options opts;
+/// Parses the command line into opts, view and script; returns an exit status when the program
+/// ends there (--help, a bad argument).
+std::optional<int> parseCommandLine(int argc, char** argv, a3::app::Options& opts,
+                                    a3::app::ViewOptions& view, WindowOptions& script) {
+  CLI::App cli("a3: particle systems and cloth in a window", kProg);
   std::string solverArg, stepArg;
-  app::addCommonOptions(cli, opts, solverArg, stepArg);
-  app::addRunOptions(cli, opts, false);  // real time: --steps, --until, --csv, --every refused
-  app::ViewOptions view;
-  app::addViewOptions(cli, view);
-  WindowOptions script;
-  std::string quitAfterArg;
+  a3::app::addCommonOptions(cli, opts, solverArg, stepArg);
+  a3::app::addRunOptions(cli, opts, false);  // real time: --steps, --until, --csv, --every refused
+  a3::app::addViewOptions(cli, view);
   cli.add_option("--keys", script.keys,
                  "keys to press, one per frame, separated by spaces (e.g. \"t t s w\"; "
                  "space, esc and dot by name)");
-  cli.add_option("--quit-after", quitAfterArg, "quit after this many frames (>= 1)");
+  cli.add_option("--quit-after", script.quitAfterArg, "quit after this many frames (>= 1)");
   cli.add_option("--screenshot", script.screenshot, "save the last frame as a PNG when quitting");
-  if (auto status = app::parse(cli, argc, argv, opts, solverArg, stepArg)) return *status;
+  if (auto status = a3::app::parse(cli, argc, argv, opts, solverArg, stepArg)) return status;
+  script.quitAfterGiven = cli.count("--quit-after") > 0;
+  return std::nullopt;
+}
 
+/// The keys of --keys, in order; throws BadArgument on a token that is not a key.
+std::vector<unsigned char> parseKeys(const std::string& text) {
   std::vector<unsigned char> keys;
-  {
-    std::istringstream in(script.keys);
-    std::string token;
-    while (in >> token) {
-      unsigned char k = 0;
-      if (!parseKeyToken(token, k)) {
-        std::fprintf(stderr,
-                     "a3: error: --keys: '%s' is not a key; expected single characters "
-                     "or space, esc, dot\n",
-                     printable(token, 40).c_str());
-        return 2;
-      }
-      keys.push_back(k);
-    }
+  std::istringstream in(text);
+  std::string token;
+  while (in >> token) {
+    unsigned char k = 0;
+    if (!parseKeyToken(token, k))
+      throw a3::app::BadArgument("--keys: '" + a3::printable(token, 40) +
+                                 "' is not a key; expected single characters or space, esc, dot");
+    keys.push_back(k);
   }
+  return keys;
+}
 
-  try {
-    if (cli.count("--quit-after"))
-      script.quitAfter =
-          app::parseWhole("--quit-after", quitAfterArg, 1, LONG_MAX, "a whole number of frames");
-    CameraSpec camera;
-    const Simulation probe = app::makeSimulation(opts, &camera);
-    if (auto bad = app::checkViewOptions(view, probe.system().particleCount()))
-      throw app::BadArgument(*bad);
-    // The screenshot's folder is checked now, not when quitting; it may not be the scene.
-    if (!script.screenshot.empty()) {
-      if (!opts.sceneFile.empty() && io::sameFile(script.screenshot, opts.sceneFile))
-        throw app::BadArgument("--screenshot '" + printable(script.screenshot, 1024) +
-                               "' is the scene file (--scene); expected another file: an "
-                               "output never overwrites an input");
-      io::OutputFile check(script.screenshot, "screenshot");
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "a3: error: %s\n", e.what());
-    return 2;
+/// Checks, before the window opens, what it would find only later: --quit-after (read into
+/// script.quitAfter), the scene and the view options, the screenshot's file.
+void checkBeforeOpening(const a3::app::Options& opts, a3::app::ViewOptions& view,
+                        WindowOptions& script) {
+  if (script.quitAfterGiven)
+    script.quitAfter = a3::app::parseWhole("--quit-after", script.quitAfterArg, 1, LONG_MAX,
+                                           "a whole number of frames");
+  a3::CameraSpec camera;
+  const a3::Simulation probe = a3::app::makeSimulation(opts, &camera);
+  if (auto bad = a3::app::checkViewOptions(view, probe.system().particleCount()))
+    throw a3::app::BadArgument(*bad);
+  // The screenshot's folder is checked now, not when quitting; it may not be the scene.
+  if (!script.screenshot.empty()) {
+    if (!opts.sceneFile.empty() && a3::io::sameFile(script.screenshot, opts.sceneFile))
+      throw a3::app::BadArgument("--screenshot '" + a3::printable(script.screenshot, 1024) +
+                                 "' is the scene file (--scene); expected another file: an "
+                                 "output never overwrites an input");
+    a3::io::OutputFile check(script.screenshot, "screenshot");
   }
+}
 
+/// Whether there is a display ($DISPLAY) to open the window on.
+bool hasDisplay() {
   const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    std::fprintf(stderr, "a3: no display; run under xvfb-run, or use a3-headless --png\n");
-    return 1;
-  }
+  return display && *display;
+}
 
-  // GLUT sees only the program's name: the options above are ours.
+/// Starts GLUT and opens the window, width × height; returns whether it is multisampled.
+bool openWindow(int width, int height, bool noAntialias) {
+  // GLUT sees only the program's name: the command line's options are ours.
   int glutArgc = 1;
   char name[] = "a3";
   char* glutArgv[] = {name, nullptr};
@@ -664,24 +665,19 @@ int main(int argc, char** argv) {
   // the shadows.
   const unsigned mode = GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL;
   bool multisample = false;
-  if (!view.noAntialias) {
+  if (!noAntialias) {
     glutSetOption(GLUT_MULTISAMPLE, 4);
     glutInitDisplayMode(mode | GLUT_MULTISAMPLE);
     multisample = glutGet(GLUT_DISPLAY_MODE_POSSIBLE) != 0;
   }
   if (!multisample) glutInitDisplayMode(mode);
-  glutInitWindowSize(opts.imageWidth, opts.imageHeight);
+  glutInitWindowSize(width, height);
   glutCreateWindow("a3: particle systems and cloth");
+  return multisample;
+}
 
-  std::unique_ptr<Window> win;
-  try {
-    win = std::make_unique<Window>(opts, view, script, std::move(keys));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "a3: error: %s\n", e.what());
-    return 2;
-  }
-  win->setMultisample(multisample);
-  window = win.get();
+/// Sends GLUT's callbacks (display, input, a frame timer) to `window`.
+void setCallbacks() {
   glutDisplayFunc([] { window->display(); });
   glutIdleFunc([] { glutPostRedisplay(); });
   glutReshapeFunc([](int w, int h) { window->reshape(w, h); });
@@ -697,8 +693,43 @@ int main(int argc, char** argv) {
     glutTimerFunc(kFrameTimerMs, frameTimer, 0);
   };
   glutTimerFunc(kFrameTimerMs, frameTimer, 0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace a3;
+  io::removeTemporariesOnSignals();
+  app::Options opts;
+  app::ViewOptions view;
+  WindowOptions script;
+  if (auto status = parseCommandLine(argc, argv, opts, view, script)) return *status;
+  std::vector<unsigned char> keys;
+  try {
+    keys = parseKeys(script.keys);
+    checkBeforeOpening(opts, view, script);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "a3: error: %s\n", e.what());
+    return 2;
+  }
+  if (!hasDisplay()) {
+    std::fprintf(stderr, "a3: no display; run under xvfb-run, or use a3-headless --png\n");
+    return 1;
+  }
+
+  const bool multisample = openWindow(opts.imageWidth, opts.imageHeight, view.noAntialias);
+  std::unique_ptr<Window> win;
+  try {
+    win = std::make_unique<Window>(opts, view, script, std::move(keys));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "a3: error: %s\n", e.what());
+    return 2;
+  }
+  win->setMultisample(multisample);
+  window = win.get();
+  setCallbacks();
   glutMainLoop();
   const int status = win->exitStatus();
   window = nullptr;
-  return app::finishOutput(prog, status);
+  return app::finishOutput(kProg, status);
 }

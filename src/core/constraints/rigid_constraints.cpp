@@ -83,13 +83,11 @@ void RigidConstraints::multiply(const Eigen::VectorXd& w, const double* p, doubl
   }
 }
 
-RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::VectorXd& b,
-                                        Eigen::VectorXd& y, bool warm) const {
+// D_kk = w_i |g_ki|² + w_j |g_kj|²; the preconditioner is P = (1 + ε) D. A row of pinned
+// particles only (D_kk = 0) is a zero row and column of J W Jᵀ: it is left out (y_k = 0,
+// r_k = 0, P⁻¹_kk = 0), so its right-hand side is ignored. Returns |b|² over the rows kept.
+double RigidConstraints::scaleRows(const Eigen::VectorXd& w, const Eigen::VectorXd& b) const {
   const int m = rows();
-  RigidSolveStats stats;
-  // D_kk = w_i |g_ki|² + w_j |g_kj|²; the preconditioner is P = (1 + ε) D. A row of pinned
-  // particles only (D_kk = 0) is a zero row and column of J W Jᵀ: it is left out (y_k = 0,
-  // r_k = 0, P⁻¹_kk = 0), so its right-hand side is ignored.
   for (int k = 0; k < m; ++k) {
     const ConstraintRow& r = rows_[k];
     diag_[k] = w[r.i] * r.gi.squaredNorm() + w[r.j] * r.gj.squaredNorm();
@@ -98,10 +96,14 @@ RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::V
   double bb = 0.0;
   for (int k = 0; k < m; ++k)
     if (diag_[k] > 0.0) bb += b[k] * b[k];
-  const double bNorm = std::sqrt(bb);
-  stats.rhs = bNorm;
-  stats.target = std::max(relTol_ * bNorm, absTol_);
-  // r = b - A y from the guess, or r = b from y = 0 when the guess is worse (or absent).
+  return bb;
+}
+
+// r = b - A y from the guess, or r = b from y = 0 when the guess is worse (or absent); returns
+// r·r.
+double RigidConstraints::startResidual(const Eigen::VectorXd& w, const Eigen::VectorXd& b,
+                                       Eigen::VectorXd& y, bool warm, double bb) const {
+  const int m = rows();
   double rr = bb;
   auto fromZero = [&] {
     for (int k = 0; k < m; ++k) {
@@ -123,11 +125,18 @@ RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::V
   } else {
     fromZero();
   }
+  return rr;
+}
+
+// Preconditioned CG on (J W Jᵀ + ε D) y = b from y with residual r (r·r = rr), until |r| <=
+// target or `limit` iterations.
+ConjugateGradientsResult RigidConstraints::iterate(const Eigen::VectorXd& w, Eigen::VectorXd& y,
+                                                   double rr, double target, int limit) const {
+  const int m = rows();
   // z = P⁻¹ r, p = z
   for (int k = 0; k < m; ++k) z_[k] = inverse_[k] * r_[k];
   p_ = z_;
-  const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m + 20;
-  const ConjugateGradientsResult result = conjugateGradients(
+  return conjugateGradients(
       Residual{rr, dot(r_.data(), z_.data(), m)},
       [&] {  // q = A p, p·q
         multiply(w, p_.data(), q_.data());
@@ -147,7 +156,33 @@ RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::V
       [&](double beta) {  // p = z + β p
         for (int k = 0; k < m; ++k) p_[k] = z_[k] + beta * p_[k];
       },
-      [&](int it, double r2) { return it >= limit || !(std::sqrt(r2) > stats.target); });
+      [&](int it, double r2) { return it >= limit || !(std::sqrt(r2) > target); });
+}
+
+// b - J W Jᵀ y = r + ε D y: what the solution leaves unmet, relative to |b| (nothing when
+// it is within the absolute tolerance, as all of a b below it may be).
+double RigidConstraints::unmetShare(const Eigen::VectorXd& y, double bNorm) const {
+  const int m = rows();
+  double unmet = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const double e = r_[k] + epsilon_ * diag_[k] * y[k];
+    unmet += e * e;
+  }
+  unmet = std::sqrt(unmet);
+  return unmet > absTol_ ? unmet / bNorm : 0.0;
+}
+
+RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::VectorXd& b,
+                                        Eigen::VectorXd& y, bool warm) const {
+  const int m = rows();
+  RigidSolveStats stats;
+  const double bb = scaleRows(w, b);
+  const double bNorm = std::sqrt(bb);
+  stats.rhs = bNorm;
+  stats.target = std::max(relTol_ * bNorm, absTol_);
+  double rr = startResidual(w, b, y, warm, bb);
+  const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m + 20;
+  const ConjugateGradientsResult result = iterate(w, y, rr, stats.target, limit);
   rr = result.rr;
   stats.iterations = result.iterations;
   stats.residual = std::sqrt(rr);
@@ -159,15 +194,7 @@ RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::V
     return stats;
   }
   stats.converged = stats.residual <= stats.target;
-  // b - J W Jᵀ y = r + ε D y: what the solution leaves unmet, relative to |b| (nothing when
-  // it is within the absolute tolerance, as all of a b below it may be).
-  double unmet = 0.0;
-  for (int k = 0; k < m; ++k) {
-    const double e = r_[k] + epsilon_ * diag_[k] * y[k];
-    unmet += e * e;
-  }
-  unmet = std::sqrt(unmet);
-  stats.unmet = unmet > absTol_ ? unmet / bNorm : 0.0;
+  stats.unmet = unmetShare(y, bNorm);
   return stats;
 }
 

@@ -51,6 +51,8 @@
 
 namespace a3 {
 
+struct ConjugateGradientsResult;  // linalg/conjugate_gradients.h
+
 /// What a solve of (J W Jᵀ + ε D) y = b did.
 struct RigidSolveStats {
   int iterations = 0;     ///< conjugate-gradient iterations
@@ -164,6 +166,17 @@ class RigidConstraints {
   /// q = (J W Jᵀ + ε D) p over the rows last evaluated, D their diagonal (diag_); p and q
   /// must not be the caller's vectors of solve().
   void multiply(const Eigen::VectorXd& w, const double* p, double* q) const;
+  // The stages of solve (rigid_constraints.cpp), on the scratch the caller holds.
+  // D, its inverse P⁻¹ = 1 / ((1 + ε) D) (0 for left-out rows), and |b|² over the rows kept.
+  double scaleRows(const Eigen::VectorXd& w, const Eigen::VectorXd& b) const;
+  // r = b - A y from y (warm) or from y = 0 if that is no better; returns r·r.
+  double startResidual(const Eigen::VectorXd& w, const Eigen::VectorXd& b, Eigen::VectorXd& y,
+                       bool warm, double bb) const;
+  // CG from y and r until |r| <= target or `limit` iterations.
+  ConjugateGradientsResult iterate(const Eigen::VectorXd& w, Eigen::VectorXd& y, double rr,
+                                   double target, int limit) const;
+  // |b - J W Jᵀ y| / |b| (0 when within the absolute tolerance).
+  double unmetShare(const Eigen::VectorXd& y, double bNorm) const;
 
   std::vector<std::unique_ptr<BilateralConstraint>> list_;
   std::vector<int> first_;  ///< each constraint's first row

@@ -266,10 +266,10 @@ void Springs::ensurePlanned() const {
   planned_.store(true, std::memory_order_release);
 }
 
-void Springs::plan() const {
-  const int m = size();
-  // Sort by (offset, first particle, spring index): a total order, so the plan is unique.
-  std::vector<int> order(m);
+// Springs sorted by (offset, first particle, spring index): a total order, so the plan is
+// unique.
+std::vector<int> Springs::planOrder() const {
+  std::vector<int> order(size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [this](int s, int t) {
     const int os = j_[s] - i_[s], ot = j_[t] - i_[t];
@@ -277,8 +277,14 @@ void Springs::plan() const {
     if (i_[s] != i_[t]) return i_[s] < i_[t];
     return s < t;
   });
+  return order;
+}
+
+// The runs of consecutive springs of one offset in `order` (spring: their first place in it),
+// each uniform if its springs share rest length, stiffness and damping.
+std::vector<SpringRun> Springs::runsOf(const std::vector<int>& order) const {
   std::vector<Run> runs;
-  for (int q = 0; q < m; ++q) {
+  for (int q = 0; q < size(); ++q) {
     const int s = order[q];
     const int offset = j_[s] - i_[s];
     if (!runs.empty() && runs.back().offset == offset &&
@@ -292,25 +298,31 @@ void Springs::plan() const {
       const int s = order[q], s0 = order[run.spring];
       run.uniform = rest_[s] == rest_[s0] && k_[s] == k_[s0] && c_[s] == c_[s0];
     }
-  reach_ = 0;
-  for (const Run& run : runs) reach_ = std::max(reach_, std::abs(run.offset));
+  return runs;
+}
 
-  // Joining runs R_1 … R_m of one offset o (each within one chunk, the whole within one chunk)
-  // into one run keeps every particle's order of sums. A particle p is the a-end of spring p
-  // and the b-end of spring p - o. Apart, the a-end comes first when both springs are in one
-  // run (one chunk); when they are in two runs, the earlier run's end comes first: the b-end if
-  // o > 0 (spring p - o is the earlier), the a-end if o <= 0. Joined, one order holds for the
-  // whole run, so for o > 0 either every such pair lies within one R_k (a-ends first: every
-  // gap between the R_k is at least o slots) or none does (b-ends first: every R_k is at most o
-  // long). The idle slots add exactly ±0 to accumulators that start at +0 and so are never -0:
-  // no bit changes.
-  runs_.clear();
+namespace {
+// The runs of the plan, joined: `joined` gets them, the result the spring of each slot (-1 for
+// an idle one).
+//
+// Joining runs R_1 … R_m of one offset o (each within one chunk, the whole within one chunk)
+// into one run keeps every particle's order of sums. A particle p is the a-end of spring p
+// and the b-end of spring p - o. Apart, the a-end comes first when both springs are in one
+// run (one chunk); when they are in two runs, the earlier run's end comes first: the b-end if
+// o > 0 (spring p - o is the earlier), the a-end if o <= 0. Joined, one order holds for the
+// whole run, so for o > 0 either every such pair lies within one R_k (a-ends first: every
+// gap between the R_k is at least o slots) or none does (b-ends first: every R_k is at most o
+// long). The idle slots add exactly ±0 to accumulators that start at +0 and so are never -0:
+// no bit changes.
+std::vector<int> joinRuns(const std::vector<SpringRun>& runs, const std::vector<int>& order,
+                          std::vector<SpringRun>& joined) {
+  joined.clear();
   std::vector<int> slotSpring;  // the spring of each slot, -1 for an idle one
   bool gapsAtLeastOffset = true, lengthsAtMostOffset = true;
   int idle = 0;
-  for (const Run& r : runs) {
-    if (!runs_.empty()) {
-      Run& last = runs_.back();
+  for (const SpringRun& r : runs) {
+    if (!joined.empty()) {
+      SpringRun& last = joined.back();
       const int gap = r.first - (last.first + last.length);
       const int o = r.offset;
       const bool gapsStay = gapsAtLeastOffset && (o <= 0 || gap >= o);
@@ -331,15 +343,21 @@ void Springs::plan() const {
         continue;
       }
     }
-    runs_.push_back(
+    joined.push_back(
         {static_cast<int>(slotSpring.size()), r.length, r.first, r.offset, r.uniform, false});
     for (int q = r.spring; q < r.spring + r.length; ++q) slotSpring.push_back(order[q]);
     gapsAtLeastOffset = true;
     lengthsAtMostOffset = r.length <= r.offset;
     idle = 0;
   }
-  // A joined run is not uniform: its slots keep their own rest length, stiffness and damping
-  // (0 for the idle ones).
+  return slotSpring;
+}
+}  // namespace
+
+// planRest_, planK_ and planC_ per slot of the plan from its spring (0 for an idle slot).
+// A joined run is not uniform: its slots keep their own rest length, stiffness and damping
+// (0 for the idle ones).
+void Springs::fillSlots(const std::vector<int>& slotSpring) const {
   const std::size_t slots = slotSpring.size();
   planRest_.assign(slots, 0.0);
   planK_.assign(slots, 0.0);
@@ -351,6 +369,14 @@ void Springs::plan() const {
     planK_[q] = k_[s];
     if (damped_) planC_[q] = c_[s];
   }
+}
+
+void Springs::plan() const {
+  const std::vector<int> order = planOrder();
+  const std::vector<Run> runs = runsOf(order);
+  reach_ = 0;
+  for (const Run& run : runs) reach_ = std::max(reach_, std::abs(run.offset));
+  fillSlots(joinRuns(runs, order, runs_));
 }
 
 void Springs::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {

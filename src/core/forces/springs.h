@@ -98,6 +98,11 @@ class Springs final : public Effect {
   /// from there on it is only read.
   void ensurePlanned() const;
   void plan() const;
+  // The stages of plan (springs.cpp): the springs sorted, their runs, the slots' parameters.
+  std::vector<int> planOrder() const;
+  std::vector<Run> runsOf(const std::vector<int>& order) const;
+  void fillSlots(const std::vector<int>& slotSpring) const;
+
   mutable std::mutex planLock_;
   mutable std::atomic<bool> planned_{false};
   mutable std::vector<Run> runs_;

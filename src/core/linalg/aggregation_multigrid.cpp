@@ -111,93 +111,131 @@ void AggregationMultigrid::build(const SymmetricBlockMatrix& A, ConstPoints x,
       lastExact_ = true;
       break;
     }
-    // The nodes' graph: on level 0 the particles, below the translations.
-    const SymmetricBlockMatrix& Ak = matrix(k);
-    const int nodes = k == 0 ? levels_[k].n : levels_[k].n / 2;
-    Graph g;
-    g.n = nodes;
-    g.diagonal.resize(nodes);
-    for (int N = 0; N < nodes; ++N) g.diagonal[N] = Ak.diagonal(k == 0 ? N : 2 * N);
-    for (int s = 0; s < Ak.upperBlocks(); ++s) {
-      const int i = Ak.upperRow(s), j = Ak.upperColumn(s);
-      if (isRotation(k, i) || isRotation(k, j) || nodeOf(k, i) == nodeOf(k, j)) continue;
-      g.edges.push_back({nodeOf(k, i), nodeOf(k, j), Ak.upper(s)});
-    }
-    std::sort(g.edges.begin(), g.edges.end(), [](const Graph::Edge& a, const Graph::Edge& b) {
-      return std::tie(a.i, a.j) < std::tie(b.i, b.j);
-    });
-    // Passes of pairing: aggregates of at most 2^passes nodes (eight particles on the finest
-    // level, four nodes below: a node has twice a particle's unknowns).
-    std::vector<int> composed(nodes), pass;
-    for (int N = 0; N < nodes; ++N) composed[N] = N;
-    int coarse = nodes;
-    Graph current = g;
-    std::vector<char> out = k == 0 ? excluded : std::vector<char>(nodes, 0);
-    const int passes = k == 0 ? kFinestPasses : kPasses;
-    for (int t = 0; t < passes; ++t) {
-      coarse = pairUp(current, out, pass);
-      for (int N = 0; N < nodes; ++N) composed[N] = composed[N] >= 0 ? pass[composed[N]] : -1;
-      current = coarsen(current, pass, coarse);
-      out.assign(coarse, 0);
-    }
+    int coarse = 0;
+    const std::vector<int> composed = aggregateNodes(k, excluded, coarse);
     if (coarse == 0 || 2 * coarse > 0.8 * levels_[k].n) break;  // not shrinking: smooth here
-    Level next;
-    next.n = 2 * coarse;
-    {
-      Level& L = levels_[k];
-      L.aggregate.assign(nodes, -1);
-      L.members.assign(coarse, 0);
-      for (int N = 0; N < nodes; ++N)
-        if (composed[N] >= 0) ++L.members[L.aggregate[N] = composed[N]];
-    }
-    // The coarse particles each product lands on: translation 2I, rotation 2I + 1.
-    const Level& L = levels_[k];
-    auto coarseOf = [&](int p, int term) {  // term 0: translation, 1: rotation
-      const int I = L.aggregate[nodeOf(k, p)];
-      if (I < 0 || (term == 0 && isRotation(k, p))) return -1;
-      return 2 * I + term;
-    };
-    next.pattern.beginPattern(next.n);
-    auto record = [&](int a, int b) {
-      if (a >= 0 && b >= 0 && a != b) {
-        next.pattern.addDx(a, b, Block::Zero());
-        next.pattern.addDx(b, a, Block::Zero());
-      }
-    };
-    for (int i = 0; i < L.n; ++i) record(coarseOf(i, 0), coarseOf(i, 1));
-    for (int s = 0; s < Ak.upperBlocks(); ++s)
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          record(coarseOf(Ak.upperRow(s), a), coarseOf(Ak.upperColumn(s), b));
-    next.pattern.endPattern();
-    next.own.setPattern(next.pattern);
-    auto target = [&](int a, int b) {
-      if (a < 0 || b < 0) return kDropped;
-      if (a == b) return kOnDiagonal - a;
-      const int slot = next.own.upperSlot(next.pattern.find(std::min(a, b), std::max(a, b)));
-      return a < b ? slot : slot + kTransposed;
-    };
-    std::vector<int> diagonalTarget(3 * L.n), upperTarget(4 * Ak.upperBlocks());
-    for (int i = 0; i < L.n; ++i) {
-      diagonalTarget[3 * i] = target(coarseOf(i, 0), coarseOf(i, 0));
-      diagonalTarget[3 * i + 1] = target(coarseOf(i, 0), coarseOf(i, 1));
-      diagonalTarget[3 * i + 2] = target(coarseOf(i, 1), coarseOf(i, 1));
-    }
-    for (int s = 0; s < Ak.upperBlocks(); ++s)
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          upperTarget[4 * s + 2 * a + b] =
-              target(coarseOf(Ak.upperRow(s), a), coarseOf(Ak.upperColumn(s), b));
-    levels_[k].diagonalTarget = std::move(diagonalTarget);
-    levels_[k].upperTarget = std::move(upperTarget);
-    levels_.push_back(std::move(next));
-    // The next level's values, for its own aggregation.
-    levels_[k].offset.resize(3, levels_[k].n);
-    levels_[k + 1].position.resize(3, levels_[k + 1].n);
-    placeNodes(k);
-    restrictMatrix(k);
+    addCoarseLevel(k, composed, coarse);
     if (levels_.size() >= 24) break;
   }
+  sizeScratch();
+  refresh(A, x);
+}
+
+// Per node of level k, its aggregate (-1: none) after the passes of pairing along A_k's
+// translations, and their number `coarse`.
+std::vector<int> AggregationMultigrid::aggregateNodes(int k, const std::vector<char>& excluded,
+                                                      int& coarse) const {
+  // The nodes' graph: on level 0 the particles, below the translations.
+  const SymmetricBlockMatrix& Ak = matrix(k);
+  const int nodes = k == 0 ? levels_[k].n : levels_[k].n / 2;
+  Graph g;
+  g.n = nodes;
+  g.diagonal.resize(nodes);
+  for (int N = 0; N < nodes; ++N) g.diagonal[N] = Ak.diagonal(k == 0 ? N : 2 * N);
+  for (int s = 0; s < Ak.upperBlocks(); ++s) {
+    const int i = Ak.upperRow(s), j = Ak.upperColumn(s);
+    if (isRotation(k, i) || isRotation(k, j) || nodeOf(k, i) == nodeOf(k, j)) continue;
+    g.edges.push_back({nodeOf(k, i), nodeOf(k, j), Ak.upper(s)});
+  }
+  std::sort(g.edges.begin(), g.edges.end(), [](const Graph::Edge& a, const Graph::Edge& b) {
+    return std::tie(a.i, a.j) < std::tie(b.i, b.j);
+  });
+  // Passes of pairing: aggregates of at most 2^passes nodes (eight particles on the finest
+  // level, four nodes below: a node has twice a particle's unknowns).
+  std::vector<int> composed(nodes), pass;
+  for (int N = 0; N < nodes; ++N) composed[N] = N;
+  coarse = nodes;
+  Graph current = g;
+  std::vector<char> out = k == 0 ? excluded : std::vector<char>(nodes, 0);
+  const int passes = k == 0 ? kFinestPasses : kPasses;
+  for (int t = 0; t < passes; ++t) {
+    coarse = pairUp(current, out, pass);
+    for (int N = 0; N < nodes; ++N) composed[N] = composed[N] >= 0 ? pass[composed[N]] : -1;
+    current = coarsen(current, pass, coarse);
+    out.assign(coarse, 0);
+  }
+  return composed;
+}
+
+// Level k + 1 from the aggregates `composed` of level k's nodes: its pattern, where level k's
+// products land on it, its positions and its values.
+void AggregationMultigrid::addCoarseLevel(int k, const std::vector<int>& composed, int coarse) {
+  const int nodes = k == 0 ? levels_[k].n : levels_[k].n / 2;
+  Level next;
+  next.n = 2 * coarse;
+  {
+    Level& L = levels_[k];
+    L.aggregate.assign(nodes, -1);
+    L.members.assign(coarse, 0);
+    for (int N = 0; N < nodes; ++N)
+      if (composed[N] >= 0) ++L.members[L.aggregate[N] = composed[N]];
+  }
+  coarsePattern(k, next);
+  productTargets(k, next);
+  levels_.push_back(std::move(next));
+  // The next level's values, for its own aggregation.
+  levels_[k].offset.resize(3, levels_[k].n);
+  levels_[k + 1].position.resize(3, levels_[k + 1].n);
+  placeNodes(k);
+  restrictMatrix(k);
+}
+
+// The coarse particle the term (0: translation, 1: rotation) of level k's particle p lands on:
+// translation 2I, rotation 2I + 1 of its aggregate I (-1: none).
+int AggregationMultigrid::coarseOf(int k, int p, int term) const {
+  const int I = levels_[k].aggregate[nodeOf(k, p)];
+  if (I < 0 || (term == 0 && isRotation(k, p))) return -1;
+  return 2 * I + term;
+}
+
+// next's pattern: a block between every two coarse particles a product of level k lands on.
+void AggregationMultigrid::coarsePattern(int k, Level& next) const {
+  const Level& L = levels_[k];
+  const SymmetricBlockMatrix& Ak = matrix(k);
+  next.pattern.beginPattern(next.n);
+  auto record = [&](int a, int b) {
+    if (a >= 0 && b >= 0 && a != b) {
+      next.pattern.addDx(a, b, Block::Zero());
+      next.pattern.addDx(b, a, Block::Zero());
+    }
+  };
+  for (int i = 0; i < L.n; ++i) record(coarseOf(k, i, 0), coarseOf(k, i, 1));
+  for (int s = 0; s < Ak.upperBlocks(); ++s)
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        record(coarseOf(k, Ak.upperRow(s), a), coarseOf(k, Ak.upperColumn(s), b));
+  next.pattern.endPattern();
+  next.own.setPattern(next.pattern);
+}
+
+// Level k's diagonalTarget and upperTarget: where each product of its blocks with the
+// prolongation lands on next (see kDropped).
+void AggregationMultigrid::productTargets(int k, const Level& next) {
+  const Level& L = levels_[k];
+  const SymmetricBlockMatrix& Ak = matrix(k);
+  auto target = [&](int a, int b) {
+    if (a < 0 || b < 0) return kDropped;
+    if (a == b) return kOnDiagonal - a;
+    const int slot = next.own.upperSlot(next.pattern.find(std::min(a, b), std::max(a, b)));
+    return a < b ? slot : slot + kTransposed;
+  };
+  std::vector<int> diagonalTarget(3 * L.n), upperTarget(4 * Ak.upperBlocks());
+  for (int i = 0; i < L.n; ++i) {
+    diagonalTarget[3 * i] = target(coarseOf(k, i, 0), coarseOf(k, i, 0));
+    diagonalTarget[3 * i + 1] = target(coarseOf(k, i, 0), coarseOf(k, i, 1));
+    diagonalTarget[3 * i + 2] = target(coarseOf(k, i, 1), coarseOf(k, i, 1));
+  }
+  for (int s = 0; s < Ak.upperBlocks(); ++s)
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        upperTarget[4 * s + 2 * a + b] =
+            target(coarseOf(k, Ak.upperRow(s), a), coarseOf(k, Ak.upperColumn(s), b));
+  levels_[k].diagonalTarget = std::move(diagonalTarget);
+  levels_[k].upperTarget = std::move(upperTarget);
+}
+
+// Every level's smoother, scratch and vectors at its size, and the last level's dense matrix.
+void AggregationMultigrid::sizeScratch() {
   for (std::size_t k = 0; k < levels_.size(); ++k) {
     Level& L = levels_[k];
     const int m = 3 * L.n;
@@ -208,7 +246,6 @@ void AggregationMultigrid::build(const SymmetricBlockMatrix& A, ConstPoints x,
     for (Eigen::VectorXd* v : {&L.r, &L.e, &L.t}) v->setZero(m);
   }
   if (lastExact_) dense_.setZero(3 * levels_.back().n, 3 * levels_.back().n);
-  refresh(A, x);
 }
 
 // The centre of an aggregate is the mean of its members' positions (a node's: its

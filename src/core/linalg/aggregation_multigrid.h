@@ -106,6 +106,20 @@ class AggregationMultigrid {
   bool isRotation(int k, int particle) const { return k > 0 && particle % 2 == 1; }
   int nodeOf(int k, int particle) const { return k > 0 ? particle / 2 : particle; }
 
+  // The stages of build. Per node of level k, its aggregate after the passes of pairing, and
+  // their number.
+  std::vector<int> aggregateNodes(int k, const std::vector<char>& excluded, int& coarse) const;
+  // Level k + 1 of the aggregates `composed` of level k's nodes.
+  void addCoarseLevel(int k, const std::vector<int>& composed, int coarse);
+  // The coarse particle of the term (0: translation, 1: rotation) of level k's particle p.
+  int coarseOf(int k, int p, int term) const;
+  // next's pattern: the blocks level k's products land on.
+  void coarsePattern(int k, Level& next) const;
+  // Level k's diagonalTarget and upperTarget on next.
+  void productTargets(int k, const Level& next);
+  // Every level's smoother, scratch and vectors sized.
+  void sizeScratch();
+
   // Level k + 1's positions and level k's offsets from level k's positions.
   void placeNodes(int k);
   // Level k + 1's values from level k's.

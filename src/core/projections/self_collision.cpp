@@ -62,6 +62,10 @@ bool sharesVertex(const std::array<int, 2>& e, const std::array<int, 2>& f) {
 
 bool hasVertex(const Eigen::Vector3i& t, int i) { return t[0] == i || t[1] == i || t[2] == i; }
 
+/// The contact tolerance eps of the continuous tests and of the boxes that look for them, over
+/// the thickness.
+constexpr double kTolerance = 1e-4;
+
 /// How far an impact's end positions are moved apart along its normal: a tenth of the
 /// thickness (the proximity pass of the next step restores the rest).
 constexpr double kImpactGap = 0.1;
@@ -164,211 +168,334 @@ double SelfCollision::makeBoxes(ConstPoints a, ConstPoints b, double pad) const 
   return 1.001 * extent / kCellsPerExtent + 1e-12;
 }
 
+bool SelfCollision::broadPhase(ConstPoints a, ConstPoints b, bool haveStart, double pad) const {
+  const double cell = makeBoxes(a, b, pad);
+  if (p_.cull && !cull(a, b)) return false;
+  if (haveStart) updateStartNormals(a);
+  triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
+  edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
+  return true;
+}
+
+bool SelfCollision::cull(ConstPoints a, ConstPoints b) const {
+  // Culling: the elements of patches that can touch nothing leave the broad phase (their boxes
+  // emptied), and a candidate pair is tested only if its patches need it.
+  patches_.update(a, b, triangleBoxes_);
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    if (!patches_.active(patches_.ofTriangle(static_cast<int>(t)))) triangleBoxes_[t].setEmpty();
+  for (std::size_t e = 0; e < edges_.size(); ++e)
+    if (!patches_.active(patches_.ofEdge(static_cast<int>(e)))) edgeBoxes_[e].setEmpty();
+  if (stats_.passes == 0) {
+    stats_.activePatches = patches_.activeCount();
+    stats_.patches = patches_.count();
+  }
+  return patches_.activeCount() != 0;  // else nothing can touch: no broad phase
+}
+
+void SelfCollision::updateStartNormals(ConstPoints start) const {
+  // The unit normals at the start of the triangles this pass may test, for the filters; each
+  // once a projection (the start does not move).
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    if (normalOfProjection_[t] == projection_ ||
+        (p_.cull && !patches_.active(patches_.ofTriangle(static_cast<int>(t)))))
+      continue;
+    normalOfProjection_[t] = projection_;
+    const Eigen::Vector3i& tri = triangles_[t];
+    const Eigen::Vector3d n =
+        (start.col(tri[1]) - start.col(tri[0])).cross(start.col(tri[2]) - start.col(tri[0]));
+    const double len = n.norm();
+    startNormals_[t] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+  }
+}
+
+// The narrow phase of one pass, over the candidate pairs the hashes give: each pair closer than
+// the thickness at the end is pushed apart (proximity, in kProximity), and given a start each
+// is tested for an impact over start → x (continuous detection), answered or, in kFreeze, its
+// particles frozen (impact zones). The candidates and the entries scanned count against the
+// projection's budgets (see kCandidatesPerElement).
+class SelfCollision::Pass {
+ public:
+  Pass(const SelfCollision& s, Points x, Points v, ConstPoints start, Mode mode);
+  /// Vertex–triangle: p = x_i, q = Σ β x_abc its closest point.
+  void vertexTriangles();
+  /// Edge–edge: the closest points p = x_a + s (x_b - x_a), q = x_c + t (x_d - x_c).
+  void edgeEdges();
+  /// Records the candidates and scans in the stats; returns the impacts found.
+  int finish();
+
+ private:
+  /// Whether elements of patches p and q are tested against each other.
+  bool tested(int p, int q) const { return !s_.p_.cull || s_.patches_.needs(p, q); }
+  /// Counts a candidate; whether the projection is past its budget (it gives up).
+  bool overloaded() {
+    return s_.stats_.overloaded || (s_.stats_.overloaded = ++candidates_ > budget_);
+  }
+  /// The exact tests of vertex i against triangle t, and of edge e against edge f: proximity,
+  /// then continuous detection.
+  void vertexTriangle(int i, int t);
+  void edgeEdge(int e, int f);
+  /// Proximity of a pair: sets endDist to its distance at the end, pushes it when closer than
+  /// the thickness; returns whether it was pushed.
+  bool vertexTriangleProximity(Pair& pair, double& endDist);
+  bool edgeEdgeProximity(Pair& pair, double& endDist);
+  /// Continuous detection of a pair (endDist its end distance, negative when not measured).
+  void vertexTriangleContinuous(Pair& pair, int t, double endDist);
+  void edgeEdgeContinuous(Pair& pair, double endDist);
+  Eigen::Vector3d normalOf(const Eigen::Vector3d& d, Eigen::Vector3d fallback,
+                           const Pair& pair) const;
+  bool push(const Pair& pair, const Eigen::Vector3d& d, double dist, const Eigen::Vector3d& face);
+  void answer(const Pair& pair, const Impact& hit);
+  void freeze(const Pair& pair);
+  /// x0_, x1_: the pair's particles at the start and at the end.
+  void load(const Pair& pair);
+  bool vertexTriangleApart(int t, double endDist) const;
+  bool edgesApart(double endDist) const;
+
+  const SelfCollision& s_;
+  Points x_, v_;
+  ConstPoints start_;
+  const bool haveStart_, proximity_, respond_;
+  const double thick_, eps_;
+  long budget_, scanBudget_;
+  long candidates_, scanned_;  ///< so far in this projection
+  int found_ = 0;
+  Eigen::Vector3d x0_[4], x1_[4];
+};
+
+SelfCollision::Pass::Pass(const SelfCollision& s, Points x, Points v, ConstPoints start, Mode mode)
+    : s_(s),
+      x_(x),
+      v_(v),
+      start_(start),
+      haveStart_(start.cols() == x.cols()),
+      proximity_(mode == Mode::kProximity),
+      // Every pass with a start looks for impacts too (after the proximity pass pushed a pair,
+      // the rounds after it look again from the pushed state).
+      respond_(mode != Mode::kFreeze),
+      thick_(s.p_.thickness),
+      eps_(kTolerance * s.p_.thickness),
+      candidates_(s.stats_.candidates),
+      scanned_(s.stats_.scanned) {
+  // The candidates the exact tests may take and the entries the queries may scan in a
+  // projection (see kCandidatesPerElement): past them the projection gives up.
+  const long elements = static_cast<long>(x.cols() + s.edges_.size());
+  budget_ = kCandidatesPerElement * elements;
+  scanBudget_ = kScansPerElement * elements;
+}
+
+void SelfCollision::Pass::vertexTriangles() {
+  const SelfCollision& s = s_;
+  for (Eigen::Index i = 0; i < x_.cols() && !(s.stats_.overloaded |= scanned_ > scanBudget_); ++i) {
+    const int patch = s.patches_.ofVertex(static_cast<int>(i));
+    if (s.p_.cull && !s.patches_.active(patch)) continue;
+    scanned_ += s.triangleHash_.query(s.vertexBoxes_[i], [&](int t) {
+      if (hasVertex(s.triangles_[t], static_cast<int>(i)) ||
+          !tested(patch, s.patches_.ofTriangle(t)))
+        return;
+      if (overloaded()) return;
+      vertexTriangle(static_cast<int>(i), t);
+    });
+  }
+}
+
+void SelfCollision::Pass::edgeEdges() {
+  const SelfCollision& s = s_;
+  for (std::size_t e = 0; e < s.edges_.size() && !(s.stats_.overloaded |= scanned_ > scanBudget_);
+       ++e) {
+    const int patch = s.patches_.ofEdge(static_cast<int>(e));
+    if (s.p_.cull && !s.patches_.active(patch)) continue;
+    scanned_ += s.edgeHash_.query(s.edgeBoxes_[e], static_cast<int>(e) + 1, [&](int f) {
+      if (sharesVertex(s.edges_[e], s.edges_[f]) || !tested(patch, s.patches_.ofEdge(f))) return;
+      if (overloaded()) return;
+      edgeEdge(static_cast<int>(e), f);
+    });
+  }
+}
+
+int SelfCollision::Pass::finish() {
+  s_.stats_.candidates = candidates_;
+  s_.stats_.scanned = scanned_;
+  return found_;
+}
+
+void SelfCollision::Pass::vertexTriangle(int i, int t) {
+  const Eigen::Vector3i& tri = s_.triangles_[t];
+  Pair pair{{i, tri[0], tri[1], tri[2]}, Eigen::Vector4d::Zero()};
+  double endDist = -1;
+  if (proximity_ && vertexTriangleProximity(pair, endDist)) return;
+  if (haveStart_) vertexTriangleContinuous(pair, t, endDist);
+}
+
+void SelfCollision::Pass::edgeEdge(int e, int f) {
+  const int a = s_.edges_[e][0], b = s_.edges_[e][1], c = s_.edges_[f][0], dd = s_.edges_[f][1];
+  Pair pair{{a, b, c, dd}, Eigen::Vector4d::Zero()};
+  double endDist = -1;
+  if (proximity_ && edgeEdgeProximity(pair, endDist)) return;
+  if (haveStart_) edgeEdgeContinuous(pair, endDist);
+}
+
+// Continuous detection of a vertex–triangle pair over start → x, after the filters: its first
+// impact, answered.
+void SelfCollision::Pass::vertexTriangleContinuous(Pair& pair, int t, double endDist) {
+  load(pair);
+  if (vertexTriangleApart(t, endDist)) return;
+  if (auto hit = vertexTriangleImpact(x0_, x1_, eps_)) {
+    pair.w = hit->w;
+    answer(pair, *hit);
+  }
+}
+
+// The same for an edge–edge pair.
+void SelfCollision::Pass::edgeEdgeContinuous(Pair& pair, double endDist) {
+  load(pair);
+  if (edgesApart(endDist)) return;
+  if (auto hit = edgeEdgeImpact(x0_, x1_, eps_)) {
+    pair.w = hit->w;
+    answer(pair, *hit);
+  }
+}
+
+// d = x_i - Σ β x_abc, β the barycentrics of the closest point; `face` the triangle's normal.
+bool SelfCollision::Pass::vertexTriangleProximity(Pair& pair, double& endDist) {
+  const Points& x = x_;
+  const int i = pair.k[0], ta = pair.k[1], tb = pair.k[2], tc = pair.k[3];
+  const Eigen::Vector3d beta = closestOnTriangle(x.col(i), x.col(ta), x.col(tb), x.col(tc));
+  const Eigen::Vector3d d =
+      x.col(i) - (beta[0] * x.col(ta) + beta[1] * x.col(tb) + beta[2] * x.col(tc));
+  endDist = d.norm();
+  if (!(endDist < thick_)) return false;
+  pair.w = Eigen::Vector4d(1, -beta[0], -beta[1], -beta[2]);
+  const Eigen::Vector3d face = (x.col(tb) - x.col(ta)).cross(x.col(tc) - x.col(ta)).normalized();
+  return push(pair, d, endDist, face);
+}
+
+// d = Σ w_k x_k with the weights (1 - s, s, -(1 - t), -t) of the closest points; `face` the
+// normal of both edges.
+bool SelfCollision::Pass::edgeEdgeProximity(Pair& pair, double& endDist) {
+  const Points& x = x_;
+  const int a = pair.k[0], b = pair.k[1], c = pair.k[2], dd = pair.k[3];
+  const Eigen::Vector2d st = closestOnSegments(x.col(a), x.col(b), x.col(c), x.col(dd));
+  pair.w = Eigen::Vector4d(1 - st[0], st[0], -(1 - st[1]), -st[1]);
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  for (int q = 0; q < 4; ++q) d += pair.w[q] * x.col(pair.k[q]);
+  endDist = d.norm();
+  if (!(endDist < thick_)) return false;
+  const Eigen::Vector3d cross = (x.col(b) - x.col(a)).cross(x.col(dd) - x.col(c));
+  return push(pair, d, endDist, cross.normalized());
+}
+
+// The normal of a pair in contact (d = 0): `fallback`, oriented by the side the pair had at the
+// start when that is known.
+Eigen::Vector3d SelfCollision::Pass::normalOf(const Eigen::Vector3d& d, Eigen::Vector3d fallback,
+                                              const Pair& pair) const {
+  const double len = d.norm();
+  if (len > 1e-12 * thick_) return Eigen::Vector3d(d / len);
+  if (haveStart_) {
+    Eigen::Vector3d d0 = Eigen::Vector3d::Zero();
+    for (int q = 0; q < 4; ++q) d0 += pair.w[q] * start_.col(pair.k[q]);
+    if (d0.dot(fallback) < 0) fallback = -fallback;
+  }
+  return fallback;
+}
+
+// Proximity: a pair closer than the thickness at its separation d = Σ w_k x_k is pushed to the
+// thickness along n = d / |d| (`face` when d = 0) and its approach stopped. Returns whether it
+// was.
+bool SelfCollision::Pass::push(const Pair& pair, const Eigen::Vector3d& d, double dist,
+                               const Eigen::Vector3d& face) {
+  const double W = pairInverseMass(pair, s_.w_);
+  if (!(W > 0)) return false;
+  if (dist <= 1e-12 * thick_ && !(face.norm() > 0)) return false;
+  const Eigen::Vector3d n = normalOf(d, face, pair);
+  separate(x_, pair, n, thick_ - dist, W, s_.w_);
+  stopApproach(v_, pair, n, W, s_.w_);
+  ++s_.stats_.proximity;
+  return true;
+}
+
+// An impact: answered (the end separation along n made kImpactGap × thickness, the approach
+// stopped) or, in the fallback, its particles frozen at their start.
+void SelfCollision::Pass::answer(const Pair& pair, const Impact& hit) {
+  ++found_;
+  if (!respond_) {
+    freeze(pair);
+    return;
+  }
+  const double W = pairInverseMass(pair, s_.w_);
+  if (!(W > 0)) return;
+  double s1 = 0;  // the end separation along n, (Σ w_k x_k) · n
+  for (int q = 0; q < 4; ++q) s1 += pair.w[q] * x_.col(pair.k[q]).dot(hit.n);
+  const double gap = kImpactGap * s_.p_.thickness;
+  if (s1 < gap) separate(x_, pair, hit.n, gap - s1, W, s_.w_);
+  stopApproach(v_, pair, hit.n, W, s_.w_);
+  ++s_.stats_.impacts;
+}
+
+// Impact zones: the pair's movable particles go back to their start, frozen there.
+void SelfCollision::Pass::freeze(const Pair& pair) {
+  for (int q = 0; q < 4; ++q) {
+    const int k = pair.k[q];
+    if (s_.w_[k] == 0 || s_.frozen_[k]) continue;
+    x_.col(k) = start_.col(k);
+    s_.frozen_[k] = 1;
+    ++s_.stats_.frozen;
+  }
+}
+
+void SelfCollision::Pass::load(const Pair& pair) {
+  for (int q = 0; q < 4; ++q) {
+    x0_[q] = start_.col(pair.k[q]);
+    x1_[q] = x_.col(pair.k[q]);
+  }
+}
+
+// Conservative filters: seen from the vertex, every point of the triangle moves by at most the
+// spread m of its corners' displacements, so dist(p(t), T(t)) >= dist(p(0), T(0)) - m and >=
+// dist(p(1), T(1)) - m; a pair farther apart than eps + m at the start or at the end cannot
+// meet. The distance to the plane of a triangle is at most that to the triangle: its start
+// plane is tried first. `endDist` is the end distance when known (else negative).
+bool SelfCollision::Pass::vertexTriangleApart(int t, double endDist) const {
+  const Eigen::Vector3d *x0 = x0_, *x1 = x1_;
+  const double m = spreadOf(x0, x1, 0, 3);
+  if (endDist > eps_ + m) return true;
+  const Eigen::Vector3d& n0 = s_.startNormals_[t];
+  if (std::abs(n0.dot(x0[0] - x0[1])) > (eps_ + m) * (1 + 1e-12)) return true;
+  const Eigen::Vector3d b = closestOnTriangle(x0[0], x0[1], x0[2], x0[3]);
+  const double d0 = (x0[0] - (b[0] * x0[1] + b[1] * x0[2] + b[2] * x0[3])).norm();
+  return d0 > eps_ + m;
+}
+
+// The same for two edges, each moving by at most the spread of its ends relative to one common
+// point: dist(t) >= dist(0) - 2 m and >= dist(1) - 2 m. The distance of their lines,
+// |r · (u × w)| / |u × w| (u, w their directions, r between their first ends), is at most that
+// of the segments: it is tried first.
+bool SelfCollision::Pass::edgesApart(double endDist) const {
+  const Eigen::Vector3d *x0 = x0_, *x1 = x1_;
+  const double m = 2 * spreadOf(x0, x1, 0, 3);
+  if (endDist > eps_ + m) return true;
+  const Eigen::Vector3d c = (x0[1] - x0[0]).cross(x0[3] - x0[2]);
+  const double r = (x0[2] - x0[0]).dot(c), lim = (eps_ + m) * (1 + 1e-12);
+  if (r * r > lim * lim * c.squaredNorm()) return true;
+  const Eigen::Vector2d st = closestOnSegments(x0[0], x0[1], x0[2], x0[3]);
+  const double d0 = ((x0[0] + st[0] * (x0[1] - x0[0])) - (x0[2] + st[1] * (x0[3] - x0[2]))).norm();
+  return d0 > eps_ + m;
+}
+
 int SelfCollision::pass(Points x, Points v, ConstPoints start, Mode mode) const {
-  const double thick = p_.thickness, eps = 1e-4 * p_.thickness;
   const bool haveStart = start.cols() == x.cols();
   const bool proximity = mode == Mode::kProximity;
-  // Every pass with a start looks for impacts too (after the proximity pass pushed a pair, the
-  // rounds after it look again from the pushed state).
-  const bool respond = mode != Mode::kFreeze;
   const ConstPoints end(x.data(), 3, x.cols());
   // The boxes: over the step (start ∪ end) when looking for impacts, grown by half the
   // thickness when looking for proximity (pairs closer than it at the end overlap), else by
   // the contact tolerance.
-  const double cell = makeBoxes(haveStart ? start : end, end, proximity ? 0.5 * thick : eps);
-  // Culling: the elements of patches that can touch nothing leave the broad phase (their boxes
-  // emptied), and a candidate pair is tested only if its patches need it.
-  if (p_.cull) {
-    patches_.update(haveStart ? start : end, end, triangleBoxes_);
-    for (std::size_t t = 0; t < triangles_.size(); ++t)
-      if (!patches_.active(patches_.ofTriangle(static_cast<int>(t)))) triangleBoxes_[t].setEmpty();
-    for (std::size_t e = 0; e < edges_.size(); ++e)
-      if (!patches_.active(patches_.ofEdge(static_cast<int>(e)))) edgeBoxes_[e].setEmpty();
-    if (stats_.passes == 0) {
-      stats_.activePatches = patches_.activeCount();
-      stats_.patches = patches_.count();
-    }
-    if (patches_.activeCount() == 0) {  // nothing can touch: no broad phase
-      ++stats_.passes;
-      return 0;
-    }
-  }
-  auto tested = [&](int p, int q) { return !p_.cull || patches_.needs(p, q); };
-  // The unit normals at the start of the triangles this pass may test, for the filters; each
-  // once a projection (the start does not move).
-  if (haveStart)
-    for (std::size_t t = 0; t < triangles_.size(); ++t) {
-      if (normalOfProjection_[t] == projection_ ||
-          (p_.cull && !patches_.active(patches_.ofTriangle(static_cast<int>(t)))))
-        continue;
-      normalOfProjection_[t] = projection_;
-      const Eigen::Vector3i& tri = triangles_[t];
-      const Eigen::Vector3d n =
-          (start.col(tri[1]) - start.col(tri[0])).cross(start.col(tri[2]) - start.col(tri[0]));
-      const double len = n.norm();
-      startNormals_[t] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
-    }
-  triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
-  edgeHash_.build(edgeBoxes_.data(), static_cast<int>(edgeBoxes_.size()), cell);
-  int found = 0;
-  // The candidates the exact tests may take and the entries the queries may scan in a
-  // projection (see kCandidatesPerElement): past them the projection gives up.
-  const long elements = static_cast<long>(x.cols() + edges_.size());
-  const long budget = kCandidatesPerElement * elements, scanBudget = kScansPerElement * elements;
-  long candidates = stats_.candidates, scanned = stats_.scanned;  // so far in this projection
+  const double pad = proximity ? 0.5 * p_.thickness : kTolerance * p_.thickness;
+  const bool any = broadPhase(haveStart ? start : end, end, haveStart, pad);
   ++stats_.passes;
-
-  // The normal of a pair in contact (d = 0): `fallback`, oriented by the side the pair had at
-  // the start when that is known.
-  auto normalOf = [&](const Eigen::Vector3d& d, Eigen::Vector3d fallback, const Pair& pair) {
-    const double len = d.norm();
-    if (len > 1e-12 * thick) return Eigen::Vector3d(d / len);
-    if (haveStart) {
-      Eigen::Vector3d d0 = Eigen::Vector3d::Zero();
-      for (int q = 0; q < 4; ++q) d0 += pair.w[q] * start.col(pair.k[q]);
-      if (d0.dot(fallback) < 0) fallback = -fallback;
-    }
-    return fallback;
-  };
-  // Proximity: a pair closer than the thickness at its separation d = Σ w_k x_k is pushed to
-  // the thickness along n = d / |d| (`face` when d = 0) and its approach stopped. Returns
-  // whether it was.
-  auto push = [&](const Pair& pair, const Eigen::Vector3d& d, double dist,
-                  const Eigen::Vector3d& face) {
-    const double W = pairInverseMass(pair, w_);
-    if (!(W > 0)) return false;
-    if (dist <= 1e-12 * thick && !(face.norm() > 0)) return false;
-    const Eigen::Vector3d n = normalOf(d, face, pair);
-    separate(x, pair, n, thick - dist, W, w_);
-    stopApproach(v, pair, n, W, w_);
-    ++stats_.proximity;
-    return true;
-  };
-  // An impact: answered (the end separation along n made kImpactGap × thickness, the approach
-  // stopped) or, in the fallback, its particles frozen at their start.
-  auto answer = [&](const Pair& pair, const Impact& hit) {
-    ++found;
-    if (!respond) {
-      for (int q = 0; q < 4; ++q) {
-        const int k = pair.k[q];
-        if (w_[k] == 0 || frozen_[k]) continue;
-        x.col(k) = start.col(k);
-        frozen_[k] = 1;
-        ++stats_.frozen;
-      }
-      return;
-    }
-    const double W = pairInverseMass(pair, w_);
-    if (!(W > 0)) return;
-    double s1 = 0;  // the end separation along n, (Σ w_k x_k) · n
-    for (int q = 0; q < 4; ++q) s1 += pair.w[q] * x.col(pair.k[q]).dot(hit.n);
-    const double gap = kImpactGap * p_.thickness;
-    if (s1 < gap) separate(x, pair, hit.n, gap - s1, W, w_);
-    stopApproach(v, pair, hit.n, W, w_);
-    ++stats_.impacts;
-  };
-  Eigen::Vector3d x0[4], x1[4];
-  auto load = [&](const Pair& pair) {
-    for (int q = 0; q < 4; ++q) {
-      x0[q] = start.col(pair.k[q]);
-      x1[q] = x.col(pair.k[q]);
-    }
-  };
-  // Conservative filters: seen from the vertex, every point of the triangle moves by at most
-  // the spread m of its corners' displacements, so dist(p(t), T(t)) >= dist(p(0), T(0)) - m
-  // and >= dist(p(1), T(1)) - m; a pair farther apart than eps + m at the start or at the end
-  // cannot meet. The distance to the plane of a triangle is at most that to the triangle: its
-  // start plane is tried first. `endDist` is the end distance when known (else negative).
-  auto vertexTriangleApart = [&](int t, double endDist) {
-    const double m = spreadOf(x0, x1, 0, 3);
-    if (endDist > eps + m) return true;
-    const Eigen::Vector3d& n0 = startNormals_[t];
-    if (std::abs(n0.dot(x0[0] - x0[1])) > (eps + m) * (1 + 1e-12)) return true;
-    const Eigen::Vector3d b = closestOnTriangle(x0[0], x0[1], x0[2], x0[3]);
-    const double d0 = (x0[0] - (b[0] * x0[1] + b[1] * x0[2] + b[2] * x0[3])).norm();
-    return d0 > eps + m;
-  };
-  // The same for two edges, each moving by at most the spread of its ends relative to one
-  // common point: dist(t) >= dist(0) - 2 m and >= dist(1) - 2 m. The distance of their lines,
-  // |r · (u × w)| / |u × w| (u, w their directions, r between their first ends), is at most
-  // that of the segments: it is tried first.
-  auto edgesApart = [&](double endDist) {
-    const double m = 2 * spreadOf(x0, x1, 0, 3);
-    if (endDist > eps + m) return true;
-    const Eigen::Vector3d c = (x0[1] - x0[0]).cross(x0[3] - x0[2]);
-    const double r = (x0[2] - x0[0]).dot(c), lim = (eps + m) * (1 + 1e-12);
-    if (r * r > lim * lim * c.squaredNorm()) return true;
-    const Eigen::Vector2d st = closestOnSegments(x0[0], x0[1], x0[2], x0[3]);
-    const double d0 =
-        ((x0[0] + st[0] * (x0[1] - x0[0])) - (x0[2] + st[1] * (x0[3] - x0[2]))).norm();
-    return d0 > eps + m;
-  };
-
-  // Vertex–triangle: p = x_i, q = Σ β x_abc its closest point.
-  for (Eigen::Index i = 0; i < x.cols() && !(stats_.overloaded |= scanned > scanBudget); ++i) {
-    const int patch = patches_.ofVertex(static_cast<int>(i));
-    if (p_.cull && !patches_.active(patch)) continue;
-    scanned += triangleHash_.query(vertexBoxes_[i], [&](int t) {
-      const Eigen::Vector3i& tri = triangles_[t];
-      if (hasVertex(tri, static_cast<int>(i)) || !tested(patch, patches_.ofTriangle(t))) return;
-      if (stats_.overloaded || (stats_.overloaded = ++candidates > budget)) return;
-      Pair pair{{static_cast<int>(i), tri[0], tri[1], tri[2]}, Eigen::Vector4d::Zero()};
-      double endDist = -1;
-      if (proximity) {
-        const Eigen::Vector3d beta =
-            closestOnTriangle(x.col(i), x.col(tri[0]), x.col(tri[1]), x.col(tri[2]));
-        const Eigen::Vector3d d = x.col(i) - (beta[0] * x.col(tri[0]) + beta[1] * x.col(tri[1]) +
-                                              beta[2] * x.col(tri[2]));
-        endDist = d.norm();
-        if (endDist < thick) {
-          pair.w = Eigen::Vector4d(1, -beta[0], -beta[1], -beta[2]);
-          const Eigen::Vector3d face =
-              (x.col(tri[1]) - x.col(tri[0])).cross(x.col(tri[2]) - x.col(tri[0])).normalized();
-          if (push(pair, d, endDist, face)) return;
-        }
-      }
-      if (!haveStart) return;
-      load(pair);
-      if (vertexTriangleApart(t, endDist)) return;
-      if (auto hit = vertexTriangleImpact(x0, x1, eps)) {
-        pair.w = hit->w;
-        answer(pair, *hit);
-      }
-    });
-  }
-  // Edge–edge: the closest points p = x_a + s (x_b - x_a), q = x_c + t (x_d - x_c).
-  for (std::size_t e = 0; e < edges_.size() && !(stats_.overloaded |= scanned > scanBudget); ++e) {
-    const int patch = patches_.ofEdge(static_cast<int>(e));
-    if (p_.cull && !patches_.active(patch)) continue;
-    scanned += edgeHash_.query(edgeBoxes_[e], static_cast<int>(e) + 1, [&](int f) {
-      if (sharesVertex(edges_[e], edges_[f]) || !tested(patch, patches_.ofEdge(f))) return;
-      if (stats_.overloaded || (stats_.overloaded = ++candidates > budget)) return;
-      const int a = edges_[e][0], b = edges_[e][1], c = edges_[f][0], dd = edges_[f][1];
-      Pair pair{{a, b, c, dd}, Eigen::Vector4d::Zero()};
-      double endDist = -1;
-      if (proximity) {
-        const Eigen::Vector2d st = closestOnSegments(x.col(a), x.col(b), x.col(c), x.col(dd));
-        pair.w = Eigen::Vector4d(1 - st[0], st[0], -(1 - st[1]), -st[1]);
-        Eigen::Vector3d d = Eigen::Vector3d::Zero();
-        for (int q = 0; q < 4; ++q) d += pair.w[q] * x.col(pair.k[q]);
-        endDist = d.norm();
-        if (endDist < thick) {
-          const Eigen::Vector3d cross = (x.col(b) - x.col(a)).cross(x.col(dd) - x.col(c));
-          if (push(pair, d, endDist, cross.normalized())) return;
-        }
-      }
-      if (!haveStart) return;
-      load(pair);
-      if (edgesApart(endDist)) return;
-      if (auto hit = edgeEdgeImpact(x0, x1, eps)) {
-        pair.w = hit->w;
-        answer(pair, *hit);
-      }
-    });
-  }
-  stats_.candidates = candidates;
-  stats_.scanned = scanned;
-  return found;
+  if (!any) return 0;
+  Pass narrow(*this, x, v, start, mode);
+  narrow.vertexTriangles();
+  narrow.edgeEdges();
+  return narrow.finish();
 }
 
 void SelfCollision::project(Points x, Points v, ConstPoints start, double, double) const {
@@ -388,6 +515,10 @@ void SelfCollision::project(Points x, Points v, ConstPoints start, double, doubl
   if (firstRound && impacts == 0) return;
   for (int round = firstRound ? 1 : 0; round < p_.passes; ++round)
     if (pass(x, v, start, Mode::kImpact) == 0 || stats_.overloaded) return;
+  impactZones(x, v, start);
+}
+
+void SelfCollision::impactZones(Points x, Points v, ConstPoints start) const {
   // The fallback: freeze the particles of every pair that still crosses and look again (a
   // frozen particle does not move over the step, so each round that finds a crossing freezes
   // at least one more particle, or finds only pairs it cannot change, and stops).

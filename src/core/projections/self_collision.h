@@ -81,6 +81,20 @@ class SelfCollision final : public Projection {
   /// instead. Returns the impacts found.
   enum class Mode { kProximity, kImpact, kFreeze };
   int pass(Points x, Points v, ConstPoints start, Mode mode) const;
+  /// The broad phase of a pass over positions a → b: the boxes grown by `pad`, culled, the start
+  /// normals (given a start, a), the hashes built. False when no patch can touch anything.
+  bool broadPhase(ConstPoints a, ConstPoints b, bool haveStart, double pad) const;
+  /// Empties the boxes of the elements of patches that can touch nothing (surface_patches.h);
+  /// false when that is every patch.
+  bool cull(ConstPoints a, ConstPoints b) const;
+  /// startNormals_ of the triangles a pass may test, each computed once a projection.
+  void updateStartNormals(ConstPoints start) const;
+  /// Impact zones: rounds of kFreeze until no pair crosses or none more can be frozen, then
+  /// the frozen particles' common mean velocity.
+  void impactZones(Points x, Points v, ConstPoints start) const;
+  /// The narrow phase of one pass: proximity and continuous tests of the candidate pairs, and
+  /// their state (self_collision.cpp).
+  class Pass;
 
   SelfCollisionParams p_;
   std::vector<Eigen::Vector3i> triangles_;

@@ -83,32 +83,36 @@ void StrainLimit::addLimited(int a, int b, double rest, double wa, double wb) {
   wb_.push_back(wb);
 }
 
-// g_i, the length of the shortest path from particle i to a pinned particle (w = 0) through
-// the limited springs at rest, by Dijkstra from every pinned particle at once, and which
-// pinned particles are that near (the ends of the shortest paths, to 1e-9 of g_i: both pins
-// for a particle on a symmetric cloth's mirror line, so that its tethers keep it there). If
-// every limited spring is within its limit, |x_i - x_p| <= Σ |d| <= (1 + max) g_i along the
-// path, so a tether |x_i - x_p| <= (1 + max) g_i forbids nothing the limit allows; but it
-// takes the whole chain's stretch back in one sweep, where the springs' sweeps move it one
-// spring further each (a cloth of n x n particles hanging from its corners needs about n).
-// A tether that would repeat a spring (i joined to p by one spring of that length) is left out.
-void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
+namespace {
+
+constexpr int kNearest = 4;    // pinned particles kept per particle, when equally near
+constexpr double kTie = 1e-9;  // paths this close in length (relative) are equally near
+
+/// A limited spring seen from one end: the other end and its rest length.
+struct Edge {
+  int to;
+  double length;
+};
+
+/// g_i of each particle (infinity when no pinned particle is reached), and its nearest pinned
+/// particles: the first count[i] of pins[i].
+struct NearestPins {
+  std::vector<double> g;
+  std::vector<std::array<int, kNearest>> pins;
+  std::vector<int> count;
+};
+
+/// g_i by Dijkstra over `edges` from every pinned particle at once, with the pins at the ends
+/// of the paths within kTie of it.
+NearestPins nearestPins(const std::vector<std::vector<Edge>>& edges,
+                        const Eigen::VectorXd& inverseMasses) {
   const int n = static_cast<int>(inverseMasses.size());
-  constexpr int kNearest = 4;    // pinned particles kept per particle, when equally near
-  constexpr double kTie = 1e-9;  // paths this close in length (relative) are equally near
-  struct Edge {
-    int to;
-    double length;
-  };
-  std::vector<std::vector<Edge>> edges(n);
-  for (int s = 0; s < springs_; ++s) {
-    edges[i_[s]].push_back({j_[s], rest_[s]});
-    edges[j_[s]].push_back({i_[s], rest_[s]});
-  }
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> g(n, inf);
-  std::vector<std::array<int, kNearest>> nearest(n);
-  std::vector<int> nearestCount(n, 0);
+  NearestPins near{std::vector<double>(n, inf), std::vector<std::array<int, kNearest>>(n),
+                   std::vector<int>(n, 0)};
+  std::vector<double>& g = near.g;
+  std::vector<std::array<int, kNearest>>& nearest = near.pins;
+  std::vector<int>& nearestCount = near.count;
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   for (int i = 0; i < n; ++i)
@@ -143,11 +147,36 @@ void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
       }
     }
   }
+  return near;
+}
+
+}  // namespace
+
+// g_i, the length of the shortest path from particle i to a pinned particle (w = 0) through
+// the limited springs at rest, by Dijkstra from every pinned particle at once, and which
+// pinned particles are that near (the ends of the shortest paths, to 1e-9 of g_i: both pins
+// for a particle on a symmetric cloth's mirror line, so that its tethers keep it there). If
+// every limited spring is within its limit, |x_i - x_p| <= Σ |d| <= (1 + max) g_i along the
+// path, so a tether |x_i - x_p| <= (1 + max) g_i forbids nothing the limit allows; but it
+// takes the whole chain's stretch back in one sweep, where the springs' sweeps move it one
+// spring further each (a cloth of n x n particles hanging from its corners needs about n).
+// A tether that would repeat a spring (i joined to p by one spring of that length) is left out.
+void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
+  const int n = static_cast<int>(inverseMasses.size());
+  std::vector<std::vector<Edge>> edges(n);
+  for (int s = 0; s < springs_; ++s) {
+    edges[i_[s]].push_back({j_[s], rest_[s]});
+    edges[j_[s]].push_back({i_[s], rest_[s]});
+  }
+  NearestPins near = nearestPins(edges, inverseMasses);
+  const std::vector<double>& g = near.g;
+  const double inf = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
     if (inverseMasses[i] == 0 || !(g[i] < inf)) continue;
-    std::sort(nearest[i].begin(), nearest[i].begin() + nearestCount[i]);
-    for (int k = 0; k < nearestCount[i]; ++k) {
-      const int p = nearest[i][k];
+    std::array<int, kNearest>& nearest = near.pins[i];
+    std::sort(nearest.begin(), nearest.begin() + near.count[i]);
+    for (int k = 0; k < near.count[i]; ++k) {
+      const int p = nearest[k];
       const bool oneSpring = std::any_of(edges[i].begin(), edges[i].end(), [&](const Edge& e) {
         return e.to == p && e.length == g[i];
       });
@@ -155,6 +184,17 @@ void StrainLimit::addTethers(const Eigen::VectorXd& inverseMasses) {
     }
   }
 }
+
+// The views of a projection's sweeps, in the thread's scratch: the positions xs, a sweep's
+// Σ |p_k| p_k (ds, 3n) and Σ |p_k| (cs, n) of the corrections p_k proposed to each particle, and
+// the positions before the last sweep (previous, 3n), for Chebyshev's acceleration.
+struct StrainLimit::Sweep {
+  double* xs;
+  double* ds;
+  double* cs;
+  double* previous;
+  Eigen::Index n;
+};
 
 void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) const {
   const int m = static_cast<int>(i_.size());  // springs, then tethers
@@ -164,11 +204,47 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   // acceleration: the thread's scratch.
   const auto [startData, deltaData, previousData] = threadScratch<StartAndDelta, 3>(3 * n);
   Points start(startData, 3, n);
-  double* const previous = previousData;
   double* const cs = threadScratch<Count, 1>(n)[0];
   if (h > 0) start = x;
   // The exact stage's scratch grown now, before the first step that needs it: none later.
   if (p_.exact) exactScratch(m, n);
+  Stats stats;
+  const bool clear = sweeps(Sweep{x.data(), deltaData, cs, previousData, n}, stats);
+  if (p_.exact && !clear) holdExactly(x, stats);
+  lastOnThisThread = stats;
+  // The velocities the corrected positions imply: v += Δx / h (Provot's inverse dynamics), so
+  // that the velocity which carried a particle beyond the limit does not carry it there again.
+  if (h > 0) v += (x - start) / h;
+}
+
+bool StrainLimit::sweeps(const Sweep& sw, Stats& stats) const {
+  // Chebyshev's semi-iterative acceleration (Wang 2015, "A Chebyshev semi-iterative approach
+  // for accelerating projective and position-based dynamics"): after kChebyshevDelay plain
+  // sweeps, x_{k+1} = x_{k-1} + ω_{k+1} (x̂_{k+1} - x_{k-1}), with x̂_{k+1} the plain sweep from
+  // x_k, ω = 2 / (2 - ρ²) first and then ω_{k+1} = 4 / (4 - ρ² ω_k): the polynomial in the
+  // sweep's iteration matrix that is smallest on [-ρ, ρ]. Element-wise, so it maps a
+  // mirror-symmetric cloth to a mirror-symmetric one (though a ρ too near 1 makes the hanging
+  // cloth's symmetric rest unstable: StrainLimitParams::chebyshev); a coordinate the sweeps
+  // have not moved (a pin's) stays bit for bit.
+  const double rho2 = p_.chebyshev * p_.chebyshev;
+  double omega = 1.0;
+  for (int sweep = 0; sweep < p_.iterations; ++sweep) {
+    ++stats.sweeps;
+    std::fill(sw.ds, sw.ds + 3 * sw.n, 0.0);
+    std::fill(sw.cs, sw.cs + sw.n, 0.0);
+    bool beyond = false;
+    if (!proposeCorrections(sw, beyond)) return true;  // a sweep that finds none ends it
+    if (rho2 > 0 && sweep >= kChebyshevDelay)
+      omega = sweep == kChebyshevDelay ? 2.0 / (2.0 - rho2) : 4.0 / (4.0 - rho2 * omega);
+    // x_{k-1} for the first accelerated sweep.
+    if (rho2 > 0 && sweep + 1 == kChebyshevDelay) std::copy(sw.xs, sw.xs + 3 * sw.n, sw.previous);
+    moveParticles(sw, omega);
+    if (!beyond) break;
+  }
+  return false;
+}
+
+bool StrainLimit::proposeCorrections(const Sweep& sw, bool& beyond) const {
   // Jacobi sweeps: every spring beyond its limit proposes to move its ends (w_a/(w_a+w_b) and
   // w_b/(w_a+w_b) of its excess), all from the same positions, and each particle moves by
   // the mean of its proposals p_k weighted by their lengths, Σ |p_k| p_k / Σ |p_k| (over-relaxing
@@ -181,8 +257,10 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   // third of them on a hanging cloth), with raw pointers: the test and the correction share
   // the loads, and no list of the springs beyond is kept (a pass to find them, then a pass over
   // them, took twice the time). A sweep that finds none changes nothing and ends the projection.
-  double* const xs = x.data();
-  double* const ds = deltaData;
+  const int m = static_cast<int>(i_.size());
+  const double* const xs = sw.xs;
+  double* const ds = sw.ds;
+  double* const cs = sw.cs;
   const int* const ia = i_.data();
   const int* const ja = j_.data();
   const double* const limit = limit_.data();
@@ -190,77 +268,91 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
   const double* const wi = wi_.data();
   const double* const wj = wj_.data();
   const double beyondFactor = 1.0 + p_.tolerance;
-  // Chebyshev's semi-iterative acceleration (Wang 2015, "A Chebyshev semi-iterative approach
-  // for accelerating projective and position-based dynamics"): after kChebyshevDelay plain
-  // sweeps, x_{k+1} = x_{k-1} + ω_{k+1} (x̂_{k+1} - x_{k-1}), with x̂_{k+1} the plain sweep from
-  // x_k, ω = 2 / (2 - ρ²) first and then ω_{k+1} = 4 / (4 - ρ² ω_k): the polynomial in the
-  // sweep's iteration matrix that is smallest on [-ρ, ρ]. Element-wise, so it maps a
-  // mirror-symmetric cloth to a mirror-symmetric one (though a ρ too near 1 makes the hanging
-  // cloth's symmetric rest unstable: StrainLimitParams::chebyshev); a coordinate the sweeps
-  // have not moved (a pin's) stays bit for bit.
-  const double rho2 = p_.chebyshev * p_.chebyshev;
-  double omega = 1.0;
-  Stats stats;
-  bool clear = false;  // a sweep found no spring beyond its limit
-  for (int sweep = 0; sweep < p_.iterations; ++sweep) {
-    ++stats.sweeps;
-    std::fill(ds, ds + 3 * n, 0.0);
-    std::fill(cs, cs + n, 0.0);
-    bool found = false, beyond = false;
-    for (int s = 0; s < m; ++s) {
-      const int a = 3 * ia[s], b = 3 * ja[s];
-      const double dx = xs[a] - xs[b], dy = xs[a + 1] - xs[b + 1], dz = xs[a + 2] - xs[b + 2];
-      const double len2 = (dx * dx + dy * dy) + dz * dz;
-      if (len2 <= limit2[s]) continue;
-      found = true;
-      // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
-      const double len = std::sqrt(len2);
-      const double e = len - limit[s];  // the excess's length (no second root)
-      const double q = e / len;
-      const double ex = q * dx, ey = q * dy, ez = q * dz;  // the excess, (|d| - L) d/|d|
-      const double pa = wi[s] * e, pb = wj[s] * e;         // |p_a|, |p_b|
-      const double ca = pa * wi[s], cb = pb * wj[s];
-      ds[a] -= ca * ex;
-      ds[a + 1] -= ca * ey;
-      ds[a + 2] -= ca * ez;
-      ds[b] += cb * ex;
-      ds[b + 1] += cb * ey;
-      ds[b + 2] += cb * ez;
-      cs[ia[s]] += pa;
-      cs[ja[s]] += pb;
-      beyond = beyond || len > beyondFactor * limit[s];
-    }
-    if (!found) {
-      clear = true;
-      break;
-    }
-    if (rho2 > 0 && sweep >= kChebyshevDelay)
-      omega = sweep == kChebyshevDelay ? 2.0 / (2.0 - rho2) : 4.0 / (4.0 - rho2 * omega);
-    // The plain sweep x̂ = x + Σ |p_k| p_k / Σ |p_k|, and with the acceleration
-    // x_{k+1} = x_{k-1} + ω (x̂ - x_{k-1}), coordinate by coordinate.
-    const bool accelerated = omega != 1.0;
-    // x_{k-1} for the first accelerated sweep.
-    if (rho2 > 0 && sweep + 1 == kChebyshevDelay) std::copy(xs, xs + 3 * n, previous);
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) {
-        const Eigen::Index k = 3 * i + c;
-        const double plain = cs[i] > 0 ? xs[k] + ds[k] / cs[i] : xs[k];
-        if (!accelerated) {
-          xs[k] = plain;
-          continue;
-        }
-        const double before = previous[k];
-        previous[k] = xs[k];
-        xs[k] = plain == before ? plain : before + omega * (plain - before);
-      }
-    if (!beyond) break;
+  bool found = false;
+  for (int s = 0; s < m; ++s) {
+    const int a = 3 * ia[s], b = 3 * ja[s];
+    const double dx = xs[a] - xs[b], dy = xs[a + 1] - xs[b + 1], dz = xs[a + 2] - xs[b + 2];
+    const double len2 = (dx * dx + dy * dy) + dz * dz;
+    if (len2 <= limit2[s]) continue;
+    found = true;
+    // x_a -= w_a/(w_a+w_b) (|d| - L) d/|d|, x_b += w_b/(w_a+w_b) (|d| - L) d/|d|: |d| = L.
+    const double len = std::sqrt(len2);
+    const double e = len - limit[s];  // the excess's length (no second root)
+    const double q = e / len;
+    const double ex = q * dx, ey = q * dy, ez = q * dz;  // the excess, (|d| - L) d/|d|
+    const double pa = wi[s] * e, pb = wj[s] * e;         // |p_a|, |p_b|
+    const double ca = pa * wi[s], cb = pb * wj[s];
+    ds[a] -= ca * ex;
+    ds[a + 1] -= ca * ey;
+    ds[a + 2] -= ca * ez;
+    ds[b] += cb * ex;
+    ds[b + 1] += cb * ey;
+    ds[b + 2] += cb * ez;
+    cs[ia[s]] += pa;
+    cs[ja[s]] += pb;
+    beyond = beyond || len > beyondFactor * limit[s];
   }
-  if (p_.exact && !clear) holdExactly(x, stats);
-  lastOnThisThread = stats;
-  // The velocities the corrected positions imply: v += Δx / h (Provot's inverse dynamics), so
-  // that the velocity which carried a particle beyond the limit does not carry it there again.
-  if (h > 0) v += (x - start) / h;
+  return found;
 }
+
+void StrainLimit::moveParticles(const Sweep& sw, double omega) const {
+  // The plain sweep x̂ = x + Σ |p_k| p_k / Σ |p_k|, and with the acceleration
+  // x_{k+1} = x_{k-1} + ω (x̂ - x_{k-1}), coordinate by coordinate.
+  double* const xs = sw.xs;
+  const double* const ds = sw.ds;
+  const double* const cs = sw.cs;
+  double* const previous = sw.previous;
+  const bool accelerated = omega != 1.0;
+  for (Eigen::Index i = 0; i < sw.n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Index k = 3 * i + c;
+      const double plain = cs[i] > 0 ? xs[k] + ds[k] / cs[i] : xs[k];
+      if (!accelerated) {
+        xs[k] = plain;
+        continue;
+      }
+      const double before = previous[k];
+      previous[k] = xs[k];
+      xs[k] = plain == before ? plain : before + omega * (plain - before);
+    }
+}
+
+// The exact stage's views of the thread's scratch (ExactScratch), the held set and what the
+// stop rule carries from one correction to the next.
+struct StrainLimit::Exact {
+  Exact(const ExactScratch& s, Eigen::Index n)
+      : held(s.held),
+        isHeld(s.isHeld),
+        u(s.particles[0]),
+        best(s.particles[1], 3, n),
+        dir(s.rows[0]),
+        c(s.rows[1]),
+        delta(s.rows[2]),
+        r(s.rows[3]),
+        z(s.rows[4]),
+        p(s.rows[5]),
+        q(s.rows[6]) {}
+  /// u_i of particle i, and n_k of held spring k.
+  Eigen::Map<Eigen::Vector3d> particle(int i) const {
+    return Eigen::Map<Eigen::Vector3d>(u + 3 * i);
+  }
+  Eigen::Map<Eigen::Vector3d> normal(int k) const {
+    return Eigen::Map<Eigen::Vector3d>(dir + 3 * k);
+  }
+
+  int* const held;
+  char* const isHeld;
+  double* const u;
+  Points best;  ///< the positions with the least excess so far
+  double* const dir;
+  double *const c, *const delta, *const r, *const z, *const p, *const q;
+  int count = 0;  ///< springs held
+  double leastExcess = std::numeric_limits<double>::infinity();
+  long budget = 0, work = 0;  ///< rows times CG iterations: allowed, and done
+  double previous = 0.0;      ///< the excess and the size of the set before the last correction
+  int previousCount = 0;
+  bool grew = false;  ///< the set grew at the last correction
+};
 
 // Gauss-Newton on C_k(x) = |d_k| - L_k = 0 for the springs k at or beyond their limit:
 //   x ← x + W Jᵀ δ,  (J W Jᵀ + ε D) δ = -C,  J_k = (n_k at x_a, -n_k at x_b), n_k = d_k/|d_k|,
@@ -276,131 +368,147 @@ void StrainLimit::project(Points x, Points v, ConstPoints, double, double h) con
 // worse than the sweeps'.
 void StrainLimit::holdExactly(Points x, Stats& stats) const {
   const int m = size();
-  const Eigen::Index n = x.cols();
-  const ExactScratch scratch = exactScratch(m, n);
-  int* const held = scratch.held;
-  char* const isHeld = scratch.isHeld;
-  std::fill(isHeld, isHeld + m, char(0));
-  double* const u = scratch.particles[0];
-  Points best(scratch.particles[1], 3, n);  // the positions with the least excess so far
-  double* const dir = scratch.rows[0];
-  double *const c = scratch.rows[1], *const delta = scratch.rows[2], *const r = scratch.rows[3],
-                *const z = scratch.rows[4], *const p = scratch.rows[5], *const q = scratch.rows[6];
-  int count = 0;
-  auto particle = [&](int i) { return Eigen::Map<Eigen::Vector3d>(u + 3 * i); };
-  auto normal = [&](int k) { return Eigen::Map<Eigen::Vector3d>(dir + 3 * k); };
-  auto diagonal = [&](int k) { return (1.0 + kCompliance) * (wa_[held[k]] + wb_[held[k]]); };
-  // q = (J W Jᵀ + ε D) p over the held springs.
-  auto multiply = [&](const double* in, double* out) {
-    for (int k = 0; k < count; ++k) {
-      particle(i_[held[k]]).setZero();
-      particle(j_[held[k]]).setZero();
-    }
-    for (int k = 0; k < count; ++k) {
-      particle(i_[held[k]]) += in[k] * normal(k);
-      particle(j_[held[k]]) -= in[k] * normal(k);
-    }
-    for (int k = 0; k < count; ++k) {
-      const int s = held[k];
-      out[k] = normal(k).dot(wa_[s] * particle(i_[s]) - wb_[s] * particle(j_[s])) +
-               kCompliance * (wa_[s] + wb_[s]) * in[k];
-    }
-  };
-  double leastExcess = std::numeric_limits<double>::infinity();
+  Exact e(exactScratch(m, x.cols()), x.cols());
+  std::fill(e.isHeld, e.isHeld + m, char(0));
   // The work allowed, in rows times CG iterations: kExactWork per limited spring.
-  const long budget = long(kExactWork) * m;
-  long work = 0;
-  double previous = 0.0;  // the excess and the size of the set before the last correction
-  int previousCount = 0;
+  e.budget = long(kExactWork) * m;
   for (int it = 0;; ++it) {
-    // The set, and the worst excess (|d| - L) / L over every spring.
-    double excess = 0.0;
-    count = 0;
-    for (int s = 0; s < m; ++s) {
-      const double len2 = (x.col(i_[s]) - x.col(j_[s])).squaredNorm();
-      const bool beyond = !(len2 <= limit2_[s]);
-      if (beyond) excess = std::max(excess, std::sqrt(len2) / limit_[s] - 1.0);
-      isHeld[s] = isHeld[s] || beyond;
-      if (isHeld[s]) held[count++] = s;
-    }
-    if (!std::isfinite(excess)) excess = std::numeric_limits<double>::infinity();
-    if (excess < leastExcess) {
-      leastExcess = excess;
-      best = x;
-    }
-    // Outside Newton's basin it stops: an excess beyond kExactReach (where the sweeps are far
-    // from converged, on a large cloth at a large step, a linearization is no guide and its
-    // solve the dearest), or a correction that reduced it no further without taking in more
-    // springs (while the set grows, the springs its corrections stretch raise the excess).
-    const bool grew = count > previousCount;
-    const bool hopeless = excess > kExactReach || (it > 0 && excess >= previous && !grew);
-    previous = excess;
-    previousCount = count;
-    if (excess <= kExactTolerance || hopeless || it == kNewtonIterations || work >= budget) {
-      if (excess > leastExcess) x = best;
-      break;
-    }
+    const double excess = holdBeyond(x, e);
+    if (exactDone(x, e, excess, it)) break;
     ++stats.newtonIterations;
-    double rhs2 = 0.0;
-    for (int k = 0; k < count; ++k) {
-      const int s = held[k];
-      const Eigen::Vector3d d = x.col(i_[s]) - x.col(j_[s]);
-      const double len = d.norm();
-      normal(k) = d / len;
-      c[k] = len - limit_[s];
-      rhs2 += c[k] * c[k];
-    }
-    // CG on (J W Jᵀ + ε D) δ = -C from δ = 0.
-    Residual start;
-    for (int k = 0; k < count; ++k) {
-      delta[k] = 0.0;
-      r[k] = -c[k];
-      z[k] = r[k] / diagonal(k);
-      p[k] = z[k];
-      start.rr += r[k] * r[k];
-    }
-    for (int k = 0; k < count; ++k) start.rz += r[k] * z[k];
-    // The residual asked of CG, a share η of |C|: loose (0.1) while the set still grows, as the
-    // next correction starts over with more springs; then η = excess for Newton's quadratic
-    // convergence, but no tighter than the last correction needs (η excess <= tolerance).
-    const double eta = grew ? 0.1 : std::min(0.1, std::max(excess, 0.3 * kExactTolerance / excess));
-    const double target2 = eta * eta * rhs2;
-    const ConjugateGradientsResult solved = conjugateGradients(
-        start,
-        [&] {  // q = (J W Jᵀ + ε D) p, p·q
-          multiply(p, q);
-          double pq = 0.0;
-          for (int k = 0; k < count; ++k) pq += p[k] * q[k];
-          return pq;
-        },
-        [&](double alpha) {  // δ += α p, r -= α q, z = D⁻¹ r
-          Residual next;
-          for (int k = 0; k < count; ++k) {
-            delta[k] += alpha * p[k];
-            r[k] -= alpha * q[k];
-            z[k] = r[k] / diagonal(k);
-          }
-          for (int k = 0; k < count; ++k) next.rz += r[k] * z[k];
-          for (int k = 0; k < count; ++k) next.rr += r[k] * r[k];
-          return next;
-        },
-        [&](double beta) {  // p = z + β p
-          for (int k = 0; k < count; ++k) p[k] = z[k] + beta * p[k];
-        },
-        [&](int it, double rr) {  // each iteration's work counts against the budget
-          if (it > 0) work += count;
-          return it >= 10 * count + 20 || work >= budget || rr <= target2;
-        });
-    stats.linearIterations += solved.iterations;
-    // x ← x + W Jᵀ δ.
-    for (int k = 0; k < count; ++k) {
-      const int s = held[k];
-      x.col(i_[s]) += wa_[s] * delta[k] * normal(k);
-      x.col(j_[s]) -= wb_[s] * delta[k] * normal(k);
-    }
+    stats.linearIterations += correct(x, e, excess);
   }
-  stats.held = count;
-  stats.excess = leastExcess;
+  stats.held = e.count;
+  stats.excess = e.leastExcess;
+}
+
+int StrainLimit::correct(Points x, Exact& e, double excess) const {
+  const double rhs2 = linearize(x, e);
+  const int iterations = solveCorrection(e, rhs2, excess);
+  // x ← x + W Jᵀ δ.
+  for (int k = 0; k < e.count; ++k) {
+    const int s = e.held[k];
+    x.col(i_[s]) += wa_[s] * e.delta[k] * e.normal(k);
+    x.col(j_[s]) -= wb_[s] * e.delta[k] * e.normal(k);
+  }
+  return iterations;
+}
+
+double StrainLimit::holdBeyond(Points x, Exact& e) const {
+  // The set, and the worst excess (|d| - L) / L over every spring.
+  const int m = size();
+  double excess = 0.0;
+  e.count = 0;
+  for (int s = 0; s < m; ++s) {
+    const double len2 = (x.col(i_[s]) - x.col(j_[s])).squaredNorm();
+    const bool beyond = !(len2 <= limit2_[s]);
+    if (beyond) excess = std::max(excess, std::sqrt(len2) / limit_[s] - 1.0);
+    e.isHeld[s] = e.isHeld[s] || beyond;
+    if (e.isHeld[s]) e.held[e.count++] = s;
+  }
+  if (!std::isfinite(excess)) excess = std::numeric_limits<double>::infinity();
+  return excess;
+}
+
+bool StrainLimit::exactDone(Points x, Exact& e, double excess, int it) const {
+  if (excess < e.leastExcess) {
+    e.leastExcess = excess;
+    e.best = x;
+  }
+  // Outside Newton's basin it stops: an excess beyond kExactReach (where the sweeps are far
+  // from converged, on a large cloth at a large step, a linearization is no guide and its
+  // solve the dearest), or a correction that reduced it no further without taking in more
+  // springs (while the set grows, the springs its corrections stretch raise the excess).
+  e.grew = e.count > e.previousCount;
+  const bool hopeless = excess > kExactReach || (it > 0 && excess >= e.previous && !e.grew);
+  e.previous = excess;
+  e.previousCount = e.count;
+  if (excess <= kExactTolerance || hopeless || it == kNewtonIterations || e.work >= e.budget) {
+    if (excess > e.leastExcess) x = e.best;
+    return true;
+  }
+  return false;
+}
+
+double StrainLimit::linearize(Points x, Exact& e) const {
+  double rhs2 = 0.0;
+  for (int k = 0; k < e.count; ++k) {
+    const int s = e.held[k];
+    const Eigen::Vector3d d = x.col(i_[s]) - x.col(j_[s]);
+    const double len = d.norm();
+    e.normal(k) = d / len;
+    e.c[k] = len - limit_[s];
+    rhs2 += e.c[k] * e.c[k];
+  }
+  return rhs2;
+}
+
+int StrainLimit::solveCorrection(Exact& e, double rhs2, double excess) const {
+  const int count = e.count;
+  const int* const held = e.held;
+  double *const c = e.c, *const delta = e.delta, *const r = e.r, *const z = e.z, *const p = e.p,
+                *const q = e.q;
+  auto diagonal = [&](int k) { return (1.0 + kCompliance) * (wa_[held[k]] + wb_[held[k]]); };
+  // CG on (J W Jᵀ + ε D) δ = -C from δ = 0.
+  Residual start;
+  for (int k = 0; k < count; ++k) {
+    delta[k] = 0.0;
+    r[k] = -c[k];
+    z[k] = r[k] / diagonal(k);
+    p[k] = z[k];
+    start.rr += r[k] * r[k];
+  }
+  for (int k = 0; k < count; ++k) start.rz += r[k] * z[k];
+  // The residual asked of CG, a share η of |C|: loose (0.1) while the set still grows, as the
+  // next correction starts over with more springs; then η = excess for Newton's quadratic
+  // convergence, but no tighter than the last correction needs (η excess <= tolerance).
+  const double eta = e.grew ? 0.1 : std::min(0.1, std::max(excess, 0.3 * kExactTolerance / excess));
+  const double target2 = eta * eta * rhs2;
+  const ConjugateGradientsResult solved = conjugateGradients(
+      start,
+      [&] {  // q = (J W Jᵀ + ε D) p, p·q
+        multiply(e, p, q);
+        double pq = 0.0;
+        for (int k = 0; k < count; ++k) pq += p[k] * q[k];
+        return pq;
+      },
+      [&](double alpha) {  // δ += α p, r -= α q, z = D⁻¹ r
+        Residual next;
+        for (int k = 0; k < count; ++k) {
+          delta[k] += alpha * p[k];
+          r[k] -= alpha * q[k];
+          z[k] = r[k] / diagonal(k);
+        }
+        for (int k = 0; k < count; ++k) next.rz += r[k] * z[k];
+        for (int k = 0; k < count; ++k) next.rr += r[k] * r[k];
+        return next;
+      },
+      [&](double beta) {  // p = z + β p
+        for (int k = 0; k < count; ++k) p[k] = z[k] + beta * p[k];
+      },
+      [&](int it, double rr) {  // each iteration's work counts against the budget
+        if (it > 0) e.work += count;
+        return it >= 10 * count + 20 || e.work >= e.budget || rr <= target2;
+      });
+  return solved.iterations;
+}
+
+void StrainLimit::multiply(const Exact& e, const double* in, double* out) const {
+  // out = (J W Jᵀ + ε D) in over the held springs, through u = Jᵀ in.
+  const int* const held = e.held;
+  for (int k = 0; k < e.count; ++k) {
+    e.particle(i_[held[k]]).setZero();
+    e.particle(j_[held[k]]).setZero();
+  }
+  for (int k = 0; k < e.count; ++k) {
+    e.particle(i_[held[k]]) += in[k] * e.normal(k);
+    e.particle(j_[held[k]]) -= in[k] * e.normal(k);
+  }
+  for (int k = 0; k < e.count; ++k) {
+    const int s = held[k];
+    out[k] = e.normal(k).dot(wa_[s] * e.particle(i_[s]) - wb_[s] * e.particle(j_[s])) +
+             kCompliance * (wa_[s] + wb_[s]) * in[k];
+  }
 }
 
 double StrainLimit::maxStrain(ConstPoints x) const {

@@ -103,8 +103,35 @@ class StrainLimit final : public Projection {
   static constexpr double kExactReach = 0.05;
 
  private:
+  /// The views of the sweeps, and the exact stage's (strain_limit.cpp).
+  struct Sweep;
+  struct Exact;
+  /// Jacobi sweeps, accelerated, until no spring is beyond (1 + tolerance) its limit or they run
+  /// out; whether the last found no spring beyond its limit at all.
+  bool sweeps(const Sweep& sw, Stats& stats) const;
+  /// A sweep's proposals: Σ |p_k| p_k and Σ |p_k| per particle of the springs beyond their limit,
+  /// p_a = -w_a/(w_a+w_b) (|d| - L) d/|d|; whether there were any, and `beyond` whether one is
+  /// beyond (1 + tolerance) its limit.
+  bool proposeCorrections(const Sweep& sw, bool& beyond) const;
+  /// x̂ = x + Σ |p_k| p_k / Σ |p_k|, and x_{k+1} = x_{k-1} + ω (x̂ - x_{k-1}) when ω ≠ 1.
+  void moveParticles(const Sweep& sw, double omega) const;
+
   /// The exact stage: x ← x + W Jᵀ δ, (J W Jᵀ + ε D) δ = -C on the springs beyond their limit.
   void holdExactly(Points x, Stats& stats) const;
+  /// The held set: every spring once beyond its limit; returns the worst excess (|d| - L) / L.
+  double holdBeyond(Points x, Exact& e) const;
+  /// The stop rule: whether Gauss-Newton ends here (converged, hopeless or out of work); keeps
+  /// the positions of least excess, and puts them back when it ends at worse ones.
+  bool exactDone(Points x, Exact& e, double excess, int it) const;
+  /// The Gauss-Newton correction x ← x + W Jᵀ δ of the held set; returns CG's iterations.
+  int correct(Points x, Exact& e, double excess) const;
+  /// n_k = d_k/|d_k| and C_k = |d_k| - L_k of the held springs; returns |C|².
+  double linearize(Points x, Exact& e) const;
+  /// δ: CG on (J W Jᵀ + ε D) δ = -C to a residual η |C|; returns its iterations.
+  int solveCorrection(Exact& e, double rhs2, double excess) const;
+  /// out = (J W Jᵀ + ε D) in over the held springs: n_k · (w_a u_a - w_b u_b) + ε D_k in_k,
+  /// u = Jᵀ in.
+  void multiply(const Exact& e, const double* in, double* out) const;
 
   /// Appends a limited pair: a and b kept within (1 + max) rest, moved by shares of wa, wb.
   void addLimited(int a, int b, double rest, double wa, double wb);

@@ -13,18 +13,13 @@ constexpr double kNarrow = 0.45 * M_PI;
 
 double clampedAcos(double c) { return std::acos(std::clamp(c, -1.0, 1.0)); }
 
-}  // namespace
+/// A side of a triangle: (lower vertex, higher vertex, triangle).
+using Side = std::array<int, 3>;
 
-SurfacePatches::SurfacePatches(const std::vector<Eigen::Vector3i>& triangles,
-                               const std::vector<std::array<int, 2>>& edges, int vertices)
-    : triangles_(triangles),
-      trianglePatch_(triangles.size(), -1),
-      vertexPatch_(vertices, -1),
-      edgePatch_(edges.size(), -1) {
+/// Each triangle's sides, sorted: the triangles that share a side are neighbours.
+std::vector<Side> sortedSides(const std::vector<Eigen::Vector3i>& triangles) {
   const int T = static_cast<int>(triangles.size());
-  // Each triangle's sides as (lower vertex, higher vertex, triangle), sorted: the triangles
-  // that share a side are neighbours.
-  std::vector<std::array<int, 3>> sides;
+  std::vector<Side> sides;
   sides.reserve(3 * triangles.size());
   for (int t = 0; t < T; ++t)
     for (int q = 0; q < 3; ++q) {
@@ -32,6 +27,12 @@ SurfacePatches::SurfacePatches(const std::vector<Eigen::Vector3i>& triangles,
       sides.push_back({std::min(a, b), std::max(a, b), t});
     }
   std::sort(sides.begin(), sides.end());
+  return sides;
+}
+
+/// The neighbours of each of the T triangles: those it shares a side with (each run of equal
+/// sides).
+std::vector<std::vector<int>> neighboursOf(const std::vector<Side>& sides, int T) {
   std::vector<std::vector<int>> neighbours(T);
   for (std::size_t s = 0; s < sides.size();) {
     std::size_t end = s;
@@ -42,6 +43,31 @@ SurfacePatches::SurfacePatches(const std::vector<Eigen::Vector3i>& triangles,
         if (i != j) neighbours[sides[i][2]].push_back(sides[j][2]);
     s = end;
   }
+  return neighbours;
+}
+
+}  // namespace
+
+SurfacePatches::SurfacePatches(const std::vector<Eigen::Vector3i>& triangles,
+                               const std::vector<std::array<int, 2>>& edges, int vertices)
+    : triangles_(triangles),
+      trianglePatch_(triangles.size(), -1),
+      vertexPatch_(vertices, -1),
+      edgePatch_(edges.size(), -1) {
+  const std::vector<Side> sides = sortedSides(triangles);
+  growPatches(neighboursOf(sides, static_cast<int>(triangles.size())));
+  listPatchTriangles();
+  markAdjacency(vertices);
+  buildHierarchy();
+  loose_ = std::find(vertexPatch_.begin(), vertexPatch_.end(), -1) != vertexPatch_.end();
+  assignEdges(edges, sides);
+  need_.assign(static_cast<std::size_t>(count_) * count_, 1);
+  active_.assign(count_, 1);
+  activeCount_ = count_;
+}
+
+void SurfacePatches::growPatches(const std::vector<std::vector<int>>& neighbours) {
+  const int T = static_cast<int>(neighbours.size());
   // Patches grown breadth-first from the first triangle not yet taken, up to about √T
   // triangles each: compact pieces, about √T of them.
   const int patchSize =
@@ -65,22 +91,29 @@ SurfacePatches::SurfacePatches(const std::vector<Eigen::Vector3i>& triangles,
     }
     for (std::size_t i = head; i < queue.size(); ++i) queued[queue[i]] = 0;  // left for later
   }
+}
+
+void SurfacePatches::listPatchTriangles() {
+  const int T = static_cast<int>(triangles_.size());
   firstTriangle_.assign(count_ + 1, 0);
   for (int t = 0; t < T; ++t) ++firstTriangle_[trianglePatch_[t] + 1];
   for (int p = 0; p < count_; ++p) firstTriangle_[p + 1] += firstTriangle_[p];
   patchTriangles_.resize(T);
   std::vector<int> fill(firstTriangle_.begin(), firstTriangle_.end() - 1);
   for (int t = 0; t < T; ++t) patchTriangles_[fill[trianglePatch_[t]]++] = t;
+}
+
+void SurfacePatches::markAdjacency(int vertices) {
+  const int T = static_cast<int>(triangles_.size());
   // A vertex belongs to the patch of the first triangle it is a corner of, an edge to that of a
   // triangle it is a side of; two patches are adjacent when a vertex is a corner in both.
   words_ = (count_ + 63) / 64;
-  auto bits = [&](std::vector<std::uint64_t>& set, int node) { return &set[node * words_]; };
   members_.assign(static_cast<std::size_t>(count_) * words_, 0);
   reach_.assign(static_cast<std::size_t>(count_) * words_, 0);
   std::vector<std::vector<int>> around(vertices);
   for (int t = 0; t < T; ++t)
     for (int q = 0; q < 3; ++q) {
-      const int i = triangles[t][q];
+      const int i = triangles_[t][q];
       if (vertexPatch_[i] < 0) vertexPatch_[i] = trianglePatch_[t];
       around[i].push_back(trianglePatch_[t]);
     }
@@ -88,54 +121,64 @@ SurfacePatches::SurfacePatches(const std::vector<Eigen::Vector3i>& triangles,
     for (int p : ps)
       for (int q : ps) bits(reach_, p)[q / 64] |= std::uint64_t{1} << (q % 64);
   for (int p = 0; p < count_; ++p) bits(members_, p)[p / 64] |= std::uint64_t{1} << (p % 64);
+}
+
+void SurfacePatches::buildHierarchy() {
   // The hierarchy: at each level every node is joined to the smallest free neighbour it has;
   // a level where no two are neighbours (separate pieces) joins them in order, unconnected.
   nodes_.resize(count_);
   std::vector<int> size(count_, 1), level(count_);  // patches under each node
   for (int p = 0; p < count_; ++p) level[p] = p;
-  auto joinNodes = [&](int a, int b, bool connected) {
-    const int k = static_cast<int>(nodes_.size());
-    Node n;
-    n.child[0] = a;
-    n.child[1] = b;
-    n.connected = connected && nodes_[a].connected && nodes_[b].connected;
-    nodes_.push_back(n);
-    size.push_back(size[a] + size[b]);
-    members_.resize(members_.size() + words_);
-    reach_.resize(reach_.size() + words_);
-    for (int w = 0; w < words_; ++w) {
-      bits(members_, k)[w] = bits(members_, a)[w] | bits(members_, b)[w];
-      bits(reach_, k)[w] = bits(reach_, a)[w] | bits(reach_, b)[w];
-    }
-    return k;
-  };
-  while (level.size() > 1) {
-    std::vector<int> next;
-    std::vector<char> taken(level.size(), 0);
-    for (std::size_t i = 0; i < level.size(); ++i) {
-      if (taken[i]) continue;
-      taken[i] = 1;
-      std::size_t best = level.size();
-      for (std::size_t j = i + 1; j < level.size(); ++j)
-        if (!taken[j] && adjacent(level[i], level[j]) &&
-            (best == level.size() || size[level[j]] < size[level[best]]))
-          best = j;
-      if (best == level.size()) {
-        next.push_back(level[i]);
-        continue;
-      }
-      taken[best] = 1;
-      next.push_back(joinNodes(level[i], level[best], true));
-    }
-    if (next.size() == level.size()) {  // no neighbours left: separate pieces
-      next.clear();
-      for (std::size_t i = 0; i < level.size(); i += 2)
-        next.push_back(i + 1 < level.size() ? joinNodes(level[i], level[i + 1], false) : level[i]);
-    }
-    level = next;
-  }
+  while (level.size() > 1) level = nextLevel(level, size);
   root_ = level.empty() ? -1 : level[0];
-  loose_ = std::find(vertexPatch_.begin(), vertexPatch_.end(), -1) != vertexPatch_.end();
+}
+
+std::vector<int> SurfacePatches::nextLevel(const std::vector<int>& level, std::vector<int>& size) {
+  std::vector<int> next;
+  std::vector<char> taken(level.size(), 0);
+  for (std::size_t i = 0; i < level.size(); ++i) {
+    if (taken[i]) continue;
+    taken[i] = 1;
+    std::size_t best = level.size();
+    for (std::size_t j = i + 1; j < level.size(); ++j)
+      if (!taken[j] && adjacent(level[i], level[j]) &&
+          (best == level.size() || size[level[j]] < size[level[best]]))
+        best = j;
+    if (best == level.size()) {
+      next.push_back(level[i]);
+      continue;
+    }
+    taken[best] = 1;
+    next.push_back(joinNodes(level[i], level[best], true, size));
+  }
+  if (next.size() == level.size()) {  // no neighbours left: separate pieces
+    next.clear();
+    for (std::size_t i = 0; i < level.size(); i += 2)
+      next.push_back(i + 1 < level.size() ? joinNodes(level[i], level[i + 1], false, size)
+                                          : level[i]);
+  }
+  return next;
+}
+
+int SurfacePatches::joinNodes(int a, int b, bool connected, std::vector<int>& size) {
+  const int k = static_cast<int>(nodes_.size());
+  Node n;
+  n.child[0] = a;
+  n.child[1] = b;
+  n.connected = connected && nodes_[a].connected && nodes_[b].connected;
+  nodes_.push_back(n);
+  size.push_back(size[a] + size[b]);
+  members_.resize(members_.size() + words_);
+  reach_.resize(reach_.size() + words_);
+  for (int w = 0; w < words_; ++w) {
+    bits(members_, k)[w] = bits(members_, a)[w] | bits(members_, b)[w];
+    bits(reach_, k)[w] = bits(reach_, a)[w] | bits(reach_, b)[w];
+  }
+  return k;
+}
+
+void SurfacePatches::assignEdges(const std::vector<std::array<int, 2>>& edges,
+                                 const std::vector<std::array<int, 3>>& sides) {
   for (std::size_t e = 0; e < edges.size(); ++e) {
     const std::array<int, 3> key{std::min(edges[e][0], edges[e][1]),
                                  std::max(edges[e][0], edges[e][1]), -1};
@@ -143,9 +186,6 @@ SurfacePatches::SurfacePatches(const std::vector<Eigen::Vector3i>& triangles,
     if (it != sides.end() && (*it)[0] == key[0] && (*it)[1] == key[1])
       edgePatch_[e] = trianglePatch_[(*it)[2]];
   }
-  need_.assign(static_cast<std::size_t>(count_) * count_, 1);
-  active_.assign(count_, 1);
-  activeCount_ = count_;
 }
 
 bool SurfacePatches::adjacent(int a, int b) const {

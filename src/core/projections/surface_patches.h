@@ -84,6 +84,28 @@ class SurfacePatches {
   void markSelf(int k);
   void markPair(int a, int b);
 
+  // The construction's stages, in order.
+  /// trianglePatch_ and count_: patches grown breadth-first over the triangles' `neighbours`.
+  void growPatches(const std::vector<std::vector<int>>& neighbours);
+  /// firstTriangle_ and patchTriangles_: each patch's triangles, in order.
+  void listPatchTriangles();
+  /// vertexPatch_, and members_ and reach_ of the patches.
+  void markAdjacency(int vertices);
+  /// nodes_ above the patches and root_.
+  void buildHierarchy();
+  /// The nodes of the hierarchy's next level above `level`; `size` the patches under each node.
+  std::vector<int> nextLevel(const std::vector<int>& level, std::vector<int>& size);
+  /// A new node, the union of nodes a and b (connected if both are and `connected`); its index.
+  int joinNodes(int a, int b, bool connected, std::vector<int>& size);
+  /// edgePatch_: the patch of a triangle each edge is a side of, from the sorted `sides`
+  /// (lower vertex, higher vertex, triangle).
+  void assignEdges(const std::vector<std::array<int, 2>>& edges,
+                   const std::vector<std::array<int, 3>>& sides);
+  /// The words of node's set in `set` (members_ or reach_).
+  std::uint64_t* bits(std::vector<std::uint64_t>& set, int node) const {
+    return &set[node * words_];
+  }
+
   int count_ = 0;  ///< patches
   std::vector<Eigen::Vector3i> triangles_;
   std::vector<int> trianglePatch_, vertexPatch_, edgePatch_;

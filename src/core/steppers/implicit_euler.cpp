@@ -187,64 +187,82 @@ void ImplicitEuler::fillRows(int begin, int end, const Eigen::VectorXd& m, doubl
   }
 }
 
+// Per block k of [kb, ke): s = B r and r·s (block Jacobi; the multigrid cycle runs after), and
+// r·r, after (when updating) Δv += α p, r -= α q.
+void ImplicitEuler::updateBlocks(int kb, int ke, double alpha, bool updating) {
+  const int n = A_.blockRows();
+  double *dv = dv_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data(), *s = s_.data();
+  const double* P = blockInverse_.data();
+  const bool multigrid = preconditioner_ == Preconditioner::kMultigrid;
+  for (int k = kb; k < ke; ++k) {
+    const Block b = blockOf(k, n);
+    if (updating)
+      rrPart_[k] = sumOverSlices(
+          b, n, [&](int o, int c) { return stepSolution(alpha, p + o, q + o, dv + o, r + o, c); });
+    else
+      rrPart_[k] = sumOverSlices(b, n, [&](int o, int c) { return dot(r + o, r + o, c); });
+    if (!multigrid) rsPart_[k] = a3::precondition(P, r, s, n, b.begin, b.begin + b.count);
+  }
+}
+
+// Per block k of [kb, ke): r·s, s = B r from the multigrid cycle.
+void ImplicitEuler::residualDotsAfterCycle(int kb, int ke) {
+  const int n = A_.blockRows();
+  double *r = r_.data(), *s = s_.data();
+  for (int k = kb; k < ke; ++k)
+    rsPart_[k] =
+        sumOverSlices(blockOf(k, n), n, [&](int o, int c) { return dot(r + o, s + o, c); });
+}
+
+// q = A p on the rows of the blocks [kb, ke), and p·q per block.
+void ImplicitEuler::productBlocks(int kb, int ke) {
+  const int n = A_.blockRows();
+  double *p = p_.data(), *q = q_.data();
+  const Block first = blockOf(kb, n), last = blockOf(ke - 1, n);
+  A_.multiply(p, q, first.begin, last.begin + last.count);
+  for (int k = kb; k < ke; ++k)
+    pqPart_[k] =
+        sumOverSlices(blockOf(k, n), n, [&](int o, int c) { return dot(p + o, q + o, c); });
+}
+
+// p = s + β p on the blocks [kb, ke).
+void ImplicitEuler::directionBlocks(int kb, int ke, double beta) {
+  const int n = A_.blockRows();
+  double *p = p_.data(), *s = s_.data();
+  for (int k = kb; k < ke; ++k) {
+    const Block b = blockOf(k, n);
+    for (int a = 0; a < 3; ++a)
+      stepDirection(beta, s + a * n + b.begin, p + a * n + b.begin, b.count);
+  }
+}
+
+// r·r and r·s with s = B r (after Δv += α p, r -= α q, when updating).
+Residual ImplicitEuler::preconditioned(double alpha, bool updating) {
+  const int n = A_.blockRows();
+  Residual next;
+  auto update = [&](int kb, int ke) { updateBlocks(kb, ke, alpha, updating); };
+  forBlocks(n, update);
+  next.rr = sumInOrder(rrPart_);
+  if (preconditioner_ == Preconditioner::kMultigrid) {
+    multigrid_.apply(A_, r_.data(), s_.data());
+    auto rsAfterCycle = [&](int kb, int ke) { residualDotsAfterCycle(kb, ke); };
+    forBlocks(n, rsAfterCycle);
+  }
+  next.rz = sumInOrder(rsPart_);
+  return next;
+}
+
 // One iteration is three passes over the blocks, each split over the threads: q = A p with p·q; Δv
 // and r updated with r·r, and s = B r with r·s (block Jacobi; the multigrid cycle runs on the
 // calling thread, then r·s); p = s + β p.
 int ImplicitEuler::solve(double target) {
   const int n = A_.blockRows(), m = 3 * n;
   const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m;
-  double *dv = dv_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data(), *s = s_.data();
-  const double* P = blockInverse_.data();
-  const bool multigrid = preconditioner_ == Preconditioner::kMultigrid;
-  double alpha = 0.0, beta = 0.0;
-  bool updating = false;  // the second pass also updates Δv and r (not at the start)
-  // s = B r and its r·s per block, after (when updating) Δv += α p, r -= α q and r·r.
-  auto update = [&](int kb, int ke) {
-    for (int k = kb; k < ke; ++k) {
-      const Block b = blockOf(k, n);
-      if (updating)
-        rrPart_[k] = sumOverSlices(b, n, [&](int o, int c) {
-          return stepSolution(alpha, p + o, q + o, dv + o, r + o, c);
-        });
-      else
-        rrPart_[k] = sumOverSlices(b, n, [&](int o, int c) { return dot(r + o, r + o, c); });
-      if (!multigrid) rsPart_[k] = a3::precondition(P, r, s, n, b.begin, b.begin + b.count);
-    }
-  };
-  auto rsAfterCycle = [&](int kb, int ke) {
-    for (int k = kb; k < ke; ++k)
-      rsPart_[k] =
-          sumOverSlices(blockOf(k, n), n, [&](int o, int c) { return dot(r + o, s + o, c); });
-  };
-  auto product = [&](int kb, int ke) {
-    const Block first = blockOf(kb, n), last = blockOf(ke - 1, n);
-    A_.multiply(p, q, first.begin, last.begin + last.count);
-    for (int k = kb; k < ke; ++k)
-      pqPart_[k] =
-          sumOverSlices(blockOf(k, n), n, [&](int o, int c) { return dot(p + o, q + o, c); });
-  };
-  auto direction = [&](int kb, int ke) {
-    for (int k = kb; k < ke; ++k) {
-      const Block b = blockOf(k, n);
-      for (int a = 0; a < 3; ++a)
-        stepDirection(beta, s + a * n + b.begin, p + a * n + b.begin, b.count);
-    }
-  };
-  // r·r and r·s with s = B r (after the update, when updating).
-  auto precondition = [&] {
-    Residual next;
-    forBlocks(n, update);
-    next.rr = sumInOrder(rrPart_);
-    if (multigrid) {
-      multigrid_.apply(A_, r, s);
-      forBlocks(n, rsAfterCycle);
-    }
-    next.rz = sumInOrder(rsPart_);
-    return next;
-  };
-  const Residual start = precondition();
+  auto product = [&](int kb, int ke) { productBlocks(kb, ke); };
+  double beta = 0.0;
+  auto direction = [&](int kb, int ke) { directionBlocks(kb, ke, beta); };
+  const Residual start = preconditioned(0.0, false);
   p_ = s_;
-  updating = true;
   const ConjugateGradientsResult result = conjugateGradients(
       start,
       [&] {  // q = A p, p·q
@@ -252,8 +270,7 @@ int ImplicitEuler::solve(double target) {
         return sumInOrder(pqPart_);
       },
       [&](double a) {  // Δv += α p, r -= α q, s = B r
-        alpha = a;
-        return precondition();
+        return preconditioned(a, true);
       },
       [&](double b) {  // p = s + β p
         beta = b;
@@ -263,29 +280,25 @@ int ImplicitEuler::solve(double target) {
   return result.iterations;
 }
 
-void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
+// Δv = 0 but the pins' prescribed Δv: r = b with the pins' entries 0 (A's pin columns are
+// zero, A_pp = I and b_p = z_p), no product needed.
+void ImplicitEuler::startFromZero(const MechanicalSystem& ms) {
+  const int n = A_.blockRows();
+  dv_.setZero();
+  r_ = b_;
+  for (const Pin& pin : ms.pins())
+    for (int c = 0; c < 3; ++c) {
+      dv_[c * n + pin.particle] = z_(c, pin.particle);
+      r_[c * n + pin.particle] = 0.0;
+    }
+}
+
+// c with (Vᵀ A V) c = Vᵀ b over the free particles, V the last k Δv (last_) and A V in lastA_.
+// A pinned row of A is the identity and would outweigh the free rows (whose scale is the
+// masses): the pins' entries of V are zeroed first, which leaves A V's free rows as they are
+// (A's pin columns are zero).
+Eigen::Vector3d ImplicitEuler::historyCoefficients(const MechanicalSystem& ms, int k) {
   const int n = A_.blockRows(), m = 3 * n;
-  // A jump in time (a reset) or a new h starts the history again.
-  if (t != historyEnd_ || h != historyStep_) history_ = 0;
-  const int k = std::min(history_, warmStartHistory_);
-  // Δv = 0 but the pins' prescribed Δv: r = b with the pins' entries 0 (A's pin columns are
-  // zero, A_pp = I and b_p = z_p), no product needed.
-  auto startFromZero = [&] {
-    dv_.setZero();
-    r_ = b_;
-    for (const Pin& pin : ms.pins())
-      for (int c = 0; c < 3; ++c) {
-        dv_[c * n + pin.particle] = z_(c, pin.particle);
-        r_[c * n + pin.particle] = 0.0;
-      }
-  };
-  if (k == 0) {
-    startFromZero();
-    return;
-  }
-  // dv = V c with (Vᵀ A V) c = Vᵀ b over the free particles. A pinned row of A is the identity
-  // and would outweigh the free rows (whose scale is the masses): the pins' entries of V are
-  // zeroed first, which leaves A V's free rows as they are (A's pin columns are zero).
   Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (int a = 0; a < k; ++a) {
@@ -297,9 +310,22 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
     rhs[a] = dot(last_[a].data(), b_.data(), m);
     for (int c = 0; c < k; ++c) G(a, c) = dot(last_[a].data(), lastA_[c].data(), m);
   }
-  const Eigen::Vector3d coefficient = G.ldlt().solve(rhs);
+  return G.ldlt().solve(rhs);
+}
+
+void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
+  const int n = A_.blockRows();
+  // A jump in time (a reset) or a new h starts the history again.
+  if (t != historyEnd_ || h != historyStep_) history_ = 0;
+  const int k = std::min(history_, warmStartHistory_);
+  if (k == 0) {
+    startFromZero(ms);
+    return;
+  }
+  // dv = V c with (Vᵀ A V) c = Vᵀ b over the free particles.
+  const Eigen::Vector3d coefficient = historyCoefficients(ms, k);
   if (!coefficient.allFinite()) {
-    startFromZero();
+    startFromZero(ms);
     return;
   }
   dv_.setZero();
@@ -314,7 +340,7 @@ void ImplicitEuler::warmStart(const MechanicalSystem& ms, double t, double h) {
   double fromZero = b_.squaredNorm();  // |r|² from Δv = 0: b's without the pins' entries
   for (const Pin& pin : ms.pins())
     for (int c = 0; c < 3; ++c) fromZero -= b_[c * n + pin.particle] * b_[c * n + pin.particle];
-  if (!(r_.squaredNorm() <= fromZero)) startFromZero();
+  if (!(r_.squaredNorm() <= fromZero)) startFromZero(ms);
 }
 
 void ImplicitEuler::fail(MechanicalSystem& ms, double h, const char* why) {
@@ -329,7 +355,8 @@ void ImplicitEuler::fail(MechanicalSystem& ms, double h, const char* why) {
   ms.exchangeState(next_, ms.time() + h);
 }
 
-void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
+// The system as a MechanicalSystem without rigid constraints, or std::invalid_argument.
+MechanicalSystem& ImplicitEuler::mechanicalOf(ParticleSystem& system) const {
   auto* msp = dynamic_cast<MechanicalSystem*>(&system);
   if (!msp)
     throw std::invalid_argument("solver i (" + std::string(name()) +
@@ -346,32 +373,33 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
                                 std::string(system.name()) + "' has " +
                                 std::to_string(ms.rigidConstraints().list().size()) +
                                 " of them: use solver r, a, t, e or v");
-  if (seenSystem_ != ms.id() || seenVersion_ != ms.structureVersion() ||
-      seenParticles_ != ms.particleCount())
-    rebuildPattern(ms);
+  return ms;
+}
 
+// F at the start of the step; and -h² ∂F/∂x - h ∂F/∂v and (∂F/∂x) v there, which is what
+// the matrix and the right-hand side take of the force Jacobians (their combined form).
+void ImplicitEuler::jacobians(const MechanicalSystem& ms, double h) {
   const int n = ms.particleCount();
   const State& X = ms.state();
-  const double t = ms.time();
   const ConstPoints x = positions(X), v = velocities(X);
-  const Eigen::VectorXd& m = ms.masses();
-
-  // F at the start of the step; and -h² ∂F/∂x - h ∂F/∂v and (∂F/∂x) v there, which is what
-  // the matrix and the right-hand side below take of the force Jacobians (their combined form).
   J_.setCombination(-(h * h), -h, v);
   J_.setZero();
-  ms.forcesAndJacobians(x, v, t, Points(F_.data(), 3, n), J_);
+  ms.forcesAndJacobians(x, v, ms.time(), Points(F_.data(), 3, n), J_);
+}
 
-  // Pins: the Δv their trajectory prescribes, z_p = v_p(t + h) - v_p.
+// Pins: the Δv their trajectory prescribes, z_p = v_p(t + h) - v_p.
+void ImplicitEuler::prescribePins(const MechanicalSystem& ms, double h) {
+  const ConstPoints v = velocities(ms.state());
   z_.setZero();
-  const PinOffset next = ms.pinMotion(t + h);
+  const PinOffset next = ms.pinMotion(ms.time() + h);
   for (const Pin& pin : ms.pins()) z_.col(pin.particle) = next.v - v.col(pin.particle);
+}
 
-  // A = M - h ∂F/∂v - h² ∂F/∂x and b = h (F + h ∂F/∂x v), with the pinned particles' rows and
-  // columns eliminated: b_i -= A_ip z_p, then A_ip = A_pi = 0, A_pp = I, b_p = z_p. The pins'
-  // share of b first, pin by pin in particle order (a particle beside several pins sums their
-  // shares in that order); then every row on its own (fillRows), the rows split over threads.
-  // Only A's upper triangle is stored: J_.sum(k) of block (p, j) is the block (min, max).
+// The pins' share of b, moved_j = Σ_p A_jp z_p, pin by pin in particle order (a particle beside
+// several pins sums their shares in that order). Only A's upper triangle is stored: J_.sum(k)
+// of block (p, j) is the block (min, max).
+void ImplicitEuler::movePins() {
+  const int n = A_.blockRows();
   moved_.setZero();
   for (int p = 0; p < n; ++p) {
     if (!pinned_[p]) continue;
@@ -385,39 +413,51 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
         moved_.col(j).noalias() += Ak * z_.col(p);
     }
   }
-  auto fill = [&](int kb, int ke) {
+}
+
+// A = M - h ∂F/∂v - h² ∂F/∂x and b = h (F + h ∂F/∂x v), with the pinned particles' rows and
+// columns eliminated: b_i -= A_ip z_p (moved_), then A_ip = A_pi = 0, A_pp = I, b_p = z_p. Every
+// row on its own (fillRows), the rows split over threads.
+void ImplicitEuler::fill(const Eigen::VectorXd& m, double h) {
+  const int n = A_.blockRows();
+  auto rows = [&](int kb, int ke) {
     fillRows(blockOf(kb, n).begin, blockOf(ke - 1, n).begin + blockOf(ke - 1, n).count, m, h);
   };
-  forBlocks(n, fill);
+  forBlocks(n, rows);
+}
 
-  stats_ = StepStats{};
-  // A force so large that |b| overflows would make the target infinite and "converge" at
-  // once with Δv = 0: that, like a non-finite residual or Δv, is a divergence.
-  const double bNorm = b_.norm();
-  if (!std::isfinite(bNorm)) {
-    fail(ms, h,
-         "implicit Euler: the right-hand side h (F + h dF/dx v) is not finite or its norm "
-         "overflows (the forces are too large)");
-    return;
+// A force so large that |b| overflows would make the target infinite and "converge" at
+// once with Δv = 0: that, like a non-finite residual or Δv, is a divergence. False: the step
+// failed.
+bool ImplicitEuler::checkRightHandSide(MechanicalSystem& ms, double h, double bNorm) {
+  if (std::isfinite(bNorm)) return true;
+  fail(ms, h,
+       "implicit Euler: the right-hand side h (F + h dF/dx v) is not finite or its norm "
+       "overflows (the forces are too large)");
+  return false;
+}
+
+// The multigrid hierarchy for this step's A (built once per pattern, refreshed after).
+void ImplicitEuler::prepareMultigrid(ConstPoints x) {
+  if (preconditioner_ != Preconditioner::kMultigrid) return;
+  if (multigridBuilt_) {
+    multigrid_.refresh(A_, x);
+  } else {
+    multigrid_.build(A_, x, pinned_);
+    multigridBuilt_ = true;
   }
-  if (preconditioner_ == Preconditioner::kMultigrid) {
-    if (multigridBuilt_) {
-      multigrid_.refresh(A_, x);
-    } else {
-      multigrid_.build(A_, x, pinned_);
-      multigridBuilt_ = true;
-    }
-  }
-  warmStart(ms, t, h);
-  const double target = std::max(relTol_ * bNorm, absTol_ * m.sum());
-  const int iterations = solve(target);
+}
+
+// The solve's statistics; a residual or Δv that is not finite fails the step (false), one
+// above the target is reported as not converged.
+bool ImplicitEuler::checkSolution(MechanicalSystem& ms, double h, int iterations, double target) {
   const double residual = r_.norm();
   stats_.linearIterations = iterations;
   if (!std::isfinite(residual) || !dv_.allFinite()) {
     fail(ms, h,
          "implicit Euler: conjugate gradients gave a residual or a velocity change that "
          "is not finite");
-    return;
+    return false;
   }
   if (!(residual <= target)) {
     stats_.converged = false;
@@ -426,7 +466,15 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
         "(target %.3g); try a smaller step",
         iterations, residual, target);
   }
+  return true;
+}
 
+// v' = v + Δv, x' = x + h v'; this step's Δv joins the history.
+void ImplicitEuler::update(MechanicalSystem& ms, double h) {
+  const int n = ms.particleCount();
+  const State& X = ms.state();
+  const double t = ms.time();
+  const ConstPoints x = positions(X), v = velocities(X);
   // v' = v + Δv, x' = x + h v'
   fit(next_, X.size());
   Points xn = positions(next_), vn = velocities(next_);
@@ -440,6 +488,29 @@ void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
   historyEnd_ = t + h;
   historyStep_ = h;
   ms.exchangeState(next_, t + h);
+}
+
+void ImplicitEuler::takeStep(ParticleSystem& system, double h) {
+  MechanicalSystem& ms = mechanicalOf(system);
+  if (seenSystem_ != ms.id() || seenVersion_ != ms.structureVersion() ||
+      seenParticles_ != ms.particleCount())
+    rebuildPattern(ms);
+  const double t = ms.time();
+  const Eigen::VectorXd& m = ms.masses();
+
+  jacobians(ms, h);
+  prescribePins(ms, h);
+  movePins();
+  fill(m, h);
+  stats_ = StepStats{};
+  const double bNorm = b_.norm();
+  if (!checkRightHandSide(ms, h, bNorm)) return;
+  prepareMultigrid(positions(ms.state()));
+  warmStart(ms, t, h);
+  const double target = std::max(relTol_ * bNorm, absTol_ * m.sum());
+  const int iterations = solve(target);
+  if (!checkSolution(ms, h, iterations, target)) return;
+  update(ms, h);
 }
 
 }  // namespace a3

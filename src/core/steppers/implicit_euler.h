@@ -16,6 +16,7 @@
 namespace a3 {
 
 class MechanicalSystem;
+struct Residual;  // linalg/conjugate_gradients.h
 
 /// One Newton step of backward Euler, v' = v + Δv, x' = x + h v', with
 ///   (M - h ∂F/∂v - h² ∂F/∂x) Δv = h (F + h ∂F/∂x v),
@@ -73,19 +74,55 @@ class ImplicitEuler final : public TimeStepper {
   const AggregationMultigrid& multigrid() const { return multigrid_; }
 
  private:
+  // The stages of takeStep, in order.
+  /// The system as a MechanicalSystem; throws std::invalid_argument unless it is one without
+  /// rigid constraints.
+  MechanicalSystem& mechanicalOf(ParticleSystem& system) const;
   void rebuildPattern(const MechanicalSystem& ms);
+  /// F and the combined Jacobians -h² ∂F/∂x - h ∂F/∂v and (∂F/∂x) v at the start of the step.
+  void jacobians(const MechanicalSystem& ms, double h);
+  /// z_p = v_p(t + h) - v_p: the pins' prescribed Δv.
+  void prescribePins(const MechanicalSystem& ms, double h);
+  /// moved_j = Σ_p A_jp z_p: the pins' share of b.
+  void movePins();
+  /// A and b, the pins eliminated, their rows split over the threads (fillRows).
+  void fill(const Eigen::VectorXd& m, double h);
   /// Rows [begin, end) of A, of its block inverses and of b, the pins eliminated (their share
   /// of b, moved_, already summed).
   void fillRows(int begin, int end, const Eigen::VectorXd& m, double h);
-  /// q = A p, its rows split over the threads.
-  void multiply(const double* p, double* q);
+  /// False, the step failed, if |b| is not finite.
+  bool checkRightHandSide(MechanicalSystem& ms, double h, double bNorm);
+  /// Builds or refreshes the multigrid hierarchy for A (under kMultigrid).
+  void prepareMultigrid(ConstPoints x);
   /// dv = the warm start (setWarmStartHistory) and r = b - A dv, the pins' entries prescribed.
   void warmStart(const MechanicalSystem& ms, double t, double h);
+  /// dv = 0 but the pins' prescribed z, r = b but 0 at the pins.
+  void startFromZero(const MechanicalSystem& ms);
+  /// c with (Vᵀ A V) c = Vᵀ b over the free particles, V the last k steps' Δv.
+  Eigen::Vector3d historyCoefficients(const MechanicalSystem& ms, int k);
   /// Preconditioned CG on A dv = b, starting from dv with residual r; returns the iterations
   /// taken.
   int solve(double target);
+  /// False, the step failed, if the residual or Δv is not finite; records the solve in stats.
+  bool checkSolution(MechanicalSystem& ms, double h, int iterations, double target);
+  /// v' = v + Δv, x' = x + h v' into the system; Δv joins the history.
+  void update(MechanicalSystem& ms, double h);
   /// Ends a step that cannot be computed: stats say why, the state becomes non-finite.
   void fail(MechanicalSystem& ms, double h, const char* why);
+
+  /// q = A p, its rows split over the threads.
+  void multiply(const double* p, double* q);
+  // The solve's passes over the blocks [kb, ke) of particles (implicit_euler.cpp).
+  /// s = B r with r·s (block Jacobi) and r·r, after Δv += α p, r -= α q when updating.
+  void updateBlocks(int kb, int ke, double alpha, bool updating);
+  /// r·s after the multigrid cycle has set s = B r.
+  void residualDotsAfterCycle(int kb, int ke);
+  /// q = A p with p·q.
+  void productBlocks(int kb, int ke);
+  /// p = s + β p.
+  void directionBlocks(int kb, int ke, double beta);
+  /// r·r and r·s over all blocks, s = B r (after Δv += α p, r -= α q when updating).
+  Residual preconditioned(double alpha, bool updating);
 
   ForceJacobian J_;
   SymmetricBlockMatrix A_;

@@ -27,19 +27,81 @@ constexpr double kMaxShrink = 0.2;
 constexpr long kMaxSubsteps = 1000000;  // per takeStep
 }  // namespace
 
-void RK45::takeStep(ParticleSystem& system, double h) {
+// The trial X' = X + h Σ b_i k_i of a sub-step of size `step` from (y_, t), with the stages
+// k2 … k7 (k7 = f at the fifth-order solution, the next k1).
+void RK45::stages(ParticleSystem& system, double t, double step) {
+  stage_ = y_ + (step * a21) * k1_;
+  eval(system, stage_, t + c2 * step, k2_);
+  stage_ = y_ + step * (a31 * k1_ + a32 * k2_);
+  eval(system, stage_, t + c3 * step, k3_);
+  stage_ = y_ + step * (a41 * k1_ + a42 * k2_ + a43 * k3_);
+  eval(system, stage_, t + c4 * step, k4_);
+  stage_ = y_ + step * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
+  eval(system, stage_, t + c5 * step, k5_);
+  stage_ = y_ + step * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
+  eval(system, stage_, t + step, k6_);
+  // X' = X + h (b1 k1 + b3 k3 + b4 k4 + b5 k5 + b6 k6)
+  trial_ = y_ + step * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
+  eval(system, trial_, t + step, k7_);
+}
+
+// err = RMS of h Σ e_i k_i scaled by atol + rtol max(|X|, |X'|) (HUGE_VAL if not finite).
+double RK45::error(double step) const {
+  const Eigen::Index n = y_.size();
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double e =
+        step * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] + e7 * k7_[i]);
+    const double scale = atol_ + rtol_ * std::max(std::abs(y_[i]), std::abs(trial_[i]));
+    sum += (e / scale) * (e / scale);
+  }
+  double err = n > 0 ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+  if (!std::isfinite(err)) err = HUGE_VAL;
+  return err;
+}
+
+// X += remaining k1: the rest of the step in one unchecked sub-step, when the tolerance cannot
+// be met.
+void RK45::finishUnchecked(double step, double remaining) {
+  stats_.converged = false;
+  stats_.explain(
+      "RK45: could not meet the tolerance (sub-step %.3g s after %.0f sub-steps); the rest "
+      "of the step was taken unchecked",
+      step, stats_.substeps);
+  // Cover the rest with one unchecked sub-step so that the step still ends at tEnd.
+  trial_ = y_ + remaining * k1_;
+  y_ = trial_;
+}
+
+// The scratch sized, y_ = X and k1 = f(X, t) (unless the last call left it: FSAL).
+void RK45::beginStep(ParticleSystem& system) {
   const Eigen::Index n = system.state().size();
   for (State* v : {&y_, &k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &trial_}) fit(*v, n);
-  const double tEnd = system.time() + h;
-  double t = system.time();
+  const double t = system.time();
   y_ = system.state();
   stats_ = StepStats{};
   stats_.substeps = 0;
-
   // FSAL: the last stage of the previous call is f at the state it left, if still stored.
   if (!(fsalValid_ && fsalSystem_ == &system && fsalTime_ == t && fsalState_.size() == n &&
         fsalState_ == y_))
     eval(system, y_, t, k1_);
+}
+
+// The system at (y_, tEnd); the sub-step size hs and the FSAL stage kept for the next call.
+void RK45::endStep(ParticleSystem& system, double tEnd, double hs) {
+  hNext_ = hs;
+  system.setState(y_, tEnd);
+  fsalValid_ = stats_.converged;
+  fsalSystem_ = &system;
+  fsalTime_ = tEnd;
+  fit(fsalState_, y_.size());
+  fsalState_ = y_;
+}
+
+void RK45::takeStep(ParticleSystem& system, double h) {
+  const double tEnd = system.time() + h;
+  double t = system.time();
+  beginStep(system);
   double hs = hNext_ > 0.0 ? hNext_ : h;
   bool rejectedLast = false;
 
@@ -49,44 +111,12 @@ void RK45::takeStep(ParticleSystem& system, double h) {
     const bool last = hs >= remaining * (1.0 - 1e-12);
     const double step = last ? remaining : hs;
     if (!(step > 1e-14 * std::max(1.0, std::abs(t))) || stats_.substeps >= kMaxSubsteps) {
-      stats_.converged = false;
-      stats_.explain(
-          "RK45: could not meet the tolerance (sub-step %.3g s after %.0f sub-steps); the rest "
-          "of the step was taken unchecked",
-          step, stats_.substeps);
-      // Cover the rest with one unchecked sub-step so that the step still ends at tEnd.
-      trial_ = y_ + remaining * k1_;
-      y_ = trial_;
+      finishUnchecked(step, remaining);
       t = tEnd;
       break;
     }
-
-    // Stages k2 … k7 (k7 = f at the fifth-order solution, the next k1).
-    stage_ = y_ + (step * a21) * k1_;
-    eval(system, stage_, t + c2 * step, k2_);
-    stage_ = y_ + step * (a31 * k1_ + a32 * k2_);
-    eval(system, stage_, t + c3 * step, k3_);
-    stage_ = y_ + step * (a41 * k1_ + a42 * k2_ + a43 * k3_);
-    eval(system, stage_, t + c4 * step, k4_);
-    stage_ = y_ + step * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
-    eval(system, stage_, t + c5 * step, k5_);
-    stage_ = y_ + step * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
-    eval(system, stage_, t + step, k6_);
-    // X' = X + h (b1 k1 + b3 k3 + b4 k4 + b5 k5 + b6 k6)
-    trial_ = y_ + step * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
-    eval(system, trial_, t + step, k7_);
-
-    // err = RMS of h Σ e_i k_i scaled by atol + rtol max(|X|, |X'|)
-    double sum = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double e = step * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] +
-                               e7 * k7_[i]);
-      const double scale = atol_ + rtol_ * std::max(std::abs(y_[i]), std::abs(trial_[i]));
-      sum += (e / scale) * (e / scale);
-    }
-    double err = n > 0 ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
-    if (!std::isfinite(err)) err = HUGE_VAL;
-
+    stages(system, t, step);
+    const double err = error(step);
     // h' = h min(5, max(0.2, 0.9 err^(-1/5)))
     double factor = err > 0.0 ? kSafety * std::pow(err, -0.2) : kMaxGrowth;
     factor = std::clamp(factor, kMaxShrink, kMaxGrowth);
@@ -106,13 +136,7 @@ void RK45::takeStep(ParticleSystem& system, double h) {
       hs = step * factor;
     }
   }
-  hNext_ = hs;
-  system.setState(y_, tEnd);
-  fsalValid_ = stats_.converged;
-  fsalSystem_ = &system;
-  fsalTime_ = tEnd;
-  fit(fsalState_, n);
-  fsalState_ = y_;
+  endStep(system, tEnd, hs);
 }
 
 }  // namespace a3

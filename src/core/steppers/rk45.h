@@ -30,6 +30,13 @@ class RK45 final : public TimeStepper, public ToleranceControl {
   double absoluteTolerance() const { return atol_; }
 
  private:
+  // takeStep's stages: beginStep; per sub-step, stages and error (or finishUnchecked); endStep.
+  void beginStep(ParticleSystem& system);
+  void stages(ParticleSystem& system, double t, double step);
+  double error(double step) const;
+  void finishUnchecked(double step, double remaining);
+  void endStep(ParticleSystem& system, double tEnd, double hs);
+
   double rtol_ = 1e-6, atol_ = 1e-6;
   double hNext_ = 0.0;      // sub-step size for the next sub-step (0: none yet)
   bool fsalValid_ = false;  // k1_ = f(fsalState_, fsalTime_)

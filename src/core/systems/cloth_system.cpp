@@ -59,6 +59,21 @@ std::vector<std::array<int, 2>> ClothParams::effectivePins() const {
 
 ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), params_(p) {
   if (p.n < 2) throw std::invalid_argument("a cloth needs n >= 2");
+  addGrid();
+  addPins();
+  if (p.gravity != 0)
+    addEffect(std::make_unique<Gravity>(masses(), Eigen::Vector3d(0, -p.gravity, 0)));
+  if (p.drag > 0) addEffect(std::make_unique<ViscousDrag>(p.drag / (double(p.n) * p.n)));
+  addSprings();
+  std::vector<Eigen::Vector3i> triangles = gridTriangles();
+  if (p.triangles) addTriangleModel(triangles);
+  setSurface(std::move(triangles));
+  finalize();
+}
+
+// The n × n particles, mass / n² each, at origin + j spacing x̂ + i rowStep.
+void ClothSystem::addGrid() {
+  const ClothParams& p = params_;
   const int n = p.n;
   const double spacing = p.width / (n - 1);
   const double particles = double(n) * n;
@@ -73,16 +88,24 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       addParticle(p.origin + Eigen::Vector3d(j * spacing, 0, 0) + i * rowStep, p.mass / particles);
-  for (const auto& rc : p.effectivePins()) {
+}
+
+// The effective pins (ClothParams::effectivePins); throws for one outside the grid.
+void ClothSystem::addPins() {
+  const int n = params_.n;
+  for (const auto& rc : params_.effectivePins()) {
     if (rc[0] < 0 || rc[0] >= n || rc[1] < 0 || rc[1] >= n)
       throw std::invalid_argument("cloth pin outside the grid");
     pin(indexOf(rc[0], rc[1]));
   }
+}
 
-  if (p.gravity != 0)
-    addEffect(std::make_unique<Gravity>(masses(), Eigen::Vector3d(0, -p.gravity, 0)));
-  if (p.drag > 0) addEffect(std::make_unique<ViscousDrag>(p.drag / particles));
-
+// The structural, shear and flex springs of every kind whose stiffness is not 0, and the
+// strain limit on them when given.
+void ClothSystem::addSprings() {
+  const ClothParams& p = params_;
+  const int n = p.n;
+  const double spacing = p.width / (n - 1);
   auto springs = std::make_unique<Springs>();
   // Rest length r = s · spacing · |(Δi, Δj)|, from the grid rather than from the particles'
   // rounded positions: every spring of a kind gets the same r to the bit, so the springs'
@@ -108,8 +131,11 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
     if (p.strainLimit)
       addProjection(std::make_unique<StrainLimit>(added, inverseMasses(), *p.strainLimit));
   }
+}
 
-  // Two triangles per cell, split along the (i, j)–(i+1, j+1) diagonal.
+// Two triangles per cell, split along the (i, j)–(i+1, j+1) diagonal.
+std::vector<Eigen::Vector3i> ClothSystem::gridTriangles() const {
+  const int n = params_.n;
   std::vector<Eigen::Vector3i> triangles;
   triangles.reserve(2 * (n - 1) * (n - 1));
   for (int i = 0; i + 1 < n; ++i) {
@@ -118,32 +144,84 @@ ClothSystem::ClothSystem(const ClothParams& p) : MechanicalSystem("cloth"), para
       triangles.emplace_back(indexOf(i, j), indexOf(i + 1, j), indexOf(i + 1, j + 1));
     }
   }
-  if (p.triangles) {
-    const ClothTriangleParams& t = *p.triangles;
-    for (const auto& [field, value] : {std::pair<const char*, double>{"stretch", t.stretch},
-                                       {"shear", t.shear},
-                                       {"bend", t.bend},
-                                       {"damping", t.damping}})
-      if (!(value >= 0.0) || !std::isfinite(value))
-        throw std::invalid_argument(std::string("cloth triangles: ") + field + ": found " +
-                                    std::to_string(value) + ", expected a finite number >= 0");
-    // The rest (u, v) of particle (i, j) is (j, i) × spacing: the grid as it was woven (not
-    // scaled by restLengthScale, which belongs to the springs).
-    Eigen::Matrix2Xd uv = Eigen::Matrix2Xd::Zero(2, particleCount());
-    Eigen::Matrix3Xd rest(3, n * n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        uv.col(indexOf(i, j)) = Eigen::Vector2d(j * spacing, i * spacing);
-        rest.col(indexOf(i, j)) = initialPosition(indexOf(i, j));
-      }
-    if (t.stretch != 0 || t.shear != 0)
-      addEffect(
-          std::make_unique<TriangleStretchShear>(triangles, uv, t.stretch, t.shear, t.damping));
-    if (t.bend != 0) addEffect(std::make_unique<TriangleBend>(triangles, rest, t.bend, t.damping));
-  }
-  setSurface(std::move(triangles));
-  finalize();
+  return triangles;
 }
+
+// Baraff and Witkin's stretch and shear, and bend, terms on the triangles (those of stiffness
+// not 0); throws for a parameter that is negative or not finite.
+void ClothSystem::addTriangleModel(const std::vector<Eigen::Vector3i>& triangles) {
+  const int n = params_.n;
+  const double spacing = params_.width / (n - 1);
+  const ClothTriangleParams& t = *params_.triangles;
+  for (const auto& [field, value] : {std::pair<const char*, double>{"stretch", t.stretch},
+                                     {"shear", t.shear},
+                                     {"bend", t.bend},
+                                     {"damping", t.damping}})
+    if (!(value >= 0.0) || !std::isfinite(value))
+      throw std::invalid_argument(std::string("cloth triangles: ") + field + ": found " +
+                                  std::to_string(value) + ", expected a finite number >= 0");
+  // The rest (u, v) of particle (i, j) is (j, i) × spacing: the grid as it was woven (not
+  // scaled by restLengthScale, which belongs to the springs).
+  Eigen::Matrix2Xd uv = Eigen::Matrix2Xd::Zero(2, particleCount());
+  Eigen::Matrix3Xd rest(3, n * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      uv.col(indexOf(i, j)) = Eigen::Vector2d(j * spacing, i * spacing);
+      rest.col(indexOf(i, j)) = initialPosition(indexOf(i, j));
+    }
+  if (t.stretch != 0 || t.shear != 0)
+    addEffect(std::make_unique<TriangleStretchShear>(triangles, uv, t.stretch, t.shear, t.damping));
+  if (t.bend != 0) addEffect(std::make_unique<TriangleBend>(triangles, rest, t.bend, t.damping));
+}
+
+namespace {
+// The cloth's fields of a scene file's "system".
+void clothFields(SceneFields& f, std::any& a) {
+  auto& p = paramsOf<ClothParams>(a);
+  f.integer("n", p.n, 2, 1024);
+  f.positive("width", p.width);
+  f.positive("mass", p.mass);
+  f.vec3("origin", p.origin);
+  f.choice("plane", p.plane,
+           {{"horizontal", ClothPlane::kHorizontal}, {"vertical", ClothPlane::kVertical}});
+  // Written only when set, so that the scene files of upright cloths do not change.
+  if (f.reading() || p.tilt != 0) f.number("tilt", p.tilt, -90, 90);
+  std::vector<std::array<int, 2>> pins = p.effectivePins();
+  const std::string grid = std::to_string(p.n) + " x " + std::to_string(p.n);
+  f.pairs("pins", pins, p.n, "[row, column]",
+          "a grid position inside the " + grid + " cloth (0.." + std::to_string(p.n - 1) + ")");
+  if (f.reading() && f.has("pins")) p.pins = pins;
+}
+
+// The cloth's own effects: gravity, drag, the lattice springs, the strain limit, the triangles.
+std::vector<SystemEffect> clothEffects(std::any& a) {
+  auto& p = paramsOf<ClothParams>(a);
+  return std::vector<SystemEffect>{
+      gravityEffect(p.gravity),
+      dragEffect(p.drag, ClothParams{}.drag),
+      latticeSpringsEffect(p),
+      {"strainLimit", p.strainLimit.has_value(), [&p] { p.strainLimit.reset(); },
+       [&p](SceneFields& f) {
+         if (f.reading()) p.strainLimit = StrainLimitParams{};
+         f.positive("max", p.strainLimit->max);
+         f.integer("iterations", p.strainLimit->iterations, 1, 1000);
+         f.boolean("shear", p.strainLimit->shear);
+         // Written only when set, so that the scene files of sweeps alone do not change.
+         if (f.reading() || p.strainLimit->exact) f.boolean("exact", p.strainLimit->exact);
+         if (f.reading() || !p.strainLimit->tethers) f.boolean("tethers", p.strainLimit->tethers);
+         if (f.reading() || p.strainLimit->chebyshev != StrainLimitParams{}.chebyshev)
+           f.number("chebyshev", p.strainLimit->chebyshev, 0.0, 0.999);
+       }},
+      {"triangles", p.triangles.has_value(), [&p] { p.triangles.reset(); },
+       [&p](SceneFields& f) {
+         if (f.reading()) p.triangles = ClothTriangleParams{};
+         f.nonNegative("stretch", p.triangles->stretch);
+         f.nonNegative("shear", p.triangles->shear);
+         f.nonNegative("bend", p.triangles->bend);
+         f.nonNegative("damping", p.triangles->damping);
+       }}};
+}
+}  // namespace
 
 const SystemType& clothSystemType() {
   static const SystemType type{
@@ -151,51 +229,8 @@ const SystemType& clothSystemType() {
       "an n x n mass-spring cloth",
       typeid(ClothParams),
       [] { return std::any(ClothParams{}); },
-      [](SceneFields& f, std::any& a) {
-        auto& p = paramsOf<ClothParams>(a);
-        f.integer("n", p.n, 2, 1024);
-        f.positive("width", p.width);
-        f.positive("mass", p.mass);
-        f.vec3("origin", p.origin);
-        f.choice("plane", p.plane,
-                 {{"horizontal", ClothPlane::kHorizontal}, {"vertical", ClothPlane::kVertical}});
-        // Written only when set, so that the scene files of upright cloths do not change.
-        if (f.reading() || p.tilt != 0) f.number("tilt", p.tilt, -90, 90);
-        std::vector<std::array<int, 2>> pins = p.effectivePins();
-        const std::string grid = std::to_string(p.n) + " x " + std::to_string(p.n);
-        f.pairs(
-            "pins", pins, p.n, "[row, column]",
-            "a grid position inside the " + grid + " cloth (0.." + std::to_string(p.n - 1) + ")");
-        if (f.reading() && f.has("pins")) p.pins = pins;
-      },
-      [](std::any& a) {
-        auto& p = paramsOf<ClothParams>(a);
-        return std::vector<SystemEffect>{
-            gravityEffect(p.gravity),
-            dragEffect(p.drag, ClothParams{}.drag),
-            latticeSpringsEffect(p),
-            {"strainLimit", p.strainLimit.has_value(), [&p] { p.strainLimit.reset(); },
-             [&p](SceneFields& f) {
-               if (f.reading()) p.strainLimit = StrainLimitParams{};
-               f.positive("max", p.strainLimit->max);
-               f.integer("iterations", p.strainLimit->iterations, 1, 1000);
-               f.boolean("shear", p.strainLimit->shear);
-               // Written only when set, so that the scene files of sweeps alone do not change.
-               if (f.reading() || p.strainLimit->exact) f.boolean("exact", p.strainLimit->exact);
-               if (f.reading() || !p.strainLimit->tethers)
-                 f.boolean("tethers", p.strainLimit->tethers);
-               if (f.reading() || p.strainLimit->chebyshev != StrainLimitParams{}.chebyshev)
-                 f.number("chebyshev", p.strainLimit->chebyshev, 0.0, 0.999);
-             }},
-            {"triangles", p.triangles.has_value(), [&p] { p.triangles.reset(); },
-             [&p](SceneFields& f) {
-               if (f.reading()) p.triangles = ClothTriangleParams{};
-               f.nonNegative("stretch", p.triangles->stretch);
-               f.nonNegative("shear", p.triangles->shear);
-               f.nonNegative("bend", p.triangles->bend);
-               f.nonNegative("damping", p.triangles->damping);
-             }}};
-      },
+      clothFields,
+      clothEffects,
       [](const std::any& a) -> std::unique_ptr<ParticleSystem> {
         return std::make_unique<ClothSystem>(paramsOf<ClothParams>(a));
       },

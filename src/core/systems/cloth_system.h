@@ -106,6 +106,13 @@ class ClothSystem final : public MechanicalSystem {
   const ClothParams& params() const { return params_; }
 
  private:
+  // The stages of the constructor, in order.
+  void addGrid();
+  void addPins();
+  void addSprings();
+  std::vector<Eigen::Vector3i> gridTriangles() const;
+  void addTriangleModel(const std::vector<Eigen::Vector3i>& triangles);
+
   ClothParams params_;
 };
 
