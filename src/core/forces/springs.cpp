@@ -47,23 +47,32 @@ A3_KERNEL_BODY void springSegmentBody(const double* __restrict ax, const double*
                                       double* __restrict gy, double* __restrict gz, int count) {
   constexpr bool kDamped = kForm == SpringForm::kDampedEach || kForm == SpringForm::kDampedShared;
   constexpr bool kShared = kForm == SpringForm::kShared || kForm == SpringForm::kDampedShared;
+  // A run's shared parameters, read once (a load per spring would not be hoisted).
+  double sharedRest = 0.0, sharedK = 0.0, sharedDamping = 0.0;
+  if constexpr (kShared) {
+    sharedRest = rest[0];
+    sharedK = k[0];
+    if constexpr (kDamped) sharedDamping = damping[0];
+  }
   for (int q = 0; q < count; ++q) {
-    const int p = kShared ? 0 : q;
+    const double rq = kShared ? sharedRest : rest[q];
+    const double kq = kShared ? sharedK : k[q];
     const double dx = ax[q] - bx[q];
     const double dy = ay[q] - by[q];
     const double dz = az[q] - bz[q];
     const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
     double c;
     if constexpr (kDamped) {
+      const double cq = kShared ? sharedDamping : damping[q];
       const double wd = (avx[q] - bvx[q]) * dx + (avy[q] - bvy[q]) * dy + (avz[q] - bvz[q]) * dz;
       const double inv = 1.0 / std::max(len, kTinyLength);
-      const double restOverLen = len > kTinyLength ? rest[p] * inv : 0.0;
+      const double restOverLen = len > kTinyLength ? rq * inv : 0.0;
       const double inv2 = len > kTinyLength ? inv * inv : 0.0;
-      c = -k[p] * (1.0 - restOverLen) - damping[p] * wd * inv2;
+      c = -kq * (1.0 - restOverLen) - cq * wd * inv2;
     } else {
-      const double ratio = rest[p] / std::max(len, kTinyLength);
+      const double ratio = rq / std::max(len, kTinyLength);
       const double restOverLen = len > kTinyLength ? ratio : 0.0;
-      c = -k[p] * (1.0 - restOverLen);
+      c = -kq * (1.0 - restOverLen);
     }
     gx[q] = c * dx;
     gy[q] = c * dy;
