@@ -22,6 +22,7 @@ struct StartAndDelta;
 struct Count;
 struct ExactParticles;
 struct ExactRows;
+struct ExactHeld;
 
 // The relative compliance of the exact stage's solve, J W Jᵀ + ε D: the springs held at their
 // limit can be redundant (a quad of four structural and two shear springs is rigid), and
@@ -40,14 +41,8 @@ struct ExactScratch {
   std::array<double*, 7> rows;
 };
 ExactScratch exactScratch(int m, Eigen::Index n) {
-  thread_local std::vector<int> held;
-  thread_local std::vector<char> isHeld;
-  if (static_cast<int>(held.size()) < m) {
-    held.resize(m);
-    isHeld.resize(m);
-  }
-  return {held.data(), isHeld.data(), threadScratch<ExactParticles, 2>(3 * n),
-          threadScratch<ExactRows, 7>(3 * m)};
+  return {threadScratch<ExactHeld, 1, int>(m)[0], threadScratch<ExactHeld, 1, char>(m)[0],
+          threadScratch<ExactParticles, 2>(3 * n), threadScratch<ExactRows, 7>(3 * m)};
 }
 }  // namespace
 
