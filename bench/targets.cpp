@@ -567,7 +567,7 @@ int main(int argc, char** argv) {
   }
 
   // --- 6c. implicit Euler's preconditioners side by side -------------------------------------
-  // Block Jacobi (the default) and aggregation multigrid (a3/aggregation_multigrid.h) on the
+  // Block Jacobi (the default) and aggregation multigrid (linalg/aggregation_multigrid.h) on the
   // same first 2 s of the fall at h = 1/60, one thread, turn about; the spring cloth of the
   // sections above and the triangle cloth (cloth-bw's sheet, whose stiffness makes block
   // Jacobi's iterations grow fastest). Per step: CPU time and CG iterations.

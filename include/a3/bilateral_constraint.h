@@ -1,8 +1,8 @@
 #pragma once
 // An equality constraint C(x) = 0 on particle positions (a rod, a bead's wire): the rigid
 // constraints of Witkin's "Constrained Dynamics" notes, held by a force computed in evalF
-// (a3/rigid_constraints.h). Not to be confused with a3/constraint.h, a projection after each
-// step (the colliders).
+// (RigidConstraints, src/core/constraints/). Not to be confused with a3/projection.h, a
+// correction after each step (the colliders).
 
 #include <Eigen/Core>
 #include <string>

@@ -68,7 +68,7 @@ class MechanicalSystem : public ParticleSystem {
     return nullptr;
   }
   /// Adds a rigid constraint C(x) = 0 (a rod, a bead's wire), held by the force evalF adds
-  /// after every effect and the pins (a3/rigid_constraints.h); the system owns it. Throws
+  /// after every effect and the pins (constraints/rigid_constraints.h); the system owns it. Throws
   /// std::invalid_argument if it names a particle the system lacks.
   template <class C>
   C& addRigidConstraint(std::unique_ptr<C> constraint) {

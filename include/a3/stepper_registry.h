@@ -17,8 +17,8 @@ struct StepperInfo {
   double defaultStep;  ///< a step size at which it is stable on the default cloth
   std::unique_ptr<TimeStepper> (*make)();
   bool mechanicalOnly;  ///< steps only a MechanicalSystem (its takeStep throws on others)
-  /// steps systems with rigid constraints (a3/rigid_constraints.h); implicit Euler does not
-  /// (its takeStep throws on them)
+  /// steps systems with rigid constraints (constraints/rigid_constraints.h); implicit Euler does
+  /// not (its takeStep throws on them)
   bool rigidConstraints;
 };
 

@@ -150,7 +150,7 @@ TEST(ClothModels, SpringsAsStiffAsTheTrianglesStoreTheirStrainEnergy) {
   for (const int n : {9, 33}) EXPECT_NEAR(springsOverTriangles(n, shear), 1.0, 1e-3) << n;
 }
 
-// Pinned along 0.25 of row 0 at each corner (a3/cloth_system.h: clips of a fixed size).
+// Pinned along 0.25 of row 0 at each corner (systems/cloth_system.h: clips of a fixed size).
 ClothParams clipped(const ClothParams& p) { return clippedAtCorners(p, 0.25); }
 
 TEST(ClothModels, ClipsPinRowZeroWithinTheirLengthOfEachCorner) {

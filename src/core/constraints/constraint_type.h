@@ -4,7 +4,7 @@
 // "constraints" list spells it and what it adds. Adding one is its constraint's file (whose
 // .cpp defines its ConstraintType) and one line in constraint_types.cpp; the scene parser,
 // the printer and the builder follow the registry. A system with none pays nothing for them
-// (a3/rigid_constraints.h).
+// (constraints/rigid_constraints.h).
 
 #include <any>
 #include <string>

@@ -9,7 +9,7 @@ namespace a3 {
 struct DriftControl {
   double stiffness = 0.0;  ///< k_s (1/s²) of C̈ = -k_s C - k_d Ċ
   double damping = 0.0;    ///< k_d (1/s)
-  bool project = false;    ///< a RigidProjection (a3/rigid_projection.h) after each step
+  bool project = false;    ///< a RigidProjection (constraints/rigid_projection.h) after each step
 };
 
 /// Sets the feedback terms of the system's rigid constraints and, with `project`, adds a

@@ -17,11 +17,11 @@
 // Symplectic Euler is first order in the drift too, and its drift grows fast: J v_{n+1} =
 // Ċ_n - h J̇ q̇ instead of Ċ_n, so x_{n+1} = x_n + h v_{n+1} moves C by -h² J̇ q̇ / 2 each
 // step, a drift of about -h t J̇ q̇ / 2 after a time t (the bead at its default step leaves its
-// wire by 10% within 10 s); with the projection of a3/rigid_projection.h it holds to 1e-13.
-// Implicit Euler is refused: it
-// steps with F and ∂F/∂x from MechanicalSystem::forces, which the constraint force is not part
-// of (it would need the constraint's own Jacobian); its takeStep throws std::invalid_argument
-// naming the solver and the system (StepperInfo::rigidConstraints is false).
+// wire by 10% within 10 s); with the projection of constraints/rigid_projection.h it holds to
+// 1e-13. Implicit Euler is refused: it steps with F and ∂F/∂x from MechanicalSystem::forces, which
+// the constraint force is not part of (it would need the constraint's own Jacobian); its takeStep
+// throws std::invalid_argument naming the solver and the system (StepperInfo::rigidConstraints is
+// false).
 //
 // The solve: J W Jᵀ is m × m for m scalar constraints, symmetric positive semidefinite and
 // sparse (row k touches the rows sharing a particle with it). It is never formed: conjugate
@@ -113,7 +113,7 @@ class RigidConstraints {
   /// accelerations of every effect and the pins' prescribed ones, w the inverse masses.
   void addForces(ConstPoints x, ConstPoints v, const Eigen::VectorXd& w, Points a) const;
 
-  // --- the linear algebra, shared with the projection (a3/rigid_projection.h) ---
+  // --- the linear algebra, shared with the projection (constraints/rigid_projection.h) ---
   /// Evaluates every row (C, J, J̇ q̇) at (x, v) into row(k).
   void evaluate(ConstPoints x, ConstPoints v) const;
   const ConstraintRow& row(int k) const { return rows_[k]; }

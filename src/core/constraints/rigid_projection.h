@@ -1,6 +1,6 @@
 #pragma once
 // Drift control after each step: the positions and velocities put back onto C = 0 and Ċ = 0
-// of a system's rigid constraints (a3/rigid_constraints.h), as the colliders are.
+// of a system's rigid constraints (constraints/rigid_constraints.h), as the colliders are.
 
 #include <Eigen/Core>
 

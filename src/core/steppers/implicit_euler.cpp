@@ -365,7 +365,8 @@ MechanicalSystem& ImplicitEuler::mechanicalOf(ParticleSystem& system) const {
                                 std::string(system.name()) + "' is not one");
   MechanicalSystem& ms = *msp;
   // Its step uses F and ∂F/∂x from MechanicalSystem::forces, which the rigid constraints'
-  // force is not part of (a3/rigid_constraints.h): it would step them as if they were absent.
+  // force is not part of (constraints/rigid_constraints.h): it would step them as if they were
+  // absent.
   if (!ms.rigidConstraints().empty())
     throw std::invalid_argument("solver i (" + std::string(name()) +
                                 ") cannot step rigid constraints (it has no Jacobian of their "

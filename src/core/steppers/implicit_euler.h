@@ -31,8 +31,8 @@ struct Residual;  // linalg/conjugate_gradients.h
 /// products, with the same bits on any thread count. Pinned particles are eliminated exactly: their
 /// Δv is the one their prescribed trajectory gives, their rows and columns become identity and move
 /// to the right-hand side. Works only on a MechanicalSystem; takeStep throws std::invalid_argument
-/// on any other system, and on one with rigid constraints (a3/rigid_constraints.h), whose force is
-/// not among those it linearizes.
+/// on any other system, and on one with rigid constraints (constraints/rigid_constraints.h), whose
+/// force is not among those it linearizes.
 class ImplicitEuler final : public TimeStepper {
  public:
   void takeStep(ParticleSystem& system, double h) override;
@@ -60,7 +60,7 @@ class ImplicitEuler final : public TimeStepper {
 
   /// CG's preconditioner (a3/preconditioner.h): the inverses of A's diagonal 3×3 blocks
   /// (block Jacobi, the default), or one V-cycle of aggregation multigrid
-  /// (a3/aggregation_multigrid.h), whose iteration count grows far more slowly with the grid
+  /// (linalg/aggregation_multigrid.h), whose iteration count grows far more slowly with the grid
   /// and the stiffness but whose iteration costs several products with A
   /// (docs/performance.md compares them).
   using Preconditioner = a3::Preconditioner;

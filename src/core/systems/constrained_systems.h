@@ -1,6 +1,6 @@
 #pragma once
-// The demonstrations of rigid constraints (a3/rigid_constraints.h): Witkin's bead on a wire, a
-// pendulum on a rod, a double pendulum, a chain of rods. Each is a MechanicalSystem whose
+// The demonstrations of rigid constraints (constraints/rigid_constraints.h): Witkin's bead on a
+// wire, a pendulum on a rod, a double pendulum, a chain of rods. Each is a MechanicalSystem whose
 // geometry() shows the rods (segments of kind kOther) and the wire (Geometry::guides).
 
 #include <memory>
