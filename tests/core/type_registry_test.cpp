@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "a3/mechanical_system.h"
 #include "a3/system_type.h"
-#include "forces/effect_type.h"
 #include "forces/wind.h"
+#include "scene/effect_type.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_json.h"
 #include "scene_error.h"
@@ -91,7 +93,14 @@ TEST(EffectRegistry, EveryEffectTypeReadsPrintsAndIsAddedToTheSystem) {
     EXPECT_EQ(a.effects().size() + a.projections().size(),
               b.effects().size() + b.projections().size() + 1)
         << name;
+    // Registered as what it is: a force adds an effect, a collider a projection.
+    const bool force = std::count(forceTypes().begin(), forceTypes().end(), t) == 1;
+    const bool projection = std::count(projectionTypes().begin(), projectionTypes().end(), t) == 1;
+    EXPECT_NE(force, projection) << name;
+    EXPECT_EQ(a.effects().size(), b.effects().size() + (force ? 1 : 0)) << name;
+    EXPECT_EQ(a.projections().size(), b.projections().size() + (projection ? 1 : 0)) << name;
   }
+  EXPECT_EQ(effectTypes().size(), forceTypes().size() + projectionTypes().size());
   EXPECT_THROW(effectTypeOf(typeid(int)), std::logic_error);
 }
 

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "a3/mechanical_system.h"
-#include "forces/effect_type.h"
+#include "scene/effect_type.h"
 
 namespace a3 {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "a3/mechanical_system.h"
-#include "forces/effect_type.h"
 #include "projections/coulomb_friction.h"
+#include "scene/effect_type.h"
 
 namespace a3 {
 

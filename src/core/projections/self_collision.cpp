@@ -8,8 +8,8 @@
 #include <string>
 
 #include "a3/mechanical_system.h"
-#include "forces/effect_type.h"
 #include "projections/collision_geometry.h"
+#include "scene/effect_type.h"
 
 namespace a3 {
 

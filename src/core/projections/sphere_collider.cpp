@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "a3/mechanical_system.h"
-#include "forces/effect_type.h"
 #include "projections/collision_geometry.h"
 #include "projections/coulomb_friction.h"
+#include "scene/effect_type.h"
 
 namespace a3 {
 

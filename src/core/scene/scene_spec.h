@@ -12,8 +12,8 @@
 #include "a3/system_type.h"
 #include "constraints/constraint_type.h"
 #include "constraints/drift_control.h"
-#include "forces/effect_type.h"
 #include "scene/camera.h"
+#include "scene/effect_type.h"
 
 namespace a3 {
 

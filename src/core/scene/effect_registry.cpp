@@ -1,20 +1,17 @@
+// The lookups over both registries of a scene file's "effects" entries.
+
 #include <stdexcept>
 
-#include "forces/effect_type.h"
-#include "forces/wind.h"
-#include "projections/floor_collider.h"
-#include "projections/self_collision.h"
-#include "projections/sphere_collider.h"
+#include "scene/effect_type.h"
 
 namespace a3 {
 
 const std::vector<const EffectType*>& effectTypes() {
-  static const std::vector<const EffectType*> table = {
-      &windEffectType(),
-      &sphereEffectType(),
-      &floorEffectType(),
-      &selfCollisionEffectType(),
-  };
+  static const std::vector<const EffectType*> table = [] {
+    std::vector<const EffectType*> all = forceTypes();
+    all.insert(all.end(), projectionTypes().begin(), projectionTypes().end());
+    return all;
+  }();
   return table;
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// The effects a scene adds to a mechanical system beyond those the system builds itself
-// (wind, the sphere, the floor, …): each says how a scene file spells it and what it adds.
-// Adding one is one file (the effect, whose .cpp defines its EffectType) and one line in
-// effect_types.cpp; the scene parser, the printer and the builder follow the registry.
+// The entries a scene file's "effects" list can hold beyond the system's own effects: each says
+// how a scene file spells it and what it adds to a built system. They are registered as what
+// they are: forces (wind) in forces/force_registry.cpp, after-step projections (the sphere, the
+// floor, self-collision) in projections/projection_registry.cpp. Adding one is one file (whose
+// .cpp defines its EffectType) and one line in its kind's registry; the scene parser, the
+// printer and the builder follow the registries.
 
 #include <any>
 #include <string>
@@ -26,7 +28,10 @@ struct EffectType {
   void (*apply)(MechanicalSystem& system, const std::any& params);
 };
 
-/// Every registered effect type, in the order of help texts.
+/// The registered forces, and the registered projections (colliders).
+const std::vector<const EffectType*>& forceTypes();
+const std::vector<const EffectType*>& projectionTypes();
+/// Both, forces first: every entry a scene's "effects" can name, in the order of help texts.
 const std::vector<const EffectType*>& effectTypes();
 const EffectType* findEffectType(std::string_view name);
 /// The type whose parameters are of C++ type `params`; throws std::logic_error if none is.
