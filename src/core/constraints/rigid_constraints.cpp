@@ -5,18 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "linalg/conjugate_gradients.h"
+#include "linalg/row_solver.h"
 
 namespace a3 {
-
-namespace {
-// a·b over the first m entries.
-double dot(const double* a, const double* b, int m) {
-  double s = 0.0;
-  for (int k = 0; k < m; ++k) s += a[k] * b[k];
-  return s;
-}
-}  // namespace
 
 void RigidConstraints::add(std::unique_ptr<BilateralConstraint> constraint, int particles) {
   if (!constraint) throw std::invalid_argument("no constraint given");
@@ -64,128 +55,34 @@ void RigidConstraints::evaluate(ConstPoints x, ConstPoints v) const {
   for (std::size_t c = 0; c < list_.size(); ++c) list_[c]->evaluate(x, v, &rows_[first_[c]]);
 }
 
-void RigidConstraints::multiply(const Eigen::VectorXd& w, const double* p, double* q) const {
-  const int m = rows();
-  // s_i = Σ_{rows k touching i} ∂C_k/∂x_i p_k, then (J W Jᵀ p)_k = w_i g_ki·s_i + w_j g_kj·s_j.
-  for (const ConstraintRow& r : rows_) {
-    spread_.col(r.i).setZero();
-    spread_.col(r.j).setZero();
-  }
-  for (int k = 0; k < m; ++k) {
-    const ConstraintRow& r = rows_[k];
-    spread_.col(r.i) += r.gi * p[k];
-    spread_.col(r.j) += r.gj * p[k];
-  }
-  for (int k = 0; k < m; ++k) {
-    const ConstraintRow& r = rows_[k];
-    q[k] = w[r.i] * r.gi.dot(spread_.col(r.i)) + w[r.j] * r.gj.dot(spread_.col(r.j)) +
-           epsilon_ * diag_[k] * p[k];
-  }
+RowSolver RigidConstraints::rowSolver(const Eigen::VectorXd& w) const {
+  return RowSolver(
+      rows_.data(), rows(), w.data(), epsilon_,
+      {diag_.data(), inverse_.data(), r_.data(), z_.data(), p_.data(), q_.data(), spread_.data()});
 }
 
-// D_kk = w_i |g_ki|² + w_j |g_kj|²; the preconditioner is P = (1 + ε) D. A row of pinned
-// particles only (D_kk = 0) is a zero row and column of J W Jᵀ: it is left out (y_k = 0,
-// r_k = 0, P⁻¹_kk = 0), so its right-hand side is ignored. Returns |b|² over the rows kept.
-double RigidConstraints::scaleRows(const Eigen::VectorXd& w, const Eigen::VectorXd& b) const {
-  const int m = rows();
-  for (int k = 0; k < m; ++k) {
-    const ConstraintRow& r = rows_[k];
-    diag_[k] = w[r.i] * r.gi.squaredNorm() + w[r.j] * r.gj.squaredNorm();
-    inverse_[k] = diag_[k] > 0.0 ? 1.0 / ((1.0 + epsilon_) * diag_[k]) : 0.0;
-  }
-  double bb = 0.0;
-  for (int k = 0; k < m; ++k)
-    if (diag_[k] > 0.0) bb += b[k] * b[k];
-  return bb;
+double RigidConstraints::target(double bb) const {
+  return std::max(relTol_ * std::sqrt(bb), absTol_);
 }
 
-// r = b - A y from the guess, or r = b from y = 0 when the guess is worse (or absent); returns
-// r·r.
-double RigidConstraints::startResidual(const Eigen::VectorXd& w, const Eigen::VectorXd& b,
-                                       Eigen::VectorXd& y, bool warm, double bb) const {
-  const int m = rows();
-  double rr = bb;
-  auto fromZero = [&] {
-    for (int k = 0; k < m; ++k) {
-      y[k] = 0.0;
-      r_[k] = diag_[k] > 0.0 ? b[k] : 0.0;
-    }
-    rr = bb;
-  };
-  if (warm) {
-    for (int k = 0; k < m; ++k)
-      if (!(diag_[k] > 0.0) || !std::isfinite(y[k])) y[k] = 0.0;
-    multiply(w, y.data(), q_.data());
-    rr = 0.0;
-    for (int k = 0; k < m; ++k) {
-      r_[k] = diag_[k] > 0.0 ? b[k] - q_[k] : 0.0;
-      rr += r_[k] * r_[k];
-    }
-    if (!(rr <= bb)) fromZero();
-  } else {
-    fromZero();
-  }
-  return rr;
-}
-
-// Preconditioned CG on (J W Jᵀ + ε D) y = b from y with residual r (r·r = rr), until |r| <=
-// target or `limit` iterations.
-ConjugateGradientsResult RigidConstraints::iterate(const Eigen::VectorXd& w, Eigen::VectorXd& y,
-                                                   double rr, double target, int limit) const {
-  const int m = rows();
-  // z = P⁻¹ r, p = z
-  for (int k = 0; k < m; ++k) z_[k] = inverse_[k] * r_[k];
-  p_ = z_;
-  return conjugateGradients(
-      Residual{rr, dot(r_.data(), z_.data(), m)},
-      [&] {  // q = A p, p·q
-        multiply(w, p_.data(), q_.data());
-        return dot(p_.data(), q_.data(), m);
-      },
-      [&](double alpha) {  // y += α p, r -= α q, z = P⁻¹ r
-        Residual next;
-        for (int k = 0; k < m; ++k) {
-          y[k] += alpha * p_[k];
-          r_[k] -= alpha * q_[k];
-          next.rr += r_[k] * r_[k];
-        }
-        for (int k = 0; k < m; ++k) z_[k] = inverse_[k] * r_[k];
-        next.rz = dot(r_.data(), z_.data(), m);
-        return next;
-      },
-      [&](double beta) {  // p = z + β p
-        for (int k = 0; k < m; ++k) p_[k] = z_[k] + beta * p_[k];
-      },
-      [&](int it, double r2) { return it >= limit || !(std::sqrt(r2) > target); });
-}
-
-// b - J W Jᵀ y = r + ε D y: what the solution leaves unmet, relative to |b| (nothing when
-// it is within the absolute tolerance, as all of a b below it may be).
-double RigidConstraints::unmetShare(const Eigen::VectorXd& y, double bNorm) const {
-  const int m = rows();
-  double unmet = 0.0;
-  for (int k = 0; k < m; ++k) {
-    const double e = r_[k] + epsilon_ * diag_[k] * y[k];
-    unmet += e * e;
-  }
-  unmet = std::sqrt(unmet);
-  return unmet > absTol_ ? unmet / bNorm : 0.0;
+int RigidConstraints::iterationLimit() const {
+  return maxIterations_ > 0 ? maxIterations_ : 10 * rows() + 20;
 }
 
 RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::VectorXd& b,
                                         Eigen::VectorXd& y, bool warm) const {
-  const int m = rows();
+  const RowSolver solver = rowSolver(w);
   RigidSolveStats stats;
-  const double bb = scaleRows(w, b);
+  const double bb = solver.scale(b.data());
   const double bNorm = std::sqrt(bb);
   stats.rhs = bNorm;
-  stats.target = std::max(relTol_ * bNorm, absTol_);
-  double rr = startResidual(w, b, y, warm, bb);
-  const int limit = maxIterations_ > 0 ? maxIterations_ : 10 * m + 20;
-  const ConjugateGradientsResult result = iterate(w, y, rr, stats.target, limit);
-  rr = result.rr;
+  stats.target = target(bb);
+  const int limit = iterationLimit();
+  const ConjugateGradientsResult result = solver.solve(
+      b.data(), y.data(), warm, bb,
+      [&](int it, double rr) { return it >= limit || !(std::sqrt(rr) > stats.target); });
   stats.iterations = result.iterations;
-  stats.residual = std::sqrt(rr);
+  stats.residual = std::sqrt(result.rr);
   stats.finite = std::isfinite(stats.residual) && y.allFinite();
   if (!stats.finite) {
     y.setZero();
@@ -194,18 +91,16 @@ RigidSolveStats RigidConstraints::solve(const Eigen::VectorXd& w, const Eigen::V
     return stats;
   }
   stats.converged = stats.residual <= stats.target;
-  stats.unmet = unmetShare(y, bNorm);
+  // b - J W Jᵀ y relative to |b| (nothing when it is within the absolute tolerance, as all of a
+  // b below it may be).
+  const double unmet = solver.unmet(y.data());
+  stats.unmet = unmet > absTol_ ? unmet / bNorm : 0.0;
   return stats;
 }
 
 void RigidConstraints::addWeightedTranspose(const Eigen::VectorXd& w, const Eigen::VectorXd& y,
                                             Points out) const {
-  // out_i += w_i Σ_k ∂C_k/∂x_i y_k
-  for (int k = 0; k < rows(); ++k) {
-    const ConstraintRow& r = rows_[k];
-    out.col(r.i) += w[r.i] * y[k] * r.gi;
-    out.col(r.j) += w[r.j] * y[k] * r.gj;
-  }
+  rowSolver(w).addWeightedTranspose(y.data(), out);
 }
 
 void RigidConstraints::addForces(ConstPoints x, ConstPoints v, const Eigen::VectorXd& w,

@@ -24,10 +24,10 @@
 // false).
 //
 // The solve: J W Jᵀ is m × m for m scalar constraints, symmetric positive semidefinite and
-// sparse (row k touches the rows sharing a particle with it). It is never formed: conjugate
-// gradients multiply by it as J (W (Jᵀ p)), preconditioned by its diagonal D, from λ = 0 (a warm
-// start from the last evaluation's λ would make evalF's bits depend on what it evaluated
-// before), until |r| <= max(relative |b|, absolute). Regularization: the
+// sparse (row k touches the rows sharing a particle with it). It is never formed
+// (linalg/row_solver.h): conjugate gradients multiply by it as J (W (Jᵀ p)), preconditioned by its
+// diagonal D, from λ = 0 (a warm start from the last evaluation's λ would make evalF's bits depend
+// on what it evaluated before), until |r| <= max(relative |b|, absolute). Regularization: the
 // matrix solved is J W Jᵀ + ε D (a relative compliance ε, 1e-14 by default), which is positive
 // definite whenever D is: a redundant set (a duplicated rod) then has a unique λ, split evenly
 // between the duplicates, and its force Jᵀ λ is the exact one to within ε. A row whose
@@ -51,7 +51,7 @@
 
 namespace a3 {
 
-struct ConjugateGradientsResult;  // linalg/conjugate_gradients.h
+class RowSolver;  // linalg/row_solver.h
 
 /// What a solve of (J W Jᵀ + ε D) y = b did.
 struct RigidSolveStats {
@@ -124,6 +124,12 @@ class RigidConstraints {
                         bool warm) const;
   /// out += W Jᵀ y on the rows last evaluated.
   void addWeightedTranspose(const Eigen::VectorXd& w, const Eigen::VectorXd& y, Points out) const;
+  /// The solver over the rows last evaluated, on the set's scratch (held by the caller).
+  RowSolver rowSolver(const Eigen::VectorXd& w) const;
+  /// The residual a solve of right-hand side b must reach, max(relative |b|, absolute), from
+  /// bb = |b|², and its most iterations.
+  double target(double bb) const;
+  int iterationLimit() const;
 
   // --- what the last force evaluation did ---
   const RigidSolveStats& lastSolve() const { return last_; }
@@ -163,21 +169,6 @@ class RigidConstraints {
   std::unique_lock<std::mutex> lockScratch() const { return std::unique_lock<std::mutex>(lock_.m); }
 
  private:
-  /// q = (J W Jᵀ + ε D) p over the rows last evaluated, D their diagonal (diag_); p and q
-  /// must not be the caller's vectors of solve().
-  void multiply(const Eigen::VectorXd& w, const double* p, double* q) const;
-  // The stages of solve (rigid_constraints.cpp), on the scratch the caller holds.
-  // D, its inverse P⁻¹ = 1 / ((1 + ε) D) (0 for left-out rows), and |b|² over the rows kept.
-  double scaleRows(const Eigen::VectorXd& w, const Eigen::VectorXd& b) const;
-  // r = b - A y from y (warm) or from y = 0 if that is no better; returns r·r.
-  double startResidual(const Eigen::VectorXd& w, const Eigen::VectorXd& b, Eigen::VectorXd& y,
-                       bool warm, double bb) const;
-  // CG from y and r until |r| <= target or `limit` iterations.
-  ConjugateGradientsResult iterate(const Eigen::VectorXd& w, Eigen::VectorXd& y, double rr,
-                                   double target, int limit) const;
-  // |b - J W Jᵀ y| / |b| (0 when within the absolute tolerance).
-  double unmetShare(const Eigen::VectorXd& y, double bNorm) const;
-
   std::vector<std::unique_ptr<BilateralConstraint>> list_;
   std::vector<int> first_;  ///< each constraint's first row
   double stiffness_ = 0.0, damping_ = 0.0;

@@ -6,6 +6,7 @@
 
 #include "a3/mechanical_system.h"
 #include "constraints/rigid_constraints.h"
+#include "linalg/gauss_newton.h"
 
 namespace a3 {
 
@@ -35,8 +36,7 @@ void RigidProjection::project(Points x, Points v, ConstPoints, double t, double)
   }
   const ConstPoints cx(x.data(), 3, x.cols()), cv(v.data(), 3, v.cols());
   stats_ = RigidProjectionStats{};
-  // Positions: x ← x + W Jᵀ δ with (J W Jᵀ + ε D) δ = -C(x), while max |C| > tolerance. A row
-  // of pinned particles only cannot move: it is left out of the solve and of the test.
+  // A row of pinned particles only cannot move: it is left out of the solve and of the test.
   auto worst = [&] {
     double c = 0.0;
     for (int k = 0; k < m; ++k) {
@@ -45,16 +45,20 @@ void RigidProjection::project(Points x, Points v, ConstPoints, double t, double)
     }
     return c;
   };
-  set_.evaluate(cx, cv);
-  stats_.violation = worst();
-  while (stats_.violation > tolerance_ && stats_.newtonIterations < iterations_) {
-    for (int k = 0; k < m; ++k) rhs_[k] = -set_.row(k).c;
-    set_.solve(w_, rhs_, y_, false);
-    set_.addWeightedTranspose(w_, y_, x);
-    ++stats_.newtonIterations;
-    set_.evaluate(cx, cv);
-    stats_.violation = worst();
-  }
+  // Positions: Gauss-Newton while max |C| > tolerance.
+  const int limit = set_.iterationLimit();
+  const GaussNewtonResult projected = gaussNewtonProject(
+      x, rhs_.data(), y_.data(),
+      [&](Points) {
+        set_.evaluate(cx, cv);
+        stats_.violation = worst();
+        return set_.rowSolver(w_);
+      },
+      [&](int it) { return !(stats_.violation > tolerance_) || it >= iterations_; },
+      [&](int it, double rr, double cc) {
+        return it >= limit || !(std::sqrt(rr) > set_.target(cc));
+      });
+  stats_.newtonIterations = projected.corrections;
   stats_.converged = stats_.violation <= tolerance_;
   // Velocities: v ← v + W Jᵀ μ with (J W Jᵀ + ε D) μ = -J v, at the corrected positions.
   for (int k = 0; k < m; ++k) rhs_[k] = -set_.row(k).rate(cv);

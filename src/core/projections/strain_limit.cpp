@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "forces/springs.h"
-#include "linalg/conjugate_gradients.h"
+#include "linalg/gauss_newton.h"
 #include "parallel/thread_scratch.h"
 
 namespace a3 {
@@ -32,17 +32,20 @@ constexpr double kCompliance = 1e-12;
 thread_local StrainLimit::Stats lastOnThisThread;
 
 // The exact stage's scratch on the calling thread, grown to m springs and n particles: the
-// held springs and a flag per spring; Jᵀ p and the best positions (3n each); per held spring
-// its direction (3), C, δ and CG's r, z, p, q.
+// held springs, a flag per spring and their rows; the rows solver's spread and the best
+// positions (3n each); per held spring the right-hand side -C, δ and the solver's D, P⁻¹, r,
+// z, p, q.
 struct ExactScratch {
   int* held;
   char* isHeld;
+  ConstraintRow* rows;
   std::array<double*, 2> particles;
-  std::array<double*, 7> rows;
+  std::array<double*, 8> perRow;
 };
 ExactScratch exactScratch(int m, Eigen::Index n) {
   return {threadScratch<ExactHeld, 1, int>(m)[0], threadScratch<ExactHeld, 1, char>(m)[0],
-          threadScratch<ExactParticles, 2>(3 * n), threadScratch<ExactRows, 7>(3 * m)};
+          threadScratch<ExactHeld, 1, ConstraintRow>(m)[0], threadScratch<ExactParticles, 2>(3 * n),
+          threadScratch<ExactRows, 8>(m)};
 }
 }  // namespace
 
@@ -50,7 +53,7 @@ const StrainLimit::Stats& StrainLimit::lastStats() { return lastOnThisThread; }
 
 StrainLimit::StrainLimit(const Springs& springs, const Eigen::VectorXd& inverseMasses,
                          const StrainLimitParams& p)
-    : p_(p) {
+    : p_(p), w_(inverseMasses.data(), inverseMasses.data() + inverseMasses.size()) {
   for (int s = 0; s < springs.size(); ++s) {
     const SpringKind kind = springs.kind(s);
     if (kind != SpringKind::kStructural && !(p.shear && kind == SpringKind::kShear)) continue;
@@ -318,29 +321,19 @@ struct StrainLimit::Exact {
   Exact(const ExactScratch& s, Eigen::Index n)
       : held(s.held),
         isHeld(s.isHeld),
-        u(s.particles[0]),
+        rows(s.rows),
         best(s.particles[1], 3, n),
-        dir(s.rows[0]),
-        c(s.rows[1]),
-        delta(s.rows[2]),
-        r(s.rows[3]),
-        z(s.rows[4]),
-        p(s.rows[5]),
-        q(s.rows[6]) {}
-  /// u_i of particle i, and n_k of held spring k.
-  Eigen::Map<Eigen::Vector3d> particle(int i) const {
-    return Eigen::Map<Eigen::Vector3d>(u + 3 * i);
-  }
-  Eigen::Map<Eigen::Vector3d> normal(int k) const {
-    return Eigen::Map<Eigen::Vector3d>(dir + 3 * k);
-  }
+        rhs(s.perRow[0]),
+        delta(s.perRow[1]),
+        solver{s.perRow[2], s.perRow[3], s.perRow[4],   s.perRow[5],
+               s.perRow[6], s.perRow[7], s.particles[0]} {}
 
   int* const held;
   char* const isHeld;
-  double* const u;
-  Points best;  ///< the positions with the least excess so far
-  double* const dir;
-  double *const c, *const delta, *const r, *const z, *const p, *const q;
+  ConstraintRow* const rows;  ///< C_k = |d_k| - L_k, g = ±n_k, of the held springs
+  Points best;                ///< the positions with the least excess so far
+  double *const rhs, *const delta;
+  RowScratch solver;
   int count = 0;  ///< springs held
   double leastExcess = std::numeric_limits<double>::infinity();
   long budget = 0, work = 0;  ///< rows times CG iterations: allowed, and done
@@ -354,9 +347,9 @@ struct StrainLimit::Exact {
 // the smallest correction in the mass norm, so that pinned ends (w = 0) never move and the
 // momentum is kept. Before each correction the set takes in every spring beyond its limit; a
 // spring once in it stays (held at its limit, as a taut thread: letting go of the springs a
-// correction left short makes the set flicker and Newton stall). J W Jᵀ is never formed:
-// (J W Jᵀ p)_k = n_k · (w_a u_a - w_b u_b) with u = Jᵀ p; conjugate gradients preconditioned by
-// D_k = w_a + w_b (symmetric Gauss-Seidel halved the iterations but not the time). It stops when no
+// correction left short makes the set flicker and Newton stall). The projection and its CG are
+// the ones of linalg/gauss_newton.h, preconditioned by D_k = w_a + w_b (|n_k| = 1; symmetric
+// Gauss-Seidel halved the iterations but not the time). It stops when no
 // spring is beyond its limit by more than kExactTolerance; if it cannot get there within
 // kNewtonIterations corrections and kExactWork (a set no positions satisfy, or too large a cloth
 // stretched too far in one step), it keeps the positions it found with the least excess, never
@@ -367,26 +360,19 @@ void StrainLimit::holdExactly(Points x, Stats& stats) const {
   std::fill(e.isHeld, e.isHeld + m, char(0));
   // The work allowed, in rows times CG iterations: kExactWork per limited spring.
   e.budget = long(kExactWork) * m;
-  for (int it = 0;; ++it) {
-    const double excess = holdBeyond(x, e);
-    if (exactDone(x, e, excess, it)) break;
-    ++stats.newtonIterations;
-    stats.linearIterations += correct(x, e, excess);
-  }
+  double excess = 0.0;
+  const GaussNewtonResult held = gaussNewtonProject(
+      x, e.rhs, e.delta,
+      [&](Points y) {
+        excess = holdBeyond(y, e);
+        return linearize(y, e);
+      },
+      [&](int it) { return exactDone(x, e, excess, it); },
+      [&](int it, double rr, double cc) { return enough(e, it, rr, cc, excess); });
+  stats.newtonIterations += held.corrections;
+  stats.linearIterations += held.linearIterations;
   stats.held = e.count;
   stats.excess = e.leastExcess;
-}
-
-int StrainLimit::correct(Points x, Exact& e, double excess) const {
-  const double rhs2 = linearize(x, e);
-  const int iterations = solveCorrection(e, rhs2, excess);
-  // x ← x + W Jᵀ δ.
-  for (int k = 0; k < e.count; ++k) {
-    const int s = e.held[k];
-    x.col(i_[s]) += wa_[s] * e.delta[k] * e.normal(k);
-    x.col(j_[s]) -= wb_[s] * e.delta[k] * e.normal(k);
-  }
-  return iterations;
 }
 
 double StrainLimit::holdBeyond(Points x, Exact& e) const {
@@ -425,85 +411,29 @@ bool StrainLimit::exactDone(Points x, Exact& e, double excess, int it) const {
   return false;
 }
 
-double StrainLimit::linearize(Points x, Exact& e) const {
-  double rhs2 = 0.0;
+RowSolver StrainLimit::linearize(Points x, Exact& e) const {
   for (int k = 0; k < e.count; ++k) {
     const int s = e.held[k];
     const Eigen::Vector3d d = x.col(i_[s]) - x.col(j_[s]);
     const double len = d.norm();
-    e.normal(k) = d / len;
-    e.c[k] = len - limit_[s];
-    rhs2 += e.c[k] * e.c[k];
+    ConstraintRow& row = e.rows[k];
+    row.i = i_[s];
+    row.j = j_[s];
+    row.gi = d / len;
+    row.gj = -row.gi;
+    row.c = len - limit_[s];
   }
-  return rhs2;
+  return RowSolver(e.rows, e.count, w_.data(), kCompliance, e.solver);
 }
 
-int StrainLimit::solveCorrection(Exact& e, double rhs2, double excess) const {
-  const int count = e.count;
-  const int* const held = e.held;
-  double *const c = e.c, *const delta = e.delta, *const r = e.r, *const z = e.z, *const p = e.p,
-                *const q = e.q;
-  auto diagonal = [&](int k) { return (1.0 + kCompliance) * (wa_[held[k]] + wb_[held[k]]); };
-  // CG on (J W Jᵀ + ε D) δ = -C from δ = 0.
-  Residual start;
-  for (int k = 0; k < count; ++k) {
-    delta[k] = 0.0;
-    r[k] = -c[k];
-    z[k] = r[k] / diagonal(k);
-    p[k] = z[k];
-    start.rr += r[k] * r[k];
-  }
-  for (int k = 0; k < count; ++k) start.rz += r[k] * z[k];
+bool StrainLimit::enough(Exact& e, int it, double rr, double cc, double excess) const {
   // The residual asked of CG, a share η of |C|: loose (0.1) while the set still grows, as the
   // next correction starts over with more springs; then η = excess for Newton's quadratic
-  // convergence, but no tighter than the last correction needs (η excess <= tolerance).
+  // convergence, but no tighter than the last correction needs (η excess <= tolerance). Each
+  // iteration's work counts against the budget.
   const double eta = e.grew ? 0.1 : std::min(0.1, std::max(excess, 0.3 * kExactTolerance / excess));
-  const double target2 = eta * eta * rhs2;
-  const ConjugateGradientsResult solved = conjugateGradients(
-      start,
-      [&] {  // q = (J W Jᵀ + ε D) p, p·q
-        multiply(e, p, q);
-        double pq = 0.0;
-        for (int k = 0; k < count; ++k) pq += p[k] * q[k];
-        return pq;
-      },
-      [&](double alpha) {  // δ += α p, r -= α q, z = D⁻¹ r
-        Residual next;
-        for (int k = 0; k < count; ++k) {
-          delta[k] += alpha * p[k];
-          r[k] -= alpha * q[k];
-          z[k] = r[k] / diagonal(k);
-        }
-        for (int k = 0; k < count; ++k) next.rz += r[k] * z[k];
-        for (int k = 0; k < count; ++k) next.rr += r[k] * r[k];
-        return next;
-      },
-      [&](double beta) {  // p = z + β p
-        for (int k = 0; k < count; ++k) p[k] = z[k] + beta * p[k];
-      },
-      [&](int it, double rr) {  // each iteration's work counts against the budget
-        if (it > 0) e.work += count;
-        return it >= 10 * count + 20 || e.work >= e.budget || rr <= target2;
-      });
-  return solved.iterations;
-}
-
-void StrainLimit::multiply(const Exact& e, const double* in, double* out) const {
-  // out = (J W Jᵀ + ε D) in over the held springs, through u = Jᵀ in.
-  const int* const held = e.held;
-  for (int k = 0; k < e.count; ++k) {
-    e.particle(i_[held[k]]).setZero();
-    e.particle(j_[held[k]]).setZero();
-  }
-  for (int k = 0; k < e.count; ++k) {
-    e.particle(i_[held[k]]) += in[k] * e.normal(k);
-    e.particle(j_[held[k]]) -= in[k] * e.normal(k);
-  }
-  for (int k = 0; k < e.count; ++k) {
-    const int s = held[k];
-    out[k] = e.normal(k).dot(wa_[s] * e.particle(i_[s]) - wb_[s] * e.particle(j_[s])) +
-             kCompliance * (wa_[s] + wb_[s]) * in[k];
-  }
+  if (it > 0) e.work += e.count;
+  return it >= 10 * e.count + 20 || e.work >= e.budget || rr <= eta * eta * cc;
 }
 
 double StrainLimit::maxStrain(ConstPoints x) const {

@@ -9,6 +9,8 @@
 
 namespace a3 {
 
+class RowSolver;  // linalg/row_solver.h
+
 class Springs;
 
 struct StrainLimitParams {
@@ -123,15 +125,11 @@ class StrainLimit final : public Projection {
   /// The stop rule: whether Gauss-Newton ends here (converged, hopeless or out of work); keeps
   /// the positions of least excess, and puts them back when it ends at worse ones.
   bool exactDone(Points x, Exact& e, double excess, int it) const;
-  /// The Gauss-Newton correction x ← x + W Jᵀ δ of the held set; returns CG's iterations.
-  int correct(Points x, Exact& e, double excess) const;
-  /// n_k = d_k/|d_k| and C_k = |d_k| - L_k of the held springs; returns |C|².
-  double linearize(Points x, Exact& e) const;
-  /// δ: CG on (J W Jᵀ + ε D) δ = -C to a residual η |C|; returns its iterations.
-  int solveCorrection(Exact& e, double rhs2, double excess) const;
-  /// out = (J W Jᵀ + ε D) in over the held springs: n_k · (w_a u_a - w_b u_b) + ε D_k in_k,
-  /// u = Jᵀ in.
-  void multiply(const Exact& e, const double* in, double* out) const;
+  /// The rows of the held springs at x, C_k = |d_k| - L_k and g = ±n_k, n_k = d_k/|d_k|, and
+  /// the solver over them.
+  RowSolver linearize(Points x, Exact& e) const;
+  /// CG's stop rule for a correction: r·r against |C|² = cc.
+  bool enough(Exact& e, int it, double rr, double cc, double excess) const;
 
   /// Appends a limited pair: a and b kept within (1 + max) rest, moved by shares of wa, wb.
   void addLimited(int a, int b, double rest, double wa, double wb);
@@ -146,6 +144,7 @@ class StrainLimit final : public Projection {
   std::vector<double> rest_;
   std::vector<double> wi_, wj_;  ///< the ends' shares w_i / (w_i + w_j), w_j / (w_i + w_j)
   std::vector<double> wa_, wb_;  ///< the ends' inverse masses w_i, w_j
+  std::vector<double> w_;        ///< every particle's inverse mass, for the exact stage
 };
 
 }  // namespace a3
