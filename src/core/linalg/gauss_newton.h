@@ -30,9 +30,9 @@ GaussNewtonResult gaussNewtonProject(Points x, double* rhs, double* delta, Linea
     for (int k = 0; k < rows.size(); ++k) rhs[k] = -row[k].c;
     const double cc = rows.scale(rhs);
     result.linearIterations +=
-        rows.solve(rhs, delta, false, cc, [&](int iterations, double rr) {
-              return stop(iterations, rr, cc);
-            }).iterations;
+        rows.solve(rhs, delta, false, cc,
+                   [&](int iterations, double rr) { return stop(iterations, rr, cc); })
+            .iterations;
     rows.addWeightedTranspose(delta, x);
     ++result.corrections;
   }

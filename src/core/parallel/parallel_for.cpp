@@ -97,6 +97,11 @@ class Workers {
   // long the caller spins on a block a worker runs before it yields its core.
   static constexpr int kSpins = 1 << 14;
   static constexpr int kCallerSpins = 1 << 10;
+  // Past kSpinsBeforeYield an idle worker yields its core every kYieldEvery pauses: on a busy
+  // machine the caller, whose next loop it waits for, may be queued behind it on this core. The
+  // loops of one step follow each other sooner than that, so a quiet machine never yields.
+  static constexpr int kSpinsBeforeYield = 1 << 10;
+  static constexpr int kYieldEvery = 16;
 
   static unsigned generationOf(std::uint64_t job) { return unsigned(job >> 32); }
 
@@ -124,6 +129,7 @@ class Workers {
       std::uint64_t job = job_.load(std::memory_order_acquire);
       for (int spin = 0; generationOf(job) == seen && spin < kSpins; ++spin) {
         relax();
+        if (spin >= kSpinsBeforeYield && spin % kYieldEvery == 0) std::this_thread::yield();
         job = job_.load(std::memory_order_acquire);
       }
       if (generationOf(job) == seen) {
