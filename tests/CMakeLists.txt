@@ -4,9 +4,11 @@ include(GoogleTest)
 # Boost.Odeint (headers only): the double pendulum's reference solution in angle coordinates.
 find_package(Boost REQUIRED)
 
-# Physics tests (every *_test.cpp in core/): link a3_core only.
-file(GLOB A3_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+# Physics tests (every *_test.cpp under core/, in the folders of src/core): link a3_core only;
+# their shared helpers sit in core/.
+file(GLOB_RECURSE A3_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(a3_core_tests ${A3_CORE_TESTS})
+target_include_directories(a3_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(a3_core_tests PRIVATE a3_core Boost::headers GTest::gtest_main)
 target_compile_definitions(a3_core_tests PRIVATE A3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(a3_core_tests DISCOVERY_TIMEOUT 30)

@@ -1,6 +1,6 @@
 // Implicit Euler's step split over the worker threads (filling A and b, the warm start's
-// products and conjugate gradients, in blocks of particles; tests/core/implicit_euler_test.cpp
-// checks the solve's bits), here where threads meet:
+// products and conjugate gradients, in blocks of particles;
+// tests/core/steppers/implicit_euler_test.cpp checks the solve's bits), here where threads meet:
 // one solve split over two threads, and two callers that each step a cloth of their own with
 // split solves at once (the workers serve one of them at a time; the other runs its loops
 // itself). Each gets, bit for bit, what one thread alone gets. `make tsan` runs these under

@@ -30,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Stepped only up to 1,000 particles: this build runs some 50 times slower than a release
   // one, and a larger cloth that blows up at once under RK4 (a 51 x 51 drape of triangles, kept
   // in regressions/) spends the fuzzer's timeout in its self-collision's budget alone
-  // (a3/self_collision.h, Stats::overloaded; tested in tests/core/self_collision_test.cpp).
+  // (a3/self_collision.h, Stats::overloaded; tested in
+  // tests/core/projections/self_collision_test.cpp).
   if (spec.system.type().particles(spec.system.value()) > 1000) return 0;
   try {
     a3::Scene scene = a3::buildScene(spec);

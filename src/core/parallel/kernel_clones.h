@@ -4,7 +4,7 @@
 // environment variable names, or the one a test sets. No -march flag is needed. The kernels
 // so built do element-wise arithmetic, or sums whose order the source fixes (lanes added up
 // in a stated order), and a3_core is built with -ffp-contract=off, so every clone gives the
-// same bits (tests/core/kernel_clones_test.cpp compares them).
+// same bits (tests/core/parallel/kernel_clones_test.cpp compares them).
 //
 // A kernel is written once, as a body marked A3_KERNEL_BODY (always inlined, so that it is
 // compiled for the instruction set of each function it is inlined into); then

@@ -308,7 +308,8 @@ SceneSpec flagBwScene(const SceneOptions& o) {
   s.description = "the flag as Baraff and Witkin's triangles instead of springs";
   s.system = withTriangles(*s.system.get_if<ClothParams>());
   // The stiffer sheet of triangles does not fold through itself in the gusts (10 s without it:
-  // tests/core/self_collision_test.cpp), so it goes without the spring flag's self-collision.
+  // tests/core/projections/self_collision_test.cpp), so it goes without the spring flag's
+  // self-collision.
   s.remove<SelfCollisionParams>();
   stepAsTriangles(s, clothSize(o));
   return s;
