@@ -85,8 +85,9 @@ install(DIRECTORY include/a3 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 if(A3_BUILD_APPS)
 # --- output files written whole or not at all (both front ends and the PNG writer) ---
-add_library(a3_io STATIC src/io/output_file.cpp)
+add_library(a3_io STATIC src/io/output_file.cpp src/io/folder_lock.cpp)
 target_include_directories(a3_io PUBLIC ${PROJECT_SOURCE_DIR}/src/io)
+target_link_libraries(a3_io PRIVATE a3_core)  # printable names in its messages
 
 # --- the command line both front ends share ---
 add_library(a3_app STATIC src/app/options.cpp src/app/arguments.cpp src/app/csv_writer.cpp)

@@ -1,5 +1,6 @@
 // a3-headless: the simulation without a window (trajectories as CSV, frames as PNG).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "antialiased_frame.h"
 #include "arguments.h"
 #include "csv_writer.h"
+#include "folder_lock.h"
 #include "hud.h"
 #include "hud_status.h"
 #include "image.h"
@@ -104,35 +106,6 @@ std::string sceneLabel(const a3::SceneSpec& spec) {
 
 std::string quoted(const std::string& path) { return "'" + a3::printable(path, 1024) + "'"; }
 
-/// Refuses an output that would overwrite the scene file or another output.
-void checkDistinct(const a3::app::Options& opts, const FrameOptions& frames) {
-  struct Named {
-    const char* option;
-    const std::string& path;
-  };
-  const Named outputs[] = {{"--csv", opts.csv}, {"--png", frames.png}};
-  for (const Named& out : outputs) {
-    if (out.path.empty()) continue;
-    if (!opts.sceneFile.empty() && a3::io::sameFile(out.path, opts.sceneFile))
-      throw a3::app::BadArgument(std::string(out.option) + " " + quoted(out.path) +
-                                 " is the scene file (--scene); expected another file: an "
-                                 "output never overwrites an input");
-  }
-  if (!opts.csv.empty() && !frames.png.empty() && a3::io::sameFile(opts.csv, frames.png))
-    throw a3::app::BadArgument("--csv and --png name the same file " + quoted(opts.csv) +
-                               "; expected two different files");
-  if (!frames.frames.empty() && !opts.sceneFile.empty()) {
-    const std::filesystem::path scene(opts.sceneFile);
-    const std::string name = scene.filename().string();
-    if (name.rfind("frame_", 0) == 0 &&
-        a3::io::sameFile(scene.has_parent_path() ? scene.parent_path().string() : ".",
-                         frames.frames))
-      throw a3::app::BadArgument("--frames " + quoted(frames.frames) + " holds the scene file " +
-                                 quoted(name) +
-                                 "; expected another folder: an output never overwrites an input");
-  }
-}
-
 /// A series' files: frame_NNNNN.png (--frames) or mesh_NNNNN.obj (--obj).
 struct SeriesKind {
   const char* option;  ///< "--frames"
@@ -154,16 +127,58 @@ std::string seriesName(const SeriesKind& kind, long k) {
   return name;
 }
 
-/// Makes a series' folder ready before the run: created if missing, writable, and without
-/// older files of the series (which would mix with the new one) unless --overwrite, which
-/// removes them. Returns the number of older files removed.
-long prepareSeries(const std::string& folder, const SeriesKind& kind, bool overwrite) {
+/// Refuses an output that would overwrite the scene file or another output.
+void checkDistinct(const a3::app::Options& opts, const FrameOptions& frames) {
+  struct Named {
+    const char* option;
+    const std::string& path;
+  };
+  const Named outputs[] = {{"--csv", opts.csv}, {"--png", frames.png}};
+  for (const Named& out : outputs) {
+    if (out.path.empty()) continue;
+    if (!opts.sceneFile.empty() && a3::io::sameFile(out.path, opts.sceneFile))
+      throw a3::app::BadArgument(std::string(out.option) + " " + quoted(out.path) +
+                                 " is the scene file (--scene); expected another file: an "
+                                 "output never overwrites an input");
+  }
+  if (!opts.csv.empty() && !frames.png.empty() && a3::io::sameFile(opts.csv, frames.png))
+    throw a3::app::BadArgument("--csv and --png name the same file " + quoted(opts.csv) +
+                               "; expected two different files");
+  // A file a series may write: the scene (an input), the CSV or the final PNG.
+  const Named files[] = {{"--scene", opts.sceneFile}, {"--csv", opts.csv}, {"--png", frames.png}};
+  const std::pair<const SeriesKind*, const std::string*> series[] = {{&kPngSeries, &frames.frames},
+                                                                     {&kObjSeries, &frames.obj}};
+  for (const auto& [kind, folder] : series) {
+    if (folder->empty()) continue;
+    for (const Named& file : files) {
+      if (file.path.empty()) continue;
+      const std::filesystem::path p(file.path);
+      if (isSeriesFile(p, *kind) &&
+          a3::io::sameFile(p.has_parent_path() ? p.parent_path().string() : ".", *folder))
+        throw a3::app::BadArgument(std::string(file.option) + " " + quoted(file.path) +
+                                   " is a file the " + kind->option + " series in " +
+                                   quoted(*folder) + " writes; expected a name outside " +
+                                   kind->prefix + "*" + kind->ext + " there");
+    }
+  }
+}
+
+/// Makes a series' folder ready before the run: created if missing, locked for the run (in
+/// `locks`), writable, and without older files of the series (which would mix with the new one)
+/// unless --overwrite, which removes them. Returns the number of older files removed.
+long prepareSeries(const std::string& folder, const SeriesKind& kind, bool overwrite,
+                   std::vector<a3::io::FolderLock>& locks) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec || !fs::is_directory(folder))
     throw a3::io::OutputError(std::string("cannot create the ") + kind.option + " directory " +
                               quoted(folder) + ": " + (ec ? ec.message() : "not a directory"));
+  // The folder is this run's until it ends (both series may share it), before it is read.
+  if (std::none_of(locks.begin(), locks.end(), [&](const a3::io::FolderLock& l) {
+        return a3::io::sameFile(l.folder(), folder);
+      }))
+    locks.emplace_back(folder, kind.option);
   std::vector<fs::path> old;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
     if (isSeriesFile(it->path(), kind)) old.push_back(it->path());
@@ -234,6 +249,25 @@ void checkFrameOptions(FrameOptions& frames) {
   }
 }
 
+/// The most frames (and meshes) a series writes: its five-digit names, frame_00000 to
+/// frame_99999 (docs/usage.md).
+constexpr long kMaxSeriesFrames = 100000;
+
+/// Refuses, before the run, a series longer than kMaxSeriesFrames: frames at t = k / fps for
+/// every k with k / fps <= the run's end.
+void checkSeriesLength(const a3::app::Options& opts, const FrameOptions& frames) {
+  const double end = static_cast<double>(opts.steps) * opts.h;
+  const double count = std::floor(end * frames.fps * (1.0 + 1e-9)) + 1.0;
+  if (count <= static_cast<double>(kMaxSeriesFrames)) return;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%s: the run would write %.6g frames (%.6g s at %g per second); expected at most "
+                "%ld (a shorter run or a lower --fps)",
+                frames.frames.empty() ? "--obj" : "--frames", count, end, frames.fps,
+                kMaxSeriesFrames);
+  throw a3::app::BadArgument(text);
+}
+
 /// The run's outputs: the CSV trajectory, the final PNG, and the PNG and OBJ series.
 class Outputs {
  public:
@@ -246,10 +280,12 @@ class Outputs {
     checkDistinct(opts, frames);
     if (!opts.csv.empty()) csv_ = std::make_unique<a3::app::CsvWriter>(opts.csv);
     if (!frames.png.empty()) a3::io::OutputFile probe(frames.png, "PNG file");
-    replaced_ =
-        frames.frames.empty() ? 0 : prepareSeries(frames.frames, kPngSeries, frames.overwrite);
+    if (frames.series()) checkSeriesLength(opts, frames);
+    replaced_ = frames.frames.empty()
+                    ? 0
+                    : prepareSeries(frames.frames, kPngSeries, frames.overwrite, locks_);
     replacedMeshes_ =
-        frames.obj.empty() ? 0 : prepareSeries(frames.obj, kObjSeries, frames.overwrite);
+        frames.obj.empty() ? 0 : prepareSeries(frames.obj, kObjSeries, frames.overwrite, locks_);
     if (!frames.png.empty() || !frames.frames.empty())
       pictures_ = std::make_unique<FrameRenderer>(opts.imageWidth, opts.imageHeight, camera, view,
                                                   frames.hud, system);
@@ -325,6 +361,7 @@ class Outputs {
   a3::Geometry mesh_;
   long replaced_ = 0, replacedMeshes_ = 0;  ///< older files --overwrite removed
   long nextFrame_ = 0;                      ///< the next frame (and mesh) of the series
+  std::vector<a3::io::FolderLock> locks_;   ///< the series' folders, held for the run
 };
 
 /// Runs opts.steps steps, or until a divergence (then in `divergence`), feeding the outputs;
@@ -375,7 +412,7 @@ void printSummary(const a3::app::Options& opts, const a3::Simulation& sim, doubl
 int main(int argc, char** argv) {
   using namespace a3;
   // An interrupted run removes its unfinished files and leaves the named ones untouched.
-  io::removeTemporariesOnSignals();
+  io::removeTemporariesOnSignals(kProg);
   app::Options opts;
   app::ViewOptions view;
   FrameOptions frames;
@@ -404,7 +441,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // Bad arguments found late, unwritable outputs, scenes a builder refuses: exit 2, and a
     // divergence that happened before the error is still told.
-    std::fprintf(stderr, "a3-headless: error: %s\n", e.what());
+    std::fprintf(stderr, "a3-headless: error: %s\n", app::errorMessage(e).c_str());
     if (divergence)
       std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)\n", divergence->c_str(),
                    sceneLabel(opts.spec).c_str(), opts.solver);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 
 #include "a3/mechanical_system.h"
@@ -320,6 +321,13 @@ std::optional<std::string> unsuitable(char letter, double h, const SceneSpec& sp
     return std::string(buf);
   }
   return std::nullopt;
+}
+
+std::string errorMessage(const std::exception& e) {
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+    return "out of memory for this scene and its outputs; try a smaller grid (--size N), a "
+           "smaller picture (--size WxH) or fewer threads";
+  return e.what();
 }
 
 int finishOutput(const std::string& prog, int status) {

@@ -538,7 +538,7 @@ class Window {
     try {
       a3::render::savePng(path, a3::render::readFramebuffer(width_, height_), "screenshot");
     } catch (const a3::io::OutputError& e) {
-      std::fprintf(stderr, "a3: error: %s\n", e.what());
+      std::fprintf(stderr, "a3: error: %s\n", a3::app::errorMessage(e).c_str());
       return false;
     }
     std::error_code ec;
@@ -699,7 +699,7 @@ void setCallbacks() {
 
 int main(int argc, char** argv) {
   using namespace a3;
-  io::removeTemporariesOnSignals();
+  io::removeTemporariesOnSignals(kProg);
   app::Options opts;
   app::ViewOptions view;
   WindowOptions script;
@@ -709,7 +709,7 @@ int main(int argc, char** argv) {
     keys = parseKeys(script.keys);
     checkBeforeOpening(opts, view, script);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "a3: error: %s\n", e.what());
+    std::fprintf(stderr, "a3: error: %s\n", app::errorMessage(e).c_str());
     return 2;
   }
   if (!hasDisplay()) {
@@ -722,7 +722,7 @@ int main(int argc, char** argv) {
   try {
     win = std::make_unique<Window>(opts, view, script, std::move(keys));
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "a3: error: %s\n", e.what());
+    std::fprintf(stderr, "a3: error: %s\n", app::errorMessage(e).c_str());
     return 2;
   }
   win->setMultisample(multisample);

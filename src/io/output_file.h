@@ -14,11 +14,14 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A file that appears at its path only when complete: the bytes go to a temporary file in the
-/// same folder (so the rename cannot cross file systems), which commit() closes, checks and
-/// renames over the path. Until then the path is untouched; an error, an exception or a signal
-/// (removeTemporariesOnSignals) removes the temporary. A path that already exists and is not a
-/// regular file (a terminal, /dev/null, a pipe) is written directly, every write checked.
+/// A file that appears at its path only when complete: the bytes go to a temporary file beside
+/// the path's final target (its symbolic links followed, so a link stays a link and its target
+/// is what changes; and the rename cannot cross file systems), which commit() closes, checks
+/// and renames over that target, with the mode (and, for root, the owner) of the file it
+/// replaces. Until then the target is untouched; an error, an exception or a signal
+/// (removeTemporariesOnSignals) removes the temporary. A file the user may not write is
+/// refused, as open would refuse it. A path that is not a regular file (a terminal, /dev/null,
+/// a pipe, /dev/stdout) is written directly, every write checked, never renamed over.
 class OutputFile {
  public:
   /// Creates the temporary file at once, so that a bad path is found before any work; throws
@@ -43,15 +46,19 @@ class OutputFile {
   [[noreturn]] void fail(int error);
   void discard();
 
-  std::string path_, what_, temporary_;  // temporary_ empty: writing the path directly
+  std::string path_, what_;
+  std::string target_;     // what path_ finally names, its links followed
+  std::string temporary_;  // beside target_; empty: writing the path directly
   std::FILE* file_ = nullptr;
   int slot_ = -1;  // in the signal handler's list of temporaries
 };
 
-/// Makes SIGINT, SIGTERM, SIGHUP and SIGPIPE remove every uncommitted temporary file before
-/// the process ends by the signal as it would have (status 128 + N in a shell). Signals that
-/// were ignored when the program started stay ignored.
-void removeTemporariesOnSignals();
+/// Makes the terminating signals (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM,
+/// SIGVTALRM, SIGPROF, SIGXCPU, SIGPIPE) remove every uncommitted temporary file, say so in one
+/// line after `program` (SIGPIPE quietly), and end the process by the signal as it would have
+/// (status 128 + N in a shell); SIGXFSZ is ignored, so that a write beyond the file-size limit
+/// fails as an OutputError. Signals that were ignored when the program started stay ignored.
+void removeTemporariesOnSignals(const char* program);
 
 /// Whether a and b name the same file: the same inode when both exist, else the same
 /// normalized absolute path.

@@ -3,7 +3,9 @@
 // ignored values, scenes that cannot be read back, late failures and unclear messages. Every
 // command is bounded by `timeout`, so a regression shows as a failure, never as a hung suite.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -367,7 +369,7 @@ TEST(HostileInput, ANulByteOrTrailingGarbageIsAnError) {
 
 TEST(HostileTorn, AnInterruptedRunLeavesThePreviousFileAndNoTemporary) {
   const std::string dir = folder("signals");
-  for (const char* sig : {"INT", "TERM", "HUP"}) {
+  for (const char* sig : {"INT", "TERM", "HUP", "QUIT", "USR1", "USR2", "ALRM", "XCPU"}) {
     const std::string csv = dir + "/t.csv";
     writeFile(csv, "the previous trajectory");
     // A run far longer than the second it gets.
@@ -375,6 +377,7 @@ TEST(HostileTorn, AnInterruptedRunLeavesThePreviousFileAndNoTemporary) {
                                       kHeadless + " r 0.0001 --until 100000 --csv " + csv +
                                       " --size 8x8 --png " + dir + "/p.png");
     EXPECT_GE(r.status, 128) << sig << ": " << r.out;  // ended by the signal
+    EXPECT_TRUE(contains(r.out, "stopped by SIG" + std::string(sig))) << sig << ": " << r.out;
     EXPECT_EQ(slurp(csv), "the previous trajectory") << sig;
     EXPECT_FALSE(fs::exists(dir + "/p.png")) << sig;
     EXPECT_TRUE(hiddenFiles(dir).empty()) << sig;
@@ -485,7 +488,9 @@ TEST(HostileLate, BadOutputsAreFoundBeforeAnEndlessRun) {
   writeFile(dir + "/file", "x");
   for (const std::string& out : std::vector<std::string>{
            "--png /nonexistent-dir/x.png", "--csv /nonexistent-dir/x.csv", "--png " + dir,
-           "--csv " + dir, "--frames " + dir + "/file", "--frames /proc/a3-frames"}) {
+           "--csv " + dir,
+           // A frame every 10^6 s: within the series' bound, so the folder is what is refused.
+           "--frames " + dir + "/file --fps 0.000001", "--frames /proc/a3-frames --fps 0.000001"}) {
     const Result r = run("r --steps 1000000000000 " + out);
     EXPECT_EQ(r.status, 2) << out << ": " << r.out;
     EXPECT_TRUE(contains(r.out, "cannot ")) << r.out;
@@ -567,6 +572,151 @@ TEST(HostileMessages, ASceneFileNameWithANewlineIsEscaped) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_EQ(lines(r.out), 1u) << r.out;
   EXPECT_TRUE(contains(r.out, "bad\\nname.json")) << r.out;
+}
+
+// --- 11. Outputs that never destroy data: links, devices, modes, locks, series ---
+
+TEST(HostileTarget, AnOutputThroughALinkWritesTheLinksTargetAndKeepsTheLink) {
+  const std::string dir = folder("link-target");
+  fs::create_directories(dir + "/data");
+  writeFile(dir + "/data/run.csv", "stale");
+  fs::create_symlink("data/run.csv", dir + "/link.csv");      // relative, to a file
+  fs::create_symlink("data/new.png", dir + "/dangling.png");  // to a file not yet there
+  const Result r =
+      run("r --steps 2 --csv " + dir + "/link.csv --size 16x12 --png " + dir + "/dangling.png");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.csv"));
+  EXPECT_TRUE(fs::is_symlink(dir + "/dangling.png"));
+  EXPECT_EQ(slurp(dir + "/data/run.csv").rfind("step,t,particle", 0), 0u);
+  EXPECT_EQ(render::readPng(dir + "/data/new.png").width, 16);
+  EXPECT_TRUE(hiddenFiles(dir).empty());
+  EXPECT_TRUE(hiddenFiles(dir + "/data").empty());
+}
+
+TEST(HostileTarget, DevStdoutRedirectedToAFileIsWrittenThroughNeverReplaced) {
+  const std::string dir = folder("dev-stdout");
+  const Result r = test::runCommand("{ " + kHeadless + " r --steps 2 --csv /dev/stdout > " + dir +
+                                    "/out.txt; }");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+  EXPECT_TRUE(contains(slurp(dir + "/out.txt"), "step,t,particle")) << slurp(dir + "/out.txt");
+}
+
+TEST(HostileTarget, AReplacedFileKeepsItsMode) {
+  const std::string dir = folder("mode");
+  for (const fs::perms mode : {fs::perms(0640), fs::perms(0600), fs::perms(0664)}) {
+    writeFile(dir + "/t.csv", "old");
+    fs::permissions(dir + "/t.csv", mode);
+    const Result r = run("r --steps 1 --csv " + dir + "/t.csv");
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_EQ(fs::status(dir + "/t.csv").permissions() & fs::perms::all, mode);
+  }
+}
+
+TEST(HostileTarget, AFileTheUserMayNotWriteIsNotReplacedThroughItsFolder) {
+  // A write-protected file in a folder anyone may write: open would refuse it, so the output
+  // does too, though a rename would succeed. Root may write it: then run as nobody.
+  const std::string dir = folder("protected");
+  fs::permissions(dir, fs::perms::all);
+  writeFile(dir + "/t.csv", "keep");
+  fs::permissions(dir + "/t.csv", fs::perms(0444));
+  std::string as;
+  if (::geteuid() == 0) {
+    if (test::runCommand("command -v setpriv").status != 0) GTEST_SKIP() << "no setpriv";
+    as = "setpriv --reuid=nobody --regid=nogroup --clear-groups ";
+    // nobody must reach the folder and run the program for the case to mean anything.
+    if (test::runCommand(as + "sh -c 'echo > " + dir + "/probe && " + kHeadless + " --help'")
+            .status != 0)
+      GTEST_SKIP() << "nobody cannot reach " << dir;
+    fs::remove(dir + "/probe");
+  }
+  const Result r = test::runCommand("timeout -k 5 60 " + as + kHeadless + " r --steps 1 --csv " +
+                                    dir + "/t.csv");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(contains(r.out, "Permission denied")) << r.out;
+  EXPECT_EQ(slurp(dir + "/t.csv"), "keep");
+  EXPECT_TRUE(hiddenFiles(dir).empty());
+}
+
+TEST(HostileTarget, OutputNamesUpToTheFileSystemsLimitWork) {
+  const std::string dir = folder("long-names");
+  for (const std::size_t length : {240u, 244u, 250u, 255u}) {
+    const std::string name = std::string(length - 4, 'a') + ".csv";
+    const Result r = run("r --steps 1 --csv " + dir + "/" + name);
+    EXPECT_EQ(r.status, 0) << length << ": " << r.out;
+    EXPECT_TRUE(fs::exists(dir + "/" + name)) << length;
+  }
+  EXPECT_TRUE(hiddenFiles(dir).empty());
+}
+
+TEST(HostileTarget, AFileSizeLimitEndsWithAMessageAndNoTemporary) {
+  const std::string dir = folder("xfsz");
+  // SIGXFSZ as the shell leaves it (default: it would kill the process without a word).
+  const Result r = test::runCommand("timeout -k 5 60 sh -c \"ulimit -f 64; exec " + kHeadless +
+                                    " r --until 3 --csv " + dir + "/t.csv\"");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(contains(r.out, "cannot write CSV file")) << r.out;
+  EXPECT_TRUE(contains(r.out, "File too large")) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/t.csv"));
+  EXPECT_TRUE(hiddenFiles(dir).empty());
+}
+
+TEST(HostileSeries, ASecondWriterOfASeriesFolderIsRefused) {
+  const std::string dir = folder("series-lock") + "/f";
+  fs::create_directories(dir);
+  // Another run holds the folder (the lock a run takes, taken here by the test).
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  for (const char* option : {"--frames", "--obj"}) {
+    const Result r = run("r --until 0.1 --size 16x12 " + std::string(option) + " " + dir);
+    EXPECT_EQ(r.status, 2) << option << ": " << r.out;
+    EXPECT_TRUE(contains(r.out, "is being written by another run")) << r.out;
+    EXPECT_EQ(lines(r.out), 1u) << r.out;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  ::close(fd);
+  // Released, and both series may share one folder.
+  const Result r = run("r --until 0.1 --size 16x12 --frames " + dir + " --obj " + dir);
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    HostileSeries, RefusedWithOneLine,
+    ::testing::Values(Case{"CsvInsideTheFrames",
+                           "r --steps 1 --frames hostile-f --csv hostile-f/frame_00000.png",
+                           "is a file the --frames series in 'hostile-f' writes"},
+                      Case{"PngInsideTheMeshes",
+                           "r --steps 1 --obj hostile-o --png ./hostile-o/mesh_00002.obj",
+                           "is a file the --obj series"},
+                      Case{"EndlessSeries", "r --until 1e9 --fps 1000 --obj hostile-never",
+                           "expected at most 100000"},
+                      Case{"EndlessFrames", "r --steps 1000000000 --frames hostile-never",
+                           "expected at most 100000"}),
+    caseName);
+
+TEST(HostileSeries, RefusedSeriesCreateNothing) {
+  for (const char* name : {"hostile-f", "hostile-o", "hostile-never"})
+    EXPECT_FALSE(fs::exists(name)) << name;
+}
+
+// --- 12. Resources: memory ---
+
+TEST(HostileResources, OutOfMemoryOnEveryThreadSaysWhatRanOutAndWhatToTry) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "a limit on the address space leaves AddressSanitizer no room";
+#endif
+  // A grid of a million particles in 600 MB of address space, on one thread and on two (where
+  // the springs' blocks allocate on the helper thread too).
+  for (const char* threads : {"1", "2"}) {
+    const Result r = test::runCommand("timeout -k 5 120 sh -c \"ulimit -v 600000; exec " +
+                                      kHeadless + " r --system cloth --size 1024 --steps 1 " +
+                                      "--threads " + threads + "\"");
+    EXPECT_EQ(r.status, 2) << threads << ": " << r.out;
+    EXPECT_TRUE(contains(r.out, "out of memory")) << r.out;
+    EXPECT_TRUE(contains(r.out, "--size N")) << r.out;
+    EXPECT_EQ(lines(r.out), 1u) << r.out;
+  }
 }
 
 }  // namespace

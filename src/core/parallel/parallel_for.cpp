@@ -4,8 +4,11 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdlib>
+#include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -60,7 +63,13 @@ class Workers {
     const std::lock_guard<std::mutex> lock(startLock_);
     while (static_cast<int>(threads_.size()) < threads - 1) {
       const int id = static_cast<int>(threads_.size());
-      threads_.emplace_back([this, id] { work(id); });
+      // A thread the system refuses (a process limit) leaves fewer workers: the caller claims
+      // the blocks they would have taken, with the same bits.
+      try {
+        threads_.emplace_back([this, id] { work(id); });
+      } catch (const std::system_error&) {
+        return;
+      }
     }
   }
 
@@ -87,7 +96,13 @@ class Workers {
       relax();
       if (spin > kCallerSpins) std::this_thread::yield();
     }
+    std::exception_ptr error;
+    {
+      const std::lock_guard<std::mutex> lock(errorLock_);
+      error = std::exchange(error_, nullptr);
+    }
     busy_.store(false, std::memory_order_release);
+    if (error) std::rethrow_exception(error);
     return true;
   }
 
@@ -116,10 +131,21 @@ class Workers {
       if (!job_.compare_exchange_weak(job, job + (std::uint64_t(1) << 16),
                                       std::memory_order_acq_rel, std::memory_order_acquire))
         continue;
-      function_(context_, next * grain_, std::min(count_, (next + 1) * grain_));
+      runBlock(next);
       done_.fetch_add(1, std::memory_order_release);
       ++ran;
       job = job_.load(std::memory_order_acquire);
+    }
+  }
+
+  // Runs one block. An exception (std::bad_alloc) is kept, the first of the job, for its caller
+  // to rethrow once every block is done: none escapes a worker, whose end would terminate.
+  void runBlock(int block) {
+    try {
+      function_(context_, block * grain_, std::min(count_, (block + 1) * grain_));
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(errorLock_);
+      if (!error_) error_ = std::current_exception();
     }
   }
 
@@ -158,6 +184,9 @@ class Workers {
   int count_ = 0, grain_ = 1;
   std::atomic<int> participants_{0};
   std::atomic<int> done_{0};
+
+  std::mutex errorLock_;
+  std::exception_ptr error_;  // the job's first exception
 
   std::mutex sleepLock_;
   std::condition_variable wake_;

@@ -43,7 +43,8 @@ void runBlocks(int count, int grain, BlockFunction function, void* context);
 /// threadCount() is 1, when there is a single block, or when another parallelFor holds the
 /// workers (several evaluations at once, or a loop inside a loop). So fn must give the same
 /// bits however [0, count) is cut at multiples of grain. Allocates nothing once the workers
-/// run.
+/// run. An exception thrown by fn on any thread (std::bad_alloc on a worker) ends the call
+/// there, once every block has ended: the first is rethrown on the calling thread.
 template <class Fn>
 void parallelFor(int count, int grain, Fn&& fn) {
   using F = std::remove_reference_t<Fn>;
