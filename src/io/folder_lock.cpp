@@ -15,7 +15,8 @@ namespace a3::io {
 FolderLock::FolderLock(const std::string& folder, const std::string& option) : folder_(folder) {
   const std::string named = option + " '" + printable(folder, 1024) + "'";
   fd_ = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd_ < 0) throw OutputError("cannot open the folder of " + named + ": " + std::strerror(errno));
+  if (fd_ < 0)
+    throw OutputError("cannot open the folder of " + named + ": " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
   const int err = errno;
   ::close(fd_);

@@ -719,5 +719,41 @@ TEST(HostileResources, OutOfMemoryOnEveryThreadSaysWhatRanOutAndWhatToTry) {
   }
 }
 
+// --- 13. Values the parser took silently, and errors without their field ---
+
+std::string parseError(const std::string& text) {
+  try {
+    parseScene(text, "t.json");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(HostileValues, ADuplicateKeyIsRefusedNamingTheKeyAndTheFile) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"system": {"type": "cloth", "n": 4, "n": 5}})",
+       "t.json: system.n: the key appears twice"},
+      {R"({"system": {"type": "cloth"}, "system": {"type": "chain"}})", "t.json: system: the key"},
+      {R"({"system": {"type": "cloth"}, "effects": [{"type": "wind"}, {"type": "wind",
+          "speed": 1, "speed": 2}]})",
+       "t.json: effects[1].speed: the key appears twice"}};
+  for (const auto& [text, says] : cases) {
+    const std::string what = parseError(text);
+    EXPECT_TRUE(contains(what, says)) << what;
+    EXPECT_EQ(lines(what), 0u) << what;
+  }
+  // The same key in two objects is no duplicate.
+  EXPECT_EQ(parseError(R"({"system": {"type": "cloth"}, "effects": [{"type": "wind"},
+                          {"type": "sphere"}]})"),
+            "accepted");
+}
+
+TEST(HostileValues, ANumberBeyondADoubleNamesItsField) {
+  const std::string what = parseError(R"({"system": {"type": "cloth", "n": 1e999}})");
+  EXPECT_TRUE(contains(what, "t.json: system.n: number overflow parsing '1e999'")) << what;
+  EXPECT_TRUE(contains(what, "expected a number of at most 1.8e308")) << what;
+}
+
 }  // namespace
 }  // namespace a3

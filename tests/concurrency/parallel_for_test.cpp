@@ -2,6 +2,8 @@
 // in a block, on a worker as on the caller, reaches the caller once the loop has ended, and
 // the workers stay usable.
 
+#include "parallel/parallel_for.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,7 +11,6 @@
 #include <thread>
 #include <vector>
 
-#include "parallel/parallel_for.h"
 #include "thread_limit.h"
 
 namespace a3 {

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -118,6 +119,72 @@ void checkText(const std::string& text, const std::string& source) {
                        std::to_string(kMaxSceneDepth));
   }
 }
+
+/// Follows the parser through the text (nlohmann's parse callback): where it is, as a field's
+/// path ("effects[1].speed"), and the keys of each open object, so that a key given twice in one
+/// object is refused (JSON leaves it undefined; the parser would keep the last silently).
+class ParsePosition {
+ public:
+  explicit ParsePosition(const std::string& source) : source_(source) {}
+
+  bool operator()(int, nlohmann::json::parse_event_t event, Json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        frames_.push_back({event == E::array_start, 0, {}, {}});
+        break;
+      case E::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        for (const std::string& k : f.keys)
+          if (k == f.key)
+            throw SceneError(source_ + ": " + path() +
+                             ": the key appears twice in one object; "
+                             "expected each key once");
+        f.keys.push_back(f.key);
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        next();
+        break;
+      case E::value:
+        next();
+        break;
+    }
+    return true;
+  }
+
+  /// The field being read: "system.n", "effects[0]", or "" at the top.
+  std::string path() const {
+    std::string p;
+    for (std::size_t k = 0; k < frames_.size(); ++k) {
+      const Frame& f = frames_[k];
+      if (f.array)
+        p += "[" + std::to_string(f.index) + "]";
+      else if (!f.key.empty())
+        p += (p.empty() ? "" : ".") + printable(f.key, 60);
+    }
+    return p;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    int index;                      ///< the element being read, in an array
+    std::string key;                ///< the key being read, in an object
+    std::vector<std::string> keys;  ///< the keys read so far, in an object
+  };
+  // An element of an array has ended.
+  void next() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+
+  const std::string& source_;
+  std::vector<Frame> frames_;
+};
 
 /// One pretty-printed JSON text with each array of numbers on one line ([x, y, z], a pin),
 /// for people to read. A single left-to-right pass that skips strings, so a string's bytes
@@ -505,15 +572,19 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
   const std::string source = printable(file, 1024);  // messages stay one line
   checkText(text, source);
   Json root;
+  ParsePosition position(source);
   try {
-    root = Json::parse(text);
+    root = Json::parse(text, std::ref(position));
   } catch (const Json::exception& e) {
     // e.what() reads "[json.exception.parse_error.101] parse error at line L, column C: ..."
-    // (or out_of_range.406 for a number too large for a double)
+    // (or out_of_range.406 for a number too large for a double, which says neither: the field
+    // it belongs to is named)
     std::string what = e.what();
     const auto cut = what.find("] ");
     if (cut != std::string::npos) what = what.substr(cut + 2);
-    throw SceneError(source + ": " + what);
+    const std::string field = position.path();
+    if (e.id == 406) what += "; expected a number of at most 1.8e308 in magnitude";
+    throw SceneError(source + ": " + (e.id == 406 && !field.empty() ? field + ": " : "") + what);
   }
   JsonReader top(root, "", source);
   SceneSpec spec;
