@@ -438,10 +438,10 @@ int main(int argc, char** argv) {
     }
     printSummary(opts, sim, wall);
     out.printWritten();
-  } catch (const std::exception& e) {
+  } catch (const std::exception&) {
     // Bad arguments found late, unwritable outputs, scenes a builder refuses: exit 2, and a
     // divergence that happened before the error is still told.
-    std::fprintf(stderr, "a3-headless: error: %s\n", app::errorMessage(e).c_str());
+    std::fprintf(stderr, "a3-headless: error: %s\n", app::errorMessage().c_str());
     if (divergence)
       std::fprintf(stderr, "a3-headless: %s (scene %s, solver %c)\n", divergence->c_str(),
                    sceneLabel(opts.spec).c_str(), opts.solver);

@@ -323,11 +323,17 @@ std::optional<std::string> unsuitable(char letter, double h, const SceneSpec& sp
   return std::nullopt;
 }
 
-std::string errorMessage(const std::exception& e) {
-  if (dynamic_cast<const std::bad_alloc*>(&e))
+std::string errorMessage() {
+  try {
+    throw;
+  } catch (const std::bad_alloc&) {
     return "out of memory for this scene and its outputs; try a smaller grid (--size N), a "
            "smaller picture (--size WxH) or fewer threads";
-  return e.what();
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "an unknown error";
+  }
 }
 
 int finishOutput(const std::string& prog, int status) {

@@ -67,9 +67,10 @@ double defaultStep(const SceneSpec& spec, const StepperInfo& stepper);
 /// 2, else status.
 int finishOutput(const std::string& prog, int status);
 
-/// An error's one line: what() of e, or for an allocation that failed (on any thread: the
-/// helper threads pass theirs on), what ran out and what to try.
-std::string errorMessage(const std::exception& e);
+/// Inside a catch block: the one line of the error being handled, what() of an exception, or
+/// for an allocation that failed (on any thread: the helper threads pass theirs on) what ran
+/// out and what to try.
+std::string errorMessage();
 
 /// Switches opts to a built-in scene (the `t` key): its spec, and its step size for this
 /// solver unless the user gave one.

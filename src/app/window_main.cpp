@@ -538,7 +538,7 @@ class Window {
     try {
       a3::render::savePng(path, a3::render::readFramebuffer(width_, height_), "screenshot");
     } catch (const a3::io::OutputError& e) {
-      std::fprintf(stderr, "a3: error: %s\n", a3::app::errorMessage(e).c_str());
+      std::fprintf(stderr, "a3: error: %s\n", e.what());
       return false;
     }
     std::error_code ec;
@@ -708,8 +708,8 @@ int main(int argc, char** argv) {
   try {
     keys = parseKeys(script.keys);
     checkBeforeOpening(opts, view, script);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "a3: error: %s\n", app::errorMessage(e).c_str());
+  } catch (const std::exception&) {
+    std::fprintf(stderr, "a3: error: %s\n", app::errorMessage().c_str());
     return 2;
   }
   if (!hasDisplay()) {
@@ -721,8 +721,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<Window> win;
   try {
     win = std::make_unique<Window>(opts, view, script, std::move(keys));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "a3: error: %s\n", app::errorMessage(e).c_str());
+  } catch (const std::exception&) {
+    std::fprintf(stderr, "a3: error: %s\n", app::errorMessage().c_str());
     return 2;
   }
   win->setMultisample(multisample);
