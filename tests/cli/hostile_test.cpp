@@ -743,6 +743,12 @@ TEST(HostileValues, ADuplicateKeyIsRefusedNamingTheKeyAndTheFile) {
     EXPECT_TRUE(contains(what, says)) << what;
     EXPECT_EQ(lines(what), 0u) << what;
   }
+  // Among many keys, the last repeating the first (the keys are looked up in a set).
+  std::string wide = R"({"system": {"type": "cloth"}, "x": {)";
+  for (int k = 0; k < 5000; ++k) wide += "\"k" + std::to_string(k) + "\": 0, ";
+  wide += R"("k0": 1}})";
+  EXPECT_TRUE(contains(parseError(wide), "t.json: x.k0: the key appears twice"))
+      << parseError(wide);
   // The same key in two objects is no duplicate.
   EXPECT_EQ(parseError(R"({"system": {"type": "cloth"}, "effects": [{"type": "wind"},
                           {"type": "sphere"}]})"),

@@ -77,8 +77,6 @@ void StrainLimit::addLimited(int a, int b, double rest, double wa, double wb) {
   limit2_.push_back(limit_.back() * limit_.back());
   wi_.push_back(wa / (wa + wb));
   wj_.push_back(wb / (wa + wb));
-  wa_.push_back(wa);
-  wb_.push_back(wb);
 }
 
 namespace {

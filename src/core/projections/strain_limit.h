@@ -143,7 +143,6 @@ class StrainLimit final : public Projection {
   std::vector<double> limit2_;  ///< its square
   std::vector<double> rest_;
   std::vector<double> wi_, wj_;  ///< the ends' shares w_i / (w_i + w_j), w_j / (w_i + w_j)
-  std::vector<double> wa_, wb_;  ///< the ends' inverse masses w_i, w_j
   std::vector<double> w_;        ///< every particle's inverse mass, for the exact stage
 };
 

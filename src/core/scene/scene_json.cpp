@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -137,12 +138,9 @@ class ParsePosition {
       case E::key: {
         Frame& f = frames_.back();
         f.key = parsed.get<std::string>();
-        for (const std::string& k : f.keys)
-          if (k == f.key)
-            throw SceneError(source_ + ": " + path() +
-                             ": the key appears twice in one object; "
-                             "expected each key once");
-        f.keys.push_back(f.key);
+        if (!f.keys.insert(f.key).second)
+          throw SceneError(source_ + ": " + path() +
+                           ": the key appears twice in one object; expected each key once");
         break;
       }
       case E::object_end:
@@ -173,9 +171,9 @@ class ParsePosition {
  private:
   struct Frame {
     bool array;
-    int index;                      ///< the element being read, in an array
-    std::string key;                ///< the key being read, in an object
-    std::vector<std::string> keys;  ///< the keys read so far, in an object
+    int index;                   ///< the element being read, in an array
+    std::string key;             ///< the key being read, in an object
+    std::set<std::string> keys;  ///< the keys read so far, in an object
   };
   // An element of an array has ended.
   void next() {
