@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <new>
 #include <thread>
 #include <vector>
@@ -32,19 +33,28 @@ TEST(ParallelFor, AnAllocationFailureInAnyBlockReachesTheCaller) {
   startWorkers();
   const std::thread::id caller = std::this_thread::get_id();
   std::atomic<int> onWorker{0};
-  // The odd blocks throw, whichever thread takes them: the failure is a
-  // worker's or the caller's; the loop must still end, and rethrow one of them.
-  for (int round = 0; round < 200; ++round) {
+  // The odd blocks throw, whichever thread takes them: the failure is a worker's or the
+  // caller's; the loop must still end, and rethrow one of them. Each block sleeps a little, so
+  // that the worker wakes and takes some even on a busy machine; the rounds go on (within a
+  // bound) until a worker's block has thrown.
+  std::atomic<int> thrownOnWorker{0};
+  for (int round = 0; round < 200 || (thrownOnWorker.load() == 0 && round < 5000); ++round) {
     std::atomic<int> ended{0};
     EXPECT_THROW(parallelFor(64, 1,
                              [&](int begin, int) {
+                               std::this_thread::sleep_for(std::chrono::microseconds(5));
                                ended.fetch_add(1);
-                               if (std::this_thread::get_id() != caller) onWorker.fetch_add(1);
-                               if (begin % 2 == 1) throw std::bad_alloc();
+                               const bool worker = std::this_thread::get_id() != caller;
+                               if (worker) onWorker.fetch_add(1);
+                               if (begin % 2 == 1) {
+                                 if (worker) thrownOnWorker.fetch_add(1);
+                                 throw std::bad_alloc();
+                               }
                              }),
                  std::bad_alloc);
     EXPECT_EQ(ended.load(), 64) << "every block ran, also after the first failure";
   }
+  EXPECT_GT(thrownOnWorker.load(), 0) << "no worker's block threw: nothing was tested";
   EXPECT_GT(onWorker.load(), 0) << "the worker took no block: nothing was tested";
   // The workers still run loops.
   std::atomic<int> sum{0};
