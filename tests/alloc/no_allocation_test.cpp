@@ -133,8 +133,11 @@ TEST(NoAllocation, InImplicitEulerWithTheMultigridPreconditioner) {
 
 TEST_P(NoAllocation, InTakeStepSplitOverThreads) {
   // 64 × 64: enough particles for the evaluation to split over two threads; the worker starts
-  // when the cloth is finalized, and sizes its scratch in its first blocks: the warm-up lasts
-  // until it has taken a few dozen (on a busy machine the caller may take them all for a while).
+  // when the cloth is finalized, and sizes its scratch (the springs' thread scratch) in its
+  // first blocks of a force evaluation. So the warm-up evaluates the forces until the worker
+  // has taken a few dozen of those blocks (on a busy machine the caller may take them all for a
+  // while; a step's other split loops, implicit Euler's solve, need no thread scratch), then
+  // steps to size the stepper's own buffers.
   const ThreadLimit two(2);
   ClothParams p = ClothParams::classic();
   p.n = 64;
@@ -142,8 +145,11 @@ TEST_P(NoAllocation, InTakeStepSplitOverThreads) {
   auto stepper = findStepper(GetParam())->make();
   const double h = 1e-4;
   const std::uint64_t start = workerBlocks();
-  for (int k = 0; k < 10 || (workerBlocks() < start + 40 && k < 2000); ++k)
-    stepper->takeStep(cloth, h);
+  State dXdt;
+  for (int k = 0; workerBlocks() < start + 40 && k < 20000; ++k)
+    cloth.evalF(cloth.state(), cloth.time(), dXdt);
+  ASSERT_GE(workerBlocks(), start + 40) << "the worker took no blocks of the evaluation";
+  for (int k = 0; k < 10; ++k) stepper->takeStep(cloth, h);
   const long before = gAllocations.load();
   const std::uint64_t splits = splitLoops();
   for (int k = 0; k < 50; ++k) stepper->takeStep(cloth, h);
