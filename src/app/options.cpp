@@ -1,5 +1,6 @@
 #include "options.h"
 
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -105,15 +106,29 @@ std::string describe(const CLI::Option& o) {
   return d.substr(0, d.find('\n'));
 }
 
-/// An option given with an empty value (--scene '') is an error, never "not given".
-void refuseEmptyValues(const CLI::App& app, const std::string& letters) {
+/// Whether an option's value looks like an option: "--steps", "--x=1", "-h" (not "-" or "-1").
+bool looksLikeOption(const std::string& v) {
+  if (v.size() < 2 || v[0] != '-') return false;
+  return v[1] == '-' || std::isalpha(static_cast<unsigned char>(v[1]));
+}
+
+/// An option given with an empty value (--scene '') is an error, never "not given"; a value
+/// that is itself an option (--csv --steps 5: the value is missing) is refused, never taken.
+void refuseMissingValues(const CLI::App& app, const std::string& letters) {
   for (const CLI::Option* o : app.get_options()) {
     if (o->get_expected_min() == 0) continue;  // a flag
     for (const std::string& v : o->results()) {
-      if (!v.empty()) continue;
       const std::string expected =
           o->get_name() == "solver" ? "a solver letter: " + letters : "a value: " + describe(*o);
-      throw BadArgument(o->get_name() + ": found an empty value; expected " + expected);
+      if (v.empty())
+        throw BadArgument(o->get_name() + ": found an empty value; expected " + expected);
+      if (!o->nonpositional() || !looksLikeOption(v)) continue;
+      const std::string name = o->get_name();
+      const bool path = name == "--scene" || name == "--csv" || name == "--png" ||
+                        name == "--frames" || name == "--obj" || name == "--screenshot";
+      throw BadArgument(name + ": found the option '" + printable(v, 40) +
+                        "' where its value belongs; expected " + expected +
+                        (path ? " (a path that starts with '-' is given as ./NAME)" : ""));
     }
   }
 }
@@ -230,7 +245,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
   const std::string prog = app.get_name();
   try {
     app.parse(argc, argv);
-    refuseEmptyValues(app, stepperLetters());
+    refuseMissingValues(app, stepperLetters());
     const StepperInfo* stepper = solverArg.size() == 1 ? findStepper(solverArg[0]) : nullptr;
     if (!stepper)
       throw BadArgument("unknown solver '" + printable(solverArg, 40) + "'; expected one of " +

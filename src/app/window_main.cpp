@@ -142,7 +142,7 @@ class Window {
     if (script_.quitAfter >= 0 && frame_ >= script_.quitAfter) quit_ = true;
     if (screenshotRequested_) {
       screenshotRequested_ = false;
-      saveScreenshot(nextScreenshotName());
+      if (!saveScreenshot(nextScreenshotName())) exitStatus_ = 2;  // said on stderr
     }
     if (quit_) {
       if (!script_.screenshot.empty() && !saveScreenshot(script_.screenshot)) exitStatus_ = 2;

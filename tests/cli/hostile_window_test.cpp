@@ -98,6 +98,22 @@ TEST(HostileWindow, AScreenshotThatCannotBeWrittenIsAnError) {
   EXPECT_TRUE(contains(r.out, "No such file or directory")) << r.out;
 }
 
+TEST(HostileWindow, AScriptedRunWhoseScreenshotKeyFailedExitsTwo) {
+  // `p` writes into the current folder; one removed after the run entered it refuses every new
+  // file (also to root). The run goes on to its end, and exits 2.
+  const std::string dir = test::tmpPath("hostile-window-gone");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const Result r = test::runCommand("cd " + dir + " && rmdir " + dir + " && " +
+                                    test::VirtualDisplay::assignment() +
+                                    " ASAN_OPTIONS=detect_leaks=0 timeout -k 5 60 " +
+                                    std::string(A3_WINDOW) + " r --keys p --quit-after 4");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(contains(r.out, "a3: error: cannot write screenshot 'a3-screenshot-000.png'"))
+      << r.out;
+  EXPECT_FALSE(contains(r.out, "saved")) << r.out;
+}
+
 TEST(HostileWindow, AScreenshotNeverOverwritesTheScene) {
   const std::string scene = test::tmpPath("hostile-window-scene.json");
   std::ofstream(scene) << R"({"system": {"type": "cloth"}})";
@@ -112,7 +128,8 @@ TEST(HostileWindow, BadScenesAndValuesExitTwo) {
   for (const std::string& args :
        {"r --scene " + deep, std::string("r --scene /dev/zero"), std::string("r --quit-after ''"),
         std::string("r --quit-after 1e3"), std::string("r --scene ''"),
-        std::string("r --screenshot ''"), std::string("r --keys ''")}) {
+        std::string("r --screenshot ''"), std::string("r --keys ''"),
+        std::string("r --screenshot --keys s"), std::string("r --keys --screenshot x.png")}) {
     const Result r = window(args + " --quit-after 3");
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
   }
