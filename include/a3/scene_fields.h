@@ -18,6 +18,9 @@ namespace a3 {
 class SceneFields {
  public:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+  /// The largest coordinate or length a scene may give: a state entry beyond 1e6 counts as a
+  /// divergence, so a scene must start inside it.
+  static constexpr double kSceneReach = 1e6;
 
   virtual ~SceneFields() = default;
 
@@ -32,6 +35,9 @@ class SceneFields {
                       bool openLo = false) = 0;
   void positive(const char* key, double& x) { number(key, x, 0.0, kInf, true); }
   void nonNegative(const char* key, double& x) { number(key, x, 0.0); }
+  /// A mass in kg from 1e-100 to 1e100: a particle's share of it (a cloth's over up to
+  /// 1024 x 1024 particles), its inverse and its weight stay normal doubles.
+  void mass(const char* key, double& x) { number(key, x, 1e-100, 1e100); }
   /// A whole number in [lo, hi].
   virtual void integer(const char* key, long long& x, long long lo, long long hi) = 0;
   void integer(const char* key, int& x, int lo, int hi) {
@@ -41,6 +47,20 @@ class SceneFields {
   }
   /// [x, y, z], finite numbers.
   virtual void vec3(const char* key, Eigen::Vector3d& x) = 0;
+  /// A point a scene may hold: [x, y, z] with each coordinate within ±kSceneReach.
+  void point(const char* key, Eigen::Vector3d& x) {
+    vec3(key, x);
+    if (reading() && !(x.cwiseAbs().maxCoeff() <= kSceneReach))
+      fail(key, "a point within 1e6 of the origin in each coordinate");
+  }
+  /// A length a scene may hold: in (0, kSceneReach].
+  void length(const char* key, double& x) { number(key, x, 0.0, kSceneReach, true); }
+  /// [x, y, z], finite and not all zero, at any scale: a direction or a normal (`expected` says
+  /// which in the message).
+  void direction(const char* key, Eigen::Vector3d& x, const char* expected) {
+    vec3(key, x);
+    if (reading() && !(x.cwiseAbs().maxCoeff() > 0.0)) fail(key, expected);
+  }
   virtual void boolean(const char* key, bool& x) = 0;
   /// One of `words`, by its index.
   virtual void word(const char* key, int& index, const std::vector<std::string_view>& words) = 0;

@@ -773,5 +773,85 @@ TEST(HostileValues, ANumberBeyondADoubleNamesItsField) {
   EXPECT_TRUE(contains(what, "expected a number of at most 1.8e308")) << what;
 }
 
+TEST(HostileValues, ADirectionIsNormalisedAtAnyScale) {
+  // |v|² underflows below 1e-154 and overflows above 1e154: the wind at [1e200, 0, 0] vanished,
+  // a normal [0, 1e-200, 0] was refused as zero. Scaled first, each is the unit vector.
+  const std::string dir = folder("directions");
+  std::string reference;
+  for (const char* x : {"1", "1e200", "1e-200", "4.9e-324", "1.7e308"}) {
+    const std::string scene = dir + "/wind-" + x + ".json";
+    writeFile(scene, std::string(R"({"system": {"type": "cloth", "n": 5}, "effects": [)") +
+                         R"({"type": "wind", "direction": [)" + x + R"(, 0, 0], "speed": 3}]})");
+    const std::string csv = dir + "/wind-" + x + ".csv";
+    const Result r = run("r 0.01 --steps 20 --every 20 --scene " + scene + " --csv " + csv);
+    ASSERT_EQ(r.status, 0) << x << ": " << r.out;
+    if (reference.empty()) reference = slurp(csv);
+    EXPECT_EQ(slurp(csv), reference) << "the wind along [" << x << ", 0, 0]";
+  }
+  for (const char* normal : {"[0, 0, 1e-200]", "[0, 0, -1e300]", "[1e-310, 0, 1e-310]"})
+    EXPECT_EQ(parseError(std::string(R"({"system": {"type": "bead", "normal": )") + normal + "}}"),
+              "accepted")
+        << normal;
+  EXPECT_TRUE(contains(parseError(R"({"system": {"type": "bead", "normal": [0, 0, 0]}})"),
+                       "t.json: system.normal: found [0,0,0], expected a non-zero normal"))
+      << parseError(R"({"system": {"type": "bead", "normal": [0, 0, 0]}})");
+}
+
+// --- 14. Scenes that start where no step can help: exit 2, naming the field ---
+
+struct SceneCase {
+  const char* label;
+  const char* json;
+  const char* mustSay;
+  friend void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.json; }
+};
+
+class BadSceneExitsTwo : public ::testing::TestWithParam<SceneCase> {};
+
+TEST_P(BadSceneExitsTwo, NamingTheFileAndWhatIsAccepted) {
+  const std::string dir = folder(std::string("bad-scene-") + GetParam().label);
+  const std::string scene = dir + "/s.json";
+  writeFile(scene, GetParam().json);
+  for (const char* solver : {"r", "e"}) {
+    const Result r = run(std::string(solver) + " --steps 3 --scene " + scene);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_TRUE(contains(r.out, scene + ": " + GetParam().mustSay)) << r.out;
+    EXPECT_EQ(lines(r.out), 1u) << "one line: " << r.out;
+    EXPECT_FALSE(contains(r.out, "diverged at step")) << r.out;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    HostileStart, BadSceneExitsTwo,
+    ::testing::Values(
+        // Before: exit 3, "diverged at step 1 ... try a smaller step".
+        SceneCase{"FarOrigin", R"({"system": {"type": "cloth", "origin": [2e6, 0, 0]}})",
+                  "system.origin: found [2000000.0,0,0], expected a point within 1e6"},
+        SceneCase{"HugeSphere",
+                  R"({"system": {"type": "cloth"}, "effects": [{"type": "sphere",
+                      "radius": 1e300}]})",
+                  "effects[0].radius: found 1e+300, expected a finite number from 0 (exclusive) "
+                  "to 1e+06"},
+        SceneCase{"FarSphere",
+                  R"({"system": {"type": "cloth"}, "effects": [{"type": "sphere",
+                      "center": [0, -3e6, 0]}]})",
+                  "effects[0].center: found [0,-3000000.0,0], expected a point within 1e6"},
+        SceneCase{"LongChain",
+                  R"({"system": {"type": "chain", "particles": 50, "restLength": 9e5}})",
+                  "the scene starts where a run counts as diverged: a state entry reached"},
+        SceneCase{"SpringsStartTorn",
+                  R"({"system": {"type": "cloth"}, "effects": [{"type": "springs",
+                      "restScale": 0.01}]})",
+                  "the scene starts where a run counts as diverged: 1202 spring(s) torn"},
+        // Before: "particle mass must be positive" for a mass that is positive.
+        SceneCase{"SubnormalMass", R"({"system": {"type": "cloth", "mass": 5e-324}})",
+                  "system.mass: found 5e-324, expected a finite number from 1e-100 to 1e+100"},
+        SceneCase{"OverflowingMass", R"({"system": {"type": "jelly", "mass": 1e300}})",
+                  "system.mass: found 1e+300, expected a finite number from 1e-100 to 1e+100"},
+        SceneCase{"HugeRod", R"({"system": {"type": "double-pendulum", "length1": 1e7}})",
+                  "system.length1: found 10000000.0, expected a finite number from 0 (exclusive) "
+                  "to 1e+06"}),
+    [](const ::testing::TestParamInfo<SceneCase>& info) { return info.param.label; });
+
 }  // namespace
 }  // namespace a3

@@ -71,8 +71,11 @@ TEST(SceneCli, BadSceneFileExitsTwoNamingTheFileAndTheField) {
     "effects": [{"type": "gravity"}, {"type": "sphere", "radius": -1}]})");
   const Result r = runHeadless("r --scene " + path + " --steps 1");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find(path + ": effects[1].radius: found -1, expected a finite number > 0"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find(
+          path +
+          ": effects[1].radius: found -1, expected a finite number from 0 (exclusive) to 1e+06"),
+      std::string::npos)
       << r.out;
 }
 

@@ -8,6 +8,7 @@
 
 #include "a3/mechanical_system.h"
 #include "constraints/constraint_type.h"
+#include "linalg/unit_vector.h"
 
 namespace a3 {
 
@@ -18,10 +19,9 @@ CircleConstraint::CircleConstraint(int i, const Eigen::Vector3d& centre, double 
   if (!(radius > 0.0) || !std::isfinite(radius))
     throw std::invalid_argument("a circle's radius must be positive and finite");
   if (!centre.allFinite()) throw std::invalid_argument("a circle's centre must be finite");
-  const double length = normal.norm();
-  if (!(length > 0.0) || !std::isfinite(length))
+  if (!hasDirection(normal))
     throw std::invalid_argument("a circle's normal must be a finite nonzero vector");
-  normal_ = normal / length;
+  normal_ = unitVector(normal);
 }
 
 void CircleConstraint::evaluate(ConstPoints x, ConstPoints v, ConstraintRow* out) const {
@@ -71,10 +71,9 @@ const ConstraintType& circleConstraintType() {
       [](SceneFields& f, std::any& a, long particles) {
         auto& p = paramsOf<CircleParams>(a);
         f.integer("particle", p.particle, 0, static_cast<int>(particles - 1));
-        f.vec3("centre", p.centre);
-        f.positive("radius", p.radius);
-        f.vec3("normal", p.normal);
-        if (f.reading() && p.normal.norm() == 0) f.fail("normal", "a non-zero normal");
+        f.point("centre", p.centre);
+        f.length("radius", p.radius);
+        f.direction("normal", p.normal, "a non-zero normal");
       },
       [](MechanicalSystem& s, const std::any& a) {
         const auto& p = paramsOf<CircleParams>(a);

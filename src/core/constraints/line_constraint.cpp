@@ -8,6 +8,7 @@
 
 #include "a3/mechanical_system.h"
 #include "constraints/constraint_type.h"
+#include "linalg/unit_vector.h"
 
 namespace a3 {
 
@@ -16,12 +17,11 @@ LineConstraint::LineConstraint(int i, const Eigen::Vector3d& point,
     : i_(i), point_(point), direction_(direction), drawn_(drawn) {
   if (i < 0) throw std::invalid_argument("a line constraint's particle index is negative");
   if (!point.allFinite()) throw std::invalid_argument("a line's point must be finite");
-  const double length = direction.norm();
-  if (!(length > 0.0) || !std::isfinite(length))
+  if (!hasDirection(direction))
     throw std::invalid_argument("a line's direction must be a finite nonzero vector");
   if (!(drawn > 0.0) || !std::isfinite(drawn))
     throw std::invalid_argument("a line constraint's drawn length must be positive and finite");
-  direction_ = direction / length;
+  direction_ = unitVector(direction);
   // e₁ = u × (the axis least parallel to u), normalized; e₂ = u × e₁.
   Eigen::Index axis = 0;
   direction_.cwiseAbs().minCoeff(&axis);
@@ -57,10 +57,9 @@ const ConstraintType& lineConstraintType() {
       [](SceneFields& f, std::any& a, long particles) {
         auto& p = paramsOf<LineParams>(a);
         f.integer("particle", p.particle, 0, static_cast<int>(particles - 1));
-        f.vec3("point", p.point);
-        f.vec3("direction", p.direction);
-        if (f.reading() && p.direction.norm() == 0) f.fail("direction", "a non-zero direction");
-        f.positive("halfLength", p.halfLength);
+        f.point("point", p.point);
+        f.direction("direction", p.direction, "a non-zero direction");
+        f.length("halfLength", p.halfLength);
       },
       [](MechanicalSystem& s, const std::any& a) {
         const auto& p = paramsOf<LineParams>(a);

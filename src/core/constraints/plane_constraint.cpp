@@ -8,6 +8,7 @@
 
 #include "a3/mechanical_system.h"
 #include "constraints/constraint_type.h"
+#include "linalg/unit_vector.h"
 
 namespace a3 {
 
@@ -16,12 +17,11 @@ PlaneConstraint::PlaneConstraint(int i, const Eigen::Vector3d& point, const Eige
     : i_(i), point_(point), normal_(normal), scale_(scale) {
   if (i < 0) throw std::invalid_argument("a plane constraint's particle index is negative");
   if (!point.allFinite()) throw std::invalid_argument("a plane's point must be finite");
-  const double length = normal.norm();
-  if (!(length > 0.0) || !std::isfinite(length))
+  if (!hasDirection(normal))
     throw std::invalid_argument("a plane's normal must be a finite nonzero vector");
   if (!(scale > 0.0) || !std::isfinite(scale))
     throw std::invalid_argument("a plane constraint's scale must be positive and finite");
-  normal_ = normal / length;
+  normal_ = unitVector(normal);
 }
 
 void PlaneConstraint::evaluate(ConstPoints x, ConstPoints, ConstraintRow* out) const {
@@ -45,9 +45,8 @@ const ConstraintType& planeConstraintType() {
       [](SceneFields& f, std::any& a, long particles) {
         auto& p = paramsOf<PlaneParams>(a);
         f.integer("particle", p.particle, 0, static_cast<int>(particles - 1));
-        f.vec3("point", p.point);
-        f.vec3("normal", p.normal);
-        if (f.reading() && p.normal.norm() == 0) f.fail("normal", "a non-zero normal");
+        f.point("point", p.point);
+        f.direction("normal", p.normal, "a non-zero normal");
       },
       [](MechanicalSystem& s, const std::any& a) {
         const auto& p = paramsOf<PlaneParams>(a);

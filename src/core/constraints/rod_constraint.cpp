@@ -94,10 +94,10 @@ const ConstraintType& rodConstraintType() {
         } else {
           if (f.reading() && !f.has("point"))
             f.fail("point", "the rod's fixed end [x, y, z] (or \"other\", a particle)");
-          f.vec3("point", p.point);
+          f.point("point", p.point);
         }
         // 0 (not written): the distance at the start.
-        if (f.reading() ? f.has("length") : p.length > 0) f.positive("length", p.length);
+        if (f.reading() ? f.has("length") : p.length > 0) f.length("length", p.length);
       },
       [](MechanicalSystem& s, const std::any& a) {
         const auto& p = paramsOf<RodParams>(a);

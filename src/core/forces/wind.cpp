@@ -5,6 +5,7 @@
 #include <random>
 
 #include "a3/mechanical_system.h"
+#include "linalg/unit_vector.h"
 #include "scene/effect_type.h"
 
 namespace a3 {
@@ -19,7 +20,7 @@ double unit(std::mt19937& rng) { return rng() / 4294967296.0; }
 
 Wind::Wind(const WindParams& params, std::vector<Eigen::Vector3i> triangles)
     : params_(params), triangles_(std::move(triangles)) {
-  params_.direction.normalize();
+  params_.direction = unitVector(params_.direction);
   std::mt19937 rng(params_.seed);
   for (int k = 0; k < 3; ++k) {
     // Periods between 1.5 and 6 s: a breeze, not a flutter.
@@ -27,7 +28,7 @@ Wind::Wind(const WindParams& params, std::vector<Eigen::Vector3i> triangles)
     gustPhases_[k] = kTwoPi * unit(rng);
     // A direction near the mean one: the gusts turn the wind by a few tens of degrees.
     const Eigen::Vector3d r(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
-    gustDirections_[k] = (params_.direction + r).normalized();
+    gustDirections_[k] = unitVector(params_.direction + r);
   }
 }
 
@@ -73,8 +74,7 @@ const EffectType& windEffectType() {
       [] { return std::any(WindParams{}); },
       [](SceneFields& f, std::any& a) {
         auto& w = paramsOf<WindParams>(a);
-        f.vec3("direction", w.direction);
-        if (f.reading() && w.direction.norm() == 0) f.fail("direction", "a non-zero direction");
+        f.direction("direction", w.direction, "a non-zero direction");
         f.nonNegative("speed", w.speed);
         f.nonNegative("gust", w.gust);
         f.nonNegative("coefficient", w.coefficient);

@@ -605,6 +605,11 @@ const EffectType& selfCollisionEffectType() {
         // A layer as thick as the gap between a vertex and a triangle of the starting cloth
         // would push the cloth apart in its own plane (and make every pair a contact).
         const double least = leastApproach(s.surface(), s.inverseMasses(), positions(s.state()));
+        if (!(least > 0))
+          throw std::invalid_argument(
+              "selfCollision: no thickness fits the starting cloth: a vertex lies on a triangle "
+              "it is not a corner of (a cloth of zero width, or its particles too close to tell "
+              "apart); expected a cloth whose vertices are apart");
         if (!(p.thickness < least)) {
           char buf[320];
           std::snprintf(buf, sizeof buf,

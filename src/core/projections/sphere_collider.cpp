@@ -130,8 +130,8 @@ const EffectType& sphereEffectType() {
       [] { return std::any(SphereParams{}); },
       [](SceneFields& f, std::any& a) {
         auto& s = paramsOf<SphereParams>(a);
-        f.vec3("center", s.center);
-        f.positive("radius", s.radius);
+        f.point("center", s.center);
+        f.length("radius", s.radius);
         f.nonNegative("thickness", s.thickness);
         f.nonNegative("friction", s.friction);
       },

@@ -38,6 +38,12 @@ Scene buildScene(const SceneSpec& spec) {
   controlDrift(*mech, spec.drift);
   // Start on the constraint set (a particle that begins inside the sphere is pushed out).
   scene.system->projectState();
+  // A scene that starts where a step counts as diverged is a bad scene: no step size can help.
+  if (auto why = scene.system->findDivergence(scene.system->state()))
+    throw std::invalid_argument("the scene starts where a run counts as diverged: " + *why +
+                                "; expected particles within 1e6 of the origin, after the "
+                                "colliders push them out, and springs within 10 times their "
+                                "rest length");
   return scene;
 }
 

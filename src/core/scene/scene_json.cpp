@@ -556,8 +556,8 @@ bool writesDrift(const SceneSpec& spec) {
 
 /// The camera, read or written.
 void cameraFields(SceneFields& f, CameraSpec& c) {
-  f.vec3("target", c.target);
-  f.positive("distance", c.distance);
+  f.point("target", c.target);
+  f.length("distance", c.distance);
   f.number("yaw", c.yaw);
   f.number("pitch", c.pitch, -90, 90);
   f.number("fovy", c.fovy, 0, 180, true);

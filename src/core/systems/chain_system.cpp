@@ -33,9 +33,9 @@ const SystemType& chainSystemType() {
       [](SceneFields& f, std::any& a) {
         auto& p = paramsOf<ChainParams>(a);
         f.integer("particles", p.particles, 2, 10000);
-        f.vec3("anchor", p.anchor);
-        f.positive("mass", p.mass);
-        f.positive("restLength", p.restLength);
+        f.point("anchor", p.anchor);
+        f.mass("mass", p.mass);
+        f.length("restLength", p.restLength);
       },
       [](std::any& a) {
         auto& p = paramsOf<ChainParams>(a);

@@ -179,9 +179,9 @@ namespace {
 void clothFields(SceneFields& f, std::any& a) {
   auto& p = paramsOf<ClothParams>(a);
   f.integer("n", p.n, 2, 1024);
-  f.positive("width", p.width);
-  f.positive("mass", p.mass);
-  f.vec3("origin", p.origin);
+  f.length("width", p.width);
+  f.mass("mass", p.mass);
+  f.point("origin", p.origin);
   f.choice("plane", p.plane,
            {{"horizontal", ClothPlane::kHorizontal}, {"vertical", ClothPlane::kVertical}});
   // Written only when set, so that the scene files of upright cloths do not change.

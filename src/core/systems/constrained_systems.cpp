@@ -9,6 +9,7 @@
 #include "constraints/rod_constraint.h"
 #include "forces/gravity.h"
 #include "forces/viscous_drag.h"
+#include "linalg/unit_vector.h"
 
 namespace a3 {
 
@@ -25,7 +26,7 @@ void addGravityAndDrag(MechanicalSystem& s, double gravity, double drag) {
 }  // namespace
 
 Eigen::Vector3d beadPosition(const BeadParams& p, double angle) {
-  const Eigen::Vector3d n = p.normal.normalized();
+  const Eigen::Vector3d n = unitVector(p.normal);
   // e_down: -y without its component along n; on a level wire, any unit vector of its plane.
   Eigen::Vector3d down = -Eigen::Vector3d::UnitY() + n.y() * n;
   if (down.norm() < 1e-12) {
@@ -131,12 +132,11 @@ const SystemType& beadSystemType() {
       [] { return std::any(BeadParams{}); },
       [](SceneFields& f, std::any& a) {
         auto& p = paramsOf<BeadParams>(a);
-        f.positive("radius", p.radius);
-        f.vec3("centre", p.centre);
-        f.vec3("normal", p.normal);
-        if (f.reading() && p.normal.norm() == 0) f.fail("normal", "a non-zero normal");
+        f.length("radius", p.radius);
+        f.point("centre", p.centre);
+        f.direction("normal", p.normal, "a non-zero normal");
         f.number("startAngle", p.startAngle);
-        f.positive("mass", p.mass);
+        f.mass("mass", p.mass);
       },
       [](std::any& a) {
         auto& p = paramsOf<BeadParams>(a);
@@ -158,10 +158,10 @@ const SystemType& rodPendulumSystemType() {
       [] { return std::any(RodPendulumParams{}); },
       [](SceneFields& f, std::any& a) {
         auto& p = paramsOf<RodPendulumParams>(a);
-        f.vec3("anchor", p.anchor);
-        f.vec3("start", p.start);
+        f.point("anchor", p.anchor);
+        f.point("start", p.start);
         if (f.reading() && p.start == p.anchor) f.fail("start", "a point other than the anchor");
-        f.positive("mass", p.mass);
+        f.mass("mass", p.mass);
       },
       [](std::any& a) {
         auto& p = paramsOf<RodPendulumParams>(a);
@@ -183,11 +183,11 @@ const SystemType& doublePendulumSystemType() {
       [] { return std::any(DoublePendulumParams{}); },
       [](SceneFields& f, std::any& a) {
         auto& p = paramsOf<DoublePendulumParams>(a);
-        f.vec3("anchor", p.anchor);
-        f.positive("length1", p.length1);
-        f.positive("length2", p.length2);
-        f.positive("mass1", p.mass1);
-        f.positive("mass2", p.mass2);
+        f.point("anchor", p.anchor);
+        f.length("length1", p.length1);
+        f.length("length2", p.length2);
+        f.mass("mass1", p.mass1);
+        f.mass("mass2", p.mass2);
         f.number("angle1", p.angle1);
         f.number("angle2", p.angle2);
       },
@@ -212,9 +212,9 @@ const SystemType& rodChainSystemType() {
       [](SceneFields& f, std::any& a) {
         auto& p = paramsOf<RodChainParams>(a);
         f.integer("links", p.links, 1, 10000);
-        f.positive("linkLength", p.linkLength);
-        f.positive("mass", p.mass);
-        f.vec3("anchor", p.anchor);
+        f.length("linkLength", p.linkLength);
+        f.mass("mass", p.mass);
+        f.point("anchor", p.anchor);
       },
       [](std::any& a) {
         auto& p = paramsOf<RodChainParams>(a);

@@ -110,9 +110,9 @@ const SystemType& jellySystemType() {
         f.integer("a", p.a, 2, 64);
         f.integer("b", p.b, 2, 64);
         f.integer("c", p.c, 2, 64);
-        f.positive("spacing", p.spacing);
-        f.positive("mass", p.mass);
-        f.vec3("origin", p.origin);
+        f.length("spacing", p.spacing);
+        f.mass("mass", p.mass);
+        f.point("origin", p.origin);
       },
       [](std::any& a) {
         auto& p = paramsOf<JellyParams>(a);

@@ -28,9 +28,9 @@ const SystemType& pendulumSystemType() {
       [] { return std::any(PendulumParams{}); },
       [](SceneFields& f, std::any& a) {
         auto& p = paramsOf<PendulumParams>(a);
-        f.vec3("anchor", p.anchor);
-        f.vec3("start", p.start);
-        f.positive("mass", p.mass);
+        f.point("anchor", p.anchor);
+        f.point("start", p.start);
+        f.mass("mass", p.mass);
         f.nonNegative("restLength", p.restLength);
       },
       [](std::any& a) {

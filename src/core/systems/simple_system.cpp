@@ -43,7 +43,7 @@ const SystemType& simpleSystemType() {
       "one particle circling the origin (first order)",
       typeid(SimpleParams),
       [] { return std::any(SimpleParams{}); },
-      [](SceneFields& f, std::any& a) { f.vec3("start", paramsOf<SimpleParams>(a).start); },
+      [](SceneFields& f, std::any& a) { f.point("start", paramsOf<SimpleParams>(a).start); },
       [](std::any&) { return std::vector<SystemEffect>{}; },
       [](const std::any& a) -> std::unique_ptr<ParticleSystem> {
         return std::make_unique<SimpleSystem>(paramsOf<SimpleParams>(a).start);
