@@ -261,16 +261,15 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
     for (const std::string& s : opts.sizes) applySize(s, opts);
     if (!opts.sceneFile.empty()) {
       opts.spec = loadSceneFile(opts.sceneFile);
-      auto* cloth = opts.spec.system.get_if<ClothParams>();
-      if (cloth && opts.scene.clothSize) {
-        cloth->n = *opts.scene.clothSize;
-        // The changed scene must still be one a scene file could hold (its pins inside the new
-        // grid): what --print-scene prints must read back, and the run must not fail later.
+      // The resized scene must still be one a scene file could hold (its pins and its
+      // constraints' particles inside the new grid): what --print-scene prints must read back,
+      // and the run must not fail later.
+      if (opts.spec.system.get_if<ClothParams>() && opts.scene.clothSize) {
+        const int n = *opts.scene.clothSize;
         try {
-          parseScene(sceneToJson(opts.spec), opts.sceneFile);
+          opts.spec = resizedCloth(opts.spec, n, opts.sceneFile);
         } catch (const SceneError& e) {
-          throw BadArgument("--size " + std::to_string(cloth->n) +
-                            " does not fit the scene: " + e.what());
+          throw BadArgument("--size " + std::to_string(n) + " does not fit the scene: " + e.what());
         }
       }
     } else {

@@ -466,6 +466,37 @@ TEST(HostileReadBack, SizeThatLeavesAPinOutsideTheGridIsRefusedNamingPinFileAndR
   EXPECT_EQ(run("r --scene " + dir + "/printed.json --steps 1").status, 0);
 }
 
+TEST(HostileReadBack, SizeKeepsAConstraintsParticleAtItsRowAndColumnOrRefuses) {
+  // Before, --size 7 moved the rod on particle 14 (row 0, column 14 of the 15 x 15 cloth) onto
+  // particle 14 of the 7 x 7 one: row 2.
+  const std::string dir = folder("rods");
+  const std::string scene = dir + "/rods.json";
+  writeFile(scene, R"({"system": {"type": "cloth", "n": 15, "pins": []}, "constraints": [
+      {"type": "rod", "particle": 0, "point": [-1, 1.6, 0]},
+      {"type": "rod", "particle": 224, "other": 14}]})");
+  for (const char* what : {" --print-scene", " --steps 1"}) {
+    const Result r = run("r --scene " + scene + " --size 7" + what);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_TRUE(contains(r.out, "--size 7 does not fit the scene: " + scene +
+                                    ": constraints[1].particle: found 224, row 14, column 14 "
+                                    "of the 15 x 15 cloth, expected a particle inside the 7 x 7"))
+        << r.out;
+    EXPECT_EQ(lines(r.out), 1u) << r.out;
+  }
+  // At 20 x 20, particle 224 (row 14, column 14) is 14 * 20 + 14 and particle 14 stays 14.
+  const std::string printed = dir + "/printed.json";
+  const Result r =
+      test::runCommand(kHeadless + " r --scene " + scene + " --size 20 --print-scene > " + printed);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const SceneSpec spec = loadSceneFile(printed);
+  ASSERT_EQ(spec.constraints.size(), 2u);
+  const std::string json = sceneToJson(spec);
+  EXPECT_TRUE(contains(json, "\"particle\": 294")) << json;
+  EXPECT_TRUE(contains(json, "\"other\": 14")) << json;
+  EXPECT_TRUE(contains(json, "\"particle\": 0")) << json;
+  EXPECT_EQ(run("r --scene " + printed + " --steps 1").status, 0);
+}
+
 TEST(HostileReadBack, EveryBuiltInSceneAtAnySizePrintsWhatReadsBack) {
   const std::string dir = folder("sizes");
   for (const char* system : {"cloth", "flag", "drape", "stiff-cloth"})

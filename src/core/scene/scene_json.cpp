@@ -706,4 +706,30 @@ std::string sceneToJson(const SceneSpec& spec) {
   return joinNumberArrays(root.dump(2)) + "\n";
 }
 
+SceneSpec resizedCloth(const SceneSpec& spec, int n, const std::string& source) {
+  Json root = Json::parse(sceneToJson(spec));
+  Json& system = root["system"];
+  const long old = system["n"].get<long>();
+  system["n"] = n;
+  if (root.contains("constraints")) {
+    Json& constraints = root["constraints"];
+    for (std::size_t k = 0; k < constraints.size(); ++k)
+      for (const char* key : {"particle", "other"}) {
+        if (!constraints[k].contains(key)) continue;
+        Json& index = constraints[k][key];
+        // Particle p = row n + column, in the old grid and in the new one.
+        const long p = index.get<long>(), row = p / old, column = p % old;
+        if (row >= n || column >= n)
+          throw SceneError(printable(source, 1024) + ": constraints[" + std::to_string(k) + "]." +
+                           key + ": found " + std::to_string(p) + ", row " + std::to_string(row) +
+                           ", column " + std::to_string(column) + " of the " + std::to_string(old) +
+                           " x " + std::to_string(old) + " cloth, expected a particle inside the " +
+                           std::to_string(n) + " x " + std::to_string(n) +
+                           " cloth (rows and columns are kept, as for pins)");
+        index = row * n + column;
+      }
+  }
+  return parseScene(root.dump(), source);
+}
+
 }  // namespace a3

@@ -31,5 +31,9 @@ SceneSpec loadSceneFile(const std::string& path);
 /// The complete scene, every default filled in, as JSON that parseScene reads back to the
 /// identical simulation (doubles are printed so that they round-trip exactly).
 std::string sceneToJson(const SceneSpec& spec);
+/// The scene with its cloth at n x n (--size N on a scene file): a constraint's particle keeps
+/// its row and column, as a pin does, and one that falls outside the new grid is a SceneError
+/// naming the field (as is a pin outside it). Requires a cloth scene.
+SceneSpec resizedCloth(const SceneSpec& spec, int n, const std::string& source);
 
 }  // namespace a3
