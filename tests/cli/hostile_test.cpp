@@ -798,6 +798,19 @@ TEST(HostileValues, ADuplicateKeyIsRefusedNamingTheKeyAndTheFile) {
             "accepted");
 }
 
+TEST(HostileValues, AChebyshevRhoBeyondWhereTheSweepsHoldIsRefused) {
+  // 0.999 was accepted and gave the hanging 1 kg cloth thousands of joules under RK4.
+  const std::string what = parseError(R"({"system": {"type": "cloth"}, "effects": [
+      {"type": "strainLimit", "chebyshev": 0.999}]})");
+  EXPECT_TRUE(contains(what,
+                       "t.json: effects[0].chebyshev: found 0.999, expected a finite number "
+                       "from 0 to 0.95"))
+      << what;
+  EXPECT_EQ(parseError(R"({"system": {"type": "cloth"}, "effects": [
+      {"type": "strainLimit", "chebyshev": 0.95}]})"),
+            "accepted");
+}
+
 TEST(HostileValues, ANumberBeyondADoubleNamesItsField) {
   const std::string what = parseError(R"({"system": {"type": "cloth", "n": 1e999}})");
   EXPECT_TRUE(contains(what, "t.json: system.n: number overflow parsing '1e999'")) << what;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -115,6 +116,44 @@ TEST_P(StrainLimitSymmetry, TheHangingClothStaysMirrorSymmetric) {
 INSTANTIATE_TEST_SUITE_P(DefaultCloth, StrainLimitSymmetry,
                          ::testing::Values(Run{'r', 0.01}, Run{'v', 0.01}),
                          [](const auto& info) { return std::string(1, info.param.solver); });
+
+// Chebyshev's acceleration changes how fast the sweeps converge, not what they converge to: at
+// the largest ρ a scene may give (kMaxChebyshev) the cloth that falls, hangs and swings never
+// moves faster than with plain sweeps, by more than the sweeps' own spread. Beyond it the
+// overshoot feeds itself: ρ = 0.999 gave the 15 x 15 cloth thousands of joules where plain
+// sweeps give about one and a half, with every spring within its limit.
+double largestKineticEnergy(int n, double rho) {
+  ClothParams params;
+  params.n = n;
+  params.strainLimit->chebyshev = rho;
+  const double h = 0.01;
+  Simulation sim(std::make_unique<ClothSystem>(params), findStepper('r')->make(), h);
+  auto& cloth = static_cast<ClothSystem&>(sim.system());
+  double largest = 0.0;
+  for (long k = 0; k < std::lround(kUntil / h); ++k) {
+    if (k == std::lround(kSwingFrom / h)) cloth.swing().toggle(cloth.time());
+    if (!sim.step()) return std::numeric_limits<double>::infinity();
+    // T = Σ m_i |v_i|² / 2
+    const ConstPoints v = velocities(cloth.state());
+    largest = std::max(
+        largest,
+        0.5 * (v.colwise().squaredNorm().transpose().array() * cloth.masses().array()).sum());
+  }
+  return largest;
+}
+
+TEST(StrainLimitChebyshev, TheLargestAcceptedRhoAddsNoEnergy) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "20 s of two cloths, twice: optimized, unsanitized builds";
+#endif
+  for (int n : {15, 32}) {
+    const double plain = largestKineticEnergy(n, 0.0);
+    const double accelerated = largestKineticEnergy(n, StrainLimitParams::kMaxChebyshev);
+    EXPECT_LE(accelerated, 1.1 * plain) << n << " x " << n;
+    std::printf("%d x %d: largest kinetic energy %.4g J plain, %.4g J at rho = %g\n", n, n, plain,
+                accelerated, StrainLimitParams::kMaxChebyshev);
+  }
+}
 
 }  // namespace
 }  // namespace a3

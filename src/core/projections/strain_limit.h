@@ -45,6 +45,10 @@ struct StrainLimitParams {
   /// accelerated sweeps, left a spring beyond the limit by more than round-off at step 227 of
   /// the 15 x 15 cloth's swing under r at h = 0.01.
   double chebyshev = 0.9;
+  /// The largest ρ a scene may give: beyond it the overshoot can feed itself and give the
+  /// cloth kinetic energy no force supplies, with every spring within its limit
+  /// (tests/stability/strain_limit_test.cpp).
+  static constexpr double kMaxChebyshev = 0.95;
 };
 
 /// After each step, every limited spring with |d| > (1 + max) r is shortened back to (1 + max) r

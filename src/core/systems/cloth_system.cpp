@@ -210,7 +210,7 @@ std::vector<SystemEffect> clothEffects(std::any& a) {
          if (f.reading() || p.strainLimit->exact) f.boolean("exact", p.strainLimit->exact);
          if (f.reading() || !p.strainLimit->tethers) f.boolean("tethers", p.strainLimit->tethers);
          if (f.reading() || p.strainLimit->chebyshev != StrainLimitParams{}.chebyshev)
-           f.number("chebyshev", p.strainLimit->chebyshev, 0.0, 0.999);
+           f.number("chebyshev", p.strainLimit->chebyshev, 0.0, StrainLimitParams::kMaxChebyshev);
        }},
       {"triangles", p.triangles.has_value(), [&p] { p.triangles.reset(); },
        [&p](SceneFields& f) {
