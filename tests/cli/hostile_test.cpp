@@ -762,6 +762,31 @@ TEST(HostileResources, OutOfMemoryOnEveryThreadSaysWhatRanOutAndWhatToTry) {
   }
 }
 
+TEST(HostileResources, APictureShortOfAddressSpaceStopsWithTheMessageNeverACrash) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "a limit on the address space leaves AddressSanitizer no room";
+#endif
+  // Mesa crashed (SIGSEGV in a draw, SIGABRT from its shader compiler's bad_alloc) anywhere in
+  // a band of limits below what a picture needs; now the address space is checked first.
+  for (const char* outputs : {"--png p.png --hud", "--frames f"})
+    for (const char* size : {"64x64", "1000x1000"})
+      for (int mb = 350; mb <= 850; mb += 50) {
+        const std::string dir = folder("address-space");
+        const Result r = test::runCommand("cd " + dir + " && timeout -k 5 120 sh -c \"ulimit -v " +
+                                          std::to_string(mb * 1024) + "; exec " + kHeadless +
+                                          " r --steps 1 --size " + size + " " + outputs + "\"");
+        EXPECT_TRUE(r.status == 0 || r.status == 2) << mb << " MB, " << size << ": " << r.out;
+        if (r.status == 2)
+          EXPECT_TRUE(contains(r.out, "out of memory") && contains(r.out, "a smaller picture"))
+              << r.out;
+      }
+  // With room, it draws.
+  const Result r = test::runCommand("cd " + folder("address-space") +
+                                    " && timeout -k 5 120 sh -c \"ulimit -v 2000000; exec " +
+                                    kHeadless + " r --steps 1 --size 64x64 --png p.png\"");
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
 // --- 13. Values the parser took silently, and errors without their field ---
 
 std::string parseError(const std::string& text) {
