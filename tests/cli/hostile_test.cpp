@@ -836,6 +836,23 @@ TEST(HostileValues, AChebyshevRhoBeyondWhereTheSweepsHoldIsRefused) {
             "accepted");
 }
 
+TEST(HostileValues, NumbersAreQuotedAsTheyWereWritten) {
+  // nlohmann prints 2e6 as 2000000.0 and 1E-3 as 0.001: a message quotes the file's own text.
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"system": {"type": "cloth", "origin": [1.50, 2E7, -0.0]}})",
+       "system.origin: found [1.50,2E7,-0.0], expected a point within 1e6"},
+      {R"({"system": {"type": "cloth", "width": 1.0e-0, "mass": 2.50e200}})",
+       "system.mass: found 2.50e200, expected"},
+      {R"({"system": {"type": "cloth"}, "effects": [{"type": "wind", "speed": 1e-3},
+          {"type": "sphere", "radius": -25e-1}]})",
+       "effects[1].radius: found -25e-1, expected"},
+      {R"({"system": {"type": "cloth"}, "solver": "i", "step": 0.0e5})", "step: found 0.0e5"}};
+  for (const auto& [text, says] : cases) {
+    const std::string what = parseError(text);
+    EXPECT_TRUE(contains(what, says)) << what;
+  }
+}
+
 TEST(HostileValues, ANumberBeyondADoubleNamesItsField) {
   const std::string what = parseError(R"({"system": {"type": "cloth", "n": 1e999}})");
   EXPECT_TRUE(contains(what, "t.json: system.n: number overflow parsing '1e999'")) << what;
@@ -895,16 +912,16 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // Before: exit 3, "diverged at step 1 ... try a smaller step".
         SceneCase{"FarOrigin", R"({"system": {"type": "cloth", "origin": [2e6, 0, 0]}})",
-                  "system.origin: found [2000000.0,0,0], expected a point within 1e6"},
+                  "system.origin: found [2e6,0,0], expected a point within 1e6"},
         SceneCase{"HugeSphere",
                   R"({"system": {"type": "cloth"}, "effects": [{"type": "sphere",
                       "radius": 1e300}]})",
-                  "effects[0].radius: found 1e+300, expected a finite number from 0 (exclusive) "
+                  "effects[0].radius: found 1e300, expected a finite number from 0 (exclusive) "
                   "to 1e+06"},
         SceneCase{"FarSphere",
                   R"({"system": {"type": "cloth"}, "effects": [{"type": "sphere",
                       "center": [0, -3e6, 0]}]})",
-                  "effects[0].center: found [0,-3000000.0,0], expected a point within 1e6"},
+                  "effects[0].center: found [0,-3e6,0], expected a point within 1e6"},
         SceneCase{"LongChain",
                   R"({"system": {"type": "chain", "particles": 50, "restLength": 9e5}})",
                   "the scene starts where a run counts as diverged: a state entry reached"},
@@ -916,9 +933,9 @@ INSTANTIATE_TEST_SUITE_P(
         SceneCase{"SubnormalMass", R"({"system": {"type": "cloth", "mass": 5e-324}})",
                   "system.mass: found 5e-324, expected a finite number from 1e-100 to 1e+100"},
         SceneCase{"OverflowingMass", R"({"system": {"type": "jelly", "mass": 1e300}})",
-                  "system.mass: found 1e+300, expected a finite number from 1e-100 to 1e+100"},
+                  "system.mass: found 1e300, expected a finite number from 1e-100 to 1e+100"},
         SceneCase{"HugeRod", R"({"system": {"type": "double-pendulum", "length1": 1e7}})",
-                  "system.length1: found 10000000.0, expected a finite number from 0 (exclusive) "
+                  "system.length1: found 1e7, expected a finite number from 0 (exclusive) "
                   "to 1e+06"}),
     [](const ::testing::TestParamInfo<SceneCase>& info) { return info.param.label; });
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 #include "a3/stepper_registry.h"
@@ -27,9 +28,18 @@ using Json = nlohmann::ordered_json;
 /// At most `limit` characters of j as compact JSON, then "...". Walks j with an explicit stack
 /// and stops as soon as the text is long enough: bounded work and no recursion, whatever the
 /// value holds.
+/// The text each floating-point number of the file being parsed was written as ("2e6", not
+/// the 2000000.0 nlohmann prints), by its node in the parsed value: messages quote numbers as
+/// the user wrote them. Set while parseScene reads a file (WrittenNumbers, below).
+thread_local const std::unordered_map<const Json*, std::string>* tWritten = nullptr;
+
 std::string preview(const Json& j, std::size_t limit = 40) {
   // A string shows at most limit bytes (invalid UTF-8 after the cut is replaced, not thrown).
   auto leaf = [&](const Json& v) {
+    if (v.is_number_float() && tWritten) {
+      const auto it = tWritten->find(&v);
+      if (it != tWritten->end()) return it->second;
+    }
     if (!v.is_string()) return v.dump();
     const std::string& s = v.get_ref<const std::string&>();
     return Json(s.size() > limit ? s.substr(0, limit) : s)
@@ -184,6 +194,59 @@ class ParsePosition {
   std::vector<Frame> frames_;
 };
 
+/// The floating-point numbers of a parsed text as written, for preview(): a SAX pass over the
+/// text lists their lexemes in the order they appear, and a walk of the parsed value in the
+/// same order (ordered_json keeps it; a key given twice is refused) pairs each with its node.
+/// Installed for preview() while it lives.
+class WrittenNumbers {
+ public:
+  WrittenNumbers(const std::string& text, const Json& root) : previous_(tWritten) {
+    Lexemes lexemes;
+    Json::sax_parse(text, &lexemes);
+    std::size_t next = 0;
+    pair(root, lexemes.floats, next);
+    tWritten = &written_;
+  }
+  ~WrittenNumbers() { tWritten = previous_; }
+  WrittenNumbers(const WrittenNumbers&) = delete;
+  WrittenNumbers& operator=(const WrittenNumbers&) = delete;
+
+ private:
+  struct Lexemes : nlohmann::json_sax<Json> {
+    std::vector<std::string> floats;
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t& s) override {
+      floats.push_back(s);
+      return true;
+    }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override { return true; }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+      return false;
+    }
+  };
+
+  // Depth-first in document order; the depth is bounded by kMaxSceneDepth (checkText).
+  void pair(const Json& v, const std::vector<std::string>& floats, std::size_t& next) {
+    if (v.is_number_float()) {
+      if (next < floats.size()) written_[&v] = floats[next++];
+    } else if (v.is_structured()) {
+      for (const Json& child : v) pair(child, floats, next);
+    }
+  }
+
+  std::unordered_map<const Json*, std::string> written_;
+  const std::unordered_map<const Json*, std::string>* previous_;
+};
+
 /// One pretty-printed JSON text with each array of numbers on one line ([x, y, z], a pin),
 /// for people to read. A single left-to-right pass that skips strings, so a string's bytes
 /// are copied exactly whatever they hold.
@@ -326,7 +389,8 @@ class JsonReader final : public SceneFields {
   }
 
   [[noreturn]] void fail(const char* key, const std::string& expected) const override {
-    failAt(at(key), has(key) ? j_.at(key) : Json(nullptr), expected);
+    if (!has(key)) failAt(at(key), Json(nullptr), expected);
+    failAt(at(key), j_.at(key), expected);  // the node itself: preview() quotes its numbers
   }
 
   void text(const char* key, std::string& out) {
@@ -584,6 +648,7 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
     if (e.id == 406) what += "; expected a number of at most 1.8e308 in magnitude";
     throw SceneError(source + ": " + (e.id == 406 && !field.empty() ? field + ": " : "") + what);
   }
+  const WrittenNumbers written(text, root);
   JsonReader top(root, "", source);
   SceneSpec spec;
   top.text("name", spec.name);
