@@ -152,7 +152,7 @@ void checkDistinct(const a3::app::Options& opts, const FrameOptions& frames) {
     if (folder->empty()) continue;
     for (const Named& file : files) {
       if (file.path.empty()) continue;
-      const std::filesystem::path p(file.path);
+      const std::filesystem::path p(a3::io::finalPath(file.path));  // where it is written
       if (isSeriesFile(p, *kind) &&
           a3::io::sameFile(p.has_parent_path() ? p.parent_path().string() : ".", *folder))
         throw a3::app::BadArgument(std::string(file.option) + " " + quoted(file.path) +

@@ -253,12 +253,21 @@ void removeTemporariesOnSignals(const char* program) {
   std::signal(SIGXFSZ, SIG_IGN);
 }
 
+std::string finalPath(const std::string& path) {
+  bool special = false;
+  return finalTarget(path, special);
+}
+
 bool sameFile(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (std::filesystem::equivalent(a, b, ec) && !ec) return true;
+  // A link to a file not yet written (an output's target) is followed here: the file system
+  // follows no dangling link.
   const auto norm = [](const std::string& s) {
+    bool special = false;
     std::error_code e;
-    return std::filesystem::weakly_canonical(std::filesystem::absolute(s, e), e);
+    return std::filesystem::weakly_canonical(std::filesystem::absolute(finalTarget(s, special), e),
+                                             e);
   };
   return norm(a) == norm(b);
 }

@@ -60,8 +60,12 @@ class OutputFile {
 /// fails as an OutputError. Signals that were ignored when the program started stay ignored.
 void removeTemporariesOnSignals(const char* program);
 
+/// What path finally names: its symbolic links followed (dangling ones too), as an output
+/// writes it.
+std::string finalPath(const std::string& path);
+
 /// Whether a and b name the same file: the same inode when both exist, else the same
-/// normalized absolute path.
+/// normalized absolute path of their final targets (links followed, dangling ones too).
 bool sameFile(const std::string& a, const std::string& b);
 
 }  // namespace a3::io

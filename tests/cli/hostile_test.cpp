@@ -636,6 +636,28 @@ TEST(HostileTarget, AnOutputThroughALinkWritesTheLinksTargetAndKeepsTheLink) {
   EXPECT_TRUE(hiddenFiles(dir + "/data").empty());
 }
 
+TEST(HostileTarget, AnOutputWhoseLinkLeadsToAnInputOrAnotherOutputIsRefused) {
+  const std::string dir = folder("link-clash");
+  writeFile(dir + "/scene.json", kCloth);
+  fs::create_symlink("scene.json", dir + "/to-scene.csv");
+  fs::create_symlink("out.csv", dir + "/to-out.png");  // dangling: out.csv is not written yet
+  fs::create_directories(dir + "/frames");
+  fs::create_symlink("frames/frame_00000.png", dir + "/to-frame.csv");
+  const std::pair<std::string, const char*> cases[] = {
+      {"--scene " + dir + "/scene.json --csv " + dir + "/to-scene.csv", "is the scene file"},
+      {"--csv " + dir + "/out.csv --png " + dir + "/to-out.png", "name the same file"},
+      {"--frames " + dir + "/frames --csv " + dir + "/to-frame.csv", "--frames"}};
+  for (const auto& [args, says] : cases) {
+    const Result r = run("r --steps 2 " + args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_TRUE(contains(r.out, says)) << r.out;
+    EXPECT_EQ(lines(r.out), 1u) << r.out;
+  }
+  EXPECT_EQ(slurp(dir + "/scene.json"), kCloth);
+  EXPECT_FALSE(fs::exists(dir + "/out.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/frames/frame_00000.png"));
+}
+
 TEST(HostileTarget, DevStdoutRedirectedToAFileIsWrittenThroughNeverReplaced) {
   const std::string dir = folder("dev-stdout");
   const Result r = test::runCommand("{ " + kHeadless + " r --steps 2 --csv /dev/stdout > " + dir +
