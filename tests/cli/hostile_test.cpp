@@ -798,9 +798,10 @@ TEST(HostileResources, APictureShortOfAddressSpaceStopsWithTheMessageNeverACrash
                                           std::to_string(mb * 1024) + "; exec " + kHeadless +
                                           " r --steps 1 --size " + size + " " + outputs + "\"");
         EXPECT_TRUE(r.status == 0 || r.status == 2) << mb << " MB, " << size << ": " << r.out;
-        if (r.status == 2)
+        if (r.status == 2) {
           EXPECT_TRUE(contains(r.out, "out of memory") && contains(r.out, "a smaller picture"))
               << r.out;
+        }
       }
   // With room, it draws.
   const Result r = test::runCommand("cd " + folder("address-space") +
