@@ -150,12 +150,7 @@ OutputFile::OutputFile(std::string path, std::string what)
     if (const int fd = descriptorOf(target_); fd >= 0) {
       const int copy = ::fcntl(fd, F_DUPFD_CLOEXEC, 3);
       if (copy < 0) fail(errno);
-      file_ = ::fdopen(copy, "wb");
-      if (!file_) {
-        const int err = errno;
-        ::close(copy);
-        fail(err);
-      }
+      openStream(copy);
       return;
     }
     file_ = std::fopen(path_.c_str(), "wb");
@@ -178,12 +173,7 @@ OutputFile::OutputFile(std::string path, std::string what)
         ::close(fd);
         fail(err);
       }
-      file_ = ::fdopen(fd, "wb");
-      if (!file_) {
-        const int err = errno;
-        ::close(fd);
-        fail(err);
-      }
+      openStream(fd);
       return;
     }
     if (errno != EEXIST || n > 100) {
@@ -220,6 +210,14 @@ void OutputFile::commit() {
   releaseSlot(slot_);
   slot_ = -1;
   temporary_.clear();
+}
+
+void OutputFile::openStream(int fd) {
+  file_ = ::fdopen(fd, "wb");
+  if (file_) return;
+  const int err = errno;
+  ::close(fd);
+  fail(err);
 }
 
 void OutputFile::fail(int error) {
@@ -264,10 +262,8 @@ bool sameFile(const std::string& a, const std::string& b) {
   // A link to a file not yet written (an output's target) is followed here: the file system
   // follows no dangling link.
   const auto norm = [](const std::string& s) {
-    bool special = false;
     std::error_code e;
-    return std::filesystem::weakly_canonical(std::filesystem::absolute(finalTarget(s, special), e),
-                                             e);
+    return std::filesystem::weakly_canonical(std::filesystem::absolute(finalPath(s), e), e);
   };
   return norm(a) == norm(b);
 }

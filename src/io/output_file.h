@@ -44,6 +44,8 @@ class OutputFile {
 
  private:
   [[noreturn]] void fail(int error);
+  /// Writes through fd from here on (fdopen); if that fails, closes fd and fails.
+  void openStream(int fd);
   void discard();
 
   std::string path_, what_;
