@@ -54,6 +54,11 @@ class Effect {
 
   /// Potential energy whose negative gradient is the (conservative part of the) force.
   virtual double potentialEnergy(ConstPoints /*x*/, double /*t*/) const { return 0.0; }
+  /// The most power the force can put into the particles at positions x and time t, whatever
+  /// their velocities, beyond what potentialEnergy accounts for: 0 for a conservative or a
+  /// dissipative force; a force that feeds the system (wind) says how much at most. The energy
+  /// check (system/energy_check.h) takes it as a source.
+  virtual double powerBound(ConstPoints /*x*/, double /*t*/) const { return 0.0; }
 
   /// Adds ∂F/∂x and ∂F/∂v of this effect's force at (x, v, t) to J (see ForceJacobian for its
   /// recording and filling phases). The default adds nothing: implicit steppers then treat the

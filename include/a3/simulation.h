@@ -10,12 +10,19 @@
 
 namespace a3 {
 
+class EnergyCheck;
+
 class Simulation {
  public:
   Simulation(std::unique_ptr<ParticleSystem> system, std::unique_ptr<TimeStepper> stepper,
              double h);
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  ~Simulation();
 
-  /// One step: the stepper's step, then the system's projection, then the divergence check.
+  /// One step: the stepper's step, then the system's projection, then the divergence checks:
+  /// the system's own (a non-finite or huge state, a torn spring) and, for a mechanical
+  /// system, its energy balance (system/energy_check.h).
   /// Returns false (and keeps the last sane state) if the step diverged; see divergence().
   bool step();
   /// Up to n steps; stops early on divergence. Returns the number of steps taken.
@@ -23,6 +30,13 @@ class Simulation {
 
   /// Back to the initial state, step 0, no divergence.
   void reset();
+  /// Starts the energy balance again from the current state: after the user has fed the
+  /// system energy no scene source accounts for (a dragged particle, a moved sphere).
+  void restartEnergyCheck();
+  /// How close the run came to the energy check's bound: the largest (E - E(0) - W) / S, in
+  /// the check's terms (system/energy_check.h; it stops a run beyond 10), 0 for a system that
+  /// is not mechanical.
+  double largestEnergyExcess() const;
 
   ParticleSystem& system() { return *system_; }
   const ParticleSystem& system() const { return *system_; }
@@ -51,6 +65,7 @@ class Simulation {
   std::optional<std::string> divergence_;
   long warningStep_ = 0;  ///< the step warningStats_ are of, 0 for none
   StepStats warningStats_;
+  std::unique_ptr<EnergyCheck> energy_;  ///< for a mechanical system
 };
 
 }  // namespace a3

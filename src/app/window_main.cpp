@@ -276,6 +276,7 @@ class Window {
         return;
     }
     a3::moveSphere(sim_->system(), delta);
+    sim_->restartEnergyCheck();  // the moved sphere may push the cloth: work no scene source did
     glutPostRedisplay();
   }
 
@@ -510,14 +511,17 @@ class Window {
     grabNormal_ = (v.eye - camera_.target).normalized();
     const double k = kGrabOmega * kGrabOmega * mech->masses()[best];
     spring_ = &mech->addEffect(std::make_unique<a3::MouseSpring>(best, grabPoint_, k));
+    sim_->restartEnergyCheck();  // the user's hand: work no scene source did
     return true;
   }
 
   void moveGrab(int x, int y) {
     if (!spring_) return;
     const a3::render::View v = a3::render::makeView(camera_, width_, height_);
-    if (auto target = a3::render::pointOnPlane(v, x + 0.5, y + 0.5, grabPoint_, grabNormal_))
+    if (auto target = a3::render::pointOnPlane(v, x + 0.5, y + 0.5, grabPoint_, grabNormal_)) {
       spring_->setTarget(*target);
+      sim_->restartEnergyCheck();
+    }
   }
 
   void endDrag() {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -66,6 +67,8 @@ TEST_P(HandoutCommand, SwingAndWindOnAndOffForSixtySeconds) {
     ASSERT_TRUE(sim.step()) << *sim.divergence();
   }
   EXPECT_GE(sys.time(), 60.0 - 1e-6);
+  std::printf("%s, %c at h = %g: largest energy excess %.3g S\n", name.c_str(), command.solver, h,
+              sim.largestEnergyExcess());
 }
 
 std::vector<std::string> names() {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,8 @@ bool keeps(const Limit& l, double h, double duration) {
     if (!sim.step()) return false;
     if (k % 16 == 0 && worstStretch(sys) > 1.0) return false;
   }
+  std::printf("%s, %c at h = %g: largest energy excess %.3g S\n", l.scene.c_str(), l.solver, h,
+              sim.largestEnergyExcess());
   return worstStretch(sys) <= 1.0;
 }
 

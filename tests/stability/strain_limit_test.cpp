@@ -155,5 +155,22 @@ TEST(StrainLimitChebyshev, TheLargestAcceptedRhoAddsNoEnergy) {
   }
 }
 
+// Beyond the bound (a program may set any ρ) the run that feeds itself is a divergence, by the
+// energy check, though every coordinate and every spring stays within its bound.
+TEST(StrainLimitChebyshev, AnOvershootThatFeedsTheClothIsADivergence) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "20 s of a cloth: optimized, unsanitized builds";
+#endif
+  ClothParams params;
+  params.strainLimit->chebyshev = 0.999;
+  const double h = 0.01;
+  Simulation sim(std::make_unique<ClothSystem>(params), findStepper('r')->make(), h);
+  const long steps = sim.advance(std::lround(kUntil / h));
+  ASSERT_LT(steps, std::lround(kUntil / h)) << "no divergence in 20 s";
+  EXPECT_NE(sim.divergence()->find("the energy has been beyond"), std::string::npos)
+      << *sim.divergence();
+  std::printf("rho = 0.999: %s\n", sim.divergence()->c_str());
+}
+
 }  // namespace
 }  // namespace a3

@@ -1,6 +1,7 @@
 #include "forces/wind.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -65,6 +66,19 @@ void Wind::addForces(ConstPoints x, ConstPoints v, double t, Points f) const {
     const Eigen::Vector3d F = ((c - ct) * u.dot(N) / (2.0 * len)) * N + (ct * 0.5 * len) * u;
     for (int k = 0; k < 3; ++k) f.col(tri[k]) += F / 3.0;
   }
+}
+
+double Wind::powerBound(ConstPoints x, double t) const {
+  const double w2 = velocity(t).squaredNorm();
+  const double c = params_.coefficient;
+  if (triangles_.empty()) return static_cast<double>(x.cols()) * c * w2 / 4.0;
+  const double largest = std::max(c, params_.friction);
+  double area = 0.0;  // Σ A = Σ |N| / 2
+  for (const Eigen::Vector3i& tri : triangles_) {
+    const Eigen::Vector3d a = x.col(tri[0]);
+    area += 0.5 * (x.col(tri[1]) - a).cross(x.col(tri[2]) - a).norm();
+  }
+  return largest * area * w2 / 4.0;
 }
 
 const EffectType& windEffectType() {

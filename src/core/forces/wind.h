@@ -36,6 +36,10 @@ class Wind final : public Effect {
   std::string_view name() const override { return "wind"; }
   void addForces(ConstPoints x, ConstPoints v, double t, Points f) const override;
 
+  /// With F = C (w - v), C symmetric positive semidefinite (c I per particle, or per triangle
+  /// A (c_n n nᵀ + c_t (I - n nᵀ)) on the mean velocity), the power F·v = (w - v)ᵀ C v is at
+  /// most wᵀ C w / 4 (at v = w / 2) ≤ λ_max(C) |w|² / 4.
+  double powerBound(ConstPoints x, double t) const override;
   /// The air velocity w(t).
   Eigen::Vector3d velocity(double t) const;
   const WindParams& params() const { return params_; }

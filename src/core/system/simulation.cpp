@@ -2,13 +2,29 @@
 
 #include <cstdio>
 
+#include "a3/mechanical_system.h"
 #include "system/divergence.h"
+#include "system/energy_check.h"
 
 namespace a3 {
 
 Simulation::Simulation(std::unique_ptr<ParticleSystem> system, std::unique_ptr<TimeStepper> stepper,
                        double h)
-    : system_(std::move(system)), stepper_(std::move(stepper)), h_(h) {}
+    : system_(std::move(system)), stepper_(std::move(stepper)), h_(h) {
+  restartEnergyCheck();
+}
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+Simulation::~Simulation() = default;
+
+double Simulation::largestEnergyExcess() const { return energy_ ? energy_->largestExcess() : 0.0; }
+
+void Simulation::restartEnergyCheck() {
+  const MechanicalSystem* mech = system_->mechanical();
+  if (!mech) return;
+  if (!energy_) energy_ = std::make_unique<EnergyCheck>();
+  energy_->start(*mech);
+}
 
 bool Simulation::step() {
   if (divergence_) return false;
@@ -25,9 +41,11 @@ bool Simulation::step() {
     warningStep_ = 0;
   }
 
-  // The stepper's own finding names the cause; otherwise the state is checked.
-  if (auto why = stats.diverged ? std::optional<std::string>(stats.message())
-                                : system_->findDivergence(system_->state())) {
+  // The stepper's own finding names the cause; otherwise the state, then the energy.
+  std::optional<std::string> why = stats.diverged ? std::optional<std::string>(stats.message())
+                                                  : system_->findDivergence(system_->state());
+  if (!why && energy_) why = energy_->afterStep(*system_->mechanical());
+  if (why) {
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "diverged at step %ld (t = %.6g s): %s; try a smaller step than h = %g or a "
@@ -57,6 +75,7 @@ void Simulation::reset() {
   steps_ = 0;
   divergence_.reset();
   warningStep_ = 0;
+  restartEnergyCheck();
 }
 
 }  // namespace a3
