@@ -48,4 +48,15 @@ double parseFinite(const std::string& option, const std::string& text,
   return x;
 }
 
+void requirePngName(const std::string& option, const std::string& path) {
+  const std::string name = path.substr(path.find_last_of('/') + 1);
+  const std::size_t dot = name.find_last_of('.');
+  if (dot == std::string::npos || dot == 0) return;  // no extension (".hidden" is a name)
+  std::string ext = name.substr(dot);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".png")
+    throw BadArgument(option + " '" + printable(path, 1024) +
+                      "': the picture is a PNG; expected a file name ending in .png");
+}
+
 }  // namespace a3::app

@@ -22,4 +22,9 @@ long parseWhole(const std::string& option, const std::string& text, long lo, lon
 /// "OPTION 'TEXT' ...; expected EXPECTED". Ranges are for the caller to check.
 double parseFinite(const std::string& option, const std::string& text, const std::string& expected);
 
+/// Refuses (BadArgument) a picture's path whose name has an extension other than ".png" (any
+/// case): a3 writes PNG only, and a file called out.jpg holding a PNG misleads whoever opens
+/// it. A name without one (/dev/stdout, a FIFO) is taken.
+void requirePngName(const std::string& option, const std::string& path);
+
 }  // namespace a3::app

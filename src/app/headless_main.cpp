@@ -152,6 +152,9 @@ void checkDistinct(const a3::app::Options& opts, const FrameOptions& frames) {
     if (folder->empty()) continue;
     for (const Named& file : files) {
       if (file.path.empty()) continue;
+      if (a3::io::sameFile(file.path, *folder))
+        throw a3::app::BadArgument(std::string(file.option) + " " + quoted(file.path) + " is the " +
+                                   kind->option + " folder; expected a file outside it");
       const std::filesystem::path p(a3::io::finalPath(file.path));  // where it is written
       if (isSeriesFile(p, *kind) &&
           a3::io::sameFile(p.has_parent_path() ? p.parent_path().string() : ".", *folder))
@@ -241,6 +244,11 @@ void checkFrameOptions(FrameOptions& frames) {
   if (!frames.series() && (frames.fpsGiven || frames.overwrite))
     throw a3::app::BadArgument(std::string(frames.fpsGiven ? "--fps" : "--overwrite") +
                                " needs --frames DIR or --obj DIR");
+  if (frames.hud && frames.png.empty() && frames.frames.empty())
+    throw a3::app::BadArgument(
+        "--hud draws the status and the energy plot into pictures; expected --png FILE or "
+        "--frames DIR as well");
+
   if (frames.fpsGiven) {
     const std::string expected = "a number of frames per simulated second from above 0 to 1000";
     frames.fps = a3::app::parseFinite("--fps", frames.fpsArg, expected);
@@ -278,6 +286,7 @@ class Outputs {
       : opts_(opts), frames_(frames) {
     // Every output is checked before the run: an error is found at once, not after it.
     checkDistinct(opts, frames);
+    if (!frames.png.empty()) a3::app::requirePngName("--png", frames.png);
     if (!opts.csv.empty()) csv_ = std::make_unique<a3::app::CsvWriter>(opts.csv);
     if (!frames.png.empty()) a3::io::OutputFile probe(frames.png, "PNG file");
     if (frames.series()) checkSeriesLength(opts, frames);
@@ -418,7 +427,7 @@ int main(int argc, char** argv) {
   FrameOptions frames;
   if (auto status = parseCommandLine(argc, argv, opts, view, frames)) return *status;
   if (opts.printScene) {
-    std::fputs(sceneToJson(opts.spec).c_str(), stdout);
+    a3::app::writeOut(sceneToJson(opts.spec));
     return app::finishOutput(kProg, 0);
   }
 

@@ -10,11 +10,13 @@
 #include <new>
 #include <stdexcept>
 
+#include "a3/a3.h"
 #include "a3/mechanical_system.h"
 #include "a3/parallel.h"
 #include "a3/stepper_registry.h"
 #include "arguments.h"
 #include "constraints/rigid_constraints.h"
+#include "scene/did_you_mean.h"
 #include "scene/printable.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_json.h"
@@ -196,8 +198,10 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg, std:
                   " (default step " + CLI::detail::to_string(s.defaultStep) + ")";
   }
   app.add_option("solver", solverArg, solverHelp)->required();
-  app.add_option("stepsize", stepArg,
-                 "positive step size in seconds (default: the solver's own, listed above)");
+  app.add_option(
+      "stepsize", stepArg,
+      "positive step size in seconds (default: the scene's own step when the solver is the "
+      "scene's own, else the solver's, listed above)");
   auto* system = app.add_option("--system", opts.system, "scene to simulate: " + sceneNames())
                      ->capture_default_str();
   auto* scene = app.add_option("--scene", opts.sceneFile,
@@ -275,7 +279,8 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
     } else {
       const SceneInfo* scene = findScene(opts.system);
       if (!scene)
-        throw BadArgument("unknown system '" + printable(opts.system, 40) + "'; expected one of " +
+        throw BadArgument("unknown system '" + printable(opts.system, 40) + "'" +
+                          didYouMean(opts.system, builtInScenes()) + "; expected one of " +
                           sceneNames());
       opts.spec = scene->spec(opts.scene);
     }
@@ -302,7 +307,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
       if (!opts.printScene) opts.steps = stepCount(app, opts);
     }
   } catch (const CLI::CallForHelp&) {
-    std::printf("%s", app.help().c_str());
+    writeOut(app.help());
     return finishOutput(prog, 0);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "%s: error: %s\n", prog.c_str(), oneLine(e, app).c_str());
@@ -350,10 +355,21 @@ std::string errorMessage() {
   }
 }
 
+namespace {
+int firstWriteError = 0;  ///< errno of the first failed writeOut, for finishOutput
+}  // namespace
+
+void writeOut(const std::string& text) {
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() && firstWriteError == 0)
+    firstWriteError = errno;
+}
+
 int finishOutput(const std::string& prog, int status) {
   errno = 0;
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    const int err = errno;
+    // A write that failed while the text filled the buffer set the error; the flush may not.
+    const int err = errno ? errno : firstWriteError;
     std::fprintf(stderr, "%s: error: cannot write to standard output: %s\n", prog.c_str(),
                  err ? std::strerror(err) : "write error");
     return status != 0 ? status : 2;

@@ -63,6 +63,9 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
 /// Without a step size: the scene's own when it was made for this solver, else the solver's.
 double defaultStep(const SceneSpec& spec, const StepperInfo& stepper);
 
+/// Writes text to stdout, keeping the reason of a failed write for finishOutput (a long text
+/// reaches the device while it is written, and the flush at the end may find no reason).
+void writeOut(const std::string& text);
 /// Flushes stdout; on a write error (a full disk, a closed pipe) says so on stderr and returns
 /// 2, else status.
 int finishOutput(const std::string& prog, int status);

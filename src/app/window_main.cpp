@@ -86,6 +86,22 @@ const std::vector<std::string> kHelp = {
     "springs: white structural, green shear, blue flex (wide, beneath); orange: --show-springs",
 };
 
+/// The help overlay's text for --help: its two columns aligned with spaces.
+std::string keysFooter() {
+  std::size_t width = 0;
+  for (const std::string& line : kHelp)
+    if (line.find('\t') != std::string::npos) width = std::max(width, line.find('\t'));
+  std::string out = "In the window (h shows this there too):\n";
+  for (const std::string& line : kHelp) {
+    const std::size_t tab = line.find('\t');
+    out += tab == std::string::npos
+               ? line
+               : line.substr(0, tab) + std::string(width + 2 - tab, ' ') + line.substr(tab + 1);
+    out += '\n';
+  }
+  return out;
+}
+
 /// A key from --keys: one character, or space / esc / dot by name.
 bool parseKeyToken(const std::string& token, unsigned char& key) {
   if (token == "space")
@@ -610,6 +626,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, a3::app::Options& opt
                  "space, esc and dot by name)");
   cli.add_option("--quit-after", script.quitAfterArg, "quit after this many frames (>= 1)");
   cli.add_option("--screenshot", script.screenshot, "save the last frame as a PNG when quitting");
+  cli.footer(keysFooter());
   if (auto status = a3::app::parse(cli, argc, argv, opts, solverArg, stepArg)) return status;
   script.quitAfterGiven = cli.count("--quit-after") > 0;
   return std::nullopt;
@@ -647,6 +664,7 @@ void checkBeforeOpening(const a3::app::Options& opts, a3::app::ViewOptions& view
       throw a3::app::BadArgument("--screenshot '" + a3::printable(script.screenshot, 1024) +
                                  "' is the scene file (--scene); expected another file: an "
                                  "output never overwrites an input");
+    a3::app::requirePngName("--screenshot", script.screenshot);
     a3::io::OutputFile check(script.screenshot, "screenshot");
   }
 }

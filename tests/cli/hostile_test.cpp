@@ -281,6 +281,7 @@ TEST(HostileOutput, DevFullIsAnErrorForEveryOutput) {
 
 TEST(HostileOutput, StdoutOnAFullDiskIsAnError) {
   for (const char* args :
+       // --help is longer than stdout's buffer: its write fails before the final flush.
        {"r --print-scene", "r --steps 1", "--help", "r --steps 1 --system simple"}) {
     // In braces: only stdout goes to the full device, the message comes back.
     const Result r = test::runCommand("{ " + kHeadless + " " + args + " > /dev/full; }");
@@ -323,7 +324,13 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"DevZero", "r --scene /dev/zero --steps 1", "'/dev/zero' is not a regular file"},
         Case{"DevStdin", "r --scene /dev/stdin --steps 1 < /dev/zero", "is not a regular file"},
         Case{"Directory", "r --scene / --steps 1", "scene file '/' is a directory"},
-        Case{"WindowOnlyOptionOnHeadless", "r --keys t", "--keys"}),
+        Case{"WindowOnlyOptionOnHeadless", "r --keys t", "--keys"},
+        Case{"MisspeltSystem", "r --steps 1 --system clth",
+             "unknown system 'clth' (did you mean 'cloth'?); expected one of"},
+        Case{"MisspeltSystemTwoLetters", "r --steps 1 --system drpae-bw",
+             "(did you mean 'drape-bw'?)"},
+        Case{"FarFromEverySystem", "r --steps 1 --system zzzzzz",
+             "unknown system 'zzzzzz'; expected one of"}),
     caseName);
 
 TEST(HostileInput, AFifoIsRefusedWithoutWaitingForAWriter) {
@@ -566,7 +573,14 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"SolverCannotStepRigidConstraints", "i --system rope --steps 1",
              "solver i (ImplicitEuler) cannot step rigid constraints"},
         Case{"ControlCharactersInTheSolver", "\"$(printf 'r\\001')\" --steps 1",
-             "unknown solver 'r\\x01'"}),
+             "unknown solver 'r\\x01'"},
+        // Outputs that would do other than asked, found before the run.
+        Case{"HudWithoutAPicture", "r --steps 1 --hud",
+             "--hud draws the status and the energy plot into pictures; expected --png FILE"},
+        Case{"PngNamedAsAnotherFormat", "r --steps 1 --png out.jpg",
+             "--png 'out.jpg': the picture is a PNG; expected a file name ending in .png"},
+        Case{"PngIsTheFramesFolder", "r --steps 1 --png same.png --frames same.png",
+             "--png 'same.png' is the --frames folder; expected a file outside it"}),
     caseName);
 
 TEST(HostileMessages, ControlCharactersInANameStayInsideTheOneLineSummary) {

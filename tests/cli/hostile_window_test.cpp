@@ -96,6 +96,10 @@ TEST(HostileWindow, AScreenshotThatCannotBeWrittenIsAnError) {
   r = window("r --quit-after 3 --screenshot /nonexistent-dir/s.png");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_TRUE(contains(r.out, "No such file or directory")) << r.out;
+  // A name that says another format, before the window opens.
+  r = window("r --quit-after 3 --screenshot shot.jpg");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(contains(r.out, "--screenshot 'shot.jpg': the picture is a PNG")) << r.out;
 }
 
 TEST(HostileWindow, AScriptedRunWhoseScreenshotKeyFailedExitsTwo) {

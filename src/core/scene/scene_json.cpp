@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "a3/stepper_registry.h"
+#include "scene/did_you_mean.h"
 #include "scene/printable.h"
 
 namespace a3 {
@@ -408,10 +409,17 @@ class JsonReader final : public SceneFields {
       for (const std::string& k : asked_) known = known || item.key() == k;
       if (known) continue;
       std::string list;
-      for (const char* k : also) list += std::string(list.empty() ? "" : ", ") + k;
-      for (const std::string& k : asked_) list += (list.empty() ? "" : ", ") + k;
-      throw SceneError(source_ + ": " + at(printable(item.key(), 40)) +
-                       ": unknown field; expected one of " + list);
+      std::vector<std::string_view> names;
+      for (const char* k : also) {
+        list += std::string(list.empty() ? "" : ", ") + k;
+        names.emplace_back(k);
+      }
+      for (const std::string& k : asked_) {
+        list += (list.empty() ? "" : ", ") + k;
+        names.emplace_back(k);
+      }
+      throw SceneError(source_ + ": " + at(printable(item.key(), 40)) + ": unknown field" +
+                       didYouMean(item.key(), names) + "; expected one of " + list);
     }
   }
 
@@ -666,7 +674,11 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
   std::string typeName;
   sys.text("type", typeName);
   const SystemType* type = findSystemType(typeName);
-  if (!type) sys.failAt("system.type", root.at("system").at("type"), types);
+  if (!type) {
+    std::vector<std::string_view> names;
+    for (const SystemType* t : systemTypes()) names.push_back(t->name);
+    sys.failAt("system.type", root.at("system").at("type"), types + didYouMean(typeName, names));
+  }
   spec.system = SystemParams(*type, type->defaults());
   type->fields(sys, spec.system.value());
   sys.allowOnlyAsked();

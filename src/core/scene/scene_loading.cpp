@@ -3,6 +3,8 @@
 #include <stdexcept>
 
 #include "a3/a3.h"
+#include "scene/did_you_mean.h"
+#include "scene/printable.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_json.h"
 
@@ -30,7 +32,8 @@ std::vector<std::string_view> builtInScenes() {
 Simulation builtInScene(std::string_view name) {
   const SceneInfo* scene = findScene(name);
   if (!scene)
-    throw std::invalid_argument("no built-in scene '" + std::string(name) + "'; expected one of " +
+    throw std::invalid_argument("no built-in scene '" + printable(name, 40) + "'" +
+                                didYouMean(name, builtInScenes()) + "; expected one of " +
                                 sceneNames());
   return simulate(scene->spec(SceneOptions{}));
 }
