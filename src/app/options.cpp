@@ -69,6 +69,27 @@ void applySize(const std::string& text, Options& opts) {
                     "15) nor an image size WxH (e.g. 800x600)");
 }
 
+/// --swing START[:STOP] as the pair of times (STOP infinite when not given).
+std::pair<double, double> parseSwing(const std::string& text) {
+  const std::string expected =
+      "START[:STOP], times in seconds from 0 with STOP at or after START, such as 2 or 2:10";
+  const std::size_t colon = text.find(':');
+  const double start = parseFinite("--swing", text.substr(0, colon), expected);
+  const double stop = colon == std::string::npos
+                          ? SwingParams::kNever
+                          : parseFinite("--swing", text.substr(colon + 1), expected);
+  if (!(start >= 0.0 && start <= 1e15 && stop >= start))
+    throw BadArgument("--swing '" + printable(text, 40) + "': expected " + expected);
+  return {start, stop};
+}
+
+/// The swing --swing asks for, on opts.spec.
+void applySwing(Options& opts) {
+  if (!opts.swing) return;
+  opts.spec.swing.start = opts.swing->first;
+  opts.spec.swing.stop = opts.swing->second;
+}
+
 std::string shortNumber(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", x);
@@ -186,6 +207,7 @@ void selectScene(Options& opts, const SceneInfo& scene) {
   opts.system = std::string(scene.name);
   opts.sceneFile.clear();
   opts.spec = scene.spec(opts.scene);
+  applySwing(opts);
   if (!opts.stepGiven) opts.h = defaultStep(opts.spec, *findStepper(opts.solver));
 }
 
@@ -223,6 +245,10 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg, std:
                  "implicit Euler's preconditioner: " + preconditionerNames() +
                      " (default: the scene's own; multigrid on the triangle scenes from "
                      "--size 48 on, else block-jacobi)");
+  app.add_option("--swing", opts.swingArg,
+                 "START[:STOP]: the pins swing by themselves from START seconds, and stop at "
+                 "the end of the period STOP falls in (default: only the s key swings them, or "
+                 "a scene file's \"swing\")");
   app.add_option("--threads", opts.threadsArg,
                  "threads the physics may use (1.." + std::to_string(kMaxThreads) +
                      "; default 1, or the A3_THREADS environment variable); any count gives the "
@@ -283,6 +309,13 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
                           didYouMean(opts.system, builtInScenes()) + "; expected one of " +
                           sceneNames());
       opts.spec = scene->spec(opts.scene);
+    }
+    if (app.count("--swing")) {
+      if (!opts.spec.system.type().mechanical)
+        throw BadArgument("--swing: the " + std::string(opts.spec.system.typeName()) +
+                          " system has no pins to swing");
+      opts.swing = parseSwing(opts.swingArg);
+      applySwing(opts);
     }
     opts.stepGiven = app.count("stepsize") > 0;
     opts.h = opts.stepGiven ? parseStepSize(stepArg) : defaultStep(opts.spec, *stepper);

@@ -44,8 +44,11 @@ struct Options {
   double tol = 1e-6;  ///< --tol: relative and absolute tolerance of adaptive solvers (a)
   /// --preconditioner: implicit Euler's, for every scene; else each scene's own.
   std::optional<Preconditioner> preconditioner;
+  /// --swing START[:STOP]: when the pins swing by themselves, for every scene (the times of
+  /// SwingParams); else each scene's own.
+  std::optional<std::pair<double, double>> swing;
   /// The raw text of the numeric options, converted and checked by parse.
-  std::string stepsArg, untilArg, everyArg, tolArg, preconditionerArg, threadsArg;
+  std::string stepsArg, untilArg, everyArg, tolArg, preconditionerArg, threadsArg, swingArg;
 };
 
 /// Adds the shared positionals and options to app, writing into opts.

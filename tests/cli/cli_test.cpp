@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -106,6 +107,32 @@ TEST(Cli, CsvHasHeaderOneRowPerParticlePerRecordedStepAndFullPrecision) {
   EXPECT_EQ(rows, 3 * 16);  // 16 particles, pinned ones included
   // %.17g: 1e-3 * 5 prints with 17 significant digits where it needs them.
   EXPECT_NE(slurp(path).find("0.0050000000000000001"), std::string::npos);
+}
+
+// --swing 1:3: the pins rest until 1 s, reach d = A = 0.6 along z half a period in (2 s), and
+// rest again from 3 s (the period the stop falls in ends there): measurable without a window.
+TEST(Cli, SwingFromTheCommandLineMovesThePinsOnSchedule) {
+  const std::string path = tmp("swing.csv");
+  const Result r = run("r 0.01 --size 4 --swing 1:3 --until 4 --every 50 --csv " + path);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream in(slurp(path));
+  std::string line;
+  std::getline(in, line);
+  std::map<long, double> z;  // particle 0 (a pinned corner) at every recorded step
+  while (std::getline(in, line)) {
+    long step = -1;
+    double t = 0, x = 0, y = 0, zk = 0;
+    int particle = -1;
+    ASSERT_EQ(
+        std::sscanf(line.c_str(), "%ld,%lf,%d,%lf,%lf,%lf", &step, &t, &particle, &x, &y, &zk), 6)
+        << line;
+    if (particle == 0) z[step] = zk;
+  }
+  EXPECT_EQ(z.at(50), 0.0);            // 0.5 s
+  EXPECT_NEAR(z.at(150), 0.3, 1e-12);  // 1.5 s: A (1 - cos(pi / 2)) / 2
+  EXPECT_NEAR(z.at(200), 0.6, 1e-12);  // 2 s
+  EXPECT_NEAR(z.at(300), 0.0, 1e-12);  // 3 s
+  EXPECT_EQ(z.at(350), 0.0);           // 3.5 s
 }
 
 TEST(Cli, SimpleSystemCsvHasPositionsOnly) {

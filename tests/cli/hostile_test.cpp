@@ -574,6 +574,12 @@ INSTANTIATE_TEST_SUITE_P(
              "solver i (ImplicitEuler) cannot step rigid constraints"},
         Case{"ControlCharactersInTheSolver", "\"$(printf 'r\\001')\" --steps 1",
              "unknown solver 'r\\x01'"},
+        Case{"SwingNotATime", "r --steps 1 --swing soon", "--swing 'soon' is not a number"},
+        Case{"SwingStopBeforeStart", "r --steps 1 --swing 3:1",
+             "--swing '3:1': expected START[:STOP]"},
+        Case{"SwingNegative", "r --steps 1 --swing -1", "--swing '-1': expected START[:STOP]"},
+        Case{"SwingOnTheSimpleSystem", "r --steps 1 --system simple --swing 1",
+             "--swing: the simple system has no pins to swing"},
         // Outputs that would do other than asked, found before the run.
         Case{"HudWithoutAPicture", "r --steps 1 --hud",
              "--hud draws the status and the energy plot into pictures; expected --png FILE"},

@@ -24,6 +24,7 @@ Scene buildScene(const SceneSpec& spec) {
     return scene;
   }
   if (!spec.name.empty()) mech->rename(spec.name);
+  mech->swing() = Swing(spec.swing);
   for (const EffectSpec& effect : spec.effects) effect.type->apply(*mech, effect.params);
   // A constraint refuses what it cannot hold (a rod of length 0); the message says which.
   for (std::size_t k = 0; k < spec.constraints.size(); ++k) {

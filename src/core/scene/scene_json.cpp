@@ -626,6 +626,26 @@ bool writesDrift(const SceneSpec& spec) {
   return changed || spec.hasRigidConstraints();
 }
 
+/// The pins' swing, read or written; a start or stop of "never" is left out.
+void swingFields(SceneFields& f, SwingParams& p) {
+  f.direction("axis", p.axis, "a non-zero axis");
+  f.length("amplitude", p.amplitude);
+  f.length("period", p.period);
+  if (f.reading() || p.start != SwingParams::kNever) f.number("start", p.start, 0.0, 1e15);
+  if (f.reading() || p.stop != SwingParams::kNever) f.number("stop", p.stop, 0.0, 1e15);
+  if (f.reading() && f.has("stop") && !f.has("start"))
+    f.fail("stop", "a stop after a \"start\" (without one only the s key swings the pins)");
+  if (f.reading() && p.stop < p.start) f.fail("stop", "a time at or after \"start\"");
+}
+
+/// Whether a printed scene gives its swing: when it differs from the `s` key's.
+bool writesSwing(const SceneSpec& spec) {
+  const SwingParams& s = spec.swing;
+  const SwingParams standard;
+  return s.axis != standard.axis || s.amplitude != standard.amplitude ||
+         s.period != standard.period || s.start != standard.start || s.stop != standard.stop;
+}
+
 /// The camera, read or written.
 void cameraFields(SceneFields& f, CameraSpec& c) {
   f.point("target", c.target);
@@ -662,7 +682,7 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
   top.text("name", spec.name);
   top.text("description", spec.description);
   for (const char* key :
-       {"system", "effects", "constraints", "drift", "camera", "solver", "preconditioner"})
+       {"system", "effects", "constraints", "drift", "swing", "camera", "solver", "preconditioner"})
     top.ask(key);
 
   const std::string types = "a system type: " + systemTypeNames();
@@ -690,6 +710,14 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
     JsonReader drift(root.at("drift"), "drift", source);
     driftFields(drift, spec.drift);
     drift.allowOnlyAsked();
+  }
+  if (top.has("swing")) {
+    if (!type->mechanical)
+      top.failAt("swing", root.at("swing"),
+                 "no swing: the " + std::string(type->name) + " system has no pins");
+    JsonReader swing(root.at("swing"), "swing", source);
+    swingFields(swing, spec.swing);
+    swing.allowOnlyAsked();
   }
   if (top.has("camera")) {
     JsonReader camera(root.at("camera"), "camera", source);
@@ -770,6 +798,13 @@ std::string sceneToJson(const SceneSpec& spec) {
     DriftControl copy = spec.drift;
     driftFields(d, copy);
     root["drift"] = drift;
+  }
+  if (writesSwing(spec)) {
+    Json swing = Json::object();
+    JsonWriter w(swing);
+    SwingParams copy = spec.swing;
+    swingFields(w, copy);
+    root["swing"] = swing;
   }
   Json camera = Json::object();
   JsonWriter cam(camera);

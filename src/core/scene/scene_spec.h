@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "a3/preconditioner.h"
+#include "a3/swing.h"
 #include "a3/system_type.h"
 #include "constraints/constraint_type.h"
 #include "constraints/drift_control.h"
@@ -32,6 +33,9 @@ struct SceneSpec {
   /// Applied to every rigid constraint of the built system, its own and the listed ones
   /// (nothing happens in a system without any).
   DriftControl drift{0.0, 0.0, true};
+  /// The pins' swing: its motion (the `s` key's) and, when a run should swing by itself, its
+  /// start and stop (a3/swing.h).
+  SwingParams swing;
   CameraSpec camera;
   char solver = 'r';
   double stepSize = 0.01;

@@ -49,8 +49,8 @@ class EnergyCheck {
   double since_ = 0.0;  ///< the time of the last check
   bool above_ = false;  ///< the excess is beyond kSlack, since aboveSince_
   double aboveSince_ = 0.0;
-  int steps_ = 0;       ///< steps since it
-  bool free_ = false;   ///< some particle is free (else nothing can gain energy but the pins)
+  int steps_ = 0;      ///< steps since it
+  bool free_ = false;  ///< some particle is free (else nothing can gain energy but the pins)
   Eigen::Matrix3Xd scratch_;
 };
 

@@ -36,9 +36,7 @@ std::uint64_t MechanicalSystem::Id::next() {
 }
 
 MechanicalSystem::MechanicalSystem(std::string name)
-    : name_(std::move(name)),
-      rigid_(std::make_unique<RigidConstraints>()),
-      swing_(Eigen::Vector3d::UnitZ(), 0.6, 2.0) {}
+    : name_(std::move(name)), rigid_(std::make_unique<RigidConstraints>()), swing_(SwingParams{}) {}
 MechanicalSystem::MechanicalSystem(MechanicalSystem&&) noexcept = default;
 MechanicalSystem& MechanicalSystem::operator=(MechanicalSystem&&) noexcept = default;
 MechanicalSystem::~MechanicalSystem() = default;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "linalg/unit_vector.h"
+
 namespace a3 {
 
 namespace {
@@ -12,7 +14,13 @@ constexpr double kForever = std::numeric_limits<double>::infinity();
 }  // namespace
 
 Swing::Swing(const Eigen::Vector3d& axis, double amplitude, double period)
-    : axis_(axis.normalized()), amplitude_(amplitude), period_(period), t0_(0), t1_(0) {}
+    : axis_(unitVector(axis)), amplitude_(amplitude), period_(period), t0_(0), t1_(0) {}
+
+Swing::Swing(const SwingParams& p) : Swing(p.axis, p.amplitude, p.period) {
+  scheduledStart_ = p.start;
+  scheduledStop_ = p.stop;
+  clear();
+}
 
 void Swing::start(double t) {
   if (activeAt(t)) {
@@ -42,6 +50,9 @@ bool Swing::activeAt(double t) const { return started_ && t >= t0_ && t < t1_; }
 void Swing::clear() {
   started_ = false;
   t0_ = t1_ = 0.0;
+  if (scheduledStart_ == SwingParams::kNever) return;
+  start(scheduledStart_);
+  if (scheduledStop_ != SwingParams::kNever) requestStop(scheduledStop_);
 }
 
 PinOffset Swing::at(double t) const {

@@ -69,6 +69,24 @@ TEST(SceneJson, PreconditionerRoundTripsAndIsBlockJacobiWhenAbsent) {
   EXPECT_EQ(findScene("cloth")->spec(large).preconditioner, Preconditioner::kBlockJacobi);
 }
 
+// A swing with a schedule: written only when it is not the s key's, read back as written.
+TEST(SceneJson, SwingRoundTripsAndIsTheKeysWhenAbsent) {
+  const SceneSpec bare = parseScene(R"({"system": {"type": "cloth"}})", "bare");
+  EXPECT_EQ(bare.swing.start, SwingParams::kNever);
+  EXPECT_EQ(sceneToJson(bare).find("swing"), std::string::npos);
+  const SceneSpec swung = parseScene(
+      R"({"system": {"type": "cloth"}, "swing": {"axis": [1, 0, 0], "period": 4, "start": 2,
+          "stop": 10}})",
+      "swung");
+  EXPECT_EQ(swung.swing.axis, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(swung.swing.amplitude, 0.6);
+  EXPECT_EQ(swung.swing.period, 4.0);
+  EXPECT_EQ(swung.swing.start, 2.0);
+  EXPECT_EQ(swung.swing.stop, 10.0);
+  const std::string json = sceneToJson(swung);
+  EXPECT_EQ(sceneToJson(parseScene(json, "printed")), json);
+}
+
 TEST_P(EveryScene, ShippedFileIsTheBuiltInScene) {
   const std::string path = std::string(A3_SOURCE_DIR) + "/scenes/" + GetParam() + ".json";
   const SceneSpec file = loadSceneFile(path);
@@ -141,6 +159,16 @@ INSTANTIATE_TEST_SUITE_P(
                  "system.widht: unknown field (did you mean 'width'?); expected one of"},
         BadScene{"MisspeltSystemType", R"({"system": {"type": "Clth"}})",
                  "rod-chain (did you mean 'cloth'?)"},
+        BadScene{"SwingStopsBeforeItStarts",
+                 R"({"system": {"type": "cloth"}, "swing": {"start": 3, "stop": 1}})",
+                 "swing.stop: found 1, expected a time at or after \"start\""},
+        BadScene{"SwingStopWithoutStart", R"({"system": {"type": "cloth"}, "swing": {"stop": 1}})",
+                 "swing.stop: found 1, expected a stop after a \"start\""},
+        BadScene{"SwingWithoutAnAxis",
+                 R"({"system": {"type": "cloth"}, "swing": {"axis": [0, 0, 0]}})",
+                 "swing.axis: found [0,0,0], expected a non-zero axis"},
+        BadScene{"SwingOnTheSimpleSystem", R"({"system": {"type": "simple"}, "swing": {}})",
+                 "swing: found {}, expected no swing: the simple system has no pins"},
         BadScene{"UnknownSystemType", R"({"system": {"type": "rope"}})",
                  "system.type: found \"rope\", expected a system type"},
         BadScene{"WrongType", R"({"system": {"type": "cloth", "n": "big"}})",

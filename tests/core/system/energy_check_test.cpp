@@ -2,6 +2,8 @@
 // stopped when theory says its energy passes the bound; the pins' work is counted, so a
 // resonance driven by the swing, far beyond the bound, runs on.
 
+#include "system/energy_check.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
 #include "oscillator.h"
-#include "system/energy_check.h"
 
 namespace a3 {
 namespace {

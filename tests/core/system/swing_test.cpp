@@ -8,6 +8,8 @@
 
 #include "a3/simulation.h"
 #include "a3/stepper_registry.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_registry.h"
 #include "systems/cloth_system.h"
 
 namespace a3 {
@@ -51,6 +53,49 @@ TEST(Swing, PinsFollowTheSwingExactly) {
     EXPECT_LT((velocities(c.state()).col(i) - c.pinMotion(t).v).norm(), 1e-15);
   }
   EXPECT_GT(c.pinMotion(t).d.norm(), 0.0);
+}
+
+TEST(Swing, AScheduleStartsAndStopsByItselfAndResetReturnsToIt) {
+  SwingParams p;
+  p.start = 1.0;
+  p.stop = 3.5;  // in the second period: the motion ends at 1 + 2 T = 5
+  Swing s(p);
+  EXPECT_FALSE(s.activeAt(0.99));
+  EXPECT_TRUE(s.activeAt(1.0));
+  EXPECT_NEAR(s.at(2.0).d.z(), p.amplitude, 1e-15);  // half a period in: d = A
+  EXPECT_TRUE(s.activeAt(4.99));
+  EXPECT_FALSE(s.activeAt(5.0));
+  s.toggle(0.0);  // the user's key, before the schedule's start: swings from 0, never stops
+  EXPECT_TRUE(s.activeAt(10.0));
+  s.clear();  // reset: the schedule again
+  EXPECT_FALSE(s.activeAt(0.5));
+  EXPECT_TRUE(s.activeAt(1.0));
+  EXPECT_FALSE(s.activeAt(5.0));
+}
+
+TEST(Swing, AnAxisOfAnyScaleIsAUnitAxis) {
+  for (const double scale : {1e-300, 1.0, 1e300}) {
+    SwingParams p;
+    p.axis = Eigen::Vector3d(0, 3, 4) * scale;
+    p.start = 0.0;
+    const PinOffset o = Swing(p).at(1.0);  // d = A along the axis
+    EXPECT_NEAR(o.d.y(), 0.6 * p.amplitude, 1e-15) << scale;
+    EXPECT_NEAR(o.d.z(), 0.8 * p.amplitude, 1e-15) << scale;
+  }
+}
+
+TEST(Swing, AScenesScheduleMovesItsPinsWithoutAKey) {
+  SceneSpec spec = findScene("cloth")->spec(SceneOptions{});
+  spec.swing.start = 0.5;
+  spec.swing.stop = 0.5;  // one period: 0.5 to 2.5
+  Scene scene = buildScene(spec);
+  auto& cloth = dynamic_cast<MechanicalSystem&>(*scene.system);
+  Simulation sim(std::move(scene.system), findStepper('r')->make(), 0.01);
+  ASSERT_EQ(sim.advance(150), 150);  // t = 1.5: half a period in
+  const int pin = cloth.pins()[0].particle;
+  EXPECT_NEAR(positions(cloth.state())(2, pin) - cloth.pins()[0].anchor.z(), 0.6, 1e-12);
+  ASSERT_EQ(sim.advance(150), 150);  // t = 3: at rest again
+  EXPECT_EQ(positions(cloth.state()).col(pin), cloth.pins()[0].anchor);
 }
 
 }  // namespace
