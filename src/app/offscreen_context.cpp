@@ -34,6 +34,7 @@ void checkAddressSpace(int width, int height) {
 struct OffscreenContext::Impl {
   OSMesaContext context = nullptr;
   std::vector<GLubyte> buffer;
+  std::vector<GLubyte> upload;  ///< setImage's rows, bottom up
 };
 
 OffscreenContext::OffscreenContext(int width, int height)
@@ -74,8 +75,37 @@ render::Image OffscreenContext::image() const {
 void OffscreenContext::setImage(const render::Image& img) {
   if (img.width != width_ || img.height != height_ || img.rgba.size() != impl_->buffer.size())
     throw std::runtime_error("offscreen image of the wrong size");
-  glFinish();
-  std::copy(img.rgba.begin(), img.rgba.end(), impl_->buffer.begin());
+  // Through GL, not into the buffer: Mesa draws into a colour buffer of its own and copies it
+  // to ours when it finishes, so a picture written there would be lost under what is drawn
+  // next (the HUD). glDrawPixels fills rows from the bottom up; the image's run from the top.
+  std::vector<GLubyte>& rows = impl_->upload;
+  rows.resize(img.rgba.size());
+  const std::size_t stride = std::size_t(width_) * 4;
+  for (int y = 0; y < height_; ++y)
+    std::copy_n(img.rgba.begin() + std::ptrdiff_t(stride * y), stride,
+                rows.begin() + std::ptrdiff_t(stride * (height_ - 1 - y)));
+  glPushAttrib(GL_ENABLE_BIT | GL_PIXEL_MODE_BIT | GL_COLOR_BUFFER_BIT);
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  for (GLenum cap : {GL_DEPTH_TEST, GL_STENCIL_TEST, GL_BLEND, GL_LIGHTING, GL_TEXTURE_2D, GL_FOG,
+                     GL_ALPHA_TEST})
+    glDisable(cap);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelZoom(1.0f, 1.0f);
+  // The raster position at the lower left corner: (-1, -1) under identity matrices.
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  glRasterPos2f(-1.0f, -1.0f);
+  glDrawPixels(width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPopClientAttrib();
+  glPopAttrib();
 }
 
 }  // namespace a3::app

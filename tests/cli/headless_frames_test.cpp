@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -62,6 +63,31 @@ TEST(HeadlessPng, SmoothAndWireframeDiffer) {
   ASSERT_EQ(runCommand(headless("r --steps 200 --size 200x150 --smooth --png " + a)).status, 0);
   ASSERT_EQ(runCommand(headless("r --steps 200 --size 200x150 --wireframe --png " + b)).status, 0);
   EXPECT_NE(render::readPng(a).rgba, render::readPng(b).rgba);
+}
+
+// The HUD is drawn over the anti-aliased picture, not over one pass of it: below the HUD's
+// boxes (the status and the plot, in the top 100 rows at 800 x 600) the picture with --hud is
+// the one without, pixel for pixel, in a single PNG and in every frame of a series.
+TEST(HeadlessPng, TheHudKeepsTheAntiAliasing) {
+  const std::string plain = tmpPath("hud-off.png"), hud = tmpPath("hud-on.png");
+  const std::string noAa = tmpPath("hud-no-aa.png"), frames = tmpPath("hud-frames");
+  std::filesystem::remove_all(frames);
+  ASSERT_EQ(runCommand(headless("r --steps 100 --png " + plain)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --steps 100 --hud --png " + hud)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --steps 100 --hud --no-aa --png " + noAa)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --until 1 --fps 1 --hud --frames " + frames)).status, 0);
+  const render::Image a = render::readPng(plain), b = render::readPng(hud);
+  const render::Image c = render::readPng(noAa), f = render::readPng(frames + "/frame_00001.png");
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  const std::size_t below = std::size_t(100) * a.width * 4;
+  auto same = [&](const render::Image& x) {
+    return std::equal(a.rgba.begin() + std::ptrdiff_t(below), a.rgba.end(),
+                      x.rgba.begin() + std::ptrdiff_t(below));
+  };
+  EXPECT_TRUE(same(b)) << "--hud changed the scene's pixels";
+  EXPECT_TRUE(same(f)) << "the series' frame at 1 s differs from the final picture at 1 s";
+  EXPECT_FALSE(same(c)) << "--no-aa with --hud should not be anti-aliased";
+  EXPECT_GT(colourCount(b), colourCount(c) * 3 / 2);
 }
 
 TEST(HeadlessFrames, RateIsIndependentOfTheStepSize) {
