@@ -101,7 +101,7 @@ target_link_libraries(a3_app PUBLIC a3_core a3_io CLI11::CLI11)
 add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/render/hud.cpp
                              src/render/image.cpp src/render/framebuffer.cpp
                              src/render/shadow.cpp src/render/checker_texture.cpp
-                             src/render/plot.cpp src/render/hud_text.cpp
+                             src/render/plot.cpp src/render/hud_text.cpp src/render/hud_layout.cpp
                              src/render/antialias.cpp)
 add_library(a3::render ALIAS a3_render)
 target_include_directories(a3_render PUBLIC ${PROJECT_SOURCE_DIR}/src/render)

@@ -78,7 +78,7 @@ class FrameRenderer {
     if (!hud_) return img;
     a3::render::HudText text;
     text.status = a3::app::hudStatus(sim, solver, nullptr, false);
-    text.alert = a3::app::hudAlert(sim);
+    text.alert = a3::app::hudAlert(sim, false);  // no key to press in a picture
     text.plot = picture_.plot();
     text.plotSeconds = picture_.plotSeconds();
     a3::render::drawHud(text, view.width, view.height);

@@ -58,8 +58,8 @@ std::vector<std::string> hudStatus(const Simulation& sim, char solver, const Fra
   return lines;
 }
 
-std::string hudAlert(const Simulation& sim) {
-  if (sim.divergence()) return *sim.divergence() + "  (press r to reset)";
+std::string hudAlert(const Simulation& sim, bool window) {
+  if (sim.divergence()) return *sim.divergence() + (window ? "  (press r to reset)" : "");
   if (sim.warning()) return "warning: " + *sim.warning();
   return {};
 }

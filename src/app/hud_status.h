@@ -21,7 +21,7 @@ struct FrameTiming {
 std::vector<std::string> hudStatus(const Simulation& sim, char solver, const FrameTiming* timing,
                                    bool paused);
 
-/// The divergence message, or the last warning, or empty.
-std::string hudAlert(const Simulation& sim);
+/// The divergence message (in the window with how to reset), or the last warning, or empty.
+std::string hudAlert(const Simulation& sim, bool window);
 
 }  // namespace a3::app

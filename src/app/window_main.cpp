@@ -33,6 +33,7 @@
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
 #include "simple_lesson.h"
+#include "surface_uv.h"
 #include "view_options.h"
 
 namespace {
@@ -199,13 +200,24 @@ class Window {
         changeStep(k == '[' ? 0.5 : 2.0);
         break;
       case 's':
-        if (mech) mech->swing().toggle(mech->time());
+        if (!mech || mech->pins().empty()) {
+          notify(sceneName() + " has no pinned particles to swing");
+        } else {
+          mech->swing().toggle(mech->time());
+          // Still swinging far in the future: it started; else its stop is pending.
+          notify(mech->swing().activeAt(mech->time() + 1e9)
+                     ? "swing on"
+                     : "swing stops at the end of its period");
+        }
         break;
       case 'w':
         wireframe_ = !wireframe_;
         break;
       case 'c':
         checker_ = !checker_;
+        if (!a3::app::surfaceCoordinates(sim_->system()))
+          notify(sceneName() + " has no cloth surface to texture (checker " +
+                 (checker_ ? "on" : "off") + " for the scenes that have one)");
         break;
       case 'k':
         springKinds_ = a3::app::nextSpringKinds(springKinds_);
@@ -248,7 +260,11 @@ class Window {
         quit_ = true;
         break;
       case 'd':
-        notify(std::string("wind ") + (a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off"));
+        if (!mech)
+          notify(sceneName() + " has no wind: its particles have no masses and forces");
+        else
+          notify(std::string("wind ") +
+                 (a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off"));
         break;
       default:
         if (k >= '1' && k <= '9' && std::size_t(k - '1') < a3::steppers().size())
@@ -351,6 +367,11 @@ class Window {
   }
 
   a3::MechanicalSystem* mechanical() { return sim_->system().mechanical(); }
+  /// "the simple system", "cloth": how notices name the current scene.
+  std::string sceneName() const {
+    const std::string name = a3::printable(opts_.spec.name, 60);
+    return name.empty() ? "this scene" : name == "simple" ? "the simple system" : name;
+  }
 
   /// The scene of sceneIndex_ with the solver and step the user chose, unless that solver
   /// cannot run it or is known to explode on it: then with the scene's own, and a notice.
@@ -361,9 +382,11 @@ class Window {
     if (opts_.stepGiven) opts_.h = chosenStep_;
     a3::app::selectScene(opts_, a3::scenes()[sceneIndex_]);
     if (auto why = a3::app::unsuitable(opts_.solver, opts_.h, opts_.spec)) {
+      const bool sameSolver = opts_.solver == opts_.spec.solver;
       opts_.solver = opts_.spec.solver;
       opts_.h = opts_.spec.stepSize;
-      notify(*why + ": switched to its own solver " + solverLabel() + " (keys 1-6 choose)");
+      notify(*why + (sameSolver ? ": its own step instead, " : ": switched to its own solver ") +
+             solverLabel() + (sameSolver ? " ([ ] change h)" : " (keys 1-6 choose)"));
     }
     load();
   }
@@ -488,12 +511,12 @@ class Window {
       text.plot = picture_.plot();
       text.plotSeconds = picture_.plotSeconds();
     }
-    text.alert = a3::app::hudAlert(*sim_);
+    text.alert = a3::app::hudAlert(*sim_, true);
     if (sim_->divergence()) {
       const std::string advice = a3::app::stabilityAdvice(opts_.solver, opts_.spec);
       if (!advice.empty()) text.alert += "; " + advice;
-    } else if (text.alert.empty() && !notice_.empty() && Clock::now() < noticeUntil_) {
-      text.alert = notice_;
+    } else if (!notice_.empty() && Clock::now() < noticeUntil_) {
+      text.notice = notice_;  // routine, not red
     }
     text.hint = kHint;
     if (help_) text.help = kHelp;

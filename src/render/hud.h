@@ -13,6 +13,7 @@ namespace a3::render {
 struct HudText {
   std::vector<std::string> status;  ///< top-left, one per line
   std::string alert;                ///< red, under the status (divergence, warnings); may be empty
+  std::string notice;               ///< a routine notice (solver switched, wind on), under it
   std::string hint;                 ///< bottom line (the keys)
   std::vector<std::string> help;    ///< centred opaque overlay when not empty
   std::vector<PlotCurve> plot;      ///< top-right graph when not empty

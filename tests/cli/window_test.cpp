@@ -125,6 +125,33 @@ TEST_P(WindowSolver, CyclesEverySceneWithoutAbort) {
 INSTANTIATE_TEST_SUITE_P(EveryLetter, WindowSolver, ::testing::Values('e', 't', 'r', 'i', 'a', 'v'),
                          [](const auto& info) { return std::string(1, info.param); });
 
+// Keys that cannot act on the scene say so, and a notice names what changed.
+TEST(Window, KeysSayWhatTheyDidOrWhyNot) {
+  const test::Result simple =
+      runCommand(underXvfb("r --system simple --keys \"d s c\" --quit-after 5"));
+  ASSERT_EQ(simple.status, 0) << simple.out;
+  for (const char* said :
+       {"a3: the simple system has no wind", "a3: the simple system has no pinned particles",
+        "a3: the simple system has no cloth surface to texture"})
+    EXPECT_NE(simple.out.find(said), std::string::npos) << said << "\n" << simple.out;
+  const test::Result swing = runCommand(underXvfb("r --keys \"s s\" --quit-after 5"));
+  EXPECT_NE(swing.out.find("a3: swing on\n"), std::string::npos) << swing.out;
+  EXPECT_NE(swing.out.find("a3: swing stops at the end of its period"), std::string::npos)
+      << swing.out;
+  // `t` from the cloth to the rope: RK4 at 0.01 is beyond the rope's 0.0095, and only the step
+  // changes (the rope's own solver is RK4).
+  const int rope = static_cast<int>(findScene("rope") - &scenes()[0]);
+  const int cloth = static_cast<int>(findScene("cloth") - &scenes()[0]);
+  std::string keys;
+  for (int k = 0; k < (rope - cloth + kSystems) % kSystems; ++k) keys += "t ";
+  const test::Result toRope = runCommand(
+      underXvfb("r 0.01 --keys \"" + keys + "\" --quit-after " + std::to_string(kSystems + 2)));
+  EXPECT_NE(toRope.out.find("explodes on rope (stable up to h = 0.0095): its own step instead, "
+                            "r (RK4) at h = 0.005"),
+            std::string::npos)
+      << toRope.out;
+}
+
 TEST(Window, WithoutADisplayItSaysWhatToDo) {
   const test::Result r = runCommand("env -u DISPLAY " + std::string(A3_WINDOW) + " r");
   EXPECT_EQ(r.status, 1);
