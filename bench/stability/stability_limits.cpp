@@ -288,7 +288,8 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   std::printf(
       "Largest stable step h (s) over %g simulated seconds, swinging from 2 s to 10 s; stable = "
-      "finite, no spring torn, every solve converged, strain <= %g.\n\n",
+      "finite, no spring torn, energy within its balance, every solve converged, "
+      "strain <= %g.\n\n",
       s.duration, s.strainLimit);
   if (!constrainedOnly && !contactOnly && !trianglesOnly) clothTable(solvers, s);
 

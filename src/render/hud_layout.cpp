@@ -9,9 +9,9 @@ namespace a3::render {
 
 namespace {
 
-constexpr float kPad = 4;          // text inside its panel
-constexpr float kGap = 4;          // between panels
-constexpr float kPlotWidth = 250;  // the plot's width where there is room
+constexpr float kPad = 4;             // text inside its panel
+constexpr float kGap = 4;             // between panels
+constexpr float kPlotWidth = 250;     // the plot's width where there is room
 constexpr float kMinPlotWidth = 160;  // its labels' width
 constexpr float kGraphHeight = 40;
 
@@ -91,8 +91,8 @@ double hudFontScale(int width, int height) {
   const struct {
     int w, h;
     double scale;
-  } steps[] = {{3840, 2160, 5.0}, {2560, 1440, 4.0}, {1920, 1080, 3.0}, {1000, 600, 2.0},
-               {640, 400, 1.5}};
+  } steps[] = {
+      {3840, 2160, 5.0}, {2560, 1440, 4.0}, {1920, 1080, 3.0}, {1000, 600, 2.0}, {640, 400, 1.5}};
   for (const auto& s : steps)
     if (width >= s.w && height >= s.h) return s.scale;
   return 1.0;

@@ -16,18 +16,21 @@ namespace {
 
 HudText longest() {
   HudText t;
-  t.status = {"system cloth-provot   solver i (ImplicitEuler) preconditioner=block-jacobi   "
-              "h 0.0333333",
-              "t 12.533 s   energy 1.2345e+03 J   step 376   CG 57 iterations",
-              "swing on   wind on   62 fps   physics 0.57 ms   drawing 35.2 ms   behind"};
+  t.status = {
+      "system cloth-provot   solver i (ImplicitEuler) preconditioner=block-jacobi   "
+      "h 0.0333333",
+      "t 12.533 s   energy 1.2345e+03 J   step 376   CG 57 iterations",
+      "swing on   wind on   62 fps   physics 0.57 ms   drawing 35.2 ms   behind"};
   t.alert =
       "diverged at step 20 (t = 1 s): a state entry reached 1.12e+06 (bound 1e+06); try a "
       "smaller step than h = 0.05 or a more stable solver (scene cloth, solver e); on cloth, e "
       "is stable up to h = 0.018; the scene's own solver r holds at h = 0.01  (press r to reset)";
-  t.notice = "solver e (Euler) at h = 0.05: solver e (Euler) at h = 0.05 explodes on cloth "
-             "(stable up to h = 0.018), expect a blow-up";
-  t.hint = "h help  t next system  1-6 solver  [ ] step  s swing  d wind  w wireframe  "
-           "k springs  c checker  l trail  e plot  r reset  space pause";
+  t.notice =
+      "solver e (Euler) at h = 0.05: solver e (Euler) at h = 0.05 explodes on cloth "
+      "(stable up to h = 0.018), expect a blow-up";
+  t.hint =
+      "h help  t next system  1-6 solver  [ ] step  s swing  d wind  w wireframe  "
+      "k springs  c checker  l trail  e plot  r reset  space pause";
   t.plot = {PlotCurve{}, PlotCurve{}};
   return t;
 }
@@ -87,8 +90,7 @@ INSTANTIATE_TEST_SUITE_P(Sizes, HudAtSize,
                                            Size{1024, 768}, Size{1280, 720}, Size{1920, 1080},
                                            Size{2560, 1440}, Size{3840, 2160}),
                          [](const auto& info) {
-                           return std::to_string(info.param.w) + "x" +
-                                  std::to_string(info.param.h);
+                           return std::to_string(info.param.w) + "x" + std::to_string(info.param.h);
                          });
 
 TEST(HudFont, GrowsWithThePicture) {
