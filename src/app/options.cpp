@@ -317,6 +317,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
       opts.swing = parseSwing(opts.swingArg);
       applySwing(opts);
     }
+    opts.sceneNamed = app.count("--system") + app.count("--scene") > 0;
     opts.stepGiven = app.count("stepsize") > 0;
     opts.h = opts.stepGiven ? parseStepSize(stepArg) : defaultStep(opts.spec, *stepper);
     if (app.count("--tol")) {

@@ -32,6 +32,7 @@ struct Options {
   bool stepGiven = false;  ///< the user gave a step size (it then holds for every scene)
   std::string system = "cloth";
   std::string sceneFile;           ///< --scene FILE
+  bool sceneNamed = false;         ///< --system or --scene was given
   bool printScene = false;         ///< --print-scene
   SceneSpec spec;                  ///< the scene to run: --scene's file or --system's built-in
   std::vector<std::string> sizes;  ///< raw --size values: N (cloth grid) or WxH (image)

@@ -134,6 +134,15 @@ class Window {
     const auto& all = a3::scenes();
     for (std::size_t k = 0; k < all.size(); ++k)
       if (all[k].name == opts_.system) sceneIndex_ = k;
+    // The handout's command line, a solver and a step without a scene, is its experiment: it
+    // runs as asked, with a warning. One that names a scene asks for that scene, and gets it
+    // with a solver that holds it, as `t` does.
+    if (auto why = a3::app::unsuitable(opts_.solver, opts_.h, opts_.spec)) {
+      if (opts_.sceneNamed)
+        useOwnSolver(*why);
+      else
+        notify(*why + ", expect a blow-up; " + ownSolver() + " holds it");
+    }
     load();
   }
 
@@ -381,14 +390,28 @@ class Window {
     opts_.stepGiven = chosenStep_ > 0;
     if (opts_.stepGiven) opts_.h = chosenStep_;
     a3::app::selectScene(opts_, a3::scenes()[sceneIndex_]);
-    if (auto why = a3::app::unsuitable(opts_.solver, opts_.h, opts_.spec)) {
-      const bool sameSolver = opts_.solver == opts_.spec.solver;
-      opts_.solver = opts_.spec.solver;
-      opts_.h = opts_.spec.stepSize;
-      notify(*why + (sameSolver ? ": its own step instead, " : ": switched to its own solver ") +
-             solverLabel() + (sameSolver ? " ([ ] change h)" : " (keys 1-6 choose)"));
-    }
+    if (auto why = a3::app::unsuitable(opts_.solver, opts_.h, opts_.spec)) useOwnSolver(*why);
     load();
+  }
+
+  /// "its own solver r at h = 0.01", or "its own step h = 0.005" where the solver is its own.
+  std::string ownSolver() const {
+    char buf[96];
+    if (opts_.spec.solver == opts_.solver)
+      std::snprintf(buf, sizeof buf, "its own step h = %g", opts_.spec.stepSize);
+    else
+      std::snprintf(buf, sizeof buf, "its own solver %c at h = %g", opts_.spec.solver,
+                    opts_.spec.stepSize);
+    return buf;
+  }
+
+  /// The scene's own solver and step instead of the chosen ones, which `why` it cannot take.
+  void useOwnSolver(const std::string& why) {
+    const bool sameSolver = opts_.solver == opts_.spec.solver;
+    opts_.solver = opts_.spec.solver;
+    opts_.h = opts_.spec.stepSize;
+    notify(why + (sameSolver ? ": its own step instead, " : ": switched to its own solver ") +
+           solverLabel() + (sameSolver ? " ([ ] change h)" : " (keys 1-6 choose)"));
   }
 
   /// Keys 1-6: solver `letter` from the current state on (and for the scenes `t` reaches).

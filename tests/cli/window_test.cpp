@@ -152,6 +152,26 @@ TEST(Window, KeysSayWhatTheyDidOrWhyNot) {
       << toRope.out;
 }
 
+// The guard against a solver known to explode holds however a scene is reached: named on the
+// command line, it runs its own solver with a notice (as `t` gives it); the handout's own
+// command, a solver and a step without a scene, runs as asked after a warning.
+TEST(Window, ASolverKnownToExplodeIsGuardedOnTheCommandLineToo) {
+  const test::Result named = runCommand(underXvfb("t 0.01 --system stiff-cloth --quit-after 40"));
+  EXPECT_EQ(named.status, 0) << named.out;
+  EXPECT_NE(named.out.find("explodes on stiff-cloth (stable up to h = 0.00017): switched to its "
+                           "own solver i (ImplicitEuler) at h = 0.0333333"),
+            std::string::npos)
+      << named.out;
+  EXPECT_EQ(named.out.find("diverged"), std::string::npos) << named.out;
+  const test::Result handout = runCommand(underXvfb("e 0.05 --quit-after 200"));
+  EXPECT_NE(handout.out.find("a3: solver e (Euler) at h = 0.05 explodes on cloth (stable up to "
+                             "h = 0.018), expect a blow-up; its own solver r at h = 0.01 holds it"),
+            std::string::npos)
+      << handout.out;
+  EXPECT_NE(handout.out.find("diverged at step"), std::string::npos) << handout.out;
+  EXPECT_EQ(handout.status, 3) << handout.out;
+}
+
 TEST(Window, WithoutADisplayItSaysWhatToDo) {
   const test::Result r = runCommand("env -u DISPLAY " + std::string(A3_WINDOW) + " r");
   EXPECT_EQ(r.status, 1);
