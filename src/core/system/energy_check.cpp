@@ -26,7 +26,6 @@ void EnergyCheck::start(const MechanicalSystem& s) {
   largest_ = 0.0;
   above_ = false;
   since_ = t;
-  steps_ = 0;
   scratch_.resize(3, x.cols());
   double mass = 0.0;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
@@ -46,22 +45,30 @@ void EnergyCheck::start(const MechanicalSystem& s) {
 }
 
 std::optional<std::string> EnergyCheck::afterStep(const MechanicalSystem& s) {
-  if (!free_ || ++steps_ < kEvery) return std::nullopt;
-  steps_ = 0;
+  // The 1e-9 s: a grid of steps that should meet kInterval exactly is not put off by round-off.
+  if (!free_ || s.time() - since_ < kInterval - 1e-9) return std::nullopt;
   const State& X = s.state();
-  const ConstPoints x = positions(X);
+  const ConstPoints x = positions(X), v = velocities(X);
   const double t = s.time();
-  // The pins' work since the last check: U(x, pins now) - U(x, pins where they were).
-  if (!s.pins().empty()) {
+  const double u = potential(s, x, t);
+  // The pins' work since the last check: U(x, pins now) - U(x, pins where they were), where
+  // they moved (the swing).
+  bool moved = false;
+  for (int k = 0; k < static_cast<int>(s.pins().size()) && !moved; ++k)
+    moved = s.pinPosition(k, since_) != x.col(s.pins()[k].particle);
+  if (moved) {
     scratch_ = x;
     for (int k = 0; k < static_cast<int>(s.pins().size()); ++k)
       scratch_.col(s.pins()[k].particle) = s.pinPosition(k, since_);
-    work_ += potential(s, x, t) - potential(s, ConstPoints(scratch_.data(), 3, scratch_.cols()), t);
+    work_ += u - potential(s, ConstPoints(scratch_.data(), 3, scratch_.cols()), t);
   }
   // The forces' work: at most their power bound over the interval.
   for (const auto& effect : s.effects()) work_ += (t - since_) * effect->powerBound(x, t);
   since_ = t;
-  const double e = s.energy(X, t);
+  // E = ½ Σ m v² over the free particles + U (MechanicalSystem::energy, U computed once).
+  double e = u;
+  for (Eigen::Index i = 0; i < x.cols(); ++i)
+    if (s.inverseMasses()[i] != 0.0) e += 0.5 * s.masses()[i] * v.col(i).squaredNorm();
   const double supplied = std::max(work_, 0.0);
   const double excess = (e - e0_ - supplied) / scale_;
   largest_ = std::max(largest_, excess);

@@ -27,14 +27,16 @@ class MechanicalSystem;
 /// (its strain limit's velocity correction Δx / h gives it 30 to 13,000 times S, gone by
 /// 0.04 s).
 ///
-/// W is summed every kEvery steps: the pins' part as the change of U that moving the pins from
+/// The balance is checked after the first step that ends kInterval or more of simulated time
+/// after the last check (so its cost, a potential energy, is a small part of a frame's steps),
+/// and W summed then: the pins' part as the change of U that moving the pins from
 /// where they were then to where they are makes at the current positions, the forces' part as
 /// their power bound times the time between.
 class EnergyCheck {
  public:
   static constexpr double kSlack = 10.0;
-  static constexpr int kEvery = 8;
-  static constexpr double kPersist = 0.25;  ///< seconds
+  static constexpr double kInterval = 1.0 / 60;  ///< seconds
+  static constexpr double kPersist = 0.25;       ///< seconds
 
   /// Starts the balance from the system's current state.
   void start(const MechanicalSystem& s);
@@ -49,7 +51,6 @@ class EnergyCheck {
   double since_ = 0.0;  ///< the time of the last check
   bool above_ = false;  ///< the excess is beyond kSlack, since aboveSince_
   double aboveSince_ = 0.0;
-  int steps_ = 0;      ///< steps since it
   bool free_ = false;  ///< some particle is free (else nothing can gain energy but the pins)
   Eigen::Matrix3Xd scratch_;
 };

@@ -44,13 +44,13 @@ std::unique_ptr<MechanicalSystem> fed(std::unique_ptr<Feed> feed) {
 TEST(EnergyCheck, StopsAFeedWhenTheoryPutsItBeyondTheBound) {
   // One free particle of 1 kg at v0 = 1 m/s, no gravity: E = ½ e^{2ct}, S = max(E(0), M · 1)
   // = 1 J, so E - E(0) > kSlack S from t* = ln(2 kSlack + 1) / (2c), and the check stops the
-  // run kPersist later, on its grid of kEvery steps.
+  // run kPersist later, on its grid of checks every kInterval (rounded up to whole steps).
   const double c = 1.0, h = 1e-3;
   Simulation sim(fed(std::make_unique<Feed>(1.0, c)), findStepper('r')->make(), h);
   const long taken = sim.advance(10000);
   ASSERT_TRUE(sim.divergence());
   const double tStar = std::log(2 * EnergyCheck::kSlack + 1) / (2 * c);
-  const double grid = EnergyCheck::kEvery * h;
+  const double grid = std::ceil(EnergyCheck::kInterval / h) * h;
   const double t = (taken + 1) * h;
   EXPECT_GE(t, tStar + EnergyCheck::kPersist - 1e-9);
   EXPECT_LE(t, tStar + EnergyCheck::kPersist + 2 * grid);
