@@ -161,7 +161,9 @@ SceneSpec heapScene(const SceneOptions& o) {
   s.system = p;
   s.add(FloorParams{-0.5});
   s.add(selfCollisionFor(p));
-  s.camera = camera({0, -0.3, 0.3}, 3.5, 30.0, 30.0);
+  // From the floor to the cloth's top edge at the start (y = 3.5), so that the drop is seen
+  // and the heap it lands in.
+  s.camera = camera({0, 1.3, 0.3}, 6.0, 30.0, 18.0);
   s.solver = 'r';
   s.stepSize = 0.01;
   // Measured at n = 15 over 10 s (make stability's table of scenes in contact); the stability
