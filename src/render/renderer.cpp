@@ -214,7 +214,9 @@ void Renderer::drawShadows(const Geometry& g, double floorY, const DrawOptions& 
     glEnd();
     glLineWidth(1.0f);
     glPointSize((g.triangles.empty() ? 10.0f : 5.0f) * pointScale_);
+    glEnable(GL_POINT_SMOOTH);  // round, as the particles are
     glDrawArrays(GL_POINTS, 0, GLsizei(g.points.cols()));
+    glDisable(GL_POINT_SMOOTH);
     glPointSize(1.0f);
   }
   glDisableClientState(GL_VERTEX_ARRAY);
@@ -380,6 +382,11 @@ void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {
   // A particle sits at the end of its springs: drawn a hair nearer than they are, it stays on
   // top of them instead of fighting them in the depth buffer.
   glDepthRange(0.0, 0.9995);
+  // Round points: smoothed, their edge blended into what lies behind.
+  glEnable(GL_POINT_SMOOTH);
+  glHint(GL_POINT_SMOOTH_HINT, GL_NICEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   // Free particles cyan, pinned ones magenta and larger, the highlighted one orange.
   for (int pass = 0; pass < 3; ++pass) {
     pointVertices_.clear();
@@ -406,6 +413,8 @@ void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {
     glDisableClientState(GL_VERTEX_ARRAY);
   }
   glPointSize(1.0f);
+  glDisable(GL_BLEND);
+  glDisable(GL_POINT_SMOOTH);
   glDepthRange(0.0, 1.0);
 }
 
