@@ -33,6 +33,8 @@ struct Geometry {
   /// Lines that join no two particles (a bead's wire, a rod to a fixed point): line k runs
   /// from guides[2k] to guides[2k + 1].
   std::vector<Eigen::Vector3d> guides;
+  /// Fixed points a constraint holds particles to (a rod's anchor), marked where they are.
+  std::vector<Eigen::Vector3d> anchors;
 };
 
 /// Area-weighted vertex normals of a triangle mesh: n_v = normalize(Σ_faces (b-a)×(c-a)).

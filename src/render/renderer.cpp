@@ -367,14 +367,25 @@ void Renderer::drawCurves(const DrawOptions& options) {
 }
 
 void Renderer::drawGuides(const Geometry& g) {
-  if (g.guides.empty()) return;
+  if (g.guides.empty() && g.anchors.empty()) return;
   glDisable(GL_LIGHTING);
   glColor3f(0.62f, 0.64f, 0.68f);
-  glLineWidth(1.5f * std::max(1.0f, pointScale_));
+  glLineWidth(2.5f * std::max(1.0f, pointScale_));  // a rod reads as a rod, not a hairline
   glBegin(GL_LINES);
   for (const Eigen::Vector3d& p : g.guides) glVertex3d(p.x(), p.y(), p.z());
   glEnd();
   glLineWidth(1.0f);
+  // The anchors: round marks, larger than the particles, in the guides' grey.
+  glEnable(GL_POINT_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glPointSize(11.0f * pointScale_);
+  glBegin(GL_POINTS);
+  for (const Eigen::Vector3d& p : g.anchors) glVertex3d(p.x(), p.y(), p.z());
+  glEnd();
+  glPointSize(1.0f);
+  glDisable(GL_BLEND);
+  glDisable(GL_POINT_SMOOTH);
 }
 
 void Renderer::drawPoints(const Geometry& g, bool pinnedOnly, int highlight) {

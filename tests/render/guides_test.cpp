@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "a3/mechanical_system.h"
+#include "constraints/rod_constraint.h"
 #include "snapshot.h"
 #include "systems/constrained_systems.h"
 
@@ -52,6 +54,38 @@ TEST(Guides, TheBeadsWireIsDrawnWhereItProjects) {
   }
   EXPECT_EQ(drawn, 12);
   EXPECT_EQ(blank, 12);
+}
+
+// A rod to a fixed point: the rod is wider than a hairline and its anchor is marked, a grey
+// disc of several pixels across where the fixed point projects.
+TEST(Guides, ARodsAnchorIsMarked) {
+  auto owned = std::make_unique<MechanicalSystem>("rod");
+  owned->addParticle(Eigen::Vector3d(0.5, 0, 0), 1.0);
+  owned->addRigidConstraint(std::make_unique<RodConstraint>(0, Eigen::Vector3d(-0.5, 0, 0), 1.0));
+  owned->finalize();
+  Geometry g;
+  owned->geometry(owned->state(), g);
+  ASSERT_EQ(g.anchors.size(), 1u);
+  EXPECT_EQ(g.anchors[0], Eigen::Vector3d(-0.5, 0, 0));
+  CameraSpec camera;
+  camera.pitch = 0.0;
+  render::DrawOptions options;
+  options.shadows = false;
+  const test::Snapshot s = test::renderGeometry(g, camera, kW, kH, options);
+  const auto anchor = render::projectToPixel(s.view, g.anchors[0]);
+  ASSERT_TRUE(anchor.has_value());
+  // Grey two pixels above and below the anchor: a mark (6.6 px across at this size), not the
+  // rod's line (2.5 px wide, horizontal here).
+  for (const int dy : {-2, 2}) {
+    const std::uint8_t* px = s.image.pixel(int(anchor->x()), int(anchor->y()) + dy);
+    EXPECT_TRUE(isGrey(px)) << dy << ": " << int(px[0]) << " " << int(px[1]) << " " << int(px[2]);
+  }
+  // Halfway along the rod, grey one pixel above and below its centre line.
+  const auto mid = render::projectToPixel(s.view, Eigen::Vector3d(0, 0, 0));
+  ASSERT_TRUE(mid.has_value());
+  int grey = 0;
+  for (const int dy : {-1, 0, 1}) grey += isGrey(s.image.pixel(int(mid->x()), int(mid->y()) + dy));
+  EXPECT_GE(grey, 2);
 }
 
 }  // namespace

@@ -72,6 +72,7 @@ void RodConstraint::draw(ConstPoints x, Geometry& out) const {
   }
   out.guides.push_back(x.col(i_));
   out.guides.push_back(point_);
+  out.anchors.push_back(point_);
 }
 
 const ConstraintType& rodConstraintType() {

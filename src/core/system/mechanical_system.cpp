@@ -229,6 +229,7 @@ void MechanicalSystem::geometry(const State& X, Geometry& out) const {
   out.spheres.clear();
   out.floorHeight.reset();
   out.guides.clear();
+  out.anchors.clear();
   for (const auto& c : projections_) c->describe(out);
   rigid_->draw(positions(X), out);
   out.triangles = triangles_;

@@ -27,6 +27,7 @@ void SimpleSystem::geometry(const State& X, Geometry& out) const {
   out.pinned.assign(1, false);
   out.segments.clear();
   out.guides.clear();
+  out.anchors.clear();
   out.triangles.clear();
   out.normals.resize(3, 0);
 }
