@@ -142,6 +142,10 @@ class MechanicalSystem : public ParticleSystem {
   std::optional<std::string> findDivergence(const State& X) const override;
   /// ½ Σ m v² + Σ effects' potential energies (pinned particles' kinetic energy excluded).
   double energy(const State& X, double t) const override;
+  /// ½ Σ m v² over the free particles.
+  double kineticEnergy(const State& X) const;
+  /// Σ of the effects' potential energies at positions x.
+  double potentialEnergy(ConstPoints x, double t) const;
   Eigen::Matrix3Xd particlePositions(const State& X) const override;
   void geometry(const State& X, Geometry& out) const override;
   void reset() override;

@@ -656,6 +656,15 @@ void cameraFields(SceneFields& f, CameraSpec& c) {
   if (f.reading() && c.fovy >= 180) f.fail("fovy", "an angle below 180");
 }
 
+/// The object `fields` writes for `value` (a copy: the fields take it by reference).
+template <class T>
+Json written(void (*fields)(SceneFields&, T&), T value) {
+  Json out = Json::object();
+  JsonWriter w(out);
+  fields(w, value);
+  return out;
+}
+
 }  // namespace
 
 SceneSpec parseScene(const std::string& text, const std::string& file) {
@@ -792,25 +801,9 @@ std::string sceneToJson(const SceneSpec& spec) {
   root["system"] = system;
   root["effects"] = writeEffects(spec);
   if (!spec.constraints.empty()) root["constraints"] = writeConstraints(spec);
-  if (writesDrift(spec)) {
-    Json drift = Json::object();
-    JsonWriter d(drift);
-    DriftControl copy = spec.drift;
-    driftFields(d, copy);
-    root["drift"] = drift;
-  }
-  if (writesSwing(spec)) {
-    Json swing = Json::object();
-    JsonWriter w(swing);
-    SwingParams copy = spec.swing;
-    swingFields(w, copy);
-    root["swing"] = swing;
-  }
-  Json camera = Json::object();
-  JsonWriter cam(camera);
-  CameraSpec c = spec.camera;
-  cameraFields(cam, c);
-  root["camera"] = camera;
+  if (writesDrift(spec)) root["drift"] = written(driftFields, spec.drift);
+  if (writesSwing(spec)) root["swing"] = written(swingFields, spec.swing);
+  root["camera"] = written(cameraFields, spec.camera);
   root["solver"] = std::string(1, spec.solver);
   root["step"] = spec.stepSize;
   if (spec.preconditioner != Preconditioner::kBlockJacobi)

@@ -9,14 +9,6 @@
 
 namespace a3 {
 
-namespace {
-double potential(const MechanicalSystem& s, ConstPoints x, double t) {
-  double u = 0.0;
-  for (const auto& effect : s.effects()) u += effect->potentialEnergy(x, t);
-  return u;
-}
-}  // namespace
-
 void EnergyCheck::start(const MechanicalSystem& s) {
   const State& X = s.state();
   const ConstPoints x = positions(X);
@@ -48,9 +40,9 @@ std::optional<std::string> EnergyCheck::afterStep(const MechanicalSystem& s) {
   // The 1e-9 s: a grid of steps that should meet kInterval exactly is not put off by round-off.
   if (!free_ || s.time() - since_ < kInterval - 1e-9) return std::nullopt;
   const State& X = s.state();
-  const ConstPoints x = positions(X), v = velocities(X);
+  const ConstPoints x = positions(X);
   const double t = s.time();
-  const double u = potential(s, x, t);
+  const double u = s.potentialEnergy(x, t);
   // The pins' work since the last check: U(x, pins now) - U(x, pins where they were), where
   // they moved (the swing).
   bool moved = false;
@@ -60,15 +52,12 @@ std::optional<std::string> EnergyCheck::afterStep(const MechanicalSystem& s) {
     scratch_ = x;
     for (int k = 0; k < static_cast<int>(s.pins().size()); ++k)
       scratch_.col(s.pins()[k].particle) = s.pinPosition(k, since_);
-    work_ += u - potential(s, ConstPoints(scratch_.data(), 3, scratch_.cols()), t);
+    work_ += u - s.potentialEnergy(ConstPoints(scratch_.data(), 3, scratch_.cols()), t);
   }
   // The forces' work: at most their power bound over the interval.
   for (const auto& effect : s.effects()) work_ += (t - since_) * effect->powerBound(x, t);
   since_ = t;
-  // E = ½ Σ m v² over the free particles + U (MechanicalSystem::energy, U computed once).
-  double e = u;
-  for (Eigen::Index i = 0; i < x.cols(); ++i)
-    if (s.inverseMasses()[i] != 0.0) e += 0.5 * s.masses()[i] * v.col(i).squaredNorm();
+  const double e = s.kineticEnergy(X) + u;  // MechanicalSystem::energy, U computed once
   const double supplied = std::max(work_, 0.0);
   const double excess = (e - e0_ - supplied) / scale_;
   largest_ = std::max(largest_, excess);

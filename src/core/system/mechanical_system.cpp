@@ -205,13 +205,21 @@ std::optional<std::string> MechanicalSystem::findDivergence(const State& X) cons
 }
 
 double MechanicalSystem::energy(const State& X, double t) const {
-  const ConstPoints x = positions(X);
+  return kineticEnergy(X) + potentialEnergy(positions(X), t);
+}
+
+double MechanicalSystem::kineticEnergy(const State& X) const {
   const ConstPoints v = velocities(X);
   double e = 0.0;
   for (int i = 0; i < particleCount(); ++i)
     if (inverseMass_[i] != 0.0) e += 0.5 * mass_[i] * v.col(i).squaredNorm();
-  for (const auto& effect : effects_) e += effect->potentialEnergy(x, t);
   return e;
+}
+
+double MechanicalSystem::potentialEnergy(ConstPoints x, double t) const {
+  double u = 0.0;
+  for (const auto& effect : effects_) u += effect->potentialEnergy(x, t);
+  return u;
 }
 
 Eigen::Matrix3Xd MechanicalSystem::particlePositions(const State& X) const { return positions(X); }
