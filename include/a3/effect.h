@@ -4,7 +4,9 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "a3/distance_row.h"
 #include "a3/state.h"
 
 namespace a3 {
@@ -65,6 +67,12 @@ class Effect {
   /// effect explicitly (its force still enters their right-hand side). Gravity needs none.
   virtual void addJacobians(ConstPoints /*x*/, ConstPoints /*v*/, double /*t*/,
                             ForceJacobian& /*J*/) const {}
+
+  /// A position-based stepper's form of this effect (a3/distance_row.h): appends rows whose
+  /// projection is the whole of its force and returns true, or returns false (the default)
+  /// and appends nothing: the stepper then adds its force. Called when a stepper builds its
+  /// rows, not in a step.
+  virtual bool distanceRows(std::vector<DistanceRow>& /*out*/) const { return false; }
 
   /// addForces and addJacobians in one pass, for an effect whose two share work (a hinge's
   /// angle, a triangle's frame): the same forces, bit for bit, and the same Jacobians. Called

@@ -2,7 +2,9 @@
 // A hard constraint that is not a force (a collider): a projection after each step.
 
 #include <string_view>
+#include <vector>
 
+#include "a3/distance_row.h"
 #include "a3/geometry.h"
 #include "a3/state.h"
 
@@ -19,6 +21,10 @@ class Projection {
   virtual void project(Points x, Points v, ConstPoints start, double t, double h) const = 0;
   /// How far particle positions x violate the constraint (0 when satisfied).
   virtual double violation(ConstPoints x) const = 0;
+  /// A position-based stepper's form of this projection (a3/distance_row.h): appends rows
+  /// that hold what it holds and returns true, or returns false (the default) and appends
+  /// nothing. The projection still runs after every step, for every stepper.
+  virtual bool distanceRows(std::vector<DistanceRow>& /*out*/) const { return false; }
   /// Adds what should be drawn for it (a sphere, a floor).
   virtual void describe(Geometry& /*out*/) const {}
 };

@@ -41,6 +41,8 @@ struct StepStats {
 struct StepperOptions {
   double tolerance = 1e-6;  ///< the adaptive stepper's relative and absolute error per step
   Preconditioner preconditioner = Preconditioner::kBlockJacobi;  ///< implicit Euler's CG
+  int substeps = 0;    ///< the position-based stepper's substeps a step (0: its default)
+  int iterations = 1;  ///< its sweeps over the rows a substep
 };
 
 class TimeStepper {

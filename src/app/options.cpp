@@ -20,6 +20,7 @@
 #include "scene/printable.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_json.h"
+#include "steppers/small_steps.h"
 #include "systems/cloth_system.h"
 
 namespace a3::app {
@@ -28,6 +29,8 @@ namespace {
 
 constexpr int kMaxClothSize = 1024;
 constexpr int kMaxImageSide = 8192;
+constexpr int kMaxSubsteps = 1000;
+constexpr int kMaxIterations = 100;
 
 const char* const kStepExpected = "a positive number of seconds such as 0.01";
 
@@ -197,6 +200,28 @@ std::string oneLine(const CLI::ParseError& e, const CLI::App& app) {
   return what + "; " + help;
 }
 
+// --tol, --preconditioner, --substeps and --iterations.
+void parseSolverSettings(const CLI::App& app, Options& opts) {
+  if (app.count("--tol")) {
+    const std::string expected = "a number between 0 and 1 (exclusive), such as 1e-6";
+    opts.tol = parseFinite("--tol", opts.tolArg, expected);
+    if (!(opts.tol > 0 && opts.tol < 1))
+      throw BadArgument("--tol must be " + expected + "; found '" + opts.tolArg + "'");
+  }
+  if (app.count("--preconditioner")) {
+    opts.preconditioner = findPreconditioner(opts.preconditionerArg);
+    if (!opts.preconditioner)
+      throw BadArgument("--preconditioner must be one of " + preconditionerNames() + "; found '" +
+                        printable(opts.preconditionerArg, 40) + "'");
+  }
+  if (app.count("--substeps"))
+    opts.substeps = static_cast<int>(parseWhole("--substeps", opts.substepsArg, 1, kMaxSubsteps,
+                                                "a whole number of substeps a step"));
+  if (app.count("--iterations"))
+    opts.iterations = static_cast<int>(parseWhole("--iterations", opts.iterationsArg, 1,
+                                                  kMaxIterations, "a whole number of sweeps"));
+}
+
 }  // namespace
 
 double defaultStep(const SceneSpec& spec, const StepperInfo& stepper) {
@@ -245,6 +270,13 @@ void addCommonOptions(CLI::App& app, Options& opts, std::string& solverArg, std:
                  "implicit Euler's preconditioner: " + preconditionerNames() +
                      " (default: the scene's own; multigrid on the triangle scenes from "
                      "--size 48 on, else block-jacobi)");
+  app.add_option("--substeps", opts.substepsArg,
+                 "the position-based solver x's substeps a step (1.." +
+                     std::to_string(kMaxSubsteps) + ", default " +
+                     std::to_string(SmallSteps::kDefaultSubsteps) + ")");
+  app.add_option("--iterations", opts.iterationsArg,
+                 "solver x's sweeps over its constraints a substep (1.." +
+                     std::to_string(kMaxIterations) + ", default 1)");
   app.add_option("--swing", opts.swingArg,
                  "START[:STOP]: the pins swing by themselves from START seconds, and stop at "
                  "the end of the period STOP falls in (default: only the s key swings them, or "
@@ -320,18 +352,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv, Options& opts,
     opts.sceneNamed = app.count("--system") + app.count("--scene") > 0;
     opts.stepGiven = app.count("stepsize") > 0;
     opts.h = opts.stepGiven ? parseStepSize(stepArg) : defaultStep(opts.spec, *stepper);
-    if (app.count("--tol")) {
-      const std::string expected = "a number between 0 and 1 (exclusive), such as 1e-6";
-      opts.tol = parseFinite("--tol", opts.tolArg, expected);
-      if (!(opts.tol > 0 && opts.tol < 1))
-        throw BadArgument("--tol must be " + expected + "; found '" + opts.tolArg + "'");
-    }
-    if (app.count("--preconditioner")) {
-      opts.preconditioner = findPreconditioner(opts.preconditionerArg);
-      if (!opts.preconditioner)
-        throw BadArgument("--preconditioner must be one of " + preconditionerNames() + "; found '" +
-                          printable(opts.preconditionerArg, 40) + "'");
-    }
+    parseSolverSettings(app, opts);
     if (app.count("--threads"))
       setThreadCount(static_cast<int>(
           parseWhole("--threads", opts.threadsArg, 1, kMaxThreads, "a whole number of threads")));
@@ -435,6 +456,8 @@ std::unique_ptr<TimeStepper> makeStepper(const Options& opts) {
   StepperOptions options;
   options.tolerance = opts.tol;
   options.preconditioner = opts.preconditioner.value_or(opts.spec.preconditioner);
+  options.substeps = opts.substeps;
+  options.iterations = opts.iterations;
   solver->configure(options);
   return solver;
 }

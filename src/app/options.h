@@ -42,14 +42,17 @@ struct Options {
   long steps = 0;           ///< steps to run: --steps, ceil(--until / h) or the default duration
   std::string csv;
   long every = 1;
-  double tol = 1e-6;  ///< --tol: relative and absolute tolerance of adaptive solvers (a)
+  double tol = 1e-6;   ///< --tol: relative and absolute tolerance of adaptive solvers (a)
+  int substeps = 0;    ///< --substeps: the position-based solver's (x); 0: its default
+  int iterations = 1;  ///< --iterations: its sweeps a substep
   /// --preconditioner: implicit Euler's, for every scene; else each scene's own.
   std::optional<Preconditioner> preconditioner;
   /// --swing START[:STOP]: when the pins swing by themselves, for every scene (the times of
   /// SwingParams); else each scene's own.
   std::optional<std::pair<double, double>> swing;
   /// The raw text of the numeric options, converted and checked by parse.
-  std::string stepsArg, untilArg, everyArg, tolArg, preconditionerArg, threadsArg, swingArg;
+  std::string stepsArg, untilArg, everyArg, tolArg, preconditionerArg, threadsArg, swingArg,
+      substepsArg, iterationsArg;
 };
 
 /// Adds the shared positionals and options to app, writing into opts.

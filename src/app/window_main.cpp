@@ -57,14 +57,14 @@ struct WindowOptions {
 };
 
 const char* const kHint =
-    "h help  t system  1-6 solver  [ ] step  s swing  d wind  w wire  k springs  c checker  "
+    "h help  t system  1-7 solver  [ ] step  s swing  d wind  w wire  k springs  c checker  "
     "l trail  e plot  r reset  space pause";
 
 // A tab separates a key from what it does (the HUD aligns the second column).
 const std::vector<std::string> kHelp = {
     "keys",
     "  t\tnext system (every registered scene, in turn)",
-    "  1 - 6\tsolver e, t, r, i, a, v from the current state on",
+    "  1 - 7\tsolver e, t, r, i, a, v, x from the current state on",
     "  [  ]\thalve / double the step size h",
     "  s\tstart / stop swinging the pinned particles",
     "  d\twind on / off (the scene's breeze, or a default one)",
@@ -411,10 +411,10 @@ class Window {
     opts_.solver = opts_.spec.solver;
     opts_.h = opts_.spec.stepSize;
     notify(why + (sameSolver ? ": its own step instead, " : ": switched to its own solver ") +
-           solverLabel() + (sameSolver ? " ([ ] change h)" : " (keys 1-6 choose)"));
+           solverLabel() + (sameSolver ? " ([ ] change h)" : " (keys 1-7 choose)"));
   }
 
-  /// Keys 1-6: solver `letter` from the current state on (and for the scenes `t` reaches).
+  /// Keys 1-7: solver `letter` from the current state on (and for the scenes `t` reaches).
   void chooseSolver(char letter) {
     const a3::StepperInfo* info = a3::findStepper(letter);
     const bool cannot = (info->mechanicalOnly && !mechanical()) ||
@@ -626,7 +626,7 @@ class Window {
 
   std::unique_ptr<a3::Simulation> sim_;
   std::size_t sceneIndex_ = 0;
-  char chosenSolver_ = 'r';  ///< the solver the user chose (command line, keys 1-6)
+  char chosenSolver_ = 'r';  ///< the solver the user chose (command line, keys 1-7)
   double chosenStep_ = 0;    ///< the step the user chose, or 0 for each solver's default
   std::string notice_;
   Clock::time_point noticeUntil_;

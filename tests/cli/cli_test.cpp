@@ -44,7 +44,7 @@ TEST_P(BadInput, ExitsTwoWithAClearMessage) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInput,
     ::testing::Values(
-        BadCase{"UnknownSolver", "x 0.01 --steps 1", "unknown solver 'x'; expected one of e"},
+        BadCase{"UnknownSolver", "q 0.01 --steps 1", "unknown solver 'q'; expected one of e"},
         BadCase{"LongSolver", "rk 0.01 --steps 1", "unknown solver 'rk'"},
         BadCase{"MissingSolver", "--steps 1", "solver is required"},
         BadCase{"StepNotANumber", "r abc --steps 1", "stepsize 'abc' is not a number"},
@@ -67,6 +67,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownPreconditioner", "i --steps 1 --preconditioner ilu",
                 "--preconditioner must be one of block-jacobi, multigrid; found 'ilu'"},
         BadCase{"EmptyPreconditioner", "i --steps 1 --preconditioner ''", "--preconditioner"},
+        BadCase{"SubstepsZero", "x --steps 1 --substeps 0", "--substeps 0 is not positive"},
+        BadCase{"SubstepsNotANumber", "x --steps 1 --substeps many", "--substeps"},
+        BadCase{"SubstepsTooMany", "x --steps 1 --substeps 1001", "from 1 to 1000"},
+        BadCase{"IterationsFraction", "x --steps 1 --iterations 2.5", "--iterations"},
         BadCase{"UnknownOption", "r --frobnicate", "frobnicate"}),
     [](const auto& info) { return std::string(info.param.label); });
 

@@ -132,6 +132,9 @@ TEST_P(EveryStepper, ClothCollapsedToOnePointStaysFinite) {
 // steps, 1e-4 and 0.002, that amplifies round-off to 1e-4 within 5 s; see the closing note.)
 TEST_P(EveryStepper, DampedClothStaysMirrorSymmetric) {
   const char letter = GetParam();
+  if (letter == 'x')
+    GTEST_SKIP() << "x sweeps its rows in an order that is not symmetric: its asymmetry halves "
+                    "with the substep (SmallSteps.MirrorAsymmetryHalvesWithTheSubstep)";
   ClothParams p = ClothParams::classic();
   p.damping = ClothParams{}.damping;
   auto owned = std::make_unique<ClothSystem>(p);

@@ -1,5 +1,5 @@
 // The energy check never stops a sane run: every built-in scene under the solvers the handout
-// does not name (symplectic and implicit Euler, RK45) at their default steps, 10 simulated
+// does not name (symplectic and implicit Euler, RK45, XPBD) at their default steps, 10 simulated
 // seconds with the swing and the wind switched on and off (the handout's own solvers run 60 s
 // in handout_commands_test.cpp). Each prints how close it came to the bound, (E - E(0) - W) / S
 // against 10 (system/energy_check.h).
@@ -73,7 +73,7 @@ std::vector<std::string> names() {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryScene, EnergyBalance,
-                         ::testing::Combine(::testing::Values('v', 'i', 'a'),
+                         ::testing::Combine(::testing::Values('v', 'i', 'a', 'x'),
                                             ::testing::ValuesIn(names())),
                          [](const auto& info) {
                            std::string name = std::string(1, std::get<0>(info.param)) + "_" +

@@ -536,4 +536,12 @@ void Springs::pairJacobians(int s, ConstPoints x, Eigen::Matrix3d& K, Eigen::Mat
   }
 }
 
+bool Springs::distanceRows(std::vector<DistanceRow>& out) const {
+  for (int s = 0; s < size(); ++s)
+    if (k_[s] == 0.0 && c_[s] != 0.0) return false;
+  for (int s = 0; s < size(); ++s)
+    if (k_[s] != 0.0) out.push_back({i_[s], j_[s], rest_[s], 1.0 / k_[s], c_[s], false});
+  return true;
+}
+
 }  // namespace a3

@@ -67,6 +67,10 @@ class Springs final : public Effect {
   void addRangeJacobians(ConstPoints x, ConstPoints v, double t, ForceJacobian& J, int begin,
                          int end) const override;
 
+  /// Each spring as an elastic row of compliance 1/k with its damper; springs of stiffness 0
+  /// and no damper are left out. False (and no rows) if a spring has a damper but stiffness 0.
+  bool distanceRows(std::vector<DistanceRow>& out) const override;
+
   int size() const { return static_cast<int>(i_.size()); }
   int count(SpringKind kind) const;
   int first(int s) const { return i_[s]; }

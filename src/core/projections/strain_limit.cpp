@@ -443,4 +443,10 @@ double StrainLimit::maxStrain(ConstPoints x) const {
 
 double StrainLimit::violation(ConstPoints x) const { return std::max(0.0, maxStrain(x) - p_.max); }
 
+bool StrainLimit::distanceRows(std::vector<DistanceRow>& out) const {
+  for (std::size_t k = 0; k < i_.size(); ++k)
+    out.push_back({i_[k], j_[k], limit_[k], 0.0, 0.0, true});
+  return true;
+}
+
 }  // namespace a3

@@ -70,6 +70,8 @@ class StrainLimit final : public Projection {
               const StrainLimitParams& p);
   std::string_view name() const override { return "strain limit"; }
   void project(Points x, Points v, ConstPoints start, double t, double h) const override;
+  /// Every limited spring and tether as a unilateral rigid row at its limit, (1 + max) r.
+  bool distanceRows(std::vector<DistanceRow>& out) const override;
   /// The largest stretch beyond the limit, max(0, (|d| - r)/r - max), over the limited springs.
   double violation(ConstPoints x) const override;
   /// The largest stretch (|d| - r)/r of a limited spring.

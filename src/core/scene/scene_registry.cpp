@@ -289,7 +289,10 @@ void stepAsTriangles(SceneSpec& s, int n) {
   s.preconditioner =
       n >= kMultigridFrom ? Preconditioner::kMultigrid : Preconditioner::kBlockJacobi;
   s.stableSteps.clear();
-  if (n == 15) s.stableSteps = {{'e', 1.85e-4}, {'t', 1.85e-4}, {'r', 2.55e-4}, {'v', 1.85e-4}};
+  // x takes the triangles' force explicitly in each of its 20 substeps: stable at h = 0.003
+  // (substeps of 1.5e-4) on the three triangle scenes over 10 s with the swing, not at 0.004.
+  if (n == 15)
+    s.stableSteps = {{'e', 1.85e-4}, {'t', 1.85e-4}, {'r', 2.55e-4}, {'v', 1.85e-4}, {'x', 3e-3}};
 }
 
 SceneSpec clothBwScene(const SceneOptions& o) {

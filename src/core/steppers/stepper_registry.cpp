@@ -4,6 +4,7 @@
 #include "steppers/implicit_euler.h"
 #include "steppers/rk4.h"
 #include "steppers/rk45.h"
+#include "steppers/small_steps.h"
 #include "steppers/symplectic_euler.h"
 #include "steppers/trapezoidal.h"
 
@@ -27,6 +28,8 @@ const std::vector<StepperInfo>& steppers() {
       {'a', "RK45", "adaptive Dormand-Prince 5(4), --tol", 0.01, make<RK45>, false, true},
       {'v', "SymplecticEuler", "semi-implicit Euler, order 1", 0.002, make<SymplecticEuler>, true,
        true},
+      {'x', "XPBD", "position-based small steps, --substeps, --iterations", 1.0 / 60,
+       make<SmallSteps>, true, true},
   };
   return table;
 }

@@ -188,6 +188,12 @@ TEST(RigidConstraints, EverySolverButImplicitEulerHoldsTheBeadOnItsWire) {
     EXPECT_LT(s.rigidConstraints().violation(positions(s.state())), 1e-12) << info.letter;
     // ... and it moved along the wire (it started level with the centre).
     EXPECT_GT((positions(s.state()).col(0) - s.initialPosition(0)).norm(), 0.01) << info.letter;
+    // The solvers that step through evalF hold it by the constraint force; x (XPBD) projects
+    // the wire's rows in its substeps and solves for no force.
+    if (info.letter == 'x') {
+      EXPECT_EQ(s.rigidConstraints().solves(), 0u);
+      continue;
+    }
     EXPECT_GT(s.rigidConstraints().solves(), 0u);
     EXPECT_TRUE(s.rigidConstraints().lastSolve().converged);
   }
