@@ -3,7 +3,8 @@
 // the swing from flat: the CPU time per simulated second, the largest strain, the lowest point
 // at the end and whether the run stayed finite. Bullet with its defaults (one position
 // iteration) and with 10, both at h = 1/60; a3 with implicit Euler at h = 1/60 and with its
-// cheapest explicit solver at 0.9 times that solver's stable step. Prints and writes a
+// cheapest explicit solver at 0.9 times that solver's stable step, and XPBD's small steps at
+// h = 1/60. Prints and writes a
 // Markdown report (docs/work-precision/bullet.md).
 
 #include <LinearMath/btScalar.h>
@@ -26,6 +27,7 @@
 #include "bullet_cloth.h"
 #include "cores.h"
 #include "forces/springs.h"
+#include "steppers/small_steps.h"
 #include "system/divergence.h"
 #include "systems/cloth_system.h"
 
@@ -329,8 +331,9 @@ int main(int argc, char** argv) {
            "|---|---|---|---|---|---|---|---|---|---|---|\n";
   goal << "| n | a3 `i` / Bullet default | a3 `i` / Bullet 10 iterations | a3 explicit / Bullet "
           "default | largest strain: Bullet default | Bullet 10 iterations | a3 `i` | cost: a3 "
-          "`i` at most Bullet default's | strain: a3 `i` held, below Bullet default's |\n"
-          "|---|---|---|---|---|---|---|---|---|\n";
+          "`i` at most Bullet default's | strain: a3 `i` held, below Bullet default's | a3 `x` / "
+          "Bullet default | largest strain: a3 `x` |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (int n : sizes) {
     const Explicit ex = cheapestExplicit(n);
     const long explicitSteps = static_cast<long>(std::ceil(duration / (kStableShare * ex.stable)));
@@ -345,6 +348,8 @@ int main(int argc, char** argv) {
         {"a3 `" + std::string(1, ex.letter) + "` " + std::string(a3::findStepper(ex.letter)->name),
          explicitStep, explicitSteps,
          [n, ex, explicitStep] { return std::make_unique<A3Run>(n, ex.letter, explicitStep); }},
+        {"a3 `x` XPBD, " + std::to_string(a3::SmallSteps::kDefaultSubsteps) + " substeps", kFrame,
+         frames, [n] { return std::make_unique<A3Run>(n, 'x', kFrame); }},
     };
     // Every simulator in turn, the order rotating from round to round, so that a change in
     // the machine's speed reaches each alike; the first round also looks at the cloths.
@@ -376,7 +381,7 @@ int main(int argc, char** argv) {
     std::cout << rows.str() << std::flush;
 
     const Result &plain = results[0], &many = results[1], &implicit = results[2],
-                 &fastest = results[3];
+                 &fastest = results[3], &xpbd = results[4];
     goal << "| " << n << " | " << fmt(implicit.cost / plain.cost, "%.2f") << " | "
          << fmt(implicit.cost / many.cost, "%.2f") << " | "
          << fmt(fastest.cost / plain.cost, "%.2f") << " | " << strainAndState(plain) << " | "
@@ -385,7 +390,7 @@ int main(int argc, char** argv) {
          << (!exploded(implicit) && !torn(implicit) && implicit.strain < plain.strain
                  ? "met"
                  : "**not met**")
-         << " |\n";
+         << " | " << fmt(xpbd.cost / plain.cost, "%.2f") << " | " << strainAndState(xpbd) << " |\n";
 
     const int grid = 2 * n * (n - 1), diagonal = (n - 1) * (n - 1);
     notes << "- n = " << n << ": Bullet's cloth has " << plain.connections << " links (" << grid
@@ -435,7 +440,8 @@ int main(int argc, char** argv) {
          "the trend from 32 to 64, where the steps shrink about 4 times; see the notes), with "
          "the step cut to end at exactly "
       << fmt(duration, "%g")
-      << " s.\n\n"
+      << " s; and the position-based solver `x` (XPBD in small steps) at h = 1/60 with its "
+         "default substeps.\n\n"
          "Cost: CPU time of the thread that runs both (each simulator is serial) per "
          "simulated second, the least over up to "
       << rounds
