@@ -12,6 +12,15 @@ namespace a3 {
 
 class EnergyCheck;
 
+/// Told as a step enters each of its stages, so that a front end can time them: the library
+/// itself reads no clock. enter(kDone) ends every step, diverged or not.
+class StepStages {
+ public:
+  enum Stage { kStepper, kProjections, kChecks, kDone };
+  virtual ~StepStages() = default;
+  virtual void enter(Stage stage) = 0;
+};
+
 class Simulation {
  public:
   Simulation(std::unique_ptr<ParticleSystem> system, std::unique_ptr<TimeStepper> stepper,
@@ -45,6 +54,8 @@ class Simulation {
   /// Another stepper or step size from the current state on (the window's solver keys).
   void setStepper(std::unique_ptr<TimeStepper> stepper) { stepper_ = std::move(stepper); }
   void setStepSize(double h) { h_ = h; }
+  /// Who is told of each step's stages (the window's timings), or nullptr; not owned.
+  void setStageListener(StepStages* listener) { stages_ = listener; }
   double stepSize() const { return h_; }
   long steps() const { return steps_; }
 
@@ -66,6 +77,7 @@ class Simulation {
   long warningStep_ = 0;  ///< the step warningStats_ are of, 0 for none
   StepStats warningStats_;
   std::unique_ptr<EnergyCheck> energy_;  ///< for a mechanical system
+  StepStages* stages_ = nullptr;
 };
 
 }  // namespace a3

@@ -28,10 +28,16 @@ void Simulation::restartEnergyCheck() {
 
 bool Simulation::step() {
   if (divergence_) return false;
+  const auto enter = [this](StepStages::Stage s) {
+    if (stages_) stages_->enter(s);
+  };
+  enter(StepStages::kStepper);
   saved_ = system_->state();
   const double t0 = system_->time();
   stepper_->takeStep(*system_, h_);
+  enter(StepStages::kProjections);
   system_->projectStep(saved_, h_);
+  enter(StepStages::kChecks);
 
   const StepStats& stats = stepper_->lastStep();
   if (!stats.converged) {
@@ -53,9 +59,11 @@ bool Simulation::step() {
                   steps_ + 1, t0 + h_, why->c_str(), h_);
     divergence_ = buf;
     system_->setState(saved_, t0);
+    enter(StepStages::kDone);
     return false;
   }
   ++steps_;
+  enter(StepStages::kDone);
   return true;
 }
 
