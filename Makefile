@@ -12,7 +12,7 @@ endif
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libgtest-dev libcli11-dev \
            nlohmann-json3-dev libbenchmark-dev clang clang-format libclang-rt-14-dev \
            freeglut3-dev libgl1-mesa-dev libgl1-mesa-dri libosmesa6-dev libstb-dev \
-           xvfb xauth libboost-dev gnuplot-nox libbullet-dev
+           xvfb xauth libboost-dev gnuplot-nox libbullet-dev libimgui-dev
 
 .PHONY: all deps build build-all test clang core-only format format-check run sanitize tsan stability clean fuzz fuzz-build fuzz-seeds scenes bench bench-quick
 

@@ -76,6 +76,8 @@ gtest_discover_tests(a3_render_tests DISCOVERY_TIMEOUT 30
 add_executable(a3_picture_cli_tests cli/headless_frames_test.cpp cli/window_test.cpp
                                     cli/obj_export_test.cpp)
 target_link_libraries(a3_picture_cli_tests PRIVATE a3_render GTest::gtest_main)
+# panel_layout.h: where the panel is (no ImGui in the tests).
+target_include_directories(a3_picture_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
 target_compile_definitions(a3_picture_cli_tests PRIVATE
   A3_HEADLESS="$<TARGET_FILE:a3-headless>"
   A3_WINDOW="$<TARGET_FILE:a3>"

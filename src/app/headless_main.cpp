@@ -19,10 +19,12 @@
 #include "hud.h"
 #include "hud_status.h"
 #include "image.h"
+#include "imgui_layer.h"
 #include "obj_writer.h"
 #include "offscreen_context.h"
 #include "options.h"
 #include "output_file.h"
+#include "panel.h"
 #include "picture_state.h"
 #include "renderer.h"
 #include "scene/printable.h"
@@ -49,18 +51,22 @@ struct FrameOptions {
   bool series() const { return !frames.empty() || !obj.empty(); }
 };
 
-/// Draws the current state into the offscreen context and returns the picture.
+/// Draws the current state into the offscreen context and returns the picture: the scene, and
+/// with --hud the panel beside it (or, with --no-panel, the HUD's text over it).
 class FrameRenderer {
  public:
-  FrameRenderer(int width, int height, const a3::CameraSpec& camera,
+  FrameRenderer(const a3::app::Options& opts, const a3::CameraSpec& camera,
                 const a3::app::ViewOptions& view, bool hud, const a3::ParticleSystem& system)
-      : context_(width, height),
+      : opts_(opts),
+        context_(opts.imageWidth, opts.imageHeight),
         camera_(camera),
+        view_(view),
         draw_(view.drawOptions(camera)),
         hud_(hud),
         antialias_(!view.noAntialias),
         picture_(view.trail) {
     picture_.reset(system);
+    if (hud_ && !view.noPanel) panel_ = std::make_unique<a3::render::ImguiLayer>();
   }
 
   /// After each step: the trail and the plot follow the run, not only the frames.
@@ -70,12 +76,20 @@ class FrameRenderer {
     sim.system().geometry(sim.system().state(), geometry_);
     // The simple system's view widens to keep its whole orbit and trail in the picture.
     const a3::CameraSpec camera = a3::app::fitToPoints(camera_, picture_.mustSee());
-    const a3::render::View view = a3::render::makeView(camera, context_.width(), context_.height());
+    const int left = panel_ ? a3::app::panelWidth(context_.width(), context_.height()) : 0;
+    const int sceneWidth = context_.width() - left;
+    a3::render::View view = a3::render::makeView(
+        a3::app::besidePanel(camera, context_.width(), sceneWidth), sceneWidth, context_.height());
+    view.left = left;
     a3::render::DrawOptions options = picture_.drawOptions(draw_);
     options.referenceFloor = a3::render::referenceFloorFor(camera);
     a3::render::Image img =
         a3::app::drawFrame(context_, renderer_, geometry_, view, options, antialias_);
     if (!hud_) return img;
+    if (panel_) {
+      drawPanel(sim, solver);
+      return context_.image();
+    }
     a3::render::HudText text;
     text.status = a3::app::hudStatus(sim, solver, nullptr, false);
     text.alert = a3::app::hudAlert(sim, false);  // no key to press in a picture
@@ -89,13 +103,48 @@ class FrameRenderer {
   const a3::app::PictureState& picture() const { return picture_; }
 
  private:
+  /// The window's panel as it would show this state: laid out once, then drawn.
+  void drawPanel(const a3::Simulation& sim, char solver) {
+    a3::app::PanelModel m;
+    m.sim = &sim;
+    m.opts = &opts_;
+    const auto& all = a3::scenes();
+    for (std::size_t k = 0; k < all.size() && opts_.sceneFile.empty(); ++k)
+      if (all[k].name == opts_.system) m.sceneIndex = long(k);
+    m.wireframe = view_.wireframe;
+    m.checker = view_.checker;
+    m.trail = picture_.trailShown();
+    m.shadows = !view_.noShadows;
+    m.antialias = antialias_;
+    m.springKinds = view_.springKinds;
+    m.status = a3::app::hudStatus(sim, solver, nullptr, false);
+    m.alert = a3::app::hudAlert(sim, false);
+    m.plot = picture_.plot();
+    m.plotSeconds = picture_.plotSeconds();
+    m.interactive = false;
+    const int w = context_.width(), h = context_.height();
+    for (int pass = 0; pass < 2; ++pass) {
+      panel_->newFrame(w, h, 1.0 / 30.0, a3::app::panelScale(w, h));
+      a3::app::PanelActions ignored;
+      a3::app::drawPanel(m, 0, edits_, ignored);
+      if (pass == 0)
+        panel_->discard();
+      else
+        panel_->render();
+    }
+  }
+
+  const a3::app::Options& opts_;
   a3::app::OffscreenContext context_;
   a3::CameraSpec camera_;
+  a3::app::ViewOptions view_;
   a3::render::DrawOptions draw_;
   bool hud_, antialias_;
   a3::render::Renderer renderer_;
   a3::app::PictureState picture_;
   a3::Geometry geometry_;
+  std::unique_ptr<a3::render::ImguiLayer> panel_;  ///< after the context, which it draws into
+  a3::app::PanelEdits edits_;
 };
 
 /// The name the summary and messages give the scene: its own (escaped, one line), or its
@@ -220,8 +269,8 @@ void addFrameOptions(CLI::App& cli, FrameOptions& frames) {
                "let --frames and --obj replace the files a folder already holds of their "
                "series (they are removed first)");
   cli.add_flag("--hud", frames.hud,
-               "draw the status text (system, solver, h, t, energy) and "
-               "the energy plot into the pictures");
+               "draw the window's panel beside the scene (status, solver, parameters, energy "
+               "plot) into the pictures; with --no-panel, the status text over the scene");
 }
 
 /// Parses the command line into opts, view and frames; returns an exit status when the program
@@ -296,8 +345,7 @@ class Outputs {
     replacedMeshes_ =
         frames.obj.empty() ? 0 : prepareSeries(frames.obj, kObjSeries, frames.overwrite, locks_);
     if (!frames.png.empty() || !frames.frames.empty())
-      pictures_ = std::make_unique<FrameRenderer>(opts.imageWidth, opts.imageHeight, camera, view,
-                                                  frames.hud, system);
+      pictures_ = std::make_unique<FrameRenderer>(opts, camera, view, frames.hud, system);
     uv_ = a3::app::surfaceCoordinates(system);
   }
 

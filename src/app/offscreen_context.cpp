@@ -84,14 +84,16 @@ void OffscreenContext::setImage(const render::Image& img) {
   for (int y = 0; y < height_; ++y)
     std::copy_n(img.rgba.begin() + std::ptrdiff_t(stride * y), stride,
                 rows.begin() + std::ptrdiff_t(stride * (height_ - 1 - y)));
-  glPushAttrib(GL_ENABLE_BIT | GL_PIXEL_MODE_BIT | GL_COLOR_BUFFER_BIT);
+  glPushAttrib(GL_ENABLE_BIT | GL_PIXEL_MODE_BIT | GL_COLOR_BUFFER_BIT | GL_VIEWPORT_BIT);
   glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
   for (GLenum cap : {GL_DEPTH_TEST, GL_STENCIL_TEST, GL_BLEND, GL_LIGHTING, GL_TEXTURE_2D, GL_FOG,
                      GL_ALPHA_TEST})
     glDisable(cap);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glPixelZoom(1.0f, 1.0f);
-  // The raster position at the lower left corner: (-1, -1) under identity matrices.
+  // The raster position at the lower left corner: (-1, -1) under identity matrices and a
+  // viewport of the whole buffer (the scene's may leave room for a panel).
+  glViewport(0, 0, width_, height_);
   glMatrixMode(GL_PROJECTION);
   glPushMatrix();
   glLoadIdentity();

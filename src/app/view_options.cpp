@@ -45,6 +45,9 @@ void addViewOptions(CLI::App& app, ViewOptions& opts) {
                "corner; always on for the simple system)");
   app.add_flag("--no-shadows", opts.noShadows, "draw no shadows on the floor");
   app.add_flag("--no-aa", opts.noAntialias, "no anti-aliasing (faster, staircase edges)");
+  app.add_flag("--no-panel", opts.noPanel,
+               "no panel beside the scene (the window: Tab shows it; --hud pictures: the status "
+               "text over the scene instead)");
 }
 
 std::optional<std::string> checkViewOptions(ViewOptions& opts, int particleCount) {

@@ -1,7 +1,7 @@
 #pragma once
 // Options about the picture that both front ends take (the shared physics options live in
 // options.h): --wireframe | --smooth, --show-springs I, --springs KIND, --checker, --trail,
-// --no-shadows, --no-aa.
+// --no-shadows, --no-aa, --no-panel.
 
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -22,6 +22,7 @@ struct ViewOptions {
   bool trail = false;    ///< a trail behind one particle (always on for the simple system)
   bool noShadows = false;
   bool noAntialias = false;
+  bool noPanel = false;  ///< the HUD's text over the scene instead of the panel beside it
 
   /// The renderer's settings, with the reference floor for the scene's camera.
   render::DrawOptions drawOptions(const CameraSpec& camera) const;

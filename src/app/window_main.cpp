@@ -3,6 +3,8 @@
 // --screenshot) let tests drive the window under Xvfb.
 
 #include <GL/freeglut.h>
+#include <backends/imgui_impl_glut.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
@@ -25,14 +27,17 @@
 #include "hud.h"
 #include "hud_status.h"
 #include "image.h"
+#include "imgui_layer.h"
 #include "options.h"
 #include "output_file.h"
+#include "panel.h"
 #include "picture_state.h"
 #include "renderer.h"
 #include "scene/printable.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
 #include "simple_lesson.h"
+#include "stage_times.h"
 #include "surface_uv.h"
 #include "view_options.h"
 
@@ -57,12 +62,14 @@ struct WindowOptions {
 };
 
 const char* const kHint =
-    "h help  t system  1-6 solver  [ ] step  s swing  d wind  w wire  k springs  c checker  "
+    "Tab panel  h help  t system  1-6 solver  [ ] step  s swing  d wind  w wire  k springs  c "
+    "checker  "
     "l trail  e plot  r reset  space pause";
 
 // A tab separates a key from what it does (the HUD aligns the second column).
 const std::vector<std::string> kHelp = {
     "keys",
+    "  Tab\tshow / hide the panel (scene, solver, parameters, view, timings)",
     "  t\tnext system (every registered scene, in turn)",
     "  1 - 6\tsolver e, t, r, i, a, v from the current state on",
     "  [  ]\thalve / double the step size h",
@@ -103,10 +110,18 @@ std::string keysFooter() {
   return out;
 }
 
-/// A key from --keys: one character, or space / esc / dot by name.
+/// One input of --keys: a key, or a panel action (scene=NAME, ...) as the panel would ask it.
+struct ScriptedInput {
+  unsigned char key = 0;
+  std::string action;  ///< a panel action's token, or empty for a key
+};
+
+/// A key from --keys: one character, or space / esc / dot / tab by name.
 bool parseKeyToken(const std::string& token, unsigned char& key) {
   if (token == "space")
     key = ' ';
+  else if (token == "tab")
+    key = '\t';
   else if (token == "esc")
     key = 27;
   else if (token == "dot")
@@ -121,7 +136,7 @@ bool parseKeyToken(const std::string& token, unsigned char& key) {
 class Window {
  public:
   Window(a3::app::Options opts, a3::app::ViewOptions view, WindowOptions script,
-         std::vector<unsigned char> keys)
+         std::vector<ScriptedInput> keys)
       : opts_(std::move(opts)), view_(view), script_(std::move(script)), keys_(std::move(keys)) {
     width_ = opts_.imageWidth;
     height_ = opts_.imageHeight;
@@ -131,6 +146,9 @@ class Window {
     checker_ = view_.checker;
     springKinds_ = view_.springKinds;
     picture_ = a3::app::PictureState(view_.trail);
+    panelShown_ = !view_.noPanel;
+    imgui_ = std::make_unique<a3::render::ImguiLayer>();
+    ImGui_ImplGLUT_Init();  // input only: the frame's size and time come from here
     const auto& all = a3::scenes();
     for (std::size_t k = 0; k < all.size(); ++k)
       if (all[k].name == opts_.system) sceneIndex_ = k;
@@ -146,6 +164,10 @@ class Window {
     load();
   }
 
+  ~Window() { ImGui_ImplGLUT_Shutdown(); }
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
   int width() const { return width_; }
   /// The window has a multisampled visual: GL_MULTISAMPLE is switched on for the scene.
   void setMultisample(bool on) { multisample_ = on; }
@@ -155,7 +177,7 @@ class Window {
   void display() {
     if (finished_) return;  // glutLeaveMainLoop ends the loop only after this round
     displayed_ = true;
-    if (nextKey_ < keys_.size()) key(keys_[nextKey_++]);
+    if (nextKey_ < keys_.size()) scripted(keys_[nextKey_++]);
     if (!paused_)
       advance();
     else
@@ -164,6 +186,7 @@ class Window {
     // the keys went on after it.
     if (sim_->divergence() && !divergence_) divergence_ = *sim_->divergence();
     draw();
+    stages_.endFrame();
     ++frame_;
     if (script_.quitAfter >= 0 && frame_ >= script_.quitAfter) quit_ = true;
     if (screenshotRequested_) {
@@ -196,13 +219,37 @@ class Window {
     height_ = std::max(h, 1);
   }
 
+  /// A key from GLUT: the panel's when it is typing into a field, else the window's.
+  void typed(unsigned char k, int x, int y, bool down) {
+    if (panelShown_) {
+      if (down)
+        ImGui_ImplGLUT_KeyboardFunc(k, x, y);
+      else
+        ImGui_ImplGLUT_KeyboardUpFunc(k, x, y);
+      if (ImGui::GetIO().WantTextInput) return;
+    }
+    if (down) key(k);
+  }
+
+  void typedSpecial(int k, int x, int y, bool down) {
+    if (panelShown_) {
+      if (down)
+        ImGui_ImplGLUT_SpecialFunc(k, x, y);
+      else
+        ImGui_ImplGLUT_SpecialUpFunc(k, x, y);
+      if (ImGui::GetIO().WantTextInput) return;
+    }
+    if (down) special(k);
+  }
+
   void key(unsigned char k) {
     a3::MechanicalSystem* mech = mechanical();
     switch (k) {
       case 't':
-        endDrag();
-        sceneIndex_ = (sceneIndex_ + 1) % a3::scenes().size();
-        enterScene();
+        chooseScene((sceneIndex_ + 1) % a3::scenes().size());
+        break;
+      case '\t':
+        panelShown_ = !panelShown_;
         break;
       case '[':
       case ']':
@@ -322,6 +369,17 @@ class Window {
   }
 
   void mouse(int button, int state, int x, int y) {
+    // The panel has what starts over it, and hears every release (a slider let go of over the
+    // scene); the scene has what starts over it, in its own coordinates.
+    if (panelShown_ && (state == GLUT_UP || (drag_ == Drag::kNone && x < panelLeft()))) {
+      if (button == 3 || button == 4) {
+        if (state == GLUT_DOWN) ImGui_ImplGLUT_MouseWheelFunc(0, button == 3 ? 1 : -1, x, y);
+      } else {
+        ImGui_ImplGLUT_MouseFunc(button, state, x, y);
+      }
+      if (state == GLUT_DOWN) return;
+    }
+    x -= panelLeft();
     if (state == GLUT_UP) {
       endDrag();
       drag_ = Drag::kNone;
@@ -343,7 +401,15 @@ class Window {
                                           : Drag::kNone;
   }
 
+  /// The mouse moved with no button down: the panel's hover.
+  void passiveMotion(int x, int y) {
+    if (panelShown_) ImGui_ImplGLUT_MotionFunc(x, y);
+  }
+
   void motion(int x, int y) {
+    if (panelShown_) ImGui_ImplGLUT_MotionFunc(x, y);
+    if (drag_ == Drag::kNone) return;
+    x -= panelLeft();
     const int dx = x - lastX_, dy = y - lastY_;
     lastX_ = x;
     lastY_ = y;
@@ -432,8 +498,10 @@ class Window {
   }
 
   /// Keys [ and ]: h times `factor` from now on.
-  void changeStep(double factor) {
-    const double h = opts_.h * factor;
+  void changeStep(double factor) { setStep(opts_.h * factor); }
+
+  /// Step h from now on (keys [ and ], the panel's h).
+  void setStep(double h) {
     if (!(h >= 1e-7 && h <= 1.0)) {
       notify("step size stays within 1e-7 .. 1 s");
       return;
@@ -477,12 +545,103 @@ class Window {
         a3::app::selectScene(opts_, a3::scenes()[sceneIndex_]);
       }
     }
+    sceneCamera_ = camera_;
+    started();
+  }
+
+  /// A new simulation runs: the picture, the clocks and the panel start again with it.
+  void started() {
     highlight_ = view_.showSprings < sim_->system().particleCount() ? view_.showSprings : -1;
     picture_.reset(sim_->system());
     frames_.clear();
     paused_ = pausedByDivergence_ = false;
     debt_ = 0;
     last_ = Clock::now();
+    sim_->setStageListener(&stages_);
+    ++generation_;  // the panel's parameters are copied again from the new scene
+  }
+
+  /// The panel's parameters: the scene built again from `spec`, with the same solver, step,
+  /// camera and view; the running one stays when `spec` cannot be built.
+  void restartWith(a3::SceneSpec spec) {
+    endDrag();
+    a3::app::Options next = opts_;
+    next.spec = std::move(spec);
+    a3::CameraSpec ignored;
+    try {
+      sim_ = std::make_unique<a3::Simulation>(a3::app::makeSimulation(next, &ignored));
+    } catch (const std::invalid_argument& e) {
+      notify(std::string("the scene cannot be built so: ") + e.what());
+      ++generation_;  // the panel shows the running scene's parameters again
+      return;
+    }
+    opts_ = std::move(next);
+    started();
+    const auto why = a3::app::unsuitable(opts_.solver, opts_.h, opts_.spec);
+    notify("scene restarted with the panel's parameters" +
+           (why ? ": " + *why + ", expect a blow-up" : std::string()));
+  }
+
+  /// A registered scene, chosen (the panel) or the next (`t`).
+  void chooseScene(std::size_t index) {
+    endDrag();
+    sceneIndex_ = index;
+    enterScene();
+  }
+
+  /// The panel's tolerance and preconditioner: the solver made again with them.
+  void setSolverOptions(const a3::app::PanelActions& a) {
+    if (a.tolerance) {
+      if (!(*a.tolerance > 0 && *a.tolerance < 1)) {
+        notify("the tolerance stays between 0 and 1");
+        return;
+      }
+      opts_.tol = *a.tolerance;
+    }
+    if (a.preconditioner) opts_.preconditioner = *a.preconditioner;
+    sim_->setStepper(a3::app::makeStepper(opts_));
+    char buf[128];
+    std::snprintf(
+        buf, sizeof buf, "tolerance %g, preconditioner %s (solver %s)", opts_.tol,
+        std::string(a3::toString(opts_.preconditioner.value_or(opts_.spec.preconditioner))).c_str(),
+        solverLabel().c_str());
+    notify(buf);
+  }
+
+  /// The camera's presets: the scene's own, or front, side and top views of its target.
+  void setCameraView(a3::app::CameraView v) {
+    const double yaw = sceneCamera_.yaw;
+    camera_ = sceneCamera_;
+    if (v == a3::app::CameraView::kFront) camera_.yaw = 0, camera_.pitch = 10;
+    if (v == a3::app::CameraView::kSide) camera_.yaw = yaw + 90, camera_.pitch = 10;
+    if (v == a3::app::CameraView::kTop) camera_.pitch = 89;
+    camera_.pitch = std::max(camera_.pitch, lowestPitch());
+  }
+
+  /// What the panel asked for, through the functions the keys call.
+  void apply(a3::app::PanelActions& a) {
+    if (a.scene) chooseScene(*a.scene);
+    if (a.solver) chooseSolver(*a.solver);
+    if (a.stepSize) setStep(*a.stepSize);
+    if (a.tolerance || a.preconditioner) setSolverOptions(a);
+    if (a.rebuild) restartWith(std::move(*a.rebuild));
+    for (unsigned char k : a.keys) key(k);
+    if (a.springKinds) springKinds_ = *a.springKinds;
+    if (a.shadows) view_.noShadows = !*a.shadows;
+    if (a.antialias) antialias_ = *a.antialias;
+    if (a.camera) setCameraView(*a.camera);
+    if (a.hide) panelShown_ = false;
+    glutPostRedisplay();
+  }
+
+  /// A scripted input: a key, or a panel action asked as the panel would.
+  void scripted(const ScriptedInput& in) {
+    if (in.action.empty()) return key(in.key);
+    a3::app::PanelActions a;
+    if (auto why = a3::app::panelAction(in.action, &opts_.spec, a))
+      notify(*why);
+    else
+      apply(a);
   }
 
   /// Real time: the frame's wall time (at most kMaxFrameTime) in steps of h, for at most
@@ -512,20 +671,51 @@ class Window {
     if (done > 0) picture_.record(sim_->system());
   }
 
+  /// The scene's left edge: the panel's width while it is shown.
+  int panelLeft() const { return panelShown_ ? a3::app::panelWidth(width_, height_) : 0; }
+
+  /// The scene's view of `camera`, beside the panel.
+  a3::render::View sceneView(const a3::CameraSpec& camera) const {
+    const int left = panelLeft(), w = width_ - left;
+    a3::render::View v = a3::render::makeView(a3::app::besidePanel(camera, width_, w), w, height_);
+    v.left = left;
+    return v;
+  }
+
   void draw() {
+    const Clock::time_point start = Clock::now();
     sim_->system().geometry(sim_->system().state(), geometry_);
     // The simple system's view widens to keep its orbit and trail in the window.
     const a3::CameraSpec camera = a3::app::fitToPoints(camera_, picture_.mustSee());
-    view3d_ = a3::render::makeView(camera, width_, height_);
+    view3d_ = sceneView(camera);
     a3::render::DrawOptions d = picture_.drawOptions(view_.drawOptions(camera));
     d.wireframe = wireframe_;
     d.highlight = highlight_;
     d.checker = checker_;
     d.springKinds = springKinds_;
-    if (multisample_) glEnable(GL_MULTISAMPLE);
+    if (multisample_ && antialias_)
+      glEnable(GL_MULTISAMPLE);
+    else if (multisample_)
+      glDisable(GL_MULTISAMPLE);
     renderer_.draw(geometry_, view3d_, d);
     if (spring_) drawGrabLine();
+    const Clock::time_point drawn = Clock::now();
+    stages_.add(a3::app::StageTimes::kScene, std::chrono::duration<double>(drawn - start).count());
 
+    a3::render::HudText text = hudText();
+    if (!panelShown_) {
+      text.hint = kHint;
+      if (help_) text.help = kHelp;
+      a3::render::drawHud(text, width_, height_);
+      return;
+    }
+    drawPanel(text);
+    stages_.add(a3::app::StageTimes::kPanel,
+                std::chrono::duration<double>(Clock::now() - drawn).count());
+  }
+
+  /// The status, the plot and the messages, for the HUD or the panel.
+  a3::render::HudText hudText() const {
     a3::app::FrameTiming timing = frames_.timing();
     timing.behind = behind_;
     a3::render::HudText text;
@@ -541,9 +731,40 @@ class Window {
     } else if (!notice_.empty() && Clock::now() < noticeUntil_) {
       text.notice = notice_;  // routine, not red
     }
-    text.hint = kHint;
-    if (help_) text.help = kHelp;
-    a3::render::drawHud(text, width_, height_);
+    return text;
+  }
+
+  /// The panel at the left, with `text`'s status, messages and plot; then what it asked.
+  void drawPanel(const a3::render::HudText& text) {
+    a3::app::PanelModel m;
+    m.sim = sim_.get();
+    m.opts = &opts_;
+    m.sceneIndex = opts_.sceneFile.empty() ? long(sceneIndex_) : -1;
+    m.paused = paused_;
+    m.wireframe = wireframe_;
+    m.checker = checker_;
+    m.trail = picture_.trailShown();
+    m.shadows = !view_.noShadows;
+    m.antialias = antialias_;
+    m.plotOn = plot_;
+    m.springKinds = springKinds_;
+    m.status = text.status;
+    m.alert = text.alert;
+    m.notice = text.notice;
+    m.plot = text.plot;
+    m.plotSeconds = text.plotSeconds;
+    m.timings = &stages_;
+    m.help = &kHelp;
+    m.helpOpen = help_;
+    const Clock::time_point now = Clock::now();
+    const double dt = std::chrono::duration<double>(now - lastPanel_).count();
+    lastPanel_ = now;
+    imgui_->newFrame(width_, height_, std::min(dt, kMaxFrameTime),
+                     a3::app::panelScale(width_, height_));
+    a3::app::PanelActions actions;
+    a3::app::drawPanel(m, generation_, edits_, actions);
+    imgui_->render();
+    apply(actions);
   }
 
   /// The mouse spring, as a line from the particle to the target.
@@ -562,7 +783,7 @@ class Window {
   bool beginGrab(int x, int y) {
     a3::MechanicalSystem* mech = mechanical();
     if (!mech) return false;
-    const a3::render::View v = a3::render::makeView(camera_, width_, height_);
+    const a3::render::View v = sceneView(camera_);
     sim_->system().geometry(sim_->system().state(), geometry_);
     // Pixel centres are at +0.5; pinned particles cannot be pulled.
     const int best =
@@ -579,7 +800,7 @@ class Window {
 
   void moveGrab(int x, int y) {
     if (!spring_) return;
-    const a3::render::View v = a3::render::makeView(camera_, width_, height_);
+    const a3::render::View v = sceneView(camera_);
     if (auto target = a3::render::pointOnPlane(v, x + 0.5, y + 0.5, grabPoint_, grabNormal_)) {
       spring_->setTarget(*target);
       sim_->restartEnergyCheck();
@@ -617,7 +838,7 @@ class Window {
   a3::app::Options opts_;
   a3::app::ViewOptions view_;
   WindowOptions script_;
-  std::vector<unsigned char> keys_;
+  std::vector<ScriptedInput> keys_;
   std::size_t nextKey_ = 0;
   long frame_ = 0;
   int exitStatus_ = 0;
@@ -651,6 +872,14 @@ class Window {
   Drag drag_ = Drag::kNone;
   int lastX_ = 0, lastY_ = 0;
   a3::MouseSpring* spring_ = nullptr;
+
+  std::unique_ptr<a3::render::ImguiLayer> imgui_;
+  bool panelShown_ = true, antialias_ = true;
+  a3::app::PanelEdits edits_;
+  long generation_ = 0;  ///< counts the simulations started (the panel's copy follows them)
+  a3::app::StageTimes stages_;
+  a3::CameraSpec sceneCamera_;  ///< where the scene's camera started (the panel's presets)
+  Clock::time_point lastPanel_ = Clock::now();
   Eigen::Vector3d grabPoint_ = Eigen::Vector3d::Zero(), grabNormal_ = Eigen::Vector3d::UnitZ();
 };
 
@@ -678,17 +907,25 @@ std::optional<int> parseCommandLine(int argc, char** argv, a3::app::Options& opt
   return std::nullopt;
 }
 
-/// The keys of --keys, in order; throws BadArgument on a token that is not a key.
-std::vector<unsigned char> parseKeys(const std::string& text) {
-  std::vector<unsigned char> keys;
+/// The inputs of --keys, in order; throws BadArgument on a token that is neither a key nor a
+/// panel action.
+std::vector<ScriptedInput> parseKeys(const std::string& text) {
+  std::vector<ScriptedInput> keys;
   std::istringstream in(text);
   std::string token;
   while (in >> token) {
-    unsigned char k = 0;
-    if (!parseKeyToken(token, k))
+    ScriptedInput input;
+    if (token.find('=') != std::string::npos) {
+      a3::app::PanelActions ignored;
+      if (auto why = a3::app::panelAction(token, nullptr, ignored))
+        throw a3::app::BadArgument("--keys: " + *why);
+      input.action = token;
+    } else if (!parseKeyToken(token, input.key)) {
       throw a3::app::BadArgument("--keys: '" + a3::printable(token, 40) +
-                                 "' is not a key; expected single characters or space, esc, dot");
-    keys.push_back(k);
+                                 "' is not a key; expected single characters or space, esc, "
+                                 "dot, tab, or a panel action (scene=NAME, solver=L, grid=N)");
+    }
+    keys.push_back(input);
   }
   return keys;
 }
@@ -749,10 +986,13 @@ void setCallbacks() {
   glutDisplayFunc([] { window->display(); });
   glutIdleFunc([] { glutPostRedisplay(); });
   glutReshapeFunc([](int w, int h) { window->reshape(w, h); });
-  glutKeyboardFunc([](unsigned char k, int, int) { window->key(k); });
-  glutSpecialFunc([](int k, int, int) { window->special(k); });
+  glutKeyboardFunc([](unsigned char k, int x, int y) { window->typed(k, x, y, true); });
+  glutKeyboardUpFunc([](unsigned char k, int x, int y) { window->typed(k, x, y, false); });
+  glutSpecialFunc([](int k, int x, int y) { window->typedSpecial(k, x, y, true); });
+  glutSpecialUpFunc([](int k, int x, int y) { window->typedSpecial(k, x, y, false); });
   glutMouseFunc([](int b, int s, int x, int y) { window->mouse(b, s, x, y); });
   glutMotionFunc([](int x, int y) { window->motion(x, y); });
+  glutPassiveMotionFunc([](int x, int y) { window->passiveMotion(x, y); });
   // freeglut does not call display for a window it takes for invisible (under Xvfb, one with
   // a side of 1 pixel): then this timer runs the frame itself, so that a scripted run still
   // steps, draws and quits.
@@ -772,7 +1012,7 @@ int main(int argc, char** argv) {
   app::ViewOptions view;
   WindowOptions script;
   if (auto status = parseCommandLine(argc, argv, opts, view, script)) return *status;
-  std::vector<unsigned char> keys;
+  std::vector<ScriptedInput> keys;
   try {
     keys = parseKeys(script.keys);
     checkBeforeOpening(opts, view, script);

@@ -95,7 +95,7 @@ void Renderer::setUpLights() {
 }
 
 void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& options) {
-  glViewport(0, 0, view.width, view.height);
+  glViewport(view.left, 0, view.width, view.height);
   glClearColor(0.08f, 0.09f, 0.12f, 1.0f);  // the fog's colour below
   glClearDepth(1.0);
   glClearStencil(0);

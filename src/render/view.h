@@ -18,6 +18,7 @@ struct View {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();          ///< the point it looks at
   int width = 1;
   int height = 1;
+  int left = 0;  ///< the picture's left edge in the framebuffer (a panel beside it), pixels
 };
 
 /// Position of the orbit camera: target + distance (cos p sin y, sin p, cos p cos y).

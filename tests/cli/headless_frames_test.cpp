@@ -8,6 +8,7 @@
 #include <set>
 
 #include "image.h"
+#include "panel_pixels.h"
 #include "run_command.h"
 
 namespace a3 {
@@ -65,17 +66,19 @@ TEST(HeadlessPng, SmoothAndWireframeDiffer) {
   EXPECT_NE(render::readPng(a).rgba, render::readPng(b).rgba);
 }
 
-// The HUD is drawn over the anti-aliased picture, not over one pass of it: below the HUD's
-// boxes (the status and the plot, in the top 100 rows at 800 x 600) the picture with --hud is
-// the one without, pixel for pixel, in a single PNG and in every frame of a series.
+// The HUD's text (--hud --no-panel) is drawn over the anti-aliased picture, not over one pass of
+// it: below the HUD's boxes (the status and the plot, in the top 100 rows at 800 x 600) the
+// picture with --hud is the one without, pixel for pixel, in a single PNG and in every frame of a
+// series.
 TEST(HeadlessPng, TheHudKeepsTheAntiAliasing) {
   const std::string plain = tmpPath("hud-off.png"), hud = tmpPath("hud-on.png");
   const std::string noAa = tmpPath("hud-no-aa.png"), frames = tmpPath("hud-frames");
   std::filesystem::remove_all(frames);
   ASSERT_EQ(runCommand(headless("r --steps 100 --png " + plain)).status, 0);
-  ASSERT_EQ(runCommand(headless("r --steps 100 --hud --png " + hud)).status, 0);
-  ASSERT_EQ(runCommand(headless("r --steps 100 --hud --no-aa --png " + noAa)).status, 0);
-  ASSERT_EQ(runCommand(headless("r --until 1 --fps 1 --hud --frames " + frames)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --steps 100 --hud --no-panel --png " + hud)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --steps 100 --hud --no-panel --no-aa --png " + noAa)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --until 1 --fps 1 --hud --no-panel --frames " + frames)).status,
+            0);
   const render::Image a = render::readPng(plain), b = render::readPng(hud);
   const render::Image c = render::readPng(noAa), f = render::readPng(frames + "/frame_00001.png");
   ASSERT_EQ(a.rgba.size(), b.rgba.size());
@@ -88,6 +91,53 @@ TEST(HeadlessPng, TheHudKeepsTheAntiAliasing) {
   EXPECT_TRUE(same(f)) << "the series' frame at 1 s differs from the final picture at 1 s";
   EXPECT_FALSE(same(c)) << "--no-aa with --hud should not be anti-aliased";
   EXPECT_GT(colourCount(b), colourCount(c) * 3 / 2);
+}
+
+/// Distinct colours of the columns [x0, x1) of an image.
+std::size_t colourCount(const render::Image& img, int x0, int x1) {
+  std::set<std::uint32_t> c;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const std::uint8_t* p = &img.rgba[(std::size_t(y) * img.width + x) * 4];
+      c.insert(p[0] << 16 | p[1] << 8 | p[2]);
+    }
+  return c.size();
+}
+
+// --hud draws the window's panel: a column at the left in the panel's opaque background (its
+// widgets and text over it), and the scene beside it, never under it; without --hud, or with
+// --no-panel, no column of that colour.
+TEST(HeadlessPng, TheHudDrawsThePanelBesideTheScene) {
+  for (const char* size : {"800x600", "1920x1080"}) {
+    SCOPED_TRACE(size);
+    const std::string plain = tmpPath("panel-off.png"), panel = tmpPath("panel-on.png");
+    const std::string text = tmpPath("panel-text.png");
+    const std::string run = std::string("r --steps 100 --size ") + size;
+    ASSERT_EQ(runCommand(headless(run + " --png " + plain)).status, 0);
+    ASSERT_EQ(runCommand(headless(run + " --hud --png " + panel)).status, 0);
+    ASSERT_EQ(runCommand(headless(run + " --hud --no-panel --png " + text)).status, 0);
+    const render::Image a = render::readPng(plain), b = render::readPng(panel);
+    const render::Image c = render::readPng(text);
+    const int w = b.width, left = app::panelWidth(w, b.height);
+    ASSERT_GT(left, w / 4);
+    EXPECT_GT(test::panelShare(b, 0, left), 0.4) << "no panel at the left";
+    EXPECT_GT(colourCount(b, 0, left), 20u) << "the panel has no text or widgets";
+    EXPECT_LT(test::panelShare(b, left, w), 0.01) << "the panel reaches into the scene";
+    EXPECT_GT(colourCount(b, left, w), 50u) << "no scene beside the panel";
+    for (const render::Image* none : {&a, &c})
+      EXPECT_LT(test::panelShare(*none, 0, w), 0.01) << "a panel without --hud or with --no-panel";
+  }
+}
+
+// The scene beside the panel is anti-aliased as a whole picture is: --no-aa gives it far fewer
+// colours.
+TEST(HeadlessPng, TheSceneBesideThePanelKeepsTheAntiAliasing) {
+  const std::string aa = tmpPath("panel-aa.png"), noAa = tmpPath("panel-no-aa.png");
+  ASSERT_EQ(runCommand(headless("r --steps 100 --hud --png " + aa)).status, 0);
+  ASSERT_EQ(runCommand(headless("r --steps 100 --hud --no-aa --png " + noAa)).status, 0);
+  const render::Image a = render::readPng(aa), b = render::readPng(noAa);
+  const int left = app::panelWidth(a.width, a.height);
+  EXPECT_GT(colourCount(a, left, a.width), colourCount(b, left, b.width) * 3 / 2);
 }
 
 TEST(HeadlessFrames, RateIsIndependentOfTheStepSize) {

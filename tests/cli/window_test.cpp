@@ -6,6 +6,7 @@
 #include <set>
 
 #include "image.h"
+#include "panel_pixels.h"
 #include "run_command.h"
 #include "scene/scene_registry.h"
 #include "virtual_display.h"
@@ -170,6 +171,76 @@ TEST(Window, ASolverKnownToExplodeIsGuardedOnTheCommandLineToo) {
       << handout.out;
   EXPECT_NE(handout.out.find("diverged at step"), std::string::npos) << handout.out;
   EXPECT_EQ(handout.status, 3) << handout.out;
+}
+
+/// The line of `out` that starts with `prefix`, or "" when none does.
+std::string lineStarting(const std::string& out, const std::string& prefix) {
+  const std::size_t at = out.find(prefix);
+  if (at == std::string::npos) return "";
+  return out.substr(at, out.find('\n', at) - at);
+}
+
+// The panel is a column at the left in its opaque background, the scene beside it; Tab (or
+// --no-panel) hides it and gives the whole window back to the scene.
+TEST(Window, ThePanelIsDrawnBesideTheSceneAndTabHidesIt) {
+  for (const char* size : {"800x600", "1000x700"}) {
+    SCOPED_TRACE(size);
+    const std::string shown = tmpPath("window-panel.png"), hidden = tmpPath("window-no-panel.png");
+    const std::string off = tmpPath("window-panel-off.png");
+    const std::string run = std::string("r --size ") + size + " --quit-after 12 --screenshot ";
+    ASSERT_EQ(runCommand(underXvfb(run + shown)).status, 0);
+    ASSERT_EQ(runCommand(underXvfb("--keys tab " + run + hidden)).status, 0);
+    ASSERT_EQ(runCommand(underXvfb("--no-panel " + run + off)).status, 0);
+    const render::Image a = render::readPng(shown), b = render::readPng(hidden);
+    const render::Image c = render::readPng(off);
+    const int w = a.width, left = app::panelWidth(w, a.height);
+    EXPECT_GT(test::panelShare(a, 0, left), 0.4) << "no panel at the left";
+    EXPECT_LT(test::panelShare(a, left, w), 0.01) << "the panel reaches into the scene";
+    for (const render::Image* none : {&b, &c}) {
+      EXPECT_LT(test::panelShare(*none, 0, w), 0.01) << "a hidden panel is drawn";
+      // The scene fills the window: the floor's and the cloth's shades in the left column too.
+      std::set<std::uint32_t> shades;
+      for (int y = none->height / 2; y < none->height; ++y)
+        for (int x = 0; x < left; ++x) {
+          const std::uint8_t* p = &none->rgba[(std::size_t(y) * w + x) * 4];
+          shades.insert(p[0] << 16 | p[1] << 8 | p[2]);
+        }
+      EXPECT_GT(shades.size(), 10u) << "the scene does not take the panel's place";
+    }
+  }
+}
+
+// The panel's actions go through what the keys do: choosing a solver says what key 4 says;
+// choosing a scene from the list guards it as `t` does (the explicit solver leaves stiff-cloth
+// for its own); the grid restarts the scene; an unknown scene is refused before the window.
+TEST(Window, ThePanelsActionsDoWhatTheKeysDo) {
+  const test::Result key = runCommand(underXvfb("r --keys 4 --quit-after 4"));
+  const test::Result panel = runCommand(underXvfb("r --keys solver=i --quit-after 4"));
+  ASSERT_EQ(key.status, 0) << key.out;
+  ASSERT_EQ(panel.status, 0) << panel.out;
+  const std::string said = lineStarting(key.out, "a3: solver i");
+  EXPECT_FALSE(said.empty()) << key.out;
+  EXPECT_EQ(lineStarting(panel.out, "a3: solver i"), said) << panel.out;
+
+  const auto& all = scenes();
+  std::size_t stiff = 0;
+  while (stiff < all.size() && all[stiff].name != "stiff-cloth") ++stiff;
+  ASSERT_TRUE(stiff > 0 && stiff < all.size());
+  const std::string before(all[stiff - 1].name);
+  const test::Result t = runCommand(underXvfb("e --system " + before + " --keys t --quit-after 4"));
+  const test::Result chosen = runCommand(underXvfb("e --keys scene=stiff-cloth --quit-after 4"));
+  const std::string guard = lineStarting(t.out, "a3: solver e");
+  EXPECT_NE(guard.find("explodes on stiff-cloth"), std::string::npos) << t.out;
+  EXPECT_EQ(lineStarting(chosen.out, "a3: solver e"), guard) << chosen.out;
+
+  const test::Result grid = runCommand(underXvfb("r --keys grid=8 --quit-after 4"));
+  EXPECT_EQ(grid.status, 0) << grid.out;
+  EXPECT_NE(grid.out.find("a3: scene restarted with the panel's parameters"), std::string::npos)
+      << grid.out;
+  const test::Result bad =
+      runCommand("env -u DISPLAY " + std::string(A3_WINDOW) + " r --keys scene=nowhere");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("scene=nowhere: expected one of"), std::string::npos) << bad.out;
 }
 
 TEST(Window, WithoutADisplayItSaysWhatToDo) {
