@@ -45,12 +45,14 @@ void drawStatus(const PanelModel& m) {
   ImGui::PushTextWrapPos(0.0f);
   for (const std::string& line : m.status) ImGui::TextWrapped("%s", line.c_str());
   ImGui::PopTextWrapPos();
-  const float lines = 3.5f;
+  const float lines = 5.0f;
   ImGui::BeginChild("messages", ImVec2(0, lines * ImGui::GetTextLineHeightWithSpacing()), true);
   ImGui::PushTextWrapPos(0.0f);
   if (!m.alert.empty()) ImGui::TextColored(kAlertColour, "%s", m.alert.c_str());
   if (!m.notice.empty()) ImGui::TextColored(kNoticeColour, "%s", m.notice.c_str());
-  if (m.alert.empty() && m.notice.empty()) ImGui::TextDisabled("no messages");
+  const ImVec4 dim = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
+  for (const std::string& e : m.earlier) ImGui::TextColored(dim, "%s", e.c_str());
+  if (m.alert.empty() && m.notice.empty() && m.earlier.empty()) ImGui::TextDisabled("no messages");
   ImGui::PopTextWrapPos();
   ImGui::EndChild();
 }
@@ -75,8 +77,7 @@ void drawScenes(const PanelModel& m, PanelActions& out) {
   for (std::size_t k = 0; k < all.size(); ++k) {
     const std::string name(all[k].name);
     if (ImGui::Selectable(name.c_str(), long(k) == m.sceneIndex)) out.scene = k;
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s", std::string(all[k].description).c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(all[k].description).c_str());
   }
   ImGui::EndCombo();
 }

@@ -28,8 +28,9 @@ struct PanelModel {
   bool wireframe = false, checker = false, trail = false, shadows = true, antialias = true;
   bool plotOn = true;
   unsigned springKinds = 0;
-  std::vector<std::string> status;  ///< the HUD's status lines
-  std::string alert, notice;        ///< red, then routine
+  std::vector<std::string> status;   ///< the HUD's status lines
+  std::string alert, notice;         ///< red, then routine
+  std::vector<std::string> earlier;  ///< the notices before, newest first (dimmed)
   std::vector<render::PlotCurve> plot;
   double plotSeconds = 10.0;
   const StageTimes* timings = nullptr;  ///< none in headless pictures (they stay reproducible)
@@ -45,8 +46,8 @@ struct PanelActions {
   std::optional<double> stepSize;    ///< [ and ], or a typed h
   std::optional<double> tolerance;   ///< RK45's --tol
   std::optional<Preconditioner> preconditioner;  ///< implicit Euler's
-  std::optional<SceneSpec> rebuild;  ///< the scene again from these parameters
-  std::vector<unsigned char> keys;   ///< toggles and commands as the key that does them
+  std::optional<SceneSpec> rebuild;              ///< the scene again from these parameters
+  std::vector<unsigned char> keys;               ///< toggles and commands as the key that does them
   std::optional<unsigned> springKinds;
   std::optional<bool> shadows, antialias;
   std::optional<CameraView> camera;
@@ -55,8 +56,8 @@ struct PanelActions {
 
 /// The panel's state kept between frames: the scene's parameters being edited.
 struct PanelEdits {
-  SceneSpec spec;     ///< a copy of the running scene's, edited by the panel
-  long generation = -1;  ///< the scene load it was copied from
+  SceneSpec spec;         ///< a copy of the running scene's, edited by the panel
+  long generation = -1;   ///< the scene load it was copied from
   bool helpOpen = false;  ///< the keys' section as the `h` key last left it
 };
 

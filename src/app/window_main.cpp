@@ -45,12 +45,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kMaxFrameTime = 0.1;    // simulated seconds one frame may cover at most
-constexpr double kStepBudget = 0.030;    // wall seconds of stepping per frame before giving up
-constexpr double kGrabRadius = 25.0;     // pixels: how close to a particle a grab must start
-constexpr double kGrabOmega = 50.0;      // rad/s: the mouse spring's k = ω² m of the particle
-constexpr double kNoticeSeconds = 6.0;   // how long a notice (solver switched, ...) stays up
-constexpr unsigned kFrameTimerMs = 100;  // a frame at least this often, even without display
+constexpr double kMaxFrameTime = 0.1;       // simulated seconds one frame may cover at most
+constexpr double kStepBudget = 0.030;       // wall seconds of stepping per frame before giving up
+constexpr double kGrabRadius = 25.0;        // pixels: how close to a particle a grab must start
+constexpr double kGrabOmega = 50.0;         // rad/s: the mouse spring's k = ω² m of the particle
+constexpr double kNoticeSeconds = 6.0;      // how long a notice (solver switched, ...) stays up
+constexpr unsigned kFrameTimerMs = 100;     // a frame at least this often, even without display
+constexpr std::size_t kEarlierNotices = 3;  // notices the panel keeps below the current one
 
 /// The options only the window has: scripted runs.
 struct WindowOptions {
@@ -220,26 +221,23 @@ class Window {
   }
 
   /// A key from GLUT: the panel's when it is typing into a field, else the window's.
+  /// (ImGui hears every release, so that no key stays down in it while the panel is hidden.)
   void typed(unsigned char k, int x, int y, bool down) {
+    if (!down) return ImGui_ImplGLUT_KeyboardUpFunc(k, x, y);
     if (panelShown_) {
-      if (down)
-        ImGui_ImplGLUT_KeyboardFunc(k, x, y);
-      else
-        ImGui_ImplGLUT_KeyboardUpFunc(k, x, y);
+      ImGui_ImplGLUT_KeyboardFunc(k, x, y);
       if (ImGui::GetIO().WantTextInput) return;
     }
-    if (down) key(k);
+    key(k);
   }
 
   void typedSpecial(int k, int x, int y, bool down) {
+    if (!down) return ImGui_ImplGLUT_SpecialUpFunc(k, x, y);
     if (panelShown_) {
-      if (down)
-        ImGui_ImplGLUT_SpecialFunc(k, x, y);
-      else
-        ImGui_ImplGLUT_SpecialUpFunc(k, x, y);
+      ImGui_ImplGLUT_SpecialFunc(k, x, y);
       if (ImGui::GetIO().WantTextInput) return;
     }
-    if (down) special(k);
+    special(k);
   }
 
   void key(unsigned char k) {
@@ -371,7 +369,7 @@ class Window {
   void mouse(int button, int state, int x, int y) {
     // The panel has what starts over it, and hears every release (a slider let go of over the
     // scene); the scene has what starts over it, in its own coordinates.
-    if (panelShown_ && (state == GLUT_UP || (drag_ == Drag::kNone && x < panelLeft()))) {
+    if (state == GLUT_UP || (panelShown_ && drag_ == Drag::kNone && x < panelLeft())) {
       if (button == 3 || button == 4) {
         if (state == GLUT_DOWN) ImGui_ImplGLUT_MouseWheelFunc(0, button == 3 ? 1 : -1, x, y);
       } else {
@@ -451,6 +449,7 @@ class Window {
   /// The scene of sceneIndex_ with the solver and step the user chose, unless that solver
   /// cannot run it or is known to explode on it: then with the scene's own, and a notice.
   void enterScene() {
+    rememberNotice();
     notice_.clear();
     opts_.solver = chosenSolver_;
     opts_.stepGiven = chosenStep_ > 0;
@@ -523,9 +522,16 @@ class Window {
     return buf;
   }
 
+  /// The current notice joins the earlier ones the panel keeps below it.
+  void rememberNotice() {
+    if (!notice_.empty()) earlier_.insert(earlier_.begin(), notice_);
+    if (earlier_.size() > kEarlierNotices) earlier_.pop_back();
+  }
+
   void notify(std::string text) {
     std::printf("a3: %s\n", text.c_str());
     std::fflush(stdout);
+    rememberNotice();
     notice_ = std::move(text);
     noticeUntil_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(kNoticeSeconds));
@@ -751,6 +757,9 @@ class Window {
     m.status = text.status;
     m.alert = text.alert;
     m.notice = text.notice;
+    m.earlier = earlier_;
+    // An expired notice joins the earlier ones.
+    if (text.notice.empty() && !notice_.empty()) m.earlier.insert(m.earlier.begin(), notice_);
     m.plot = text.plot;
     m.plotSeconds = text.plotSeconds;
     m.timings = &stages_;
@@ -850,6 +859,7 @@ class Window {
   char chosenSolver_ = 'r';  ///< the solver the user chose (command line, keys 1-6)
   double chosenStep_ = 0;    ///< the step the user chose, or 0 for each solver's default
   std::string notice_;
+  std::vector<std::string> earlier_;  ///< the notices before notice_, newest first
   Clock::time_point noticeUntil_;
   a3::CameraSpec camera_;
   a3::render::View view3d_;
