@@ -254,15 +254,7 @@ class Window {
         changeStep(k == '[' ? 0.5 : 2.0);
         break;
       case 's':
-        if (!mech || mech->pins().empty()) {
-          notify(sceneName() + " has no pinned particles to swing");
-        } else {
-          mech->swing().toggle(mech->time());
-          // Still swinging far in the future: it started; else its stop is pending.
-          notify(mech->swing().activeAt(mech->time() + 1e9)
-                     ? "swing on"
-                     : "swing stops at the end of its period");
-        }
+        toggleSwing(mech);
         break;
       case 'w':
         wireframe_ = !wireframe_;
@@ -326,6 +318,16 @@ class Window {
         break;
     }
     glutPostRedisplay();
+  }
+
+  /// The `s` key: the pins start swinging, or stop at the end of the swing's period.
+  void toggleSwing(a3::MechanicalSystem* mech) {
+    if (!mech || mech->pins().empty())
+      return notify(sceneName() + " has no pinned particles to swing");
+    mech->swing().toggle(mech->time());
+    // Still swinging far in the future: it started; else its stop is pending.
+    notify(mech->swing().activeAt(mech->time() + 1e9) ? "swing on"
+                                                      : "swing stops at the end of its period");
   }
 
   /// The arrow keys move the scene's sphere in the floor's plane, left/right and away/towards
