@@ -2,6 +2,7 @@
 // A hard constraint that is not a force (a collider): a projection after each step.
 
 #include <string_view>
+#include <vector>
 
 #include "a3/geometry.h"
 #include "a3/state.h"
@@ -21,6 +22,9 @@ class Projection {
   virtual double violation(ConstPoints x) const = 0;
   /// Adds what should be drawn for it (a sphere, a floor).
   virtual void describe(Geometry& /*out*/) const {}
+  /// Adds the contacts it holds at positions x (a particle on or within its surface, with the
+  /// surface's outward normal); colliders only, for the debug overlay.
+  virtual void describeContacts(ConstPoints /*x*/, std::vector<Contact>& /*out*/) const {}
 };
 
 }  // namespace a3

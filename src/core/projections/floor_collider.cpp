@@ -33,6 +33,11 @@ double FloorCollider::violation(ConstPoints x) const {
   return x.cols() ? std::max(0.0, height_ - x.row(1).minCoeff()) : 0.0;
 }
 
+void FloorCollider::describeContacts(ConstPoints x, std::vector<Contact>& out) const {
+  for (Eigen::Index i = 0; i < x.cols(); ++i)
+    if (x(1, i) <= height_ + kContactSlack) out.push_back({x.col(i), Eigen::Vector3d::UnitY()});
+}
+
 const EffectType& floorEffectType() {
   static const EffectType type{
       "floor",

@@ -23,6 +23,11 @@ class FloorCollider final : public Projection {
   void project(Points x, Points v, ConstPoints start, double t, double h) const override;
   double violation(ConstPoints x) const override;
   void describe(Geometry& out) const override { out.floorHeight = height_; }
+  /// Every particle with y <= height + kContactSlack, at its position, normal +y.
+  void describeContacts(ConstPoints x, std::vector<Contact>& out) const override;
+  /// How far above the floor a particle still counts as touching it (m): the projection puts
+  /// one that went below exactly on it, so this only absorbs round-off.
+  static constexpr double kContactSlack = 1e-9;
   double height() const { return height_; }
   double friction() const { return friction_; }
 

@@ -563,6 +563,33 @@ double SelfCollision::violation(ConstPoints x) const {
   return worst;
 }
 
+void SelfCollision::describeContacts(ConstPoints x, std::vector<Contact>& out) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (x.cols() != static_cast<Eigen::Index>(frozen_.size()) || !x.allFinite()) return;
+  // The projection pushes pairs apart to the thickness exactly: a relative slack for round-off.
+  const double reach = p_.thickness * (1 + 1e-6);
+  const double cell = makeBoxes(x, x, 0.5 * reach);
+  triangleHash_.build(triangleBoxes_.data(), static_cast<int>(triangleBoxes_.size()), cell);
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    // The nearest triangle within reach of vertex i, if any.
+    double nearest = reach;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    triangleHash_.query(vertexBoxes_[i], [&](int t) {
+      const Eigen::Vector3i& tri = triangles_[t];
+      if (hasVertex(tri, static_cast<int>(i))) return;
+      const Eigen::Vector3d beta =
+          closestOnTriangle(x.col(i), x.col(tri[0]), x.col(tri[1]), x.col(tri[2]));
+      const Eigen::Vector3d d =
+          x.col(i) - (beta[0] * x.col(tri[0]) + beta[1] * x.col(tri[1]) + beta[2] * x.col(tri[2]));
+      const double dist = d.norm();
+      if (dist > nearest || !(dist > 0)) return;
+      nearest = dist;
+      normal = d / dist;
+    });
+    if (normal.squaredNorm() > 0) out.push_back({x.col(i), normal});
+  }
+}
+
 namespace {
 
 /// The least distance, at positions x, of a vertex from a triangle it is not a corner of

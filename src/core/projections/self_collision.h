@@ -50,6 +50,9 @@ class SelfCollision final : public Projection {
   /// The largest depth thickness − d of a vertex within the thickness of a non-adjacent
   /// triangle, 0 when there is none.
   double violation(ConstPoints x) const override;
+  /// Every vertex within the thickness (and 1e-6 of it, for round-off) of a triangle it is not
+  /// a corner of, at the vertex, with the normal from the triangle's nearest point to it.
+  void describeContacts(ConstPoints x, std::vector<Contact>& out) const override;
   const SelfCollisionParams& params() const { return p_; }
 
   /// What the last projection did: pairs pushed apart, impacts answered, vertices frozen,

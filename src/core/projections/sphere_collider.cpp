@@ -123,6 +123,17 @@ double SphereCollider::violation(ConstPoints x) const {
 
 void SphereCollider::describe(Geometry& out) const { out.spheres.push_back({center_, radius_}); }
 
+void SphereCollider::describeContacts(ConstPoints x, std::vector<Contact>& out) const {
+  // The projection leaves a particle it held at r + δ up to round-off: a relative slack.
+  const double reach = (radius_ + thickness_) * (1 + 1e-9);
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    const Eigen::Vector3d d = x.col(i) - center_;
+    const double dist = d.norm();
+    if (dist > reach) continue;
+    out.push_back({x.col(i), dist > 0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitY()});
+  }
+}
+
 const EffectType& sphereEffectType() {
   static const EffectType type{
       "sphere",

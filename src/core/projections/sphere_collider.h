@@ -30,6 +30,9 @@ class SphereCollider final : public Projection {
   void project(Points x, Points v, ConstPoints start, double t, double h) const override;
   double violation(ConstPoints x) const override;
   void describe(Geometry& out) const override;
+  /// Every particle within (r + δ)(1 + 1e-9) of the centre, at its position, with the normal
+  /// (x - c)/|x - c|.
+  void describeContacts(ConstPoints x, std::vector<Contact>& out) const override;
 
   /// Keeps the triangles (over the particles, of inverse masses w) out of the sphere too; no
   /// triangles: only the particles are kept out.
