@@ -102,7 +102,8 @@ add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/ren
                              src/render/image.cpp src/render/framebuffer.cpp
                              src/render/shadow.cpp src/render/checker_texture.cpp
                              src/render/plot.cpp src/render/hud_text.cpp src/render/hud_layout.cpp
-                             src/render/antialias.cpp)
+                             src/render/antialias.cpp
+                             src/render/overlay_style.cpp src/render/overlay_painter.cpp)
 add_library(a3::render ALIAS a3_render)
 target_include_directories(a3_render PUBLIC ${PROJECT_SOURCE_DIR}/src/render)
 target_include_directories(a3_render SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})
@@ -112,7 +113,7 @@ target_link_libraries(a3_render PUBLIC a3_core a3_io PkgConfig::STB)
 add_library(a3_view STATIC src/app/view_options.cpp src/app/hud_status.cpp
                            src/app/surface_uv.cpp src/app/trail.cpp src/app/simple_lesson.cpp
                            src/app/series.cpp src/app/obj_writer.cpp src/app/picture_state.cpp
-                           src/app/frame_clock.cpp)
+                           src/app/frame_clock.cpp src/app/overlay_legend.cpp)
 target_link_libraries(a3_view PUBLIC a3_app a3_render)
 
 # The offscreen (OSMesa) context: a3-headless and the snapshot tests.

@@ -23,6 +23,7 @@
 #include "offscreen_context.h"
 #include "options.h"
 #include "output_file.h"
+#include "overlay_legend.h"
 #include "picture_state.h"
 #include "renderer.h"
 #include "scene/printable.h"
@@ -30,6 +31,7 @@
 #include "simple_lesson.h"
 #include "steppers/implicit_euler.h"
 #include "surface_uv.h"
+#include "system/overlays.h"
 #include "view_options.h"
 
 namespace {
@@ -59,6 +61,7 @@ class FrameRenderer {
         draw_(view.drawOptions(camera)),
         hud_(hud),
         antialias_(!view.noAntialias),
+        overlays_(view.overlays),
         picture_(view.trail) {
     picture_.reset(system);
   }
@@ -68,6 +71,7 @@ class FrameRenderer {
 
   a3::render::Image render(const a3::Simulation& sim, char solver) {
     sim.system().geometry(sim.system().state(), geometry_);
+    a3::describeOverlays(sim.system(), overlays_, geometry_);
     // The simple system's view widens to keep its whole orbit and trail in the picture.
     const a3::CameraSpec camera = a3::app::fitToPoints(camera_, picture_.mustSee());
     const a3::render::View view = a3::render::makeView(camera, context_.width(), context_.height());
@@ -78,6 +82,8 @@ class FrameRenderer {
     if (!hud_) return img;
     a3::render::HudText text;
     text.status = a3::app::hudStatus(sim, solver, nullptr, false);
+    for (std::string& line : a3::app::overlayLegend(geometry_.overlays, overlays_, camera.distance))
+      text.status.push_back(std::move(line));
     text.alert = a3::app::hudAlert(sim, false);  // no key to press in a picture
     text.plot = picture_.plot();
     text.plotSeconds = picture_.plotSeconds();
@@ -93,6 +99,7 @@ class FrameRenderer {
   a3::CameraSpec camera_;
   a3::render::DrawOptions draw_;
   bool hud_, antialias_;
+  unsigned overlays_;
   a3::render::Renderer renderer_;
   a3::app::PictureState picture_;
   a3::Geometry geometry_;

@@ -1,5 +1,7 @@
 #include "view_options.h"
 
+#include <algorithm>
+
 #include "arguments.h"
 #include "scene/printable.h"
 
@@ -10,6 +12,10 @@ struct NamedKinds {
   const char* name;
   unsigned kinds;
 };
+const NamedKinds kOverlays[] = {{"strain", kStrainOverlay},
+                                {"contacts", kContactOverlay},
+                                {"forces", kForceOverlay},
+                                {"velocities", kVelocityOverlay}};
 const NamedKinds kKinds[] = {{"all", render::kAllSprings},
                              {"structural", render::kStructuralSprings},
                              {"shear", render::kShearSprings},
@@ -45,6 +51,10 @@ void addViewOptions(CLI::App& app, ViewOptions& opts) {
                "corner; always on for the simple system)");
   app.add_flag("--no-shadows", opts.noShadows, "draw no shadows on the floor");
   app.add_flag("--no-aa", opts.noAntialias, "no anti-aliasing (faster, staircase edges)");
+  app.add_option("--overlay", opts.overlayArg,
+                 "debug overlays, separated by commas: strain (the cloth coloured by its "
+                 "springs' stretch), contacts (collider contacts and normals), forces (the rigid "
+                 "constraints' forces), velocities; or all");
 }
 
 std::optional<std::string> checkViewOptions(ViewOptions& opts, int particleCount) {
@@ -54,8 +64,9 @@ std::optional<std::string> checkViewOptions(ViewOptions& opts, int particleCount
   if (!known)
     return "--springs '" + printable(opts.springsArg, 40) +
            "': expected all, structural, shear or flex";
-  if (opts.showSpringsArg.empty()) return std::nullopt;  // not given (parse refuses '')
   try {
+    opts.overlays = parseOverlays(opts.overlayArg);
+    if (opts.showSpringsArg.empty()) return std::nullopt;  // not given (parse refuses '')
     opts.showSprings =
         static_cast<int>(parseWhole("--show-springs", opts.showSpringsArg, 0, particleCount - 1,
                                     "a particle index of this system"));
@@ -70,6 +81,46 @@ unsigned nextSpringKinds(unsigned kinds) {
   for (std::size_t k = 0; k < n; ++k)
     if (kKinds[k].kinds == kinds) return kKinds[(k + 1) % n].kinds;
   return render::kAllSprings;
+}
+
+unsigned parseOverlays(const std::string& list) {
+  unsigned bits = 0;
+  std::size_t from = 0;
+  while (from < list.size()) {
+    const std::size_t comma = std::min(list.find(',', from), list.size());
+    const std::string name = list.substr(from, comma - from);
+    from = comma + 1;
+    bool known = name == "all";
+    if (known) bits |= kStrainOverlay | kContactOverlay | kForceOverlay | kVelocityOverlay;
+    for (const NamedKinds& k : kOverlays)
+      if (name == k.name) bits |= k.kinds, known = true;
+    if (!known)
+      throw BadArgument("--overlay: '" + printable(name, 40) +
+                        "' is not an overlay; expected strain, contacts, forces, velocities or "
+                        "all, separated by commas");
+  }
+  return bits;
+}
+
+unsigned overlayForKey(unsigned char k) {
+  switch (k) {
+    case 'x':
+      return kStrainOverlay;
+    case 'n':
+      return kContactOverlay;
+    case 'f':
+      return kForceOverlay;
+    case 'v':
+      return kVelocityOverlay;
+    default:
+      return 0;
+  }
+}
+
+const char* overlayName(unsigned overlay) {
+  for (const NamedKinds& k : kOverlays)
+    if (k.kinds == overlay) return k.name;
+  return "overlay";
 }
 
 std::string springKindsName(unsigned kinds) {

@@ -1,7 +1,7 @@
 #pragma once
 // Options about the picture that both front ends take (the shared physics options live in
 // options.h): --wireframe | --smooth, --show-springs I, --springs KIND, --checker, --trail,
-// --no-shadows, --no-aa.
+// --no-shadows, --no-aa, --overlay LIST.
 
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -22,6 +22,8 @@ struct ViewOptions {
   bool trail = false;    ///< a trail behind one particle (always on for the simple system)
   bool noShadows = false;
   bool noAntialias = false;
+  std::string overlayArg;  ///< --overlay as given: names separated by commas
+  unsigned overlays = 0;   ///< the debug overlays (a3::Overlay bits), set by checkViewOptions
 
   /// The renderer's settings, with the reference floor for the scene's camera.
   render::DrawOptions drawOptions(const CameraSpec& camera) const;
@@ -38,5 +40,14 @@ std::optional<std::string> checkViewOptions(ViewOptions& opts, int particleCount
 unsigned nextSpringKinds(unsigned kinds);
 /// "all", "structural", "shear", "flex" (or "some").
 std::string springKindsName(unsigned kinds);
+
+/// The Overlay bits of a list such as "strain,contacts" (names strain, contacts, forces,
+/// velocities, or all); throws BadArgument naming what is wrong and what is expected.
+unsigned parseOverlays(const std::string& list);
+/// The overlay the window's key k toggles (x strain, n contacts and normals, f forces,
+/// v velocities), or 0.
+unsigned overlayForKey(unsigned char k);
+/// "strain", "contacts", "forces", "velocities": the name of one Overlay bit.
+const char* overlayName(unsigned overlay);
 
 }  // namespace a3::app

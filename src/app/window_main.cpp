@@ -27,6 +27,7 @@
 #include "image.h"
 #include "options.h"
 #include "output_file.h"
+#include "overlay_legend.h"
 #include "picture_state.h"
 #include "renderer.h"
 #include "scene/printable.h"
@@ -34,6 +35,7 @@
 #include "scene/scene_registry.h"
 #include "simple_lesson.h"
 #include "surface_uv.h"
+#include "system/overlays.h"
 #include "view_options.h"
 
 namespace {
@@ -58,7 +60,7 @@ struct WindowOptions {
 
 const char* const kHint =
     "h help  t system  1-6 solver  [ ] step  s swing  d wind  w wire  k springs  c checker  "
-    "l trail  e plot  r reset  space pause";
+    "l trail  e plot  x n f v overlays  r reset  space pause";
 
 // A tab separates a key from what it does (the HUD aligns the second column).
 const std::vector<std::string> kHelp = {
@@ -74,6 +76,10 @@ const std::vector<std::string> kHelp = {
     "  c\tchecker texture on the cloth (shows stretch and shear)",
     "  l\ttrail of one particle (the simple system's is always on)",
     "  e\tenergy plot (and the simple system's radius) on / off",
+    "  x\toverlay: the cloth coloured by strain (legend in the HUD)",
+    "  n\toverlay: contact points and their normals",
+    "  f\toverlay: the rigid constraints' forces as arrows",
+    "  v\toverlay: the velocities as arrows",
     "  r\treset the current system (also after a divergence)",
     "  space\tpause / run",
     "  .\tone step while paused",
@@ -130,6 +136,7 @@ class Window {
     wireframe_ = view_.wireframe;
     checker_ = view_.checker;
     springKinds_ = view_.springKinds;
+    overlays_ = view_.overlays;
     picture_ = a3::app::PictureState(view_.trail);
     const auto& all = a3::scenes();
     for (std::size_t k = 0; k < all.size(); ++k)
@@ -276,6 +283,12 @@ class Window {
                  (a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off"));
         break;
       default:
+        if (const unsigned o = a3::app::overlayForKey(k)) {
+          overlays_ ^= o;
+          notify(std::string("overlay ") + a3::app::overlayName(o) +
+                 (overlays_ & o ? " on" : " off"));
+          break;
+        }
         if (k >= '1' && k <= '9' && std::size_t(k - '1') < a3::steppers().size())
           chooseSolver(a3::steppers()[k - '1'].letter);
         break;
@@ -514,6 +527,7 @@ class Window {
 
   void draw() {
     sim_->system().geometry(sim_->system().state(), geometry_);
+    a3::describeOverlays(sim_->system(), overlays_, geometry_);
     // The simple system's view widens to keep its orbit and trail in the window.
     const a3::CameraSpec camera = a3::app::fitToPoints(camera_, picture_.mustSee());
     view3d_ = a3::render::makeView(camera, width_, height_);
@@ -530,6 +544,8 @@ class Window {
     timing.behind = behind_;
     a3::render::HudText text;
     text.status = a3::app::hudStatus(*sim_, opts_.solver, &timing, paused_);
+    for (std::string& line : a3::app::overlayLegend(geometry_.overlays, overlays_, camera.distance))
+      text.status.push_back(std::move(line));
     if (plot_) {
       text.plot = picture_.plot();
       text.plotSeconds = picture_.plotSeconds();
@@ -647,6 +663,7 @@ class Window {
   a3::app::PictureState picture_{false};
   bool checker_ = false, plot_ = true, multisample_ = false;
   unsigned springKinds_ = a3::render::kAllSprings;
+  unsigned overlays_ = 0;  ///< the debug overlays shown (a3::Overlay bits)
 
   Drag drag_ = Drag::kNone;
   int lastX_ = 0, lastY_ = 0;

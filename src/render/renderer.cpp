@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "overlay_style.h"
 #include "shadow.h"
 
 namespace a3::render {
@@ -141,6 +142,7 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
   drawCurves(options);
   drawPoints(g, surface, options.highlight);
   glDisable(GL_FOG);
+  overlays_.draw(g, view, pointScale_);
 }
 
 void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
@@ -260,6 +262,15 @@ void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_DOUBLE, 0, g.points.data());
   glNormalPointer(GL_DOUBLE, 0, g.normals.data());
+  // The strain overlay: the material's colour per vertex, lit as the white cloth is.
+  const bool strained = g.overlays.strain.size() == g.points.cols();
+  if (strained) {
+    strainColours(g.overlays, strainRgb_);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(3, GL_FLOAT, 0, strainRgb_.data());
+  }
   if (textured) {
     // The texture holds 2 × 2 squares: (u, v) ∈ [0, 1]² is scaled to kCells / 2 periods.
     texCoords_.resize(std::size_t(2 * g.points.cols()));
@@ -279,6 +290,10 @@ void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
   if (textured) {
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisable(GL_TEXTURE_2D);
+  }
+  if (strained) {
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisable(GL_COLOR_MATERIAL);
   }
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
@@ -307,10 +322,14 @@ void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned
     glLineWidth(width);
     glDrawArrays(GL_LINES, 0, GLsizei(lineVertices_.size() / 3));
   };
+  // The strain overlay colours each end by its particle's stretch instead of by kind.
+  const bool strained = g.overlays.strain.size() == g.points.cols();
+  if (strained) strainColours(g.overlays, strainRgb_);
   auto add = [&](const Segment& s, const float* rgb) {
     for (int end : {s.i, s.j}) {
       for (int d = 0; d < 3; ++d) lineVertices_.push_back(float(g.points(d, end)));
-      lineColours_.insert(lineColours_.end(), rgb, rgb + 3);
+      const float* c = strained ? &strainRgb_[std::size_t(3 * end)] : rgb;
+      lineColours_.insert(lineColours_.end(), c, c + 3);
     }
   };
   for (const Pass& pass : passes) {

@@ -4,13 +4,15 @@
 // its (u, v) coordinates) or as a wireframe, the floor with the planar shadows of what stands
 // over it, the scene's spheres, a particle's trail and a reference curve. It calls GL only: no
 // GLU, no GLUT, and links no GL library itself (the executable provides one: libGL through
-// GLUT, or OSMesa).
+// GLUT, or OSMesa). The debug overlays (Geometry::overlays): the cloth, or the springs, coloured
+// by strain, and overlay_painter.h's contacts and arrows over everything.
 
 #include <optional>
 #include <vector>
 
 #include "a3/geometry.h"
 #include "checker_texture.h"
+#include "overlay_painter.h"
 #include "view.h"
 
 namespace a3::render {
@@ -71,12 +73,14 @@ class Renderer {
   std::vector<float> lineVertices_, lineColours_;
   std::vector<float> pointVertices_, pointColours_;
   std::vector<float> texCoords_;
+  std::vector<float> strainRgb_;  ///< per point, when the strain overlay is on
   // A unit sphere as triangle strips, wound counter-clockwise seen from outside: positions
   // double as (outward) normals.
   std::vector<float> sphere_;
   int sphereStacks_ = 0, sphereSlices_ = 0;
   float pointScale_ = 1.0f;  ///< particle size relative to a 600-pixel-high picture
   CheckerTexture checker_;
+  OverlayPainter overlays_;
 };
 
 }  // namespace a3::render

@@ -132,7 +132,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPicture{"r --steps 1 --fps 30", "--fps"},
                       BadPicture{"r --steps 1 --wireframe --smooth --png x.png", "--smooth"},
                       BadPicture{"r --steps 1 --show-springs 225 --png x.png", "--show-springs"},
-                      BadPicture{"r --steps 1 --png /nonexistent-dir/x.png", "cannot write"}),
+                      BadPicture{"r --steps 1 --png /nonexistent-dir/x.png", "cannot write"},
+                      BadPicture{"r --steps 1 --overlay strain,stress --png x.png",
+                                 "--overlay: 'stress' is not an overlay; expected strain"}),
     [](const auto& info) { return "case" + std::to_string(info.index); });
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 
@@ -150,6 +151,27 @@ TEST(Window, KeysSayWhatTheyDidOrWhyNot) {
                             "r (RK4) at h = 0.005"),
             std::string::npos)
       << toRope.out;
+}
+
+// Each overlay's key toggles it and says so; the strain overlay colours the cloth.
+TEST(Window, OverlayKeysToggleEachOverlay) {
+  const std::string png = tmpPath("window-overlays.png");
+  const test::Result r =
+      runCommand(underXvfb("i --keys \"x n f v n f v\" --quit-after 30 --screenshot " + png));
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* said : {"a3: overlay strain on\n", "a3: overlay contacts on\n",
+                           "a3: overlay forces on\n", "a3: overlay velocities on\n",
+                           "a3: overlay contacts off\n", "a3: overlay velocities off\n"})
+    EXPECT_NE(r.out.find(said), std::string::npos) << said << "\n" << r.out;
+  // The white cloth turned to the strain's colours: many strongly coloured pixels.
+  const render::Image img = render::readPng(png);
+  long coloured = 0;
+  for (std::size_t p = 0; p + 3 < img.rgba.size(); p += 4) {
+    const int hi = std::max({img.rgba[p], img.rgba[p + 1], img.rgba[p + 2]});
+    const int lo = std::min({img.rgba[p], img.rgba[p + 1], img.rgba[p + 2]});
+    coloured += hi - lo > 100;
+  }
+  EXPECT_GT(coloured, 5000) << "the strain overlay should colour the cloth";
 }
 
 // The guard against a solver known to explode holds however a scene is reached: named on the
