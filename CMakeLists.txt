@@ -103,7 +103,8 @@ add_library(a3_render STATIC src/render/view.cpp src/render/renderer.cpp src/ren
                              src/render/shadow.cpp src/render/checker_texture.cpp
                              src/render/plot.cpp src/render/hud_text.cpp src/render/hud_layout.cpp
                              src/render/antialias.cpp
-                             src/render/overlay_style.cpp src/render/overlay_painter.cpp)
+                             src/render/overlay_style.cpp src/render/overlay_painter.cpp
+                             src/render/silhouette_edges.cpp)
 add_library(a3::render ALIAS a3_render)
 target_include_directories(a3_render PUBLIC ${PROJECT_SOURCE_DIR}/src/render)
 target_include_directories(a3_render SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})

@@ -154,8 +154,6 @@ class Window {
   }
 
   int width() const { return width_; }
-  /// The window has a multisampled visual: GL_MULTISAMPLE is switched on for the scene.
-  void setMultisample(bool on) { multisample_ = on; }
   int height() const { return height_; }
   int exitStatus() const { return exitStatus_; }
 
@@ -536,7 +534,7 @@ class Window {
     d.highlight = highlight_;
     d.checker = checker_;
     d.springKinds = springKinds_;
-    if (multisample_) glEnable(GL_MULTISAMPLE);
+    d.smoothEdges = !view_.noAntialias;  // the window's anti-aliasing (docs/picture.md)
     renderer_.draw(geometry_, view3d_, d);
     if (spring_) drawGrabLine();
 
@@ -661,7 +659,7 @@ class Window {
   bool behind_ = false;
   a3::app::FrameClock frames_;
   a3::app::PictureState picture_{false};
-  bool checker_ = false, plot_ = true, multisample_ = false;
+  bool checker_ = false, plot_ = true;
   unsigned springKinds_ = a3::render::kAllSprings;
   unsigned overlays_ = 0;  ///< the debug overlays shown (a3::Overlay bits)
 
@@ -738,27 +736,19 @@ bool hasDisplay() {
   return display && *display;
 }
 
-/// Starts GLUT and opens the window, width × height; returns whether it is multisampled.
-bool openWindow(int width, int height, bool noAntialias) {
+/// Starts GLUT and opens the window, width × height.
+void openWindow(int width, int height) {
   // GLUT sees only the program's name: the command line's options are ours.
   int glutArgc = 1;
   char name[] = "a3";
   char* glutArgv[] = {name, nullptr};
   glutInit(&glutArgc, glutArgv);
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
-  // Multisampling when the display offers it (and --no-aa does not refuse it); a stencil for
-  // the shadows.
-  const unsigned mode = GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL;
-  bool multisample = false;
-  if (!noAntialias) {
-    glutSetOption(GLUT_MULTISAMPLE, 4);
-    glutInitDisplayMode(mode | GLUT_MULTISAMPLE);
-    multisample = glutGet(GLUT_DISPLAY_MODE_POSSIBLE) != 0;
-  }
-  if (!multisample) glutInitDisplayMode(mode);
+  // A stencil for the shadows; no multisampling: the renderer smooths the edges itself
+  // (DrawOptions::smoothEdges), at a fraction of its cost (docs/picture.md).
+  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL);
   glutInitWindowSize(width, height);
   glutCreateWindow("a3: particle systems and cloth");
-  return multisample;
 }
 
 /// Sends GLUT's callbacks (display, input, a frame timer) to `window`.
@@ -802,7 +792,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  const bool multisample = openWindow(opts.imageWidth, opts.imageHeight, view.noAntialias);
+  openWindow(opts.imageWidth, opts.imageHeight);
   std::unique_ptr<Window> win;
   try {
     win = std::make_unique<Window>(opts, view, script, std::move(keys));
@@ -810,7 +800,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "a3: error: %s\n", app::errorMessage().c_str());
     return 2;
   }
-  win->setMultisample(multisample);
   window = win.get();
   setCallbacks();
   glutMainLoop();

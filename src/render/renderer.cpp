@@ -39,6 +39,24 @@ void material(const float* diffuse, const float* specular, float shininess) {
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
 }
 
+/// Lines drawn from here on are smoothed: their edge pixels blended by coverage over what is
+/// behind them, without writing depth (edgeLinesEnd undoes it).
+void edgeLinesBegin(float width) {
+  glEnable(GL_LINE_SMOOTH);
+  glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  glLineWidth(width);
+}
+
+void edgeLinesEnd() {
+  glLineWidth(1.0f);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_LINE_SMOOTH);
+}
+
 static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(int), "triangles must be packed index triples");
 
 }  // namespace
@@ -125,19 +143,20 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
   glFogf(GL_FOG_START, float(toTarget + 3.0));
   glFogf(GL_FOG_END, float(3.0 * toTarget + 12.0));
   pointScale_ = float(std::clamp(view.height / 600.0, 0.6, 2.0));
+  eye_ = view.eye;
 
   const Eigen::Vector3d centre =
       g.points.cols() > 0 ? Eigen::Vector3d(g.points.rowwise().mean()) : Eigen::Vector3d::Zero();
   const double floorY = g.floorHeight ? *g.floorHeight : options.referenceFloor;
-  drawFloor(floorY, centre);
+  drawFloor(floorY, centre, options.smoothEdges);
   if (options.shadows) drawShadows(g, floorY, options);
-  for (const SphereShape& s : g.spheres) drawSphere(s);
+  for (const SphereShape& s : g.spheres) drawSphere(s, options.smoothEdges);
 
   const bool surface = !options.wireframe && !g.triangles.empty();
   if (surface) drawSurface(g, options);
   // The shaded cloth hides its springs, except those --show-springs asks for.
   if (!surface || options.highlight >= 0)
-    drawSegments(g, !surface, options.highlight, options.springKinds);
+    drawSegments(g, !surface, options.highlight, options.springKinds, options.smoothEdges);
   drawGuides(g);
   drawCurves(options);
   drawPoints(g, surface, options.highlight);
@@ -145,7 +164,7 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
   overlays_.draw(g, view, pointScale_);
 }
 
-void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
+void Renderer::drawFloor(double y, const Eigen::Vector3d& around, bool smoothEdges) {
   // A quiet grey checkerboard 40 × 40 units around the scene's centre, lit from above: two
   // neutral greys, darker than the cloth and without colour, far enough apart to read
   // distance, height and a turn of the camera. Fog (below) fades its far part into the
@@ -176,6 +195,23 @@ void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
     }
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
+  if (!smoothEdges) return;
+  // The cells' inner edges as smoothed lines in the two greys' mean: a pixel the edge crosses
+  // takes its share of each. (The polygon offset keeps the floor behind them.)
+  float mean[4];
+  for (int c = 0; c < 4; ++c) mean[c] = 0.5f * (dark[c] + light[c]);
+  material(mean, specular, 1);
+  edgeLinesBegin(1.0f);
+  glBegin(GL_LINES);
+  for (long k = 1; k < cells; ++k) {
+    const double x = double(ix0 + k), z = double(iz0 + k);
+    glVertex3d(x, y, double(iz0));
+    glVertex3d(x, y, double(iz0 + cells));
+    glVertex3d(double(ix0), y, z);
+    glVertex3d(double(ix0 + cells), y, z);
+  }
+  glEnd();
+  edgeLinesEnd();
 }
 
 void Renderer::drawShadows(const Geometry& g, double floorY, const DrawOptions& options) {
@@ -239,7 +275,7 @@ void Renderer::drawSphereMesh() {
   glDisableClientState(GL_VERTEX_ARRAY);
 }
 
-void Renderer::drawSphere(const SphereShape& s) {
+void Renderer::drawSphere(const SphereShape& s, bool smoothEdges) {
   glEnable(GL_LIGHTING);
   const float yellow[4] = {0.9f, 0.8f, 0.1f, 1}, specular[4] = {0.5f, 0.5f, 0.4f, 1};
   material(yellow, specular, 40);
@@ -248,6 +284,27 @@ void Renderer::drawSphere(const SphereShape& s) {
   glScaled(s.radius, s.radius, s.radius);
   drawSphereMesh();
   glPopMatrix();
+  const Eigen::Vector3d toEye = eye_ - s.center;
+  const double d2 = toEye.squaredNorm(), r2 = s.radius * s.radius;
+  if (!smoothEdges || d2 <= r2) return;
+  // The outline seen from the eye e at distance d from the centre c: the circle of centre
+  // c + (r²/d²)(e - c) and radius r sqrt(1 - r²/d²) across e - c, lit with the sphere's
+  // normals there.
+  const Eigen::Vector3d w = toEye.normalized(), u = w.unitOrthogonal(), v = w.cross(u);
+  const Eigen::Vector3d centre = s.center + (r2 / d2) * toEye;
+  const double radius = s.radius * std::sqrt(1 - r2 / d2);
+  edgeLinesBegin(1.0f);
+  glBegin(GL_LINE_LOOP);
+  const int n = 4 * sphereSlices_;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n;
+    const Eigen::Vector3d p = centre + radius * (std::cos(a) * u + std::sin(a) * v);
+    const Eigen::Vector3d normal = (p - s.center) / s.radius;
+    glNormal3d(normal.x(), normal.y(), normal.z());
+    glVertex3d(p.x(), p.y(), p.z());
+  }
+  glEnd();
+  edgeLinesEnd();
 }
 
 void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
@@ -287,6 +344,13 @@ void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
   }
   glDrawElements(GL_TRIANGLES, GLsizei(3 * g.triangles.size()), GL_UNSIGNED_INT,
                  g.triangles.data());
+  if (options.smoothEdges) {
+    // The outline, over the surface's own edge pixels, in the surface's colours and light.
+    silhouette_.find(g.points, g.triangles, eye_, edgeIndices_);
+    edgeLinesBegin(1.0f);
+    glDrawElements(GL_LINES, GLsizei(edgeIndices_.size()), GL_UNSIGNED_INT, edgeIndices_.data());
+    edgeLinesEnd();
+  }
   if (textured) {
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisable(GL_TEXTURE_2D);
@@ -299,8 +363,15 @@ void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
   glDisableClientState(GL_VERTEX_ARRAY);
 }
 
-void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned kinds) {
+void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned kinds,
+                            bool smooth) {
   glDisable(GL_LIGHTING);
+  if (smooth) {
+    glEnable(GL_LINE_SMOOTH);
+    glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
   // Thin lines in a cloth's dense mesh, thicker ones for a few springs; a flex spring lies on
   // the two structural ones it spans, so it is drawn first and wider: a blue edge on each side
   // of the white line. Larger pictures get proportionally wider lines.
@@ -351,6 +422,8 @@ void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned
     flush(base + 2.0f);
   }
   glLineWidth(1.0f);
+  glDisable(GL_BLEND);
+  glDisable(GL_LINE_SMOOTH);
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
 }

@@ -13,6 +13,7 @@
 #include "a3/geometry.h"
 #include "checker_texture.h"
 #include "overlay_painter.h"
+#include "silhouette_edges.h"
 #include "view.h"
 
 namespace a3::render {
@@ -41,6 +42,10 @@ struct DrawOptions {
   const std::vector<Eigen::Vector3d>* trail = nullptr;
   /// A closed reference curve (the simple system's exact circle), or nullptr.
   const std::vector<Eigen::Vector3d>* reference = nullptr;
+  /// Anti-aliased outlines at the cost of a few lines: the cloth's silhouette edges, the
+  /// spheres' outlines and the floor's cell edges drawn over them as smoothed lines, and the
+  /// wireframe's springs smoothed (the window's anti-aliasing).
+  bool smoothEdges = false;
 };
 
 /// Height of the reference floor for a camera: below the scene, far enough not to cut it.
@@ -54,16 +59,16 @@ class Renderer {
 
  private:
   void setUpLights();
-  void drawFloor(double y, const Eigen::Vector3d& around);
+  void drawFloor(double y, const Eigen::Vector3d& around, bool smoothEdges);
   /// Everything over the floor flattened onto it along shadowLight(), in translucent black.
   void drawShadows(const Geometry& g, double floorY, const DrawOptions& options);
   void drawSurface(const Geometry& g, const DrawOptions& options);
   /// The springs of the kinds asked for when all (flex wide beneath, shear, then structural
   /// thin on top, so that collinear kinds stay apart), then the highlighted particle's springs
   /// wider and orange.
-  void drawSegments(const Geometry& g, bool all, int highlight, unsigned kinds);
+  void drawSegments(const Geometry& g, bool all, int highlight, unsigned kinds, bool smooth);
   void drawPoints(const Geometry& g, bool pinnedOnly, int highlight);
-  void drawSphere(const SphereShape& s);
+  void drawSphere(const SphereShape& s, bool smoothEdges);
   void drawSphereMesh();
   void drawCurves(const DrawOptions& options);
   /// Geometry::guides (a bead's wire), as thin grey lines.
@@ -81,6 +86,9 @@ class Renderer {
   float pointScale_ = 1.0f;  ///< particle size relative to a 600-pixel-high picture
   CheckerTexture checker_;
   OverlayPainter overlays_;
+  SilhouetteEdges silhouette_;
+  std::vector<unsigned> edgeIndices_;              ///< the surface's silhouette edges, scratch
+  Eigen::Vector3d eye_ = Eigen::Vector3d::Zero();  ///< of the view being drawn
 };
 
 }  // namespace a3::render

@@ -153,6 +153,46 @@ TEST(Window, KeysSayWhatTheyDidOrWhyNot) {
       << toRope.out;
 }
 
+/// The cloth's upper outline against the dark background, column by column: in how many
+/// columns the step down from background (luma < 40) to cloth (luma > 150) passes through
+/// intermediate pixels, as a share of the columns that have such a step within 6 pixels.
+double smoothOutlineShare(const render::Image& img) {
+  auto luma = [&](int x, int y) {
+    const std::uint8_t* p = img.pixel(x, y);
+    return (299 * p[0] + 587 * p[1] + 114 * p[2]) / 1000;
+  };
+  long steps = 0, smooth = 0;
+  for (int x = 0; x < img.width; ++x)
+    for (int y = img.height / 6; y + 8 < img.height; ++y) {
+      if (luma(x, y) >= 40) continue;
+      int z = y + 1;
+      while (z < y + 7 && luma(x, z) >= 40 && luma(x, z) <= 150) ++z;
+      if (z < y + 7 && luma(x, z) > 150) {
+        ++steps;
+        smooth += z > y + 1;
+        break;
+      }
+    }
+  EXPECT_GT(steps, 200) << "the cloth's outline should cross most columns";
+  return steps ? double(smooth) / double(steps) : 0.0;
+}
+
+// The window's anti-aliasing (smoothed outlines, docs/picture.md): paused at t = 0, the
+// cloth's outline passes through intermediate colours in most columns; with --no-aa in few.
+TEST(Window, TheClothsOutlineIsAntiAliasedUnlessNoAa) {
+  const std::string aa = tmpPath("window-aa.png"), plain = tmpPath("window-no-aa.png");
+  ASSERT_EQ(runCommand(underXvfb("r --keys \"space e\" --quit-after 3 --screenshot " + aa)).status,
+            0);
+  ASSERT_EQ(
+      runCommand(underXvfb("r --no-aa --keys \"space e\" --quit-after 3 --screenshot " + plain))
+          .status,
+      0);
+  const double smooth = smoothOutlineShare(render::readPng(aa));
+  const double jagged = smoothOutlineShare(render::readPng(plain));
+  EXPECT_GT(smooth, 0.4);
+  EXPECT_LT(jagged, 0.15);
+}
+
 // Each overlay's key toggles it and says so; the strain overlay colours the cloth.
 TEST(Window, OverlayKeysToggleEachOverlay) {
   const std::string png = tmpPath("window-overlays.png");
