@@ -27,6 +27,9 @@ class Projection {
   virtual bool distanceRows(std::vector<DistanceRow>& /*out*/) const { return false; }
   /// Adds what should be drawn for it (a sphere, a floor).
   virtual void describe(Geometry& /*out*/) const {}
+  /// Adds the contacts it holds at positions x (a particle on or within its surface, with the
+  /// surface's outward normal); colliders only, for the debug overlay.
+  virtual void describeContacts(ConstPoints /*x*/, std::vector<Contact>& /*out*/) const {}
 };
 
 }  // namespace a3

@@ -30,6 +30,7 @@
 #include "imgui_layer.h"
 #include "options.h"
 #include "output_file.h"
+#include "overlay_legend.h"
 #include "panel.h"
 #include "picture_state.h"
 #include "renderer.h"
@@ -39,6 +40,7 @@
 #include "simple_lesson.h"
 #include "stage_times.h"
 #include "surface_uv.h"
+#include "system/overlays.h"
 #include "view_options.h"
 
 namespace {
@@ -64,8 +66,7 @@ struct WindowOptions {
 
 const char* const kHint =
     "Tab panel  h help  t system  1-7 solver  [ ] step  s swing  d wind  w wire  k springs  c "
-    "checker  "
-    "l trail  e plot  r reset  space pause";
+    "checker  l trail  e plot  x n f v overlays  r reset  space pause";
 
 // A tab separates a key from what it does (the HUD aligns the second column).
 const std::vector<std::string> kHelp = {
@@ -82,6 +83,10 @@ const std::vector<std::string> kHelp = {
     "  c\tchecker texture on the cloth (shows stretch and shear)",
     "  l\ttrail of one particle (the simple system's is always on)",
     "  e\tenergy plot (and the simple system's radius) on / off",
+    "  x\toverlay: the cloth coloured by strain (legend in the HUD)",
+    "  n\toverlay: contact points and their normals",
+    "  f\toverlay: the rigid constraints' forces as arrows",
+    "  v\toverlay: the velocities as arrows",
     "  r\treset the current system (also after a divergence)",
     "  space\tpause / run",
     "  .\tone step while paused",
@@ -146,6 +151,7 @@ class Window {
     wireframe_ = view_.wireframe;
     checker_ = view_.checker;
     springKinds_ = view_.springKinds;
+    overlays_ = view_.overlays;
     picture_ = a3::app::PictureState(view_.trail);
     panelShown_ = !view_.noPanel;
     imgui_ = std::make_unique<a3::render::ImguiLayer>();
@@ -170,8 +176,6 @@ class Window {
   Window& operator=(const Window&) = delete;
 
   int width() const { return width_; }
-  /// The window has a multisampled visual: GL_MULTISAMPLE is switched on for the scene.
-  void setMultisample(bool on) { multisample_ = on; }
   int height() const { return height_; }
   int exitStatus() const { return exitStatus_; }
 
@@ -313,6 +317,12 @@ class Window {
                  (a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off"));
         break;
       default:
+        if (const unsigned o = a3::app::overlayForKey(k)) {
+          overlays_ ^= o;
+          notify(std::string("overlay ") + a3::app::overlayName(o) +
+                 (overlays_ & o ? " on" : " off"));
+          break;
+        }
         if (k >= '1' && k <= '9' && std::size_t(k - '1') < a3::steppers().size())
           chooseSolver(a3::steppers()[k - '1'].letter);
         break;
@@ -693,6 +703,7 @@ class Window {
   void draw() {
     const Clock::time_point start = Clock::now();
     sim_->system().geometry(sim_->system().state(), geometry_);
+    a3::describeOverlays(sim_->system(), overlays_, geometry_);
     // The simple system's view widens to keep its orbit and trail in the window.
     const a3::CameraSpec camera = a3::app::fitToPoints(camera_, picture_.mustSee());
     view3d_ = sceneView(camera);
@@ -701,16 +712,13 @@ class Window {
     d.highlight = highlight_;
     d.checker = checker_;
     d.springKinds = springKinds_;
-    if (multisample_ && antialias_)
-      glEnable(GL_MULTISAMPLE);
-    else if (multisample_)
-      glDisable(GL_MULTISAMPLE);
+    d.smoothEdges = antialias_;  // the window's anti-aliasing (docs/picture.md)
     renderer_.draw(geometry_, view3d_, d);
     if (spring_) drawGrabLine();
     const Clock::time_point drawn = Clock::now();
     stages_.add(a3::app::StageTimes::kScene, std::chrono::duration<double>(drawn - start).count());
 
-    a3::render::HudText text = hudText();
+    a3::render::HudText text = hudText(camera.distance);
     if (!panelShown_) {
       text.hint = kHint;
       if (help_) text.help = kHelp;
@@ -722,12 +730,15 @@ class Window {
                 std::chrono::duration<double>(Clock::now() - drawn).count());
   }
 
-  /// The status, the plot and the messages, for the HUD or the panel.
-  a3::render::HudText hudText() const {
+  /// The status (with the overlays' legend, whose arrows are scaled to the camera's distance),
+  /// the plot and the messages, for the HUD or the panel.
+  a3::render::HudText hudText(double cameraDistance) const {
     a3::app::FrameTiming timing = frames_.timing();
     timing.behind = behind_;
     a3::render::HudText text;
     text.status = a3::app::hudStatus(*sim_, opts_.solver, &timing, paused_);
+    for (std::string& line : a3::app::overlayLegend(geometry_.overlays, overlays_, cameraDistance))
+      text.status.push_back(std::move(line));
     if (plot_) {
       text.plot = picture_.plot();
       text.plotSeconds = picture_.plotSeconds();
@@ -878,8 +889,9 @@ class Window {
   bool behind_ = false;
   a3::app::FrameClock frames_;
   a3::app::PictureState picture_{false};
-  bool checker_ = false, plot_ = true, multisample_ = false;
+  bool checker_ = false, plot_ = true;
   unsigned springKinds_ = a3::render::kAllSprings;
+  unsigned overlays_ = 0;  ///< the debug overlays shown (a3::Overlay bits)
 
   Drag drag_ = Drag::kNone;
   int lastX_ = 0, lastY_ = 0;
@@ -970,27 +982,19 @@ bool hasDisplay() {
   return display && *display;
 }
 
-/// Starts GLUT and opens the window, width × height; returns whether it is multisampled.
-bool openWindow(int width, int height, bool noAntialias) {
+/// Starts GLUT and opens the window, width × height.
+void openWindow(int width, int height) {
   // GLUT sees only the program's name: the command line's options are ours.
   int glutArgc = 1;
   char name[] = "a3";
   char* glutArgv[] = {name, nullptr};
   glutInit(&glutArgc, glutArgv);
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
-  // Multisampling when the display offers it (and --no-aa does not refuse it); a stencil for
-  // the shadows.
-  const unsigned mode = GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL;
-  bool multisample = false;
-  if (!noAntialias) {
-    glutSetOption(GLUT_MULTISAMPLE, 4);
-    glutInitDisplayMode(mode | GLUT_MULTISAMPLE);
-    multisample = glutGet(GLUT_DISPLAY_MODE_POSSIBLE) != 0;
-  }
-  if (!multisample) glutInitDisplayMode(mode);
+  // A stencil for the shadows; no multisampling: the renderer smooths the edges itself
+  // (DrawOptions::smoothEdges), at a fraction of its cost (docs/picture.md).
+  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL);
   glutInitWindowSize(width, height);
   glutCreateWindow("a3: particle systems and cloth");
-  return multisample;
 }
 
 /// Sends GLUT's callbacks (display, input, a frame timer) to `window`.
@@ -1037,7 +1041,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  const bool multisample = openWindow(opts.imageWidth, opts.imageHeight, view.noAntialias);
+  openWindow(opts.imageWidth, opts.imageHeight);
   std::unique_ptr<Window> win;
   try {
     win = std::make_unique<Window>(opts, view, script, std::move(keys));
@@ -1045,7 +1049,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "a3: error: %s\n", app::errorMessage().c_str());
     return 2;
   }
-  win->setMultisample(multisample);
   window = win.get();
   setCallbacks();
   glutMainLoop();

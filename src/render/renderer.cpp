@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "overlay_style.h"
 #include "shadow.h"
 
 namespace a3::render {
@@ -36,6 +37,24 @@ void material(const float* diffuse, const float* specular, float shininess) {
   glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+}
+
+/// Lines drawn from here on are smoothed: their edge pixels blended by coverage over what is
+/// behind them, without writing depth (edgeLinesEnd undoes it).
+void edgeLinesBegin(float width) {
+  glEnable(GL_LINE_SMOOTH);
+  glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  glLineWidth(width);
+}
+
+void edgeLinesEnd() {
+  glLineWidth(1.0f);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_LINE_SMOOTH);
 }
 
 static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(int), "triangles must be packed index triples");
@@ -124,26 +143,28 @@ void Renderer::draw(const Geometry& g, const View& view, const DrawOptions& opti
   glFogf(GL_FOG_START, float(toTarget + 3.0));
   glFogf(GL_FOG_END, float(3.0 * toTarget + 12.0));
   pointScale_ = float(std::clamp(view.height / 600.0, 0.6, 2.0));
+  eye_ = view.eye;
 
   const Eigen::Vector3d centre =
       g.points.cols() > 0 ? Eigen::Vector3d(g.points.rowwise().mean()) : Eigen::Vector3d::Zero();
   const double floorY = g.floorHeight ? *g.floorHeight : options.referenceFloor;
-  drawFloor(floorY, centre);
+  drawFloor(floorY, centre, options.smoothEdges);
   if (options.shadows) drawShadows(g, floorY, options);
-  for (const SphereShape& s : g.spheres) drawSphere(s);
+  for (const SphereShape& s : g.spheres) drawSphere(s, options.smoothEdges);
 
   const bool surface = !options.wireframe && !g.triangles.empty();
   if (surface) drawSurface(g, options);
   // The shaded cloth hides its springs, except those --show-springs asks for.
   if (!surface || options.highlight >= 0)
-    drawSegments(g, !surface, options.highlight, options.springKinds);
+    drawSegments(g, !surface, options.highlight, options.springKinds, options.smoothEdges);
   drawGuides(g);
   drawCurves(options);
   drawPoints(g, surface, options.highlight);
   glDisable(GL_FOG);
+  overlays_.draw(g, view, pointScale_);
 }
 
-void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
+void Renderer::drawFloor(double y, const Eigen::Vector3d& around, bool smoothEdges) {
   // A quiet grey checkerboard 40 × 40 units around the scene's centre, lit from above: two
   // neutral greys, darker than the cloth and without colour, far enough apart to read
   // distance, height and a turn of the camera. Fog (below) fades its far part into the
@@ -174,6 +195,23 @@ void Renderer::drawFloor(double y, const Eigen::Vector3d& around) {
     }
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
+  if (!smoothEdges) return;
+  // The cells' inner edges as smoothed lines in the two greys' mean: a pixel the edge crosses
+  // takes its share of each. (The polygon offset keeps the floor behind them.)
+  float mean[4];
+  for (int c = 0; c < 4; ++c) mean[c] = 0.5f * (dark[c] + light[c]);
+  material(mean, specular, 1);
+  edgeLinesBegin(1.0f);
+  glBegin(GL_LINES);
+  for (long k = 1; k < cells; ++k) {
+    const double x = double(ix0 + k), z = double(iz0 + k);
+    glVertex3d(x, y, double(iz0));
+    glVertex3d(x, y, double(iz0 + cells));
+    glVertex3d(double(ix0), y, z);
+    glVertex3d(double(ix0 + cells), y, z);
+  }
+  glEnd();
+  edgeLinesEnd();
 }
 
 void Renderer::drawShadows(const Geometry& g, double floorY, const DrawOptions& options) {
@@ -237,7 +275,7 @@ void Renderer::drawSphereMesh() {
   glDisableClientState(GL_VERTEX_ARRAY);
 }
 
-void Renderer::drawSphere(const SphereShape& s) {
+void Renderer::drawSphere(const SphereShape& s, bool smoothEdges) {
   glEnable(GL_LIGHTING);
   const float yellow[4] = {0.9f, 0.8f, 0.1f, 1}, specular[4] = {0.5f, 0.5f, 0.4f, 1};
   material(yellow, specular, 40);
@@ -246,6 +284,27 @@ void Renderer::drawSphere(const SphereShape& s) {
   glScaled(s.radius, s.radius, s.radius);
   drawSphereMesh();
   glPopMatrix();
+  const Eigen::Vector3d toEye = eye_ - s.center;
+  const double d2 = toEye.squaredNorm(), r2 = s.radius * s.radius;
+  if (!smoothEdges || d2 <= r2) return;
+  // The outline seen from the eye e at distance d from the centre c: the circle of centre
+  // c + (r²/d²)(e - c) and radius r sqrt(1 - r²/d²) across e - c, lit with the sphere's
+  // normals there.
+  const Eigen::Vector3d w = toEye.normalized(), u = w.unitOrthogonal(), v = w.cross(u);
+  const Eigen::Vector3d centre = s.center + (r2 / d2) * toEye;
+  const double radius = s.radius * std::sqrt(1 - r2 / d2);
+  edgeLinesBegin(1.0f);
+  glBegin(GL_LINE_LOOP);
+  const int n = 4 * sphereSlices_;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n;
+    const Eigen::Vector3d p = centre + radius * (std::cos(a) * u + std::sin(a) * v);
+    const Eigen::Vector3d normal = (p - s.center) / s.radius;
+    glNormal3d(normal.x(), normal.y(), normal.z());
+    glVertex3d(p.x(), p.y(), p.z());
+  }
+  glEnd();
+  edgeLinesEnd();
 }
 
 void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
@@ -260,6 +319,15 @@ void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_DOUBLE, 0, g.points.data());
   glNormalPointer(GL_DOUBLE, 0, g.normals.data());
+  // The strain overlay: the material's colour per vertex, lit as the white cloth is.
+  const bool strained = g.overlays.strain.size() == g.points.cols();
+  if (strained) {
+    strainColours(g.overlays, strainRgb_);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(3, GL_FLOAT, 0, strainRgb_.data());
+  }
   if (textured) {
     // The texture holds 2 × 2 squares: (u, v) ∈ [0, 1]² is scaled to kCells / 2 periods.
     texCoords_.resize(std::size_t(2 * g.points.cols()));
@@ -276,16 +344,34 @@ void Renderer::drawSurface(const Geometry& g, const DrawOptions& options) {
   }
   glDrawElements(GL_TRIANGLES, GLsizei(3 * g.triangles.size()), GL_UNSIGNED_INT,
                  g.triangles.data());
+  if (options.smoothEdges) {
+    // The outline, over the surface's own edge pixels, in the surface's colours and light.
+    silhouette_.find(g.points, g.triangles, eye_, edgeIndices_);
+    edgeLinesBegin(1.0f);
+    glDrawElements(GL_LINES, GLsizei(edgeIndices_.size()), GL_UNSIGNED_INT, edgeIndices_.data());
+    edgeLinesEnd();
+  }
   if (textured) {
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisable(GL_TEXTURE_2D);
+  }
+  if (strained) {
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisable(GL_COLOR_MATERIAL);
   }
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
 }
 
-void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned kinds) {
+void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned kinds,
+                            bool smooth) {
   glDisable(GL_LIGHTING);
+  if (smooth) {
+    glEnable(GL_LINE_SMOOTH);
+    glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
   // Thin lines in a cloth's dense mesh, thicker ones for a few springs; a flex spring lies on
   // the two structural ones it spans, so it is drawn first and wider: a blue edge on each side
   // of the white line. Larger pictures get proportionally wider lines.
@@ -307,10 +393,14 @@ void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned
     glLineWidth(width);
     glDrawArrays(GL_LINES, 0, GLsizei(lineVertices_.size() / 3));
   };
+  // The strain overlay colours each end by its particle's stretch instead of by kind.
+  const bool strained = g.overlays.strain.size() == g.points.cols();
+  if (strained) strainColours(g.overlays, strainRgb_);
   auto add = [&](const Segment& s, const float* rgb) {
     for (int end : {s.i, s.j}) {
       for (int d = 0; d < 3; ++d) lineVertices_.push_back(float(g.points(d, end)));
-      lineColours_.insert(lineColours_.end(), rgb, rgb + 3);
+      const float* c = strained ? &strainRgb_[std::size_t(3 * end)] : rgb;
+      lineColours_.insert(lineColours_.end(), c, c + 3);
     }
   };
   for (const Pass& pass : passes) {
@@ -332,6 +422,8 @@ void Renderer::drawSegments(const Geometry& g, bool all, int highlight, unsigned
     flush(base + 2.0f);
   }
   glLineWidth(1.0f);
+  glDisable(GL_BLEND);
+  glDisable(GL_LINE_SMOOTH);
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
 }

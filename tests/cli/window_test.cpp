@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 
@@ -151,6 +152,67 @@ TEST(Window, KeysSayWhatTheyDidOrWhyNot) {
                             "r (RK4) at h = 0.005"),
             std::string::npos)
       << toRope.out;
+}
+
+/// The cloth's upper outline against the dark background, column by column: in how many
+/// columns the step down from background (luma < 40) to cloth (luma > 150) passes through
+/// intermediate pixels, as a share of the columns that have such a step within 6 pixels.
+double smoothOutlineShare(const render::Image& img) {
+  auto luma = [&](int x, int y) {
+    const std::uint8_t* p = img.pixel(x, y);
+    return (299 * p[0] + 587 * p[1] + 114 * p[2]) / 1000;
+  };
+  long steps = 0, smooth = 0;
+  for (int x = 0; x < img.width; ++x)
+    for (int y = img.height / 6; y + 8 < img.height; ++y) {
+      if (luma(x, y) >= 40) continue;
+      int z = y + 1;
+      while (z < y + 7 && luma(x, z) >= 40 && luma(x, z) <= 150) ++z;
+      if (z < y + 7 && luma(x, z) > 150) {
+        ++steps;
+        smooth += z > y + 1;
+        break;
+      }
+    }
+  EXPECT_GT(steps, 200) << "the cloth's outline should cross most columns";
+  return steps ? double(smooth) / double(steps) : 0.0;
+}
+
+// The window's anti-aliasing (smoothed outlines, docs/picture.md): paused at t = 0, the
+// cloth's outline passes through intermediate colours in most columns; with --no-aa in few.
+TEST(Window, TheClothsOutlineIsAntiAliasedUnlessNoAa) {
+  const std::string aa = tmpPath("window-aa.png"), plain = tmpPath("window-no-aa.png");
+  ASSERT_EQ(runCommand(underXvfb("r --keys \"space e\" --quit-after 3 --screenshot " + aa)).status,
+            0);
+  ASSERT_EQ(
+      runCommand(underXvfb("r --no-aa --keys \"space e\" --quit-after 3 --screenshot " + plain))
+          .status,
+      0);
+  const double smooth = smoothOutlineShare(render::readPng(aa));
+  const double jagged = smoothOutlineShare(render::readPng(plain));
+  EXPECT_GT(smooth, 0.4);
+  EXPECT_LT(jagged, 0.15);
+}
+
+// Each overlay's key toggles it and says so; the strain overlay colours the cloth.
+TEST(Window, OverlayKeysToggleEachOverlay) {
+  const std::string png = tmpPath("window-overlays.png");
+  const test::Result r =
+      runCommand(underXvfb("i --keys \"x n f v n f v\" --quit-after 30 --screenshot " + png));
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* said : {"a3: overlay strain on\n", "a3: overlay contacts on\n",
+                           "a3: overlay forces on\n", "a3: overlay velocities on\n",
+                           "a3: overlay contacts off\n", "a3: overlay velocities off\n"})
+    EXPECT_NE(r.out.find(said), std::string::npos) << said << "\n" << r.out;
+  // The white cloth turned to the strain's colours: many strongly coloured pixels.
+  const render::Image img = render::readPng(png);
+  long coloured = 0;
+  for (std::size_t p = 0; p + 3 < img.rgba.size(); p += 4) {
+    const int hi = std::max({img.rgba[p], img.rgba[p + 1], img.rgba[p + 2]});
+    const int lo = std::min({img.rgba[p], img.rgba[p + 1], img.rgba[p + 2]});
+    coloured += hi - lo > 100;
+  }
+  EXPECT_GT(coloured, 5000) << "the strain overlay should colour the cloth";
 }
 
 // The guard against a solver known to explode holds however a scene is reached: named on the

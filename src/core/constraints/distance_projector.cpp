@@ -137,8 +137,8 @@ void DistanceProjector::sweep(Points x, ConstPoints x0) {
     const int first = forestStart_[f];
     const int count = forestStart_[f + 1] - first;
     const int rowsIn = pathStart_[forestStart_[f + 1]] - pathStart_[first];
-    const int least = std::max(1, static_cast<int>(static_cast<long>(kMinRowsPerBlock) * count /
-                                                   std::max(1, rowsIn)));
+    const int least = std::max(
+        1, static_cast<int>(static_cast<long>(kMinRowsPerBlock) * count / std::max(1, rowsIn)));
     parallelFor(count, grainFor(count, least),
                 [&](int begin, int end) { solvePaths(x, x0, first + begin, first + end); });
   }
@@ -182,8 +182,7 @@ void DistanceProjector::solvePath(Points x, ConstPoints x0, int first, int last)
     const double g = gamma_[k];
     const double diag = super_[k];
     const double sub = k > first ? -(1.0 + g) * wi_[k] * n_.col(k).dot(n_.col(k - 1)) : 0.0;
-    const double sup =
-        k + 1 < last ? -(1.0 + g) * wj_[k] * n_.col(k).dot(n_.col(k + 1)) : 0.0;
+    const double sup = k + 1 < last ? -(1.0 + g) * wj_[k] * n_.col(k).dot(n_.col(k + 1)) : 0.0;
     const double denom = diag - sub * cPrev;
     cPrev = super_[k] = sup / denom;
     dPrev = rhs_[k] = (rhs_[k] - sub * dPrev) / denom;

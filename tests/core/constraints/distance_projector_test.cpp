@@ -1,11 +1,11 @@
 // The coloured Gauss-Seidel projection of distance rows.
 
+#include "constraints/distance_projector.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <vector>
-
-#include "constraints/distance_projector.h"
 
 namespace a3 {
 namespace {
@@ -48,7 +48,8 @@ TEST(DistanceProjector, SplitsTheRowsIntoForestsOfDisjointPaths) {
         }
       }
     }
-    for (int e = 0; e < n * n; ++e) EXPECT_LE(inForest[e], 2) << "forest " << f << " particle " << e;
+    for (int e = 0; e < n * n; ++e)
+      EXPECT_LE(inForest[e], 2) << "forest " << f << " particle " << e;
   }
   for (std::size_t s = 0; s < rows.size(); ++s) EXPECT_EQ(seenRows[s], 1) << "row " << s;
   // 7 rows at most meet at a particle: greedy placement needs at least 4 forests, and stays

@@ -1,6 +1,8 @@
 // The position-based stepper (solver x): its order against RK4 on the spring cloth, the strain
 // limit it holds, its energy, its thread independence, and the rows it takes.
 
+#include "steppers/small_steps.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,11 +11,10 @@
 #include <cstdio>
 
 #include "a3/parallel.h"
-#include "parallel/parallel_for.h"
 #include "a3/stepper_registry.h"
 #include "forces/springs.h"
+#include "parallel/parallel_for.h"
 #include "projections/strain_limit.h"
-#include "steppers/small_steps.h"
 #include "systems/cloth_system.h"
 
 namespace a3 {
@@ -78,9 +79,9 @@ double largestStrain(const ClothSystem& sys) {
   double strain = 0;
   for (int s = 0; s < springs.size(); ++s)
     if (springs.kind(s) != SpringKind::kFlex)
-      strain = std::max(strain, (x.col(springs.first(s)) - x.col(springs.second(s))).norm() /
-                                        springs.restLength(s) -
-                                    1);
+      strain = std::max(
+          strain,
+          (x.col(springs.first(s)) - x.col(springs.second(s))).norm() / springs.restLength(s) - 1);
   return strain;
 }
 
@@ -124,7 +125,8 @@ TEST(SmallSteps, MirrorAsymmetryHalvesWithTheSubstep) {
     double worst = 0;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
-        const Eigen::Vector3d a = X.col(cloth.indexOf(i, j)), b = X.col(cloth.indexOf(i, n - 1 - j));
+        const Eigen::Vector3d a = X.col(cloth.indexOf(i, j)),
+                              b = X.col(cloth.indexOf(i, n - 1 - j));
         worst = std::max({worst, std::abs((a.x() - cx) + (b.x() - cx)), std::abs(a.y() - b.y()),
                           std::abs(a.z() - b.z())});
       }
@@ -168,7 +170,8 @@ TEST(SmallSteps, GivesTheSameBitsOnOneAndTwoThreads) {
     if (threads > 1) {
       EXPECT_GT(splitLoops(), split) << "no sweep was split over the threads";
     }
-    std::printf("%d rows in %d paths, %d forests\n", x.rows().rows(), x.rows().paths(), x.rows().forests());
+    std::printf("%d rows in %d paths, %d forests\n", x.rows().rows(), x.rows().paths(),
+                x.rows().forests());
     setThreadCount(1);
     return State(sys.state());
   };
