@@ -150,18 +150,22 @@ class BulletRun final : public Run {
 // copy and the check it keeps to recover from a divergence).
 class A3Run final : public Run {
  public:
-  A3Run(int n, char letter, double h)
+  /// substeps: solver x's (0: its default).
+  A3Run(int n, char letter, double h, int substeps = 0)
       : sys_(params(n)), stepper_(a3::findStepper(letter)->make()), h_(h) {
+    a3::StepperOptions o;
+    o.substeps = substeps;
+    stepper_->configure(o);
     const a3::Springs& springs = *sys_.find<a3::Springs>();
     for (int s = 0; s < springs.size(); ++s)
-      if (springs.kind(s) == a3::SpringKind::kStructural)
+      if (springs.kind(s) != a3::SpringKind::kFlex)
         structural_.push_back({springs.first(s), springs.second(s), springs.restLength(s)});
   }
   void step() override {
     stepper_->takeStep(sys_, h_);
     sys_.projectState(h_);
   }
-  // The largest strain over the structural springs.
+  // The largest strain over the structural and shear springs.
   ClothShape shape() const override {
     const a3::ConstPoints x = a3::positions(sys_.state());
     ClothShape s;
@@ -295,6 +299,98 @@ std::string a3Settings() {
                         : std::string("no strain limit"));
 }
 
+// --- equal strain: each simulator swept over its iterations or substeps ---------------------
+
+constexpr int kBulletIterations[] = {1, 2, 5, 10, 20, 50};
+constexpr int kSubsteps[] = {5, 10, 20, 40, 80};
+constexpr double kStrainGoals[] = {0.05, 0.10};
+
+struct SweepPoint {
+  int setting;  // Bullet's piterations or x's substeps
+  Result r;
+};
+
+// One run of every setting (the first round of `run`: it looks at the cloth after every step).
+std::vector<SweepPoint> sweep(const std::vector<int>& settings,
+                              const std::function<Method(int)>& method) {
+  std::vector<SweepPoint> out;
+  for (int setting : settings) {
+    SweepPoint p{setting, {}};
+    p.r.cost = run(method(setting), p.r, true);
+    out.push_back(p);
+    std::cout << "  " << method(setting).name << ": " << milliseconds(p.r.cost)
+              << " ms per simulated s, largest strain " << number(p.r.strain) << "\n"
+              << std::flush;
+  }
+  return out;
+}
+
+// The cheapest point held to `goal`, or nullptr.
+const SweepPoint* cheapest(const std::vector<SweepPoint>& points, double goal) {
+  const SweepPoint* best = nullptr;
+  for (const SweepPoint& p : points)
+    if (!exploded(p.r) && p.r.strain <= goal && (!best || p.r.cost < best->r.cost)) best = &p;
+  return best;
+}
+
+std::string reached(const SweepPoint* p, const char* unit) {
+  if (!p) return "never";
+  return milliseconds(p->r.cost) + " (" + std::to_string(p->setting) + " " + unit + ")";
+}
+
+// Bullet over its position iterations and a3's x over its substeps at h = 1/60: for each n, the
+// least CPU time per simulated second at which each keeps the largest strain within each goal.
+std::string equalStrain(const std::vector<int>& sizes, double duration) {
+  const long frames = std::lround(duration / kFrame);
+  std::ostringstream all, goals;
+  all << "| n | simulator | setting | CPU ms per simulated s | largest strain |\n"
+         "|---|---|---|---|---|\n";
+  goals
+      << "| n | strain at most | Bullet: least ms per simulated s (piterations) | a3 `x`: least ms "
+         "per simulated s (substeps) | a3 / Bullet | goal: a3 at most half |\n"
+         "|---|---|---|---|---|---|\n";
+  for (int n : sizes) {
+    std::cout << "equal strain, n = " << n << "\n";
+    const std::vector<int> iterations(std::begin(kBulletIterations), std::end(kBulletIterations));
+    const std::vector<int> substeps(std::begin(kSubsteps), std::end(kSubsteps));
+    const auto bullet = sweep(iterations, [n, frames](int it) {
+      return Method{"Bullet, " + std::to_string(it) + " iterations", kFrame, frames,
+                    [n, it] { return std::make_unique<BulletRun>(n, it, kFrame); }};
+    });
+    const auto xpbd = sweep(substeps, [n, frames](int sub) {
+      return Method{"a3 `x`, " + std::to_string(sub) + " substeps", kFrame, frames,
+                    [n, sub] { return std::make_unique<A3Run>(n, 'x', kFrame, sub); }};
+    });
+    for (const SweepPoint& p : bullet)
+      all << "| " << n << " | Bullet | " << p.setting << " iterations | " << milliseconds(p.r.cost)
+          << " | " << strainAndState(p.r) << " |\n";
+    for (const SweepPoint& p : xpbd)
+      all << "| " << n << " | a3 `x` | " << p.setting << " substeps | " << milliseconds(p.r.cost)
+          << " | " << strainAndState(p.r) << " |\n";
+    for (double goal : kStrainGoals) {
+      const SweepPoint* b = cheapest(bullet, goal);
+      const SweepPoint* a = cheapest(xpbd, goal);
+      goals << "| " << n << " | " << fmt(100 * goal, "%g") << "% | " << reached(b, "iterations")
+            << " | " << reached(a, "substeps") << " | "
+            << (a && b ? fmt(a->r.cost / b->r.cost, "%.2f") : "-") << " | "
+            << (!b                                  ? "(Bullet never)"
+                : a && a->r.cost <= 0.5 * b->r.cost ? "met"
+                                                    : "**not met**")
+            << " |\n";
+    }
+  }
+  return "\n## At equal strain\n\nEach simulator swept over its own effort, one run of "
+         "each setting over the same " +
+         fmt(duration, "%g") +
+         " s from flat, at h = 1/60, on one thread: Bullet's position iterations "
+         "(piterations) and a3's XPBD substeps (solver `x`; everything else at its defaults). "
+         "Largest strain as in the table above (for a3 now the structural and shear springs). "
+         "For each n and each strain goal, the least CPU time per simulated second of a "
+         "setting that kept the largest strain within the goal (\"never\": no setting did). "
+         "The issue's goal: a3 at most half of Bullet's wherever Bullet reaches the goal.\n\n" +
+         goals.str() + "\nEvery run:\n\n" + all.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -410,6 +506,7 @@ int main(int argc, char** argv) {
           << " s of CPU).\n";
   }
   std::cout << "\n" << goal.str() << "\n" << notes.str();
+  const std::string equal = quick ? std::string() : equalStrain(sizes, duration);
 
   if (!out.empty()) {
     std::ofstream f(out);
@@ -464,7 +561,7 @@ int main(int argc, char** argv) {
       << "default at every n, with strain that stays bounded where Bullet's does not (ratios "
          "of CPU time per simulated second, from the table above).\n\n"
       << goal.str() << "\n## Notes\n\n"
-      << notes.str();
+      << notes.str() << equal;
     std::cout << "wrote " << out << "\n";
   }
   return 0;

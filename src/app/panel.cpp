@@ -14,6 +14,7 @@
 #include "renderer.h"
 #include "scene/printable.h"
 #include "scene/scene_registry.h"
+#include "steppers/small_steps.h"
 #include "systems/chain_system.h"
 #include "systems/cloth_system.h"
 #include "systems/jelly_system.h"
@@ -104,6 +105,9 @@ void drawSolver(const PanelModel& m, PanelActions& out) {
   if (ImGui::InputDouble("tolerance (a)", &tol, 0.0, 0.0, "%g",
                          ImGuiInputTextFlags_EnterReturnsTrue))
     out.tolerance = tol;
+  int substeps = o.substeps > 0 ? o.substeps : SmallSteps::kDefaultSubsteps;
+  if (ImGui::InputInt("substeps (x)", &substeps, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue))
+    out.substeps = substeps;
   const Preconditioner now = o.preconditioner.value_or(o.spec.preconditioner);
   if (ImGui::BeginCombo("preconditioner (i)", std::string(toString(now)).c_str())) {
     for (Preconditioner p : {Preconditioner::kBlockJacobi, Preconditioner::kMultigrid})
@@ -223,6 +227,21 @@ void drawView(const PanelModel& m, PanelActions& out) {
     ImGui::SameLine();
     bool on = (m.springKinds & k.bit) != 0;
     if (ImGui::Checkbox(k.name, &on)) out.springKinds = m.springKinds ^ k.bit;
+  }
+  // The debug overlays, toggled as their keys do.
+  ImGui::TextUnformatted("overlays:");
+  const struct {
+    const char* name;
+    unsigned bit;
+    unsigned char key;
+  } overlays[] = {{"strain", kStrainOverlay, 'x'},
+                  {"contacts", kContactOverlay, 'n'},
+                  {"forces", kForceOverlay, 'f'},
+                  {"velocities", kVelocityOverlay, 'v'}};
+  for (const auto& o : overlays) {
+    ImGui::SameLine();
+    bool on = (m.overlays & o.bit) != 0;
+    if (ImGui::Checkbox(o.name, &on)) out.keys.push_back(o.key);
   }
 }
 

@@ -26,6 +26,7 @@ struct PanelModel {
   long sceneIndex = -1;           ///< the registered scene running, or -1 (a scene file)
   bool paused = false;
   bool wireframe = false, checker = false, trail = false, shadows = true, antialias = true;
+  unsigned overlays = 0;  ///< the debug overlays shown (a3::Overlay bits)
   bool plotOn = true;
   unsigned springKinds = 0;
   std::vector<std::string> status;   ///< the HUD's status lines
@@ -45,6 +46,7 @@ struct PanelActions {
   std::optional<char> solver;        ///< keys 1-7
   std::optional<double> stepSize;    ///< [ and ], or a typed h
   std::optional<double> tolerance;   ///< RK45's --tol
+  std::optional<int> substeps;       ///< XPBD's --substeps
   std::optional<Preconditioner> preconditioner;  ///< implicit Euler's
   std::optional<SceneSpec> rebuild;              ///< the scene again from these parameters
   std::vector<unsigned char> keys;               ///< toggles and commands as the key that does them

@@ -39,6 +39,7 @@
 #include "scene/scene_registry.h"
 #include "simple_lesson.h"
 #include "stage_times.h"
+#include "steppers/small_steps.h"
 #include "surface_uv.h"
 #include "system/overlays.h"
 #include "view_options.h"
@@ -151,6 +152,7 @@ class Window {
     wireframe_ = view_.wireframe;
     checker_ = view_.checker;
     springKinds_ = view_.springKinds;
+    antialias_ = !view_.noAntialias;
     overlays_ = view_.overlays;
     picture_ = a3::app::PictureState(view_.trail);
     panelShown_ = !view_.noPanel;
@@ -607,8 +609,15 @@ class Window {
     enterScene();
   }
 
-  /// The panel's tolerance and preconditioner: the solver made again with them.
+  /// The panel's tolerance, preconditioner and substeps: the solver made again with them.
   void setSolverOptions(const a3::app::PanelActions& a) {
+    if (a.substeps) {
+      if (*a.substeps < 1 || *a.substeps > 1000) {
+        notify("the substeps stay from 1 to 1000");
+        return;
+      }
+      opts_.substeps = *a.substeps;
+    }
     if (a.tolerance) {
       if (!(*a.tolerance > 0 && *a.tolerance < 1)) {
         notify("the tolerance stays between 0 and 1");
@@ -620,8 +629,9 @@ class Window {
     sim_->setStepper(a3::app::makeStepper(opts_));
     char buf[128];
     std::snprintf(
-        buf, sizeof buf, "tolerance %g, preconditioner %s (solver %s)", opts_.tol,
+        buf, sizeof buf, "tolerance %g, preconditioner %s, %d substeps of x (solver %s)", opts_.tol,
         std::string(a3::toString(opts_.preconditioner.value_or(opts_.spec.preconditioner))).c_str(),
+        opts_.substeps > 0 ? opts_.substeps : a3::SmallSteps::kDefaultSubsteps,
         solverLabel().c_str());
     notify(buf);
   }
@@ -641,7 +651,7 @@ class Window {
     if (a.scene) chooseScene(*a.scene);
     if (a.solver) chooseSolver(*a.solver);
     if (a.stepSize) setStep(*a.stepSize);
-    if (a.tolerance || a.preconditioner) setSolverOptions(a);
+    if (a.tolerance || a.preconditioner || a.substeps) setSolverOptions(a);
     if (a.rebuild) restartWith(std::move(*a.rebuild));
     for (unsigned char k : a.keys) key(k);
     if (a.springKinds) springKinds_ = *a.springKinds;
@@ -765,6 +775,7 @@ class Window {
     m.trail = picture_.trailShown();
     m.shadows = !view_.noShadows;
     m.antialias = antialias_;
+    m.overlays = overlays_;
     m.plotOn = plot_;
     m.springKinds = springKinds_;
     m.status = text.status;

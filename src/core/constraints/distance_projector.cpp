@@ -177,12 +177,14 @@ void DistanceProjector::solvePath(Points x, ConstPoints x0, int first, int last)
   }
   // Thomas: rows k and k + 1 share particle j_k; (J W Jᵀ)_{k,k+1} = -w_{j_k} n_k·n_{k+1}, row k
   // scaled by (1 + γ_k). Forward elimination leaves c'_k in super_ and d'_k in rhs_.
-  double cPrev = 0.0, dPrev = 0.0;
+  double cPrev = 0.0, dPrev = 0.0, dotPrev = 0.0;  // dotPrev = n_{k-1}·n_k
   for (int k = first; k < last; ++k) {
     const double g = gamma_[k];
     const double diag = super_[k];
-    const double sub = k > first ? -(1.0 + g) * wi_[k] * n_.col(k).dot(n_.col(k - 1)) : 0.0;
-    const double sup = k + 1 < last ? -(1.0 + g) * wj_[k] * n_.col(k).dot(n_.col(k + 1)) : 0.0;
+    const double dotNext = k + 1 < last ? n_.col(k).dot(n_.col(k + 1)) : 0.0;
+    const double sub = -(1.0 + g) * wi_[k] * dotPrev;
+    const double sup = -(1.0 + g) * wj_[k] * dotNext;
+    dotPrev = dotNext;
     const double denom = diag - sub * cPrev;
     cPrev = super_[k] = sup / denom;
     dPrev = rhs_[k] = (rhs_[k] - sub * dPrev) / denom;
