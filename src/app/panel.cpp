@@ -46,8 +46,17 @@ void drawStatus(const PanelModel& m) {
   ImGui::PushTextWrapPos(0.0f);
   for (const std::string& line : m.status) ImGui::TextWrapped("%s", line.c_str());
   ImGui::PopTextWrapPos();
-  const float lines = 5.0f;
-  ImGui::BeginChild("messages", ImVec2(0, lines * ImGui::GetTextLineHeightWithSpacing()), true);
+  // Tall enough for the whole alert and notice (at least five lines, at most half the window):
+  // a divergence report is read whole, without scrolling; earlier notices may scroll.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float wrap = ImGui::GetContentRegionAvail().x - 2 * style.WindowPadding.x;
+  float height = 2 * style.WindowPadding.y;
+  for (const std::string* text : {&m.alert, &m.notice})
+    if (!text->empty())
+      height += ImGui::CalcTextSize(text->c_str(), nullptr, false, wrap).y + style.ItemSpacing.y;
+  height = std::clamp(height, 5 * ImGui::GetTextLineHeightWithSpacing(),
+                      0.5f * ImGui::GetIO().DisplaySize.y);
+  ImGui::BeginChild("messages", ImVec2(0, height), true);
   ImGui::PushTextWrapPos(0.0f);
   if (!m.alert.empty()) ImGui::TextColored(kAlertColour, "%s", m.alert.c_str());
   if (!m.notice.empty()) ImGui::TextColored(kNoticeColour, "%s", m.notice.c_str());
