@@ -387,7 +387,7 @@ std::string equalStrain(const std::vector<int>& sizes, double duration) {
          "Largest strain as in the table above (for a3 now the structural and shear springs). "
          "For each n and each strain goal, the least CPU time per simulated second of a "
          "setting that kept the largest strain within the goal (\"never\": no setting did). "
-         "The issue's goal: a3 at most half of Bullet's wherever Bullet reaches the goal.\n\n" +
+         "The goal: a3 at most half of Bullet's wherever Bullet reaches the goal.\n\n" +
          goals.str() + "\nEvery run:\n\n" + all.str();
 }
 
