@@ -185,9 +185,9 @@ void DistanceProjector::solvePath(Points x, ConstPoints x0, int first, int last)
     const double sub = -(1.0 + g) * wi_[k] * dotPrev;
     const double sup = -(1.0 + g) * wj_[k] * dotNext;
     dotPrev = dotNext;
-    const double denom = diag - sub * cPrev;
-    cPrev = super_[k] = sup / denom;
-    dPrev = rhs_[k] = (rhs_[k] - sub * dPrev) / denom;
+    const double inverse = 1.0 / (diag - sub * cPrev);
+    cPrev = super_[k] = sup * inverse;
+    dPrev = rhs_[k] = (rhs_[k] - sub * dPrev) * inverse;
   }
   // Back substitution, λ kept <= 0 on unilateral rows, and x += W Jᵀ Δλ.
   double next = 0.0;
