@@ -266,10 +266,7 @@ class Window {
         wireframe_ = !wireframe_;
         break;
       case 'c':
-        checker_ = !checker_;
-        if (!a3::app::surfaceCoordinates(sim_->system()))
-          notify(sceneName() + " has no cloth surface to texture (checker " +
-                 (checker_ ? "on" : "off") + " for the scenes that have one)");
+        toggleChecker();
         break;
       case 'k':
         springKinds_ = a3::app::nextSpringKinds(springKinds_);
@@ -284,11 +281,7 @@ class Window {
         plot_ = !plot_;
         break;
       case 'r':
-        endDrag();
-        sim_->reset();
-        picture_.reset(sim_->system());
-        if (pausedByDivergence_) paused_ = pausedByDivergence_ = false;
-        debt_ = 0;
+        resetScene();
         break;
       case ' ':
         paused_ = !paused_;
@@ -319,17 +312,38 @@ class Window {
                  (a3::toggleWind(sim_->system(), opts_.spec) ? "on" : "off"));
         break;
       default:
-        if (const unsigned o = a3::app::overlayForKey(k)) {
-          overlays_ ^= o;
-          notify(std::string("overlay ") + a3::app::overlayName(o) +
-                 (overlays_ & o ? " on" : " off"));
-          break;
-        }
-        if (k >= '1' && k <= '9' && std::size_t(k - '1') < a3::steppers().size())
-          chooseSolver(a3::steppers()[k - '1'].letter);
+        overlayOrSolverKey(k);
         break;
     }
     glutPostRedisplay();
+  }
+
+  /// The `c` key: the checker on the cloth, and why nothing changes on a scene without one.
+  void toggleChecker() {
+    checker_ = !checker_;
+    if (!a3::app::surfaceCoordinates(sim_->system()))
+      notify(sceneName() + " has no cloth surface to texture (checker " +
+             (checker_ ? "on" : "off") + " for the scenes that have one)");
+  }
+
+  /// The `r` key: the scene from its start, running again after a divergence.
+  void resetScene() {
+    endDrag();
+    sim_->reset();
+    picture_.reset(sim_->system());
+    if (pausedByDivergence_) paused_ = pausedByDivergence_ = false;
+    debt_ = 0;
+  }
+
+  /// An overlay's key (x n f v) toggles it; keys 1-9 choose the solver of that row.
+  void overlayOrSolverKey(unsigned char k) {
+    if (const unsigned o = a3::app::overlayForKey(k)) {
+      overlays_ ^= o;
+      notify(std::string("overlay ") + a3::app::overlayName(o) + (overlays_ & o ? " on" : " off"));
+      return;
+    }
+    if (k >= '1' && k <= '9' && std::size_t(k - '1') < a3::steppers().size())
+      chooseSolver(a3::steppers()[k - '1'].letter);
   }
 
   /// The `s` key: the pins start swinging, or stop at the end of the swing's period.

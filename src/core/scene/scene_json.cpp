@@ -665,6 +665,44 @@ Json written(void (*fields)(SceneFields&, T&), T value) {
   return out;
 }
 
+// "system": its type (a registered one) and that type's fields.
+void readSystem(const Json& system, SceneSpec& spec, const std::string& source) {
+  const std::string types = "a system type: " + systemTypeNames();
+  JsonReader sys(system, "system", source);
+  if (!sys.has("type")) sys.failAt("system.type", Json(nullptr), types);
+  std::string typeName;
+  sys.text("type", typeName);
+  const SystemType* type = findSystemType(typeName);
+  if (!type) {
+    std::vector<std::string_view> names;
+    for (const SystemType* t : systemTypes()) names.push_back(t->name);
+    sys.failAt("system.type", system.at("type"), types + didYouMean(typeName, names));
+  }
+  spec.system = SystemParams(*type, type->defaults());
+  type->fields(sys, spec.system.value());
+  sys.allowOnlyAsked();
+}
+
+// "solver", "step" and "preconditioner".
+void readSolver(JsonReader& top, const Json& root, SceneSpec& spec) {
+  if (top.has("solver")) {
+    const Json& s = root.at("solver");
+    const bool ok = s.is_string() && s.get<std::string>().size() == 1 &&
+                    findStepper(s.get<std::string>()[0]) != nullptr;
+    if (!ok) top.failAt("solver", s, "a solver letter: " + stepperLetters());
+    spec.solver = s.get<std::string>()[0];
+  }
+  top.positive("step", spec.stepSize);
+  if (top.has("preconditioner")) {
+    const Json& p = root.at("preconditioner");
+    const auto found = p.is_string() ? findPreconditioner(p.get<std::string>()) : std::nullopt;
+    if (!found)
+      top.failAt("preconditioner", p,
+                 "implicit Euler's preconditioner, one of " + preconditionerNames());
+    spec.preconditioner = *found;
+  }
+}
+
 }  // namespace
 
 SceneSpec parseScene(const std::string& text, const std::string& file) {
@@ -694,23 +732,11 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
        {"system", "effects", "constraints", "drift", "swing", "camera", "solver", "preconditioner"})
     top.ask(key);
 
-  const std::string types = "a system type: " + systemTypeNames();
   if (!top.has("system"))
     throw SceneError(source + ": system: missing; expected an object with a \"type\" (" +
                      systemTypeNames() + ")");
-  JsonReader sys(root.at("system"), "system", source);
-  if (!sys.has("type")) sys.failAt("system.type", Json(nullptr), types);
-  std::string typeName;
-  sys.text("type", typeName);
-  const SystemType* type = findSystemType(typeName);
-  if (!type) {
-    std::vector<std::string_view> names;
-    for (const SystemType* t : systemTypes()) names.push_back(t->name);
-    sys.failAt("system.type", root.at("system").at("type"), types + didYouMean(typeName, names));
-  }
-  spec.system = SystemParams(*type, type->defaults());
-  type->fields(sys, spec.system.value());
-  sys.allowOnlyAsked();
+  readSystem(root.at("system"), spec, source);
+  const SystemType* type = &spec.system.type();
 
   // Without an "effects" list the system keeps its defaults (the simple system has none).
   if (top.has("effects")) readEffects(root.at("effects"), spec, source);
@@ -734,22 +760,7 @@ SceneSpec parseScene(const std::string& text, const std::string& file) {
     camera.allowOnlyAsked();
   }
 
-  if (top.has("solver")) {
-    const Json& s = root.at("solver");
-    const bool ok = s.is_string() && s.get<std::string>().size() == 1 &&
-                    findStepper(s.get<std::string>()[0]) != nullptr;
-    if (!ok) top.failAt("solver", s, "a solver letter: " + stepperLetters());
-    spec.solver = s.get<std::string>()[0];
-  }
-  top.positive("step", spec.stepSize);
-  if (top.has("preconditioner")) {
-    const Json& p = root.at("preconditioner");
-    const auto found = p.is_string() ? findPreconditioner(p.get<std::string>()) : std::nullopt;
-    if (!found)
-      top.failAt("preconditioner", p,
-                 "implicit Euler's preconditioner, one of " + preconditionerNames());
-    spec.preconditioner = *found;
-  }
+  readSolver(top, root, spec);
   top.allowOnlyAsked();
   return spec;
 }
