@@ -4,37 +4,30 @@
 
 #include "a3/mechanical_system.h"
 #include "forces/wind.h"
+#include "printf_text.h"
 #include "simple_lesson.h"
 #include "steppers/implicit_euler.h"
 
 namespace a3::app {
-
-namespace {
-std::string format(const char* fmt, double a, double b = 0, double c = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
-}  // namespace
 
 std::vector<std::string> hudStatus(const Simulation& sim, char solver, const FrameTiming* timing,
                                    bool paused) {
   const ParticleSystem& sys = sim.system();
   std::vector<std::string> lines;
   lines.push_back("system " + std::string(sys.name()) + "   solver " + solver + " (" +
-                  std::string(sim.stepper().name()) + ")   h " + format("%g", sim.stepSize()));
+                  std::string(sim.stepper().name()) + ")   h " + printfText("%g", sim.stepSize()));
   // The simple system's lesson is its radius: the exact flow keeps |x| = r0, Euler's grows.
   const std::optional<double> drift = radiusDrift(sys);
-  lines.push_back(format("t %.3f s   ", sys.time()) +
-                  (drift ? format("|x| - r0 %+.3e", *drift)
-                         : format("energy %.5g J", sys.energy(sys.state(), sys.time()))) +
+  lines.push_back(printfText("t %.3f s   ", sys.time()) +
+                  (drift ? printfText("|x| - r0 %+.3e", *drift)
+                         : printfText("energy %.5g J", sys.energy(sys.state(), sys.time()))) +
                   "   step " + std::to_string(sim.steps()));
   // Timing from a window of recent frames, and only while the clock runs.
   if (timing && !paused && timing->fps > 0) {
-    std::string line = format("%.0f fps", timing->fps);
+    std::string line = printfText("%.0f fps", timing->fps);
     if (timing->stepsPerFrame > 0)
-      line +=
-          format("   %.1f steps/frame   %.3f ms/step", timing->stepsPerFrame, timing->msPerStep);
+      line += printfText("   %.1f steps/frame   %.3f ms/step", timing->stepsPerFrame,
+                         timing->msPerStep);
     if (timing->behind) line += "   (cannot keep up: slow motion)";
     lines.push_back(line);
   }

@@ -3,16 +3,11 @@
 #include <cstdio>
 
 #include "overlay_style.h"
+#include "printf_text.h"
 
 namespace a3::app {
 
 namespace {
-
-std::string format(const char* pattern, double a, double b = 0, double c = 0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, pattern, a, b, c);
-  return buf;
-}
 
 /// "1 N = 0.05 m of arrow, largest 6.87 N", or "none" when every arrow has length 0.
 std::string arrowLegend(double scale, double largest, const char* unit) {
@@ -33,15 +28,16 @@ std::vector<std::string> overlayLegend(const OverlayData& o, unsigned which, dou
       lines.push_back("strain: this scene has no springs to measure");
     } else {
       const double top = 100 * o.strainScale;
-      lines.push_back(format("strain |d|/r-1: blue 0%%, cyan %.3g%%, green %.3g%%, yellow %.3g%%",
-                             top / 4, top / 2, 3 * top / 4) +
-                      format(", red %.3g%%, purple %.3g%% and over (largest %.3g%%)", top, 2 * top,
-                             100 * o.strain.maxCoeff()));
+      lines.push_back(
+          printfText("strain |d|/r-1: blue 0%%, cyan %.3g%%, green %.3g%%, yellow %.3g%%", top / 4,
+                     top / 2, 3 * top / 4) +
+          printfText(", red %.3g%%, purple %.3g%% and over (largest %.3g%%)", top, 2 * top,
+                     100 * o.strain.maxCoeff()));
     }
   }
   if (which & kContactOverlay)
-    lines.push_back(format("contacts (green, normals %.2g m): %.0f", s.normalLength,
-                           double(o.contacts.size())));
+    lines.push_back(printfText("contacts (green, normals %.2g m): %.0f", s.normalLength,
+                               double(o.contacts.size())));
   if (which & kForceOverlay)
     lines.push_back(o.constraintForces.cols() == 0
                         ? std::string("forces: this scene has no rigid constraints")
