@@ -226,7 +226,9 @@ TEST(Window, ASolverKnownToExplodeIsGuardedOnTheCommandLineToo) {
             std::string::npos)
       << named.out;
   EXPECT_EQ(named.out.find("diverged"), std::string::npos) << named.out;
-  const test::Result handout = runCommand(underXvfb("e 0.05 --quit-after 200"));
+  // The window runs in real time and the energy check stops Euler at t = 0.8 s: 1000 frames
+  // last longer than that at any frame rate this window reaches (about 230 fps at 800 x 600).
+  const test::Result handout = runCommand(underXvfb("e 0.05 --quit-after 1000"));
   EXPECT_NE(handout.out.find("a3: solver e (Euler) at h = 0.05 explodes on cloth (stable up to "
                              "h = 0.018), expect a blow-up; its own solver r at h = 0.01 holds it"),
             std::string::npos)
