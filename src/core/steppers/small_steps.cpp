@@ -16,9 +16,13 @@ void SmallSteps::configure(const StepperOptions& options) {
 
 void SmallSteps::gather(const MechanicalSystem& system) {
   std::vector<DistanceRow> rows;
+  colliders_.clear();
   for (const auto& projection : system.projections()) {
     const std::size_t before = rows.size();
-    if (!projection->distanceRows(rows)) rows.resize(before);
+    if (!projection->distanceRows(rows)) {
+      rows.resize(before);
+      colliders_.push_back(projection.get());
+    }
   }
   forces_.clear();
   for (const auto& effect : system.effects()) {
@@ -81,6 +85,14 @@ void SmallSteps::substep(const MechanicalSystem& system, Points x, Points v, dou
   // v = (x - x₀) / h
   v = (x - x0) / hs;
   for (const Pin& p : system.pins()) v.col(p.particle) = o.v;
+  // The projections that give no rows (the colliders) hold at the end of every substep, on
+  // x and v together, as they do after a step.
+  if (colliders_.empty()) return;
+  for (const Projection* c : colliders_) c->project(x, v, x0, t + hs, hs);
+  for (const Pin& p : system.pins()) {
+    x.col(p.particle) = p.anchor + o.d;
+    v.col(p.particle) = o.v;
+  }
 }
 
 void SmallSteps::projectRigid(const MechanicalSystem& system, Points x, ConstPoints v) {

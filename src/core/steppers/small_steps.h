@@ -11,16 +11,19 @@ namespace a3 {
 
 class Effect;
 class MechanicalSystem;
+class Projection;
 
 /// XPBD in small steps (Macklin et al. 2016; "Small Steps in Physics Simulation", Macklin et
 /// al. 2019): a step of h is `substeps` substeps of h_s = h / substeps, each
 ///   v += h_s M⁻¹ F(x, v, t),  x₀ = x,  x += h_s v,  pins to their path at t + h_s,
 ///   `iterations` sweeps of the rows (constraints/distance_projector.h) and of the rigid
-///   constraints (Δλ = -C / Σ w |∇C|²),  v = (x - x₀) / h_s.
+///   constraints (Δλ = -C / Σ w |∇C|²),  v = (x - x₀) / h_s,  then the colliders on x and v.
 /// The rows are what the effects and projections give (Effect::distanceRows: springs as rows
 /// of compliance 1/k; Projection::distanceRows: the strain limit and its tethers, unilateral
-/// and rigid); F is the force of every other effect (gravity, drag, wind, the mouse). The
-/// projections still run after the step, as for every stepper. A spring row converges to the
+/// and rigid); F is the force of every other effect (gravity, drag, wind, the mouse); the
+/// colliders are the projections that give no rows (floor, sphere, self-collision), run at the
+/// end of every substep as other solvers run them after a step. Every projection still runs
+/// after the step, as for every stepper. A spring row converges to the
 /// spring's force as h_s -> 0 (α̃ = α/h_s² dominates), so the method is consistent, of order 1.
 /// Works only on a MechanicalSystem; takeStep throws std::invalid_argument on any other.
 class SmallSteps final : public TimeStepper {
@@ -48,7 +51,8 @@ class SmallSteps final : public TimeStepper {
   int substeps_ = kDefaultSubsteps;
   int iterations_ = 1;
   DistanceProjector rows_;
-  std::vector<const Effect*> forces_;  ///< the effects that give no rows
+  std::vector<const Effect*> forces_;         ///< the effects that give no rows
+  std::vector<const Projection*> colliders_;  ///< the projections that give no rows
   std::vector<ConstraintRow> rigidRows_;
   std::uint64_t systemId_ = 0;
   unsigned version_ = 0;

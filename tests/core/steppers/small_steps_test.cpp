@@ -14,7 +14,9 @@
 #include "a3/stepper_registry.h"
 #include "forces/springs.h"
 #include "parallel/parallel_for.h"
+#include "projections/floor_collider.h"
 #include "projections/strain_limit.h"
+#include "scene/scene_registry.h"
 #include "systems/cloth_system.h"
 
 namespace a3 {
@@ -100,6 +102,38 @@ TEST(SmallSteps, HoldsTheHangingClothNearItsStrainLimitBeforeAnyProjection) {
   x.takeStep(sys, h);
   EXPECT_LT(largestStrain(sys), p.strainLimit->max * 1.05);
   EXPECT_GT(largestStrain(sys), p.strainLimit->max * 0.9) << "the springs alone sag further";
+}
+
+// The colliders (floor, sphere, self-collision: the projections that give no rows) hold at the
+// end of every substep. The heap at 15 x 15 falls edge-on at up to 5 m/s onto the floor and
+// folds onto itself: after each step, before the after-step projections, no particle is below
+// the floor by more than a millimetre (a whole step of that fall, v h, is 8 cm; projected only
+// after the step, the cloth was found 1.4 cm below it), and after them no spring is stretched
+// beyond 1.1 times its limit (12.7% when the colliders held only after the step, the collisions
+// and the rows undoing each other).
+TEST(SmallSteps, HoldsTheCollidersInEverySubstep) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "4 s of self-collision in every substep: unsanitized builds";
+#endif
+  SceneOptions options;
+  options.clothSize = 15;
+  Scene heap = findScene("heap")->make(options);
+  auto& cloth = static_cast<ClothSystem&>(*heap.system);
+  const FloorCollider& floor = *cloth.findProjection<FloorCollider>();
+  const double limit = cloth.findProjection<StrainLimit>()->params().max;
+  SmallSteps x;
+  const double h = 1.0 / 60;
+  double below = 0, strain = 0;
+  for (int k = 0; k < 240; ++k) {
+    x.takeStep(cloth, h);
+    below = std::max(below, floor.violation(positions(cloth.state())));
+    cloth.projectState(h);
+    strain = std::max(strain, largestStrain(cloth));
+  }
+  std::printf("heap: %.2g m below the floor at most after a step, largest strain %.2f%%\n", below,
+              100 * strain);
+  EXPECT_LT(below, 1e-3);
+  EXPECT_LT(strain, 1.1 * limit);
 }
 
 // Gauss-Seidel follows the order of its rows, which is not mirror symmetric: the first cloth
