@@ -126,10 +126,24 @@ DistanceRow DistanceProjector::row(int k) const {
   return {i_[k], j_[k], rest_[k], compliance_[k], damping_[k], unilateral_[k] != 0};
 }
 
-void DistanceProjector::begin(double h) {
+void DistanceProjector::begin(double h, Points x) {
+  // λ_k ← kWarmStart (h / h_last)² λ_k on the rigid rows, 0 on the others; x += W Jᵀ λ.
+  const double carry = kWarmStart * h * h * invH2_;  // 0 before the first substep
   invH_ = 1.0 / h;
   invH2_ = invH_ * invH_;
-  std::fill(lambda_.begin(), lambda_.end(), 0.0);
+  for (std::size_t k = 0; k < lambda_.size(); ++k) {
+    double& l = lambda_[k];
+    if (l == 0.0) continue;
+    l = compliance_[k] == 0.0 ? carry * l : 0.0;
+    const Eigen::Vector3d d = x.col(i_[k]) - x.col(j_[k]);
+    const double len = d.norm();
+    if (l == 0.0 || len == 0.0) {
+      l = 0.0;
+      continue;
+    }
+    x.col(i_[k]) += (wi_[k] * l / len) * d;
+    x.col(j_[k]) -= (wj_[k] * l / len) * d;
+  }
 }
 
 void DistanceProjector::sweep(Points x, ConstPoints x0) {

@@ -15,12 +15,12 @@ namespace a3 {
 ///   ((I + Γ) J W Jᵀ + α̃) Δλ = -C - α̃ λ - Γ J (x - x₀),  α̃ = α / h²,  Γ = α c / h,
 ///   x += W Jᵀ Δλ,  λ += Δλ,
 /// with W the inverse masses, x₀ the positions the substep started from and λ the rows'
-/// multipliers over the substep; a unilateral row is active while C > 0 and keeps λ <= 0 (it
-/// only pulls). The blocks are paths: the rows are split into forests of paths (each particle
-/// that can move in at most two rows of a forest, no cycle, and at most one pinned particle, of
-/// inverse mass 0, at an end of a path), so that J W Jᵀ of a path is tridiagonal and positive
-/// definite, and is solved exactly (Thomas), and
-/// the paths of a forest, which share no particle that moves, run in parallel: a correction
+/// multipliers over the substep (the rigid rows' start from a share of their last, begin()); a
+/// unilateral row is active while C > 0 or λ < 0 and keeps λ <= 0 (it only pulls). The blocks are
+/// paths: the rows are split into forests of paths (each particle that can move in at most two rows
+/// of a forest, no cycle, and at most one pinned particle, of inverse mass 0, at an end of a path),
+/// so that J W Jᵀ of a path is tridiagonal and positive definite, and is solved exactly (Thomas),
+/// and the paths of a forest, which share no particle that moves, run in parallel: a correction
 /// crosses a whole line of the cloth in one sweep, and the result is the same bits on any thread
 /// count. One row alone is XPBD's row update: Δλ = (-C - α̃ λ - γ ∇C·(x - x₀)) / ((1 + γ) Σ w
 /// |∇C|² + α̃).
@@ -29,8 +29,10 @@ class DistanceProjector {
   /// Splits the rows into forests of paths, the rows in their order given, each into the first
   /// forest it fits; rows whose both ends have inverse mass 0 are left out.
   void build(const std::vector<DistanceRow>& rows, const Eigen::VectorXd& inverseMasses);
-  /// Starts a substep of length h: every λ = 0.
-  void begin(double h);
+  /// Starts a substep of length h at positions x: the rigid rows (compliance 0) start from
+  /// kWarmStart times their last substep's λ, scaled to this one's length (λ ~ F h²), applied
+  /// to x as x += W Jᵀ λ; every other λ = 0.
+  void begin(double h, Points x);
   /// One sweep over every path, forest by forest, at positions x (updated in place); x0 the
   /// substep's start.
   void sweep(Points x, ConstPoints x0);
@@ -45,6 +47,14 @@ class DistanceProjector {
   int pathStart(int p) const { return pathStart_[p]; }
   int forestStart(int f) const { return forestStart_[f]; }
 
+  /// The share of a rigid row's multiplier carried into the next substep. One sweep a substep
+  /// from λ = 0 leaves a row that carries a steady force F beyond its length by about
+  /// F h² (w_i + w_j), and the cloth's weight reaches its pins through rows that carry it all:
+  /// carried over, the sweep corrects only what changed. Measured on the default cloth falling
+  /// from flat at 20 substeps (docs/cloth-models.md): the largest strain before the projections
+  /// is 6.8% instead of 14.5% at 64 x 64 and 30% instead of 76% at 256 x 256; 0.75 holds less
+  /// well at 256 and 1 (the whole multiplier) diverges at 128 x 128.
+  static constexpr double kWarmStart = 0.5;
   /// Rows a block of a forest holds at least before it is split over threads.
   static constexpr int kMinRowsPerBlock = 2048;
 

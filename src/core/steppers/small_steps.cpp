@@ -76,7 +76,7 @@ void SmallSteps::substep(const MechanicalSystem& system, Points x, Points v, dou
   x += hs * v;
   const PinOffset o = system.pinMotion(t + hs);
   for (const Pin& p : system.pins()) x.col(p.particle) = p.anchor + o.d;
-  rows_.begin(hs);
+  rows_.begin(hs, x);
   const ConstPoints x0(x0_.data(), 3, n);
   for (int it = 0; it < iterations_; ++it) {
     rows_.sweep(x, x0);

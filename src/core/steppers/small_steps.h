@@ -16,6 +16,7 @@ class Projection;
 /// XPBD in small steps (Macklin et al. 2016; "Small Steps in Physics Simulation", Macklin et
 /// al. 2019): a step of h is `substeps` substeps of h_s = h / substeps, each
 ///   v += h_s M⁻¹ F(x, v, t),  x₀ = x,  x += h_s v,  pins to their path at t + h_s,
+///   the rigid rows' carried multipliers applied (DistanceProjector::begin),
 ///   `iterations` sweeps of the rows (constraints/distance_projector.h) and of the rigid
 ///   constraints (Δλ = -C / Σ w |∇C|²),  v = (x - x₀) / h_s,  then the colliders on x and v.
 /// The rows are what the effects and projections give (Effect::distanceRows: springs as rows

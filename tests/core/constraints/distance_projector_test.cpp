@@ -71,7 +71,7 @@ TEST(DistanceProjector, AStraightChainIsMetInOneSweep) {
   Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, m + 1);
   for (int k = 0; k <= m; ++k) x(0, k) = 1.1 * k;
   const Eigen::Matrix3Xd x0 = x;
-  p.begin(0.01);
+  p.begin(0.01, Points(x.data(), 3, m + 1));
   p.sweep(Points(x.data(), 3, m + 1), ConstPoints(x0.data(), 3, m + 1));
   for (int k = 0; k < m; ++k) EXPECT_NEAR(x(0, k + 1) - x(0, k), 1.0, 1e-12) << "row " << k;
   EXPECT_EQ(x(0, 0), 0.0);
@@ -98,7 +98,7 @@ TEST(DistanceProjector, NoPathReachesThePinsTwice) {
   Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, m + 1);
   for (int k = 0; k <= m; ++k) x(0, k) = 1.1 * k;  // taut: 11 between pins 11 apart
   const Eigen::Matrix3Xd x0 = x;
-  p.begin(0.01);
+  p.begin(0.01, Points(x.data(), 3, m + 1));
   p.sweep(Points(x.data(), 3, m + 1), ConstPoints(x0.data(), 3, m + 1));
   EXPECT_TRUE(x.allFinite());
 }
@@ -114,7 +114,7 @@ TEST(DistanceProjector, ARigidRowIsMetInOneSweepKeepingTheCentreOfMass) {
   x << 0, 2, 0, 0, 0, 0;
   const Eigen::Matrix3Xd x0 = x;
   const Eigen::Vector3d centre = (x.col(0) * 1 + x.col(1) * 3) / 4;
-  p.begin(0.01);
+  p.begin(0.01, Points(x.data(), 3, 2));
   p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
   EXPECT_NEAR((x.col(1) - x.col(0)).norm(), 1.0, 1e-15);
   EXPECT_NEAR(((x.col(0) * 1 + x.col(1) * 3) / 4 - centre).norm(), 0.0, 1e-15);
@@ -132,7 +132,7 @@ TEST(DistanceProjector, AnElasticRowMovesAsTheImplicitSpring) {
   Eigen::Matrix3Xd x(3, 2);
   x << 0, 1 + stretch, 0, 0, 0, 0;
   const Eigen::Matrix3Xd x0 = x;
-  p.begin(h);
+  p.begin(h, Points(x.data(), 3, 2));
   p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
   const double expected = h * h * k * stretch * 2.0 / (1 + h * h * k * 2.0);
   EXPECT_NEAR(1 + stretch - x(0, 1), expected, 1e-15);
@@ -146,13 +146,48 @@ TEST(DistanceProjector, AUnilateralRowOnlyPulls) {
   Eigen::Matrix3Xd x(3, 2);
   x << 0, 0.5, 0, 0, 0, 0;
   const Eigen::Matrix3Xd x0 = x;
-  p.begin(0.01);
+  p.begin(0.01, Points(x.data(), 3, 2));
   p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
   EXPECT_EQ(x(0, 1), 0.5);
   x(0, 1) = 1.5;
-  p.begin(0.01);
+  p.begin(0.01, Points(x.data(), 3, 2));
   p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
   EXPECT_NEAR(x(0, 1) - x(0, 0), 1.0, 1e-15);
+}
+
+// A rigid row starts its next substep from kWarmStart of its multiplier, scaled by the square
+// of the substeps' ratio (λ ~ F h²), applied to the positions; an elastic row starts from 0. A
+// unilateral row then lets go of what it no longer needs: a row met exactly before the next
+// substep is shortened by the carried share of its last correction, and the sweep puts it
+// back at its length.
+TEST(DistanceProjector, ARigidRowCarriesItsShareOfTheMultiplierIntoTheNextSubstep) {
+  Eigen::VectorXd w(2);
+  w << 0.0, 1.0;  // particle 0 pinned
+  const double beta = DistanceProjector::kWarmStart;
+  for (const double ratio : {1.0, 0.5}) {
+    DistanceProjector p;
+    p.build({{0, 1, 1.0, 0.0, 0.0, true}}, w);
+    Eigen::Matrix3Xd x(3, 2);
+    x << 0, 1.5, 0, 0, 0, 0;
+    const Eigen::Matrix3Xd x0 = x;
+    p.begin(0.01, Points(x.data(), 3, 2));
+    p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));  // λ = -0.5
+    EXPECT_NEAR(x(0, 1), 1.0, 1e-15);
+    p.begin(0.01 * ratio, Points(x.data(), 3, 2));
+    EXPECT_NEAR(x(0, 1), 1.0 - beta * ratio * ratio * 0.5, 1e-15);
+    p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
+    EXPECT_NEAR(x(0, 1), 1.0, 1e-15) << "the unilateral row pushes back what it carried";
+  }
+  DistanceProjector elastic;
+  elastic.build({{0, 1, 1.0, 0.02, 0.0, false}}, w);
+  Eigen::Matrix3Xd x(3, 2);
+  x << 0, 1.5, 0, 0, 0, 0;
+  const Eigen::Matrix3Xd x0 = x;
+  elastic.begin(0.01, Points(x.data(), 3, 2));
+  elastic.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
+  const Eigen::Matrix3Xd after = x;
+  elastic.begin(0.01, Points(x.data(), 3, 2));
+  EXPECT_EQ((x - after).cwiseAbs().maxCoeff(), 0.0) << "an elastic row starts from 0";
 }
 
 // Rows whose both ends are pinned can move nothing and are left out.

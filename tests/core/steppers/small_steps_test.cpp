@@ -104,6 +104,30 @@ TEST(SmallSteps, HoldsTheHangingClothNearItsStrainLimitBeforeAnyProjection) {
   EXPECT_GT(largestStrain(sys), p.strainLimit->max * 0.9) << "the springs alone sag further";
 }
 
+// The rigid rows carry half their multiplier from one substep to the next
+// (DistanceProjector::kWarmStart), so that the rows that hold the cloth's weight at its pins
+// need not be stretched by it anew each substep: the 64 x 64 cloth falling from flat and
+// hanging for 5 s is stretched at most 8% before any projection (6.8% measured; 14.5% when
+// every substep started from λ = 0).
+TEST(SmallSteps, HoldsTheFallingFineClothNearItsLimitBeforeAnyProjection) {
+#if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "5 s of a 64 x 64 cloth: optimized, unsanitized builds";
+#endif
+  ClothParams p;
+  p.n = 64;
+  ClothSystem sys(p);
+  SmallSteps x;
+  const double h = 1.0 / 60;
+  double worst = 0;
+  for (int k = 0; k < 300; ++k) {
+    x.takeStep(sys, h);
+    worst = std::max(worst, largestStrain(sys));
+    sys.projectState(h);
+  }
+  std::printf("64 x 64: largest strain before the projections %.2f%%\n", 100 * worst);
+  EXPECT_LT(worst, 0.08);
+}
+
 // The colliders (floor, sphere, self-collision: the projections that give no rows) hold at the
 // end of every substep. The heap at 15 x 15 falls edge-on at up to 5 m/s onto the floor and
 // folds onto itself: after each step, before the after-step projections, no particle is below
