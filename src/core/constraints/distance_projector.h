@@ -52,8 +52,9 @@ class DistanceProjector {
   /// F h² (w_i + w_j), and the cloth's weight reaches its pins through rows that carry it all:
   /// carried over, the sweep corrects only what changed. Measured on the default cloth falling
   /// from flat at 20 substeps (docs/cloth-models.md): the largest strain before the projections
-  /// is 6.8% instead of 14.5% at 64 x 64 and 30% instead of 76% at 256 x 256; 0.75 holds less
-  /// well at 256 and 1 (the whole multiplier) diverges at 128 x 128.
+  /// is 6.8% instead of 14.5% at 64 x 64 and 30% instead of 76% at 256 x 256. 0.75 held the
+  /// 128 x 128 cloth a little better (8.7% against 10.1%) but is nearer the edge: the whole
+  /// multiplier diverges there, and so did 0.9 with the elastic rows' multipliers carried too.
   static constexpr double kWarmStart = 0.5;
   /// Rows a block of a forest holds at least before it is split over threads.
   static constexpr int kMinRowsPerBlock = 2048;
