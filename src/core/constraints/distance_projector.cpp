@@ -135,9 +135,10 @@ void DistanceProjector::begin(double h, Points x) {
     double& l = lambda_[k];
     if (l == 0.0) continue;
     l = compliance_[k] == 0.0 ? carry * l : 0.0;
+    if (l == 0.0) continue;
     const Eigen::Vector3d d = x.col(i_[k]) - x.col(j_[k]);
     const double len = d.norm();
-    if (l == 0.0 || len == 0.0) {
+    if (len == 0.0) {
       l = 0.0;
       continue;
     }

@@ -82,12 +82,11 @@ void SmallSteps::substep(const MechanicalSystem& system, Points x, Points v, dou
     rows_.sweep(x, x0);
     if (!rigidRows_.empty()) projectRigid(system, x, cv);
   }
-  // v = (x - x₀) / h
+  // v = (x - x₀) / h, the pins' their path's; then the projections that give no rows (the
+  // colliders) hold x and v at the end of every substep, as they do after a step, and the pins
+  // are put back on their path.
   v = (x - x0) / hs;
   for (const Pin& p : system.pins()) v.col(p.particle) = o.v;
-  // The projections that give no rows (the colliders) hold at the end of every substep, on
-  // x and v together, as they do after a step.
-  if (colliders_.empty()) return;
   for (const Projection* c : colliders_) c->project(x, v, x0, t + hs, hs);
   for (const Pin& p : system.pins()) {
     x.col(p.particle) = p.anchor + o.d;

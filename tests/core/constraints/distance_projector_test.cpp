@@ -1,4 +1,4 @@
-// The coloured Gauss-Seidel projection of distance rows.
+// The block Gauss-Seidel projection of distance rows over paths.
 
 #include "constraints/distance_projector.h"
 
@@ -9,6 +9,20 @@
 
 namespace a3 {
 namespace {
+
+// Two particles on the x axis, the second at (length, 0, 0).
+Eigen::Matrix3Xd pairAt(double length) {
+  Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, 2);
+  x(0, 1) = length;
+  return x;
+}
+
+// A substep of h at x: begin, then one sweep from x0.
+void substep(DistanceProjector& p, Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& x0, double h) {
+  const Eigen::Index n = x.cols();
+  p.begin(h, Points(x.data(), 3, n));
+  p.sweep(Points(x.data(), 3, n), ConstPoints(x0.data(), 3, n));
+}
 
 // The rows of a grid with diagonals and a tether at each particle fall into forests of paths:
 // every row once; within a path, row k's second particle is row k + 1's first; no particle that
@@ -71,8 +85,7 @@ TEST(DistanceProjector, AStraightChainIsMetInOneSweep) {
   Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, m + 1);
   for (int k = 0; k <= m; ++k) x(0, k) = 1.1 * k;
   const Eigen::Matrix3Xd x0 = x;
-  p.begin(0.01, Points(x.data(), 3, m + 1));
-  p.sweep(Points(x.data(), 3, m + 1), ConstPoints(x0.data(), 3, m + 1));
+  substep(p, x, x0, 0.01);
   for (int k = 0; k < m; ++k) EXPECT_NEAR(x(0, k + 1) - x(0, k), 1.0, 1e-12) << "row " << k;
   EXPECT_EQ(x(0, 0), 0.0);
 }
@@ -98,8 +111,7 @@ TEST(DistanceProjector, NoPathReachesThePinsTwice) {
   Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, m + 1);
   for (int k = 0; k <= m; ++k) x(0, k) = 1.1 * k;  // taut: 11 between pins 11 apart
   const Eigen::Matrix3Xd x0 = x;
-  p.begin(0.01, Points(x.data(), 3, m + 1));
-  p.sweep(Points(x.data(), 3, m + 1), ConstPoints(x0.data(), 3, m + 1));
+  substep(p, x, x0, 0.01);
   EXPECT_TRUE(x.allFinite());
 }
 
@@ -110,12 +122,10 @@ TEST(DistanceProjector, ARigidRowIsMetInOneSweepKeepingTheCentreOfMass) {
   w << 1.0, 1.0 / 3;
   DistanceProjector p;
   p.build({{0, 1, 1.0, 0.0, 0.0, false}}, w);
-  Eigen::Matrix3Xd x(3, 2);
-  x << 0, 2, 0, 0, 0, 0;
+  Eigen::Matrix3Xd x = pairAt(2);
   const Eigen::Matrix3Xd x0 = x;
   const Eigen::Vector3d centre = (x.col(0) * 1 + x.col(1) * 3) / 4;
-  p.begin(0.01, Points(x.data(), 3, 2));
-  p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
+  substep(p, x, x0, 0.01);
   EXPECT_NEAR((x.col(1) - x.col(0)).norm(), 1.0, 1e-15);
   EXPECT_NEAR(((x.col(0) * 1 + x.col(1) * 3) / 4 - centre).norm(), 0.0, 1e-15);
   EXPECT_NEAR(x(0, 0), 0.75, 1e-15);  // the light end moves three times as far
@@ -129,11 +139,9 @@ TEST(DistanceProjector, AnElasticRowMovesAsTheImplicitSpring) {
   const double k = 50, h = 0.01, stretch = 0.1;
   DistanceProjector p;
   p.build({{0, 1, 1.0, 1.0 / k, 0.0, false}}, w);
-  Eigen::Matrix3Xd x(3, 2);
-  x << 0, 1 + stretch, 0, 0, 0, 0;
+  Eigen::Matrix3Xd x = pairAt(1 + stretch);
   const Eigen::Matrix3Xd x0 = x;
-  p.begin(h, Points(x.data(), 3, 2));
-  p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
+  substep(p, x, x0, h);
   const double expected = h * h * k * stretch * 2.0 / (1 + h * h * k * 2.0);
   EXPECT_NEAR(1 + stretch - x(0, 1), expected, 1e-15);
 }
@@ -143,15 +151,12 @@ TEST(DistanceProjector, AUnilateralRowOnlyPulls) {
   Eigen::VectorXd w = Eigen::VectorXd::Ones(2);
   DistanceProjector p;
   p.build({{0, 1, 1.0, 0.0, 0.0, true}}, w);
-  Eigen::Matrix3Xd x(3, 2);
-  x << 0, 0.5, 0, 0, 0, 0;
+  Eigen::Matrix3Xd x = pairAt(0.5);
   const Eigen::Matrix3Xd x0 = x;
-  p.begin(0.01, Points(x.data(), 3, 2));
-  p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
+  substep(p, x, x0, 0.01);
   EXPECT_EQ(x(0, 1), 0.5);
   x(0, 1) = 1.5;
-  p.begin(0.01, Points(x.data(), 3, 2));
-  p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
+  substep(p, x, x0, 0.01);
   EXPECT_NEAR(x(0, 1) - x(0, 0), 1.0, 1e-15);
 }
 
@@ -167,11 +172,9 @@ TEST(DistanceProjector, ARigidRowCarriesItsShareOfTheMultiplierIntoTheNextSubste
   for (const double ratio : {1.0, 0.5}) {
     DistanceProjector p;
     p.build({{0, 1, 1.0, 0.0, 0.0, true}}, w);
-    Eigen::Matrix3Xd x(3, 2);
-    x << 0, 1.5, 0, 0, 0, 0;
+    Eigen::Matrix3Xd x = pairAt(1.5);
     const Eigen::Matrix3Xd x0 = x;
-    p.begin(0.01, Points(x.data(), 3, 2));
-    p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));  // λ = -0.5
+    substep(p, x, x0, 0.01);  // λ = -0.5
     EXPECT_NEAR(x(0, 1), 1.0, 1e-15);
     p.begin(0.01 * ratio, Points(x.data(), 3, 2));
     EXPECT_NEAR(x(0, 1), 1.0 - beta * ratio * ratio * 0.5, 1e-15);
@@ -180,11 +183,9 @@ TEST(DistanceProjector, ARigidRowCarriesItsShareOfTheMultiplierIntoTheNextSubste
   }
   DistanceProjector elastic;
   elastic.build({{0, 1, 1.0, 0.02, 0.0, false}}, w);
-  Eigen::Matrix3Xd x(3, 2);
-  x << 0, 1.5, 0, 0, 0, 0;
+  Eigen::Matrix3Xd x = pairAt(1.5);
   const Eigen::Matrix3Xd x0 = x;
-  elastic.begin(0.01, Points(x.data(), 3, 2));
-  elastic.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
+  substep(elastic, x, x0, 0.01);
   const Eigen::Matrix3Xd after = x;
   elastic.begin(0.01, Points(x.data(), 3, 2));
   EXPECT_EQ((x - after).cwiseAbs().maxCoeff(), 0.0) << "an elastic row starts from 0";
