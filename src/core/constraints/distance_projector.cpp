@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <tuple>
 
 #include "parallel/parallel_for.h"
+#include "parallel/thread_scratch.h"
 
 namespace a3 {
 
@@ -103,47 +106,55 @@ void DistanceProjector::build(const std::vector<DistanceRow>& rows,
     forestStart_.push_back(paths());
   }
 
-  const std::size_t m = ordered.size();
-  for (auto* v : {&i_, &j_}) v->assign(m, 0);
-  for (auto* v : {&rest_, &compliance_, &damping_, &wi_, &wj_, &lambda_, &super_, &rhs_, &gamma_})
-    v->assign(m, 0.0);
-  unilateral_.assign(m, 0);
-  n_.setZero(3, static_cast<Eigen::Index>(m));
-  for (std::size_t k = 0; k < m; ++k) {
+  std::map<std::tuple<double, double, bool>, int> materialOf;
+  materials_.clear();
+  rows_.resize(ordered.size());
+  for (std::size_t k = 0; k < ordered.size(); ++k) {
     const DistanceRow& r = ordered[k];
-    i_[k] = r.i;
-    j_[k] = r.j;
-    rest_[k] = r.rest;
-    compliance_[k] = r.compliance;
-    damping_[k] = r.damping;
-    wi_[k] = w[r.i];
-    wj_[k] = w[r.j];
-    unilateral_[k] = r.unilateral;
+    const auto key = std::make_tuple(r.compliance, r.damping, r.unilateral);
+    auto found = materialOf.find(key);
+    if (found == materialOf.end()) {
+      found = materialOf.emplace(key, static_cast<int>(materials_.size())).first;
+      materials_.push_back({r.compliance, r.damping, r.unilateral, 0.0, 0.0});
+    }
+    rows_[k] = {r.i, r.j, found->second, r.rest};
   }
+  lambda_.assign(rows_.size(), 0.0);
+  w_ = w;
+  longestPath_ = 0;
+  for (int p = 0; p < paths(); ++p)
+    longestPath_ = std::max(longestPath_, pathStart_[p + 1] - pathStart_[p]);
 }
 
 DistanceRow DistanceProjector::row(int k) const {
-  return {i_[k], j_[k], rest_[k], compliance_[k], damping_[k], unilateral_[k] != 0};
+  const Row& r = rows_[k];
+  const Material& m = materials_[r.material];
+  return {r.i, r.j, r.rest, m.compliance, m.damping, m.unilateral};
 }
 
 void DistanceProjector::begin(double h, Points x) {
   // λ_k ← kWarmStart (h / h_last)² λ_k on the rigid rows, 0 on the others; x += W Jᵀ λ.
   const double carry = kWarmStart * h * h * invH2_;  // 0 before the first substep
-  invH_ = 1.0 / h;
-  invH2_ = invH_ * invH_;
+  const double invH = 1.0 / h;
+  invH2_ = invH * invH;
+  for (Material& m : materials_) {
+    m.alphaTilde = m.compliance * invH2_;       // α̃ = α / h²
+    m.gamma = m.compliance * m.damping * invH;  // γ = α c / h
+  }
   for (std::size_t k = 0; k < lambda_.size(); ++k) {
     double& l = lambda_[k];
     if (l == 0.0) continue;
-    l = compliance_[k] == 0.0 ? carry * l : 0.0;
+    const Row& r = rows_[k];
+    l = materials_[r.material].compliance == 0.0 ? carry * l : 0.0;
     if (l == 0.0) continue;
-    const Eigen::Vector3d d = x.col(i_[k]) - x.col(j_[k]);
+    const Eigen::Vector3d d = x.col(r.i) - x.col(r.j);
     const double len = d.norm();
     if (len == 0.0) {
       l = 0.0;
       continue;
     }
-    x.col(i_[k]) += (wi_[k] * l / len) * d;
-    x.col(j_[k]) -= (wj_[k] * l / len) * d;
+    x.col(r.i) += (w_[r.i] * l / len) * d;
+    x.col(r.j) -= (w_[r.j] * l / len) * d;
   }
 }
 
@@ -160,61 +171,94 @@ void DistanceProjector::sweep(Points x, ConstPoints x0) {
 }
 
 void DistanceProjector::solvePaths(Points x, ConstPoints x0, int begin, int end) {
-  for (int p = begin; p < end; ++p) solvePath(x, x0, pathStart_[p], pathStart_[p + 1]);
+  PathRow* scratch =
+      threadScratch<DistanceProjector, 1, PathRow>(std::size_t{kLanes} * longestPath_)[0];
+  for (int p = begin; p < end; p += kLanes) {
+    const int lanes = std::min(kLanes, end - p);
+    for (int l = 0; l < lanes; ++l)
+      prepare(ConstPoints(x.data(), 3, x.cols()), x0, pathStart_[p + l], pathStart_[p + l + 1],
+              scratch + l * longestPath_);
+    eliminate(x, p, lanes, scratch);
+  }
 }
 
-void DistanceProjector::solvePath(Points x, ConstPoints x0, int first, int last) {
+void DistanceProjector::prepare(ConstPoints x, ConstPoints x0, int first, int last,
+                                PathRow* s) const {
   // The rows at x: n_k, the right-hand side -C - α̃ λ - γ n·(Δx_i - Δx_j), and the diagonal
-  // (1 + γ)(w_i + w_j) + α̃ (kept in super_ until the elimination needs it); an inactive row
+  // (1 + γ)(w_i + w_j) + α̃ (kept in super until the elimination needs it); an inactive row
   // (a slack unilateral one, or one of zero length) is Δλ = 0: n = 0, diagonal 1.
   for (int k = first; k < last; ++k) {
-    const int a = i_[k], b = j_[k];
-    const Eigen::Vector3d d = x.col(a) - x.col(b);
+    const Row& r = rows_[k];
+    const Material& m = materials_[r.material];
+    const double l = lambda_[k];
+    PathRow& o = s[k - first];
+    const Eigen::Vector3d d = x.col(r.i) - x.col(r.j);
     const double len = d.norm();
-    const double c = len - rest_[k];
-    const double alpha = compliance_[k];
-    if (len == 0.0 || (unilateral_[k] && c <= 0.0 && lambda_[k] == 0.0)) {
-      n_.col(k).setZero();
-      rhs_[k] = 0.0;
-      super_[k] = 1.0;
-      gamma_[k] = 0.0;
+    const double c = len - r.rest;
+    if (len == 0.0 || (m.unilateral && c <= 0.0 && l == 0.0)) {
+      o.n.setZero();
+      o.rhs = 0.0;
+      o.super = 1.0;
+      o.gamma = 0.0;
       continue;
     }
     const Eigen::Vector3d n = d / len;
-    n_.col(k) = n;
-    const double at = alpha * invH2_;              // α̃ = α / h²
-    const double g = alpha * damping_[k] * invH_;  // γ = α c / h
-    gamma_[k] = g;
+    o.n = n;
+    const double g = m.gamma;
+    o.gamma = g;
     double rate = 0.0;
-    if (g != 0.0) rate = n.dot((x.col(a) - x0.col(a)) - (x.col(b) - x0.col(b)));
-    rhs_[k] = -c - at * lambda_[k] - g * rate;
-    super_[k] = (1.0 + g) * (wi_[k] + wj_[k]) + at;
+    if (g != 0.0) rate = n.dot((x.col(r.i) - x0.col(r.i)) - (x.col(r.j) - x0.col(r.j)));
+    o.rhs = -c - m.alphaTilde * l - g * rate;
+    o.super = (1.0 + g) * (w_[r.i] + w_[r.j]) + m.alphaTilde;
+  }
+}
+
+void DistanceProjector::eliminate(Points x, int path, int lanes, PathRow* scratch) {
+  // Each lane is one path; the lanes run in lockstep, so that one path's chain of divisions
+  // overlaps the others' (each lane's arithmetic is its own: the same bits as one at a time).
+  int first[kLanes], count[kLanes];
+  int longest = 0;
+  for (int l = 0; l < lanes; ++l) {
+    first[l] = pathStart_[path + l];
+    count[l] = pathStart_[path + l + 1] - first[l];
+    longest = std::max(longest, count[l]);
   }
   // Thomas: rows k and k + 1 share particle j_k; (J W Jᵀ)_{k,k+1} = -w_{j_k} n_k·n_{k+1}, row k
-  // scaled by (1 + γ_k). Forward elimination leaves c'_k in super_ and d'_k in rhs_.
-  double cPrev = 0.0, dPrev = 0.0, dotPrev = 0.0;  // dotPrev = n_{k-1}·n_k
-  for (int k = first; k < last; ++k) {
-    const double g = gamma_[k];
-    const double diag = super_[k];
-    const double dotNext = k + 1 < last ? n_.col(k).dot(n_.col(k + 1)) : 0.0;
-    const double sub = -(1.0 + g) * wi_[k] * dotPrev;
-    const double sup = -(1.0 + g) * wj_[k] * dotNext;
-    dotPrev = dotNext;
-    const double inverse = 1.0 / (diag - sub * cPrev);
-    cPrev = super_[k] = sup * inverse;
-    dPrev = rhs_[k] = (rhs_[k] - sub * dPrev) * inverse;
-  }
-  // Back substitution, λ kept <= 0 on unilateral rows, and x += W Jᵀ Δλ.
-  double next = 0.0;
-  for (int k = last - 1; k >= first; --k) {
-    const double dl = rhs_[k] - super_[k] * next;
-    next = dl;
-    double applied = dl;
-    if (unilateral_[k]) applied = std::min(lambda_[k] + dl, 0.0) - lambda_[k];
-    lambda_[k] += applied;
-    x.col(i_[k]) += (wi_[k] * applied) * n_.col(k);
-    x.col(j_[k]) -= (wj_[k] * applied) * n_.col(k);
-  }
+  // scaled by (1 + γ_k). Forward elimination leaves c'_k in super and d'_k in rhs.
+  double cPrev[kLanes] = {}, dPrev[kLanes] = {}, dotPrev[kLanes] = {};  // dotPrev = n_{k-1}·n_k
+  for (int q = 0; q < longest; ++q)
+    for (int l = 0; l < lanes; ++l) {
+      if (q >= count[l]) continue;
+      PathRow* s = scratch + l * longestPath_;
+      const Row& r = rows_[first[l] + q];
+      PathRow& o = s[q];
+      const double g = o.gamma;
+      const double dotNext = q + 1 < count[l] ? o.n.dot(s[q + 1].n) : 0.0;
+      const double sub = -(1.0 + g) * w_[r.i] * dotPrev[l];
+      const double sup = -(1.0 + g) * w_[r.j] * dotNext;
+      dotPrev[l] = dotNext;
+      const double inverse = 1.0 / (o.super - sub * cPrev[l]);
+      cPrev[l] = o.super = sup * inverse;
+      dPrev[l] = o.rhs = (o.rhs - sub * dPrev[l]) * inverse;
+    }
+  // Back substitution, λ kept <= 0 on unilateral rows, and x += W Jᵀ Δλ (the lanes' paths
+  // share no particle that moves).
+  double next[kLanes] = {};
+  for (int t = 0; t < longest; ++t)
+    for (int l = 0; l < lanes; ++l) {
+      const int q = count[l] - 1 - t;
+      if (q < 0) continue;
+      const Row& r = rows_[first[l] + q];
+      const PathRow& o = scratch[l * longestPath_ + q];
+      double& lambda = lambda_[first[l] + q];
+      const double dl = o.rhs - o.super * next[l];
+      next[l] = dl;
+      double applied = dl;
+      if (materials_[r.material].unilateral) applied = std::min(lambda + dl, 0.0) - lambda;
+      lambda += applied;
+      x.col(r.i) += (w_[r.i] * applied) * o.n;
+      x.col(r.j) -= (w_[r.j] * applied) * o.n;
+    }
 }
 
 }  // namespace a3

@@ -90,6 +90,39 @@ TEST(DistanceProjector, AStraightChainIsMetInOneSweep) {
   EXPECT_EQ(x(0, 0), 0.0);
 }
 
+// Straight chains of 1 to 9 rigid rows, each from its own pin, stretched by 10%, are paths of
+// one forest, solved in lockstep (DistanceProjector::kLanes at a time): each is met in one
+// sweep, as if it were alone, however their lengths differ.
+TEST(DistanceProjector, PathsOfDifferentLengthsInOneForestAreEachMetInOneSweep) {
+  std::vector<int> firstOf;
+  std::vector<DistanceRow> rows;
+  int particles = 0;
+  for (int m = 1; m <= 9; ++m) {
+    firstOf.push_back(particles);
+    for (int k = 0; k < m; ++k)
+      rows.push_back({particles + k, particles + k + 1, 1.0, 0, 0, false});
+    particles += m + 1;
+  }
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(particles);
+  for (int first : firstOf) w[first] = 0;
+  DistanceProjector p;
+  p.build(rows, w);
+  ASSERT_EQ(p.forests(), 1);
+  ASSERT_EQ(p.paths(), 9);
+  ASSERT_GT(p.paths(), DistanceProjector::kLanes);
+  Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, particles);
+  for (std::size_t c = 0; c < firstOf.size(); ++c)
+    for (int k = 0; k <= static_cast<int>(c) + 1; ++k) {
+      x(0, firstOf[c] + k) = 1.1 * k;
+      x(1, firstOf[c] + k) = static_cast<double>(c);
+    }
+  const Eigen::Matrix3Xd x0 = x;
+  substep(p, x, x0, 0.01);
+  for (const DistanceRow& r : rows)
+    EXPECT_NEAR((x.col(r.j) - x.col(r.i)).norm(), 1.0, 1e-12) << "row " << r.i << "-" << r.j;
+  for (int first : firstOf) EXPECT_EQ(x(0, first), 0.0);
+}
+
 // A straight line between two pins, and two rows between one particle and a pin, would make a
 // path's J W Jᵀ singular: no path joins the pinned particles twice, and a sweep of such rows
 // stays finite.
