@@ -132,9 +132,9 @@ DistanceRow DistanceProjector::row(int k) const {
   return {r.i, r.j, r.rest, m.compliance, m.damping, m.unilateral};
 }
 
-void DistanceProjector::begin(double h, Points x) {
-  // λ_k ← kWarmStart (h / h_last)² λ_k on the rigid rows, 0 on the others; x += W Jᵀ λ.
-  const double carry = kWarmStart * h * h * invH2_;  // 0 before the first substep
+void DistanceProjector::begin(double h, Points x, double share) {
+  // λ_k ← share (h / h_last)² λ_k on the rigid rows, 0 on the others; x += W Jᵀ λ.
+  const double carry = share * h * h * invH2_;  // 0 before the first substep
   const double invH = 1.0 / h;
   invH2_ = invH * invH;
   for (Material& m : materials_) {

@@ -30,9 +30,9 @@ class DistanceProjector {
   /// forest it fits; rows whose both ends have inverse mass 0 are left out.
   void build(const std::vector<DistanceRow>& rows, const Eigen::VectorXd& inverseMasses);
   /// Starts a substep of length h at positions x: the rigid rows (compliance 0) start from
-  /// kWarmStart times their last substep's λ, scaled to this one's length (λ ~ F h²), applied
-  /// to x as x += W Jᵀ λ; every other λ = 0.
-  void begin(double h, Points x);
+  /// `share` times their last substep's λ, scaled to this one's length (λ ~ F h²), applied to
+  /// x as x += W Jᵀ λ; every other λ = 0.
+  void begin(double h, Points x, double share);
   /// One sweep over every path, forest by forest, at positions x (updated in place); x0 the
   /// substep's start.
   void sweep(Points x, ConstPoints x0);
@@ -47,15 +47,6 @@ class DistanceProjector {
   int pathStart(int p) const { return pathStart_[p]; }
   int forestStart(int f) const { return forestStart_[f]; }
 
-  /// The share of a rigid row's multiplier carried into the next substep. One sweep a substep
-  /// from λ = 0 leaves a row that carries a steady force F beyond its length by about
-  /// F h² (w_i + w_j), and the cloth's weight reaches its pins through rows that carry it all:
-  /// carried over, the sweep corrects only what changed. Measured on the default cloth falling
-  /// from flat at 20 substeps (docs/cloth-models.md): the largest strain before the projections
-  /// is 6.8% instead of 14.5% at 64 x 64 and 30% instead of 76% at 256 x 256. 0.75 held the
-  /// 128 x 128 cloth a little better (8.7% against 10.1%) but is nearer the edge: the whole
-  /// multiplier diverges there, and so did 0.9 with the elastic rows' multipliers carried too.
-  static constexpr double kWarmStart = 0.5;
   /// Rows a block of a forest holds at least before it is split over threads.
   static constexpr int kMinRowsPerBlock = 2048;
   /// Paths of a forest solved in lockstep, so that one path's chain of divisions (the Thomas

@@ -20,7 +20,7 @@ Eigen::Matrix3Xd pairAt(double length) {
 // A substep of h at x: begin, then one sweep from x0.
 void substep(DistanceProjector& p, Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& x0, double h) {
   const Eigen::Index n = x.cols();
-  p.begin(h, Points(x.data(), 3, n));
+  p.begin(h, Points(x.data(), 3, n), 0.5);
   p.sweep(Points(x.data(), 3, n), ConstPoints(x0.data(), 3, n));
 }
 
@@ -193,7 +193,7 @@ TEST(DistanceProjector, AUnilateralRowOnlyPulls) {
   EXPECT_NEAR(x(0, 1) - x(0, 0), 1.0, 1e-15);
 }
 
-// A rigid row starts its next substep from kWarmStart of its multiplier, scaled by the square
+// A rigid row starts its next substep from the given share of its multiplier, scaled by the square
 // of the substeps' ratio (λ ~ F h²), applied to the positions; an elastic row starts from 0. A
 // unilateral row then lets go of what it no longer needs: a row met exactly before the next
 // substep is shortened by the carried share of its last correction, and the sweep puts it
@@ -201,7 +201,7 @@ TEST(DistanceProjector, AUnilateralRowOnlyPulls) {
 TEST(DistanceProjector, ARigidRowCarriesItsShareOfTheMultiplierIntoTheNextSubstep) {
   Eigen::VectorXd w(2);
   w << 0.0, 1.0;  // particle 0 pinned
-  const double beta = DistanceProjector::kWarmStart;
+  const double beta = 0.75;
   for (const double ratio : {1.0, 0.5}) {
     DistanceProjector p;
     p.build({{0, 1, 1.0, 0.0, 0.0, true}}, w);
@@ -209,7 +209,7 @@ TEST(DistanceProjector, ARigidRowCarriesItsShareOfTheMultiplierIntoTheNextSubste
     const Eigen::Matrix3Xd x0 = x;
     substep(p, x, x0, 0.01);  // λ = -0.5
     EXPECT_NEAR(x(0, 1), 1.0, 1e-15);
-    p.begin(0.01 * ratio, Points(x.data(), 3, 2));
+    p.begin(0.01 * ratio, Points(x.data(), 3, 2), beta);
     EXPECT_NEAR(x(0, 1), 1.0 - beta * ratio * ratio * 0.5, 1e-15);
     p.sweep(Points(x.data(), 3, 2), ConstPoints(x0.data(), 3, 2));
     EXPECT_NEAR(x(0, 1), 1.0, 1e-15) << "the unilateral row pushes back what it carried";
@@ -220,7 +220,7 @@ TEST(DistanceProjector, ARigidRowCarriesItsShareOfTheMultiplierIntoTheNextSubste
   const Eigen::Matrix3Xd x0 = x;
   substep(elastic, x, x0, 0.01);
   const Eigen::Matrix3Xd after = x;
-  elastic.begin(0.01, Points(x.data(), 3, 2));
+  elastic.begin(0.01, Points(x.data(), 3, 2), beta);
   EXPECT_EQ((x - after).cwiseAbs().maxCoeff(), 0.0) << "an elastic row starts from 0";
 }
 

@@ -104,11 +104,11 @@ TEST(SmallSteps, HoldsTheHangingClothNearItsStrainLimitBeforeAnyProjection) {
   EXPECT_GT(largestStrain(sys), p.strainLimit->max * 0.9) << "the springs alone sag further";
 }
 
-// The rigid rows carry half their multiplier from one substep to the next
-// (DistanceProjector::kWarmStart), so that the rows that hold the cloth's weight at its pins
-// need not be stretched by it anew each substep: the 64 x 64 cloth falling from flat and
-// hanging for 5 s is stretched at most 8% before any projection (6.8% measured; 14.5% when
-// every substep started from λ = 0).
+// The rigid rows carry a share of their multiplier from one substep to the next
+// (SmallSteps::kWarmStart), so that the rows that hold the cloth's weight at its pins need not
+// be stretched by it anew each substep: the 64 x 64 cloth falling from flat and hanging for
+// 5 s is stretched at most 8% before any projection (6.2% measured; 6.8% with half the
+// multiplier carried, 14.5% when every substep started from λ = 0).
 TEST(SmallSteps, HoldsTheFallingFineClothNearItsLimitBeforeAnyProjection) {
 #if !defined(__OPTIMIZE__) || defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "5 s of a 64 x 64 cloth: optimized, unsanitized builds";
@@ -126,6 +126,19 @@ TEST(SmallSteps, HoldsTheFallingFineClothNearItsLimitBeforeAnyProjection) {
   }
   std::printf("64 x 64: largest strain before the projections %.2f%%\n", 100 * worst);
   EXPECT_LT(worst, 0.08);
+}
+
+// A cloth without pins rests on its colliders, not on its rows: its rigid rows start every
+// substep cold, and a pinned one's carry kWarmStart.
+TEST(SmallSteps, CarriesTheMultipliersOnlyOnASystemWithPins) {
+  ClothParams pinned;
+  pinned.n = 8;
+  ClothParams free = pinned;
+  free.pins = std::vector<std::array<int, 2>>{};
+  ClothSystem hanging(pinned), falling(free);
+  EXPECT_EQ(SmallSteps::carriedShare(hanging), SmallSteps::kWarmStart);
+  EXPECT_GT(SmallSteps::kWarmStart, 0.0);
+  EXPECT_EQ(SmallSteps::carriedShare(falling), 0.0);
 }
 
 // The colliders (floor, sphere, self-collision: the projections that give no rows) hold at the
