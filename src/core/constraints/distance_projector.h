@@ -54,8 +54,8 @@ class DistanceProjector {
   static constexpr int kLanes = 4;
 
  private:
-  /// A row of the path being solved: its direction n, its γ and the Thomas algorithm's
-  /// coefficients (the calling thread's scratch, in cache while its path is solved).
+  /// A row of a path being solved: its direction n, its γ and the Thomas algorithm's
+  /// coefficients (the calling thread's scratch, kLanes paths of at most longestPath_ rows).
   struct PathRow {
     Eigen::Vector3d n;
     double super, rhs, gamma;

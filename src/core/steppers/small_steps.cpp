@@ -40,10 +40,6 @@ void SmallSteps::gather(const MechanicalSystem& system) {
   version_ = system.structureVersion();
 }
 
-double SmallSteps::carriedShare(const MechanicalSystem& system) {
-  return system.pins().empty() ? 0.0 : kWarmStart;
-}
-
 void SmallSteps::takeStep(ParticleSystem& system, double h) {
   const MechanicalSystem* mech = system.mechanical();
   if (!mech)
@@ -80,7 +76,7 @@ void SmallSteps::substep(const MechanicalSystem& system, Points x, Points v, dou
   x += hs * v;
   const PinOffset o = system.pinMotion(t + hs);
   for (const Pin& p : system.pins()) x.col(p.particle) = p.anchor + o.d;
-  rows_.begin(hs, x, carriedShare(system));
+  rows_.begin(hs, x, kWarmStart);
   const ConstPoints x0(x0_.data(), 3, n);
   for (int it = 0; it < iterations_; ++it) {
     rows_.sweep(x, x0);

@@ -16,7 +16,7 @@ class Projection;
 /// XPBD in small steps (Macklin et al. 2016; "Small Steps in Physics Simulation", Macklin et
 /// al. 2019): a step of h is `substeps` substeps of h_s = h / substeps, each
 ///   v += h_s M⁻¹ F(x, v, t),  x₀ = x,  x += h_s v,  pins to their path at t + h_s,
-///   the rigid rows' carried multipliers applied (carriedShare, DistanceProjector::begin),
+///   the rigid rows' carried multipliers applied (kWarmStart, DistanceProjector::begin),
 ///   `iterations` sweeps of the rows (constraints/distance_projector.h) and of the rigid
 ///   constraints (Δλ = -C / Σ w |∇C|²),  v = (x - x₀) / h_s,  then the colliders on x and v.
 /// The rows are what the effects and projections give (Effect::distanceRows: springs as rows
@@ -40,7 +40,7 @@ class SmallSteps final : public TimeStepper {
   const DistanceProjector& rows() const { return rows_; }
 
   static constexpr int kDefaultSubsteps = 20;
-  /// The share of a rigid row's multiplier carried into the next substep on a system with pins.
+  /// The share of a rigid row's multiplier carried into the next substep.
   /// One sweep a substep from λ = 0 leaves a row that carries a steady force F beyond its
   /// length by about F h² (w_i + w_j), and the cloth's weight reaches its pins through rows
   /// that carry it all: carried over, the sweep corrects only what changed. Measured on the
@@ -48,10 +48,6 @@ class SmallSteps final : public TimeStepper {
   /// projections falls with the share up to 0.75, and the whole multiplier diverges at
   /// 128 x 128.
   static constexpr double kWarmStart = 0.75;
-  /// kWarmStart on a system with pins, 0 on one without: a cloth that rests on its colliders
-  /// (the heap, the drape) carries its weight through them, whose pushes the rows' carried
-  /// pulls would fight (the heap at 128 x 128 was stretched 91% with them, 7.7% without).
-  static double carriedShare(const MechanicalSystem& system);
 
  private:
   /// Collects the rows and the effects that remain forces, for this system's structure.

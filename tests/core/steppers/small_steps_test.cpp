@@ -128,19 +128,6 @@ TEST(SmallSteps, HoldsTheFallingFineClothNearItsLimitBeforeAnyProjection) {
   EXPECT_LT(worst, 0.08);
 }
 
-// A cloth without pins rests on its colliders, not on its rows: its rigid rows start every
-// substep cold, and a pinned one's carry kWarmStart.
-TEST(SmallSteps, CarriesTheMultipliersOnlyOnASystemWithPins) {
-  ClothParams pinned;
-  pinned.n = 8;
-  ClothParams free = pinned;
-  free.pins = std::vector<std::array<int, 2>>{};
-  ClothSystem hanging(pinned), falling(free);
-  EXPECT_EQ(SmallSteps::carriedShare(hanging), SmallSteps::kWarmStart);
-  EXPECT_GT(SmallSteps::kWarmStart, 0.0);
-  EXPECT_EQ(SmallSteps::carriedShare(falling), 0.0);
-}
-
 // The colliders (floor, sphere, self-collision: the projections that give no rows) hold at the
 // end of every substep. The heap at 15 x 15 falls edge-on at up to 5 m/s onto the floor and
 // folds onto itself: after each step, before the after-step projections, no particle is below
