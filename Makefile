@@ -71,6 +71,7 @@ bench: deps
 	  --benchmark_out=docs/work-precision/self-collision.txt --benchmark_out_format=console
 	$(BUILD)/bench/a3-cloth-models --out docs/work-precision/cloth-models.md
 	$(BUILD)/bench/a3-cloth-convergence --out docs/work-precision/cloth-convergence.md
+	$(BUILD)/bench/a3-xpbd-at-scale --out docs/work-precision/xpbd-at-scale.md
 
 # A coarse sweep (about a minute) that checks the tool works; no timing is asserted.
 bench-quick: deps

@@ -15,6 +15,11 @@ target_link_libraries(a3-constraint-drift PRIVATE a3_core CLI11::CLI11)
 add_executable(a3-cloth-models cloth_models.cpp)
 target_link_libraries(a3-cloth-models PRIVATE a3_core CLI11::CLI11)
 
+# Solver x at scale: the default cloth to 256 x 256, the heap and the drape
+# (docs/work-precision/xpbd-at-scale.md).
+add_executable(a3-xpbd-at-scale xpbd_at_scale.cpp)
+target_link_libraries(a3-xpbd-at-scale PRIVATE a3_core CLI11::CLI11)
+
 # The hanging cloth's shape as the grid is refined, triangles against springs
 # (docs/cloth-models.md).
 add_executable(a3-cloth-convergence cloth_convergence.cpp)

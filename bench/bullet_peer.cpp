@@ -27,9 +27,11 @@
 #include "bullet_cloth.h"
 #include "cores.h"
 #include "forces/springs.h"
+#include "markdown_report.h"
 #include "steppers/small_steps.h"
 #include "system/divergence.h"
 #include "systems/cloth_system.h"
+#include "thread_clock.h"
 
 namespace {
 
@@ -43,17 +45,8 @@ constexpr double kRoundBudget = 60;   // CPU seconds: no further round after a l
 constexpr double kExploded = 100;     // m from its start: 50 cloth widths
 constexpr double kStableStrain = 1;   // make stability's: a stable run stretches no spring more
 
-double threadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-std::string fmt(double v, const char* f = "%.3g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+using a3::bench::fmt;
+using a3::bench::threadSeconds;
 
 // --- a3's explicit solvers: which one is cheapest per simulated second ----------------------
 

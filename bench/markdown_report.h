@@ -7,6 +7,13 @@
 
 namespace a3::bench {
 
+/// v printed with the printf format f (a number in a report).
+inline std::string fmt(double v, const char* f = "%.3g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
 class MarkdownReport {
  public:
   /// Prints `text` at once and keeps it for write().

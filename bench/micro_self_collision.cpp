@@ -28,6 +28,7 @@
 #include "scene/scene_builder.h"
 #include "scene/scene_registry.h"
 #include "systems/cloth_system.h"
+#include "thread_clock.h"
 
 namespace {
 
@@ -37,11 +38,7 @@ constexpr double kStep = 0.0025;
 // times the same stretch of the motion.
 constexpr int kResetEvery = 50;
 
-double threadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+using a3::bench::threadSeconds;
 
 /// The scene at n = 64, with its selfCollision effect or without; the cloth scene gets the
 /// heap's (a seventh of the grid spacing).

@@ -35,10 +35,12 @@
 #include "a3/stepper_registry.h"
 #include "cores.h"
 #include "forces/springs.h"
+#include "markdown_report.h"
 #include "scalar_springs.h"
 #include "steppers/implicit_euler.h"
 #include "steppers/tolerance_control.h"
 #include "systems/cloth_system.h"
+#include "thread_clock.h"
 #include "unit_cloth.h"
 
 namespace {
@@ -47,11 +49,7 @@ namespace odeint = boost::numeric::odeint;
 
 using a3::bench::unitCloth;
 
-double threadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+using a3::bench::threadSeconds;
 double wallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -191,11 +189,7 @@ std::pair<double, double> interleavedSeconds(char solver, int n, double h, long 
   return {seconds[0], seconds[1]};
 }
 
-std::string fmt(double v, const char* f = "%.3g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+using a3::bench::fmt;
 
 struct Report {
   std::ostringstream md;

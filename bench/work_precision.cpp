@@ -31,6 +31,7 @@
 #include "systems/constrained_systems.h"
 #include "systems/pendulum_system.h"
 #include "systems/simple_system.h"
+#include "thread_clock.h"
 #include "unit_cloth.h"
 
 namespace odeint = boost::numeric::odeint;
@@ -104,11 +105,7 @@ Errors compare(const Trajectory& run, const Trajectory& ref) {
   return e;
 }
 
-double threadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+using a3::bench::threadSeconds;
 
 // ---------------------------------------------------------------------------------------------
 // One run of one method at one setting.
