@@ -456,9 +456,11 @@ void sweep(const Case& c, const Method& m, const Reference& ref, const Settings&
     const double growth =
         k + 1 < values.size() ? (m.byTolerance ? 2.5 : values[k] / values[k + 1]) : 1.0;
     // Finer than the reference's own accuracy (or rounding) tells nothing; beyond the cap, too
-    // long.
+    // long. The smoke's order check reads the simple system's runs: there the cap does not cut
+    // the ladder, so that what the check sees does not depend on the machine's speed (under
+    // ASan the first setting of e alone once reached the cap).
     if (row.error.atT < std::max(1e-12, 0.1 * ref.accuracy)) break;
-    if (cost * growth > s.runCap) break;
+    if (cost * growth > s.runCap && !(s.smoke && c.name == "simple")) break;
   }
   for (size_t d = diverged.size() > 2 ? diverged.size() - 2 : 0; d < diverged.size(); ++d)
     rows.push_back(diverged[d]);

@@ -22,9 +22,9 @@
 #include "a3/stepper_registry.h"
 #include "forces/springs.h"
 #include "markdown_report.h"
-#include "thread_clock.h"
 #include "scene/scene_registry.h"
 #include "steppers/small_steps.h"
+#include "thread_clock.h"
 
 namespace a3 {
 namespace {
@@ -48,7 +48,8 @@ class StrainGauge {
   }
   double largest(ConstPoints x) const {
     double worst = 0.0;
-    for (const Pair& p : pairs_) worst = std::max(worst, (x.col(p.i) - x.col(p.j)).norm() / p.rest - 1);
+    for (const Pair& p : pairs_)
+      worst = std::max(worst, (x.col(p.i) - x.col(p.j)).norm() / p.rest - 1);
     return worst;
   }
 
@@ -61,9 +62,9 @@ class StrainGauge {
 };
 
 struct Run {
-  double after = 0.0;              // the largest after the projections, over the run
-  double when = 0.0;               // the time of that step
-  double before[3] = {0, 0, 0};    // the largest before them: falling, hanging, swinging
+  double after = 0.0;            // the largest after the projections, over the run
+  double when = 0.0;             // the time of that step
+  double before[3] = {0, 0, 0};  // the largest before them: falling, hanging, swinging
   double msPerFrame = 0.0;
 };
 
@@ -150,9 +151,8 @@ int main(int argc, char** argv) {
   for (const char* scene : {"heap", "drape"})
     for (int n : sceneSizes) {
       const Run r = run(scene, n, SmallSteps::kDefaultSubsteps, kSceneEnd, kSceneEnd);
-      report.emit(std::string("| ") + scene + " | " + std::to_string(n) + " | " +
-                  percent(r.after) + " | " + fmt(r.when, "%.2f s") + " | " +
-                  fmt(r.msPerFrame, "%.3g") + " |\n");
+      report.emit(std::string("| ") + scene + " | " + std::to_string(n) + " | " + percent(r.after) +
+                  " | " + fmt(r.when, "%.2f s") + " | " + fmt(r.msPerFrame, "%.3g") + " |\n");
     }
   return report.write(out, "a3-xpbd-at-scale") ? 0 : 1;
 }
