@@ -20,10 +20,10 @@
 #include "a3/mechanical_system.h"
 #include "a3/parallel.h"
 #include "a3/stepper_registry.h"
-#include "forces/springs.h"
 #include "markdown_report.h"
 #include "scene/scene_registry.h"
 #include "steppers/small_steps.h"
+#include "system/overlays.h"
 #include "thread_clock.h"
 
 namespace a3 {
@@ -37,29 +37,12 @@ using bench::threadSeconds;
 
 std::string percent(double strain) { return fmt(100 * strain, "%.1f%%"); }
 
-// The largest of |x_i - x_j| / r - 1 over the structural and shear springs.
-class StrainGauge {
- public:
-  explicit StrainGauge(const MechanicalSystem& system) {
-    const Springs& springs = *system.find<Springs>();
-    for (int s = 0; s < springs.size(); ++s)
-      if (springs.kind(s) != SpringKind::kFlex)
-        pairs_.push_back({springs.first(s), springs.second(s), springs.restLength(s)});
-  }
-  double largest(ConstPoints x) const {
-    double worst = 0.0;
-    for (const Pair& p : pairs_)
-      worst = std::max(worst, (x.col(p.i) - x.col(p.j)).norm() / p.rest - 1);
-    return worst;
-  }
-
- private:
-  struct Pair {
-    int i, j;
-    double rest;
-  };
-  std::vector<Pair> pairs_;
-};
+// The largest |x_i - x_j| / r - 1 of the structural and shear springs (the strain overlay's).
+double largestStrain(const MechanicalSystem& system) {
+  Eigen::VectorXd stretch;
+  springStretch(system, positions(system.state()), stretch);
+  return stretch.size() ? stretch.maxCoeff() : 0.0;
+}
 
 struct Run {
   double after = 0.0;            // the largest after the projections, over the run
@@ -80,7 +63,6 @@ Run run(const std::string& scene, int n, int substeps, double end, double swingF
   StepperOptions o;
   o.substeps = substeps;
   stepper->configure(o);
-  const StrainGauge gauge(mech);
   Run r;
   double seconds = 0.0;
   const long steps = static_cast<long>(end / kFrame + 0.5);
@@ -91,11 +73,11 @@ Run run(const std::string& scene, int n, int substeps, double end, double swingF
     const double t1 = threadSeconds();
     const double t = system.time();
     const int phase = t <= kFallEnd + 1e-9 ? 0 : t <= kSwingStart + 1e-9 ? 1 : 2;
-    r.before[phase] = std::max(r.before[phase], gauge.largest(positions(system.state())));
+    r.before[phase] = std::max(r.before[phase], largestStrain(mech));
     const double t2 = threadSeconds();
     system.projectStep(start, kFrame);
     seconds += (t1 - t0) + (threadSeconds() - t2);
-    const double after = gauge.largest(positions(system.state()));
+    const double after = largestStrain(mech);
     if (after > r.after) {
       r.after = after;
       r.when = t;
